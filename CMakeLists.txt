@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(wisp VERSION 0.1.0 DESCRIPTION "Particle-based (SPH) smoke simulator" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" WISP_TOP_LEVEL)
+option(WISP_BUILD_TESTS "Build the test suite" ${WISP_TOP_LEVEL})
+option(WISP_BUILD_BENCH "Build the Google Benchmark suite" ${WISP_TOP_LEVEL})
+option(WISP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(WISP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Off by default: results must be bit-identical on every x86-64 machine, and
+# -march=native lets the compiler contract a*b+c into FMAs differently per loop.
+option(WISP_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+
+find_package(OpenMP REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(fmt 9 REQUIRED)
+find_package(PNG REQUIRED)
+
+add_library(wisp_warnings INTERFACE)
+target_compile_options(wisp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${WISP_WARNINGS_AS_ERRORS}>:-Werror>)
+if(WISP_NATIVE)
+  target_compile_options(wisp_warnings INTERFACE -march=native -ffp-contract=off)
+endif()
+if(WISP_SANITIZE)
+  target_compile_options(wisp_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(wisp_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(WISP_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(WISP_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,69 @@
+// wisp run SCENE [--out DIR] [--frames N] [--threads T] [--quiet]
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "progress.h"
+#include "wisp/run.h"
+#include "wisp/scene_load.h"
+
+namespace wisp::cli {
+namespace {
+
+struct RunArgs {
+  std::string scene;
+  std::string out;
+  int frames = -1;
+  int threads = 0;
+  bool quiet = false;
+};
+
+int run(const RunArgs& a) {
+  auto scene = load_scene_file(a.scene);
+  if (!scene) return report(scene.error());
+  RunOptions opt;
+  opt.out_dir = a.out.empty() ? "out/" + slug(scene->name) : a.out;
+  if (a.frames >= 0) opt.frames = a.frames;
+  opt.threads = a.threads;
+  ProgressReporter progress(a.quiet, ::isatty(STDERR_FILENO) != 0);
+  opt.on_frame = [&](const RunProgress& p) { progress.update(p); };
+  auto result = run_scene(*scene, opt);
+  progress.finish();
+  if (!result) {
+    const int code = report(result.error());
+    if (result.error().kind == Error::Kind::diverged) {
+      std::fprintf(stderr, "wisp: the frames written before it in %s/frames are complete\n", opt.out_dir.c_str());
+    }
+    return code;
+  }
+  const int frames = result->frames_written;
+  std::printf(
+      "wisp: %s: %d frames, %llu steps in %.1f s\n"
+      "  particle frames: %s/frames/frame_NNNNN.ply (binary PLY: ParaView, Blender, MeshLab)\n"
+      "  previews:        %s/previews/*.png\n"
+      "  stats:           %s/stats.jsonl (one JSON object per frame)\n"
+      "  resolved scene:  %s/scene.resolved.json\n",
+      scene->name.c_str(), frames, static_cast<unsigned long long>(result->steps), result->wall_seconds,
+      opt.out_dir.c_str(), opt.out_dir.c_str(), opt.out_dir.c_str(), opt.out_dir.c_str());
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_run(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Run a scene and write its frames, previews and stats");
+  cmd->add_option("scene", args->scene, "Scene file (JSON)")->required();
+  cmd->add_option("--out", args->out, "Output folder (default: out/<scene name>)");
+  cmd->add_option("--frames", args->frames, "Number of frames after frame 0 (overrides output.frames)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args->threads, "Threads to use (default: every core)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+}
+
+}  // namespace wisp::cli

@@ -1,0 +1,51 @@
+// wisp validate SCENE: checks a scene and estimates what it will cost.
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "wisp/estimate.h"
+#include "wisp/scene_load.h"
+
+namespace wisp::cli {
+namespace {
+
+std::string bytes_text(double b) {
+  if (b >= 1e9) return fmt::format("{:.2f} GB", b / 1e9);
+  if (b >= 1e6) return fmt::format("{:.1f} MB", b / 1e6);
+  return fmt::format("{:.0f} kB", b / 1e3);
+}
+
+int validate(const std::string& path) {
+  auto scene = load_scene_file(path);
+  if (!scene) return report(scene.error());
+  const SceneEstimate e = estimate(*scene);
+  const SolverDef& s = scene->solver;
+  std::printf("%s: valid scene \"%s\"\n", path.c_str(), scene->name.c_str());
+  std::printf("  particles at peak: %zu (at t = %.2f s; an upper bound where borders are open)\n",
+              e.peak_particles, e.peak_time);
+  std::printf("  memory estimate:   %s\n", bytes_text(static_cast<double>(e.memory_bytes)).c_str());
+  if (s.time_step.adaptive) {
+    std::printf("  time step:         %.3g ms (adaptive, at most %.3g ms, CFL %.2g), about %zu steps for %.2f s\n",
+                e.dt * 1e3, s.time_step.max * 1e3, s.time_step.cfl, e.steps, e.duration);
+  } else {
+    std::printf("  time step:         %.3g ms (fixed), %zu steps for %.2f s\n", e.dt * 1e3, e.steps, e.duration);
+  }
+  std::printf("  kernel:            h = %.4g m, support %.4g m, particle mass %.3g kg, sound speed %.3g m/s\n",
+              s.h(), s.support(), s.particle_mass(), std::sqrt(static_cast<double>(s.stiffness)));
+  std::printf("  output:            %d frames at %g fps, up to %s of frame files\n", scene->output.frames + 1,
+              scene->output.fps, bytes_text(static_cast<double>(e.output_bytes)).c_str());
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_validate(CLI::App& app, int& exit_code) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("validate", "Check a scene file and estimate its cost; runs nothing");
+  cmd->add_option("scene", *path, "Scene file (JSON)")->required();
+  cmd->callback([path, &exit_code] { exit_code = validate(*path); });
+}
+
+}  // namespace wisp::cli

@@ -1,0 +1,29 @@
+#pragma once
+// The wisp subcommands. Each registers itself on the app and, when chosen,
+// sets the process exit code.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "wisp/error.h"
+
+namespace wisp::cli {
+
+// Documented exit codes (README, docs/scene-format.md).
+enum ExitCode : int {
+  exit_ok = 0,
+  exit_internal = 1,  // a bug: please report it
+  exit_invalid = 2,   // invalid scene or arguments
+  exit_diverged = 3,  // the simulation diverged
+  exit_io = 4,        // output could not be written
+};
+
+// Prints "wisp: error: ..." on stderr and returns the exit code for the error.
+int report(const Error& e);
+
+void add_run(CLI::App& app, int& exit_code);
+void add_validate(CLI::App& app, int& exit_code);
+void add_presets(CLI::App& app, int& exit_code);
+void add_bench(CLI::App& app, int& exit_code);
+
+}  // namespace wisp::cli

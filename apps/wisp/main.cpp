@@ -1,0 +1,53 @@
+// wisp: the command line. Parses arguments, runs one subcommand, and turns
+// library errors into one line on stderr and a documented exit code.
+#include <cstdio>
+#include <exception>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+
+namespace wisp::cli {
+
+int report(const Error& e) {
+  std::fprintf(stderr, "wisp: error: %s\n", e.text().c_str());
+  switch (e.kind) {
+    case Error::Kind::invalid_input: return exit_invalid;
+    case Error::Kind::diverged: return exit_diverged;
+    case Error::Kind::io: return exit_io;
+  }
+  return exit_internal;
+}
+
+}  // namespace wisp::cli
+
+int main(int argc, char** argv) {
+  using namespace wisp::cli;
+  CLI::App app{"wisp: a particle-based (SPH) smoke simulator.\n"
+               "Exit codes: 0 success, 2 invalid scene or arguments, 3 the simulation diverged,\n"
+               "4 output could not be written, 1 internal error.",
+               "wisp"};
+  app.set_version_flag("--version", fmt::format("wisp {}", WISP_VERSION));
+  app.require_subcommand(1);
+  int exit_code = exit_ok;
+  add_run(app, exit_code);
+  add_validate(app, exit_code);
+  add_presets(app, exit_code);
+  add_bench(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "wisp: error: %s (see wisp --help)\n", e.what());
+    return exit_invalid;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wisp: error: internal error: %s\n", e.what());
+    return exit_internal;
+  }
+  return exit_code;
+}

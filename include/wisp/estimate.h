@@ -1,0 +1,26 @@
+#pragma once
+// What a scene will cost, worked out from the scene alone (wisp validate).
+
+#include <cstddef>
+
+#include "wisp/scene.h"
+
+namespace wisp {
+
+struct SceneEstimate {
+  std::size_t peak_particles = 0;  // emitted and alive at once (an upper bound: open borders remove more)
+  double peak_time = 0;            // s, when the peak is reached
+  std::size_t memory_bytes = 0;    // at the peak, all simulation arrays
+  double dt = 0;                   // s, time step for the emitters' speeds at rest density
+  double duration = 0;             // s, simulated time
+  std::size_t steps = 0;           // time steps over the duration at that dt
+  std::size_t output_bytes = 0;    // frame files at the peak count, upper bound
+};
+
+SceneEstimate estimate(const SceneDef& scene);
+
+// Bytes of simulation arrays per particle (attributes, step scratch, sort
+// scratch), before growth slack; the benchmark reports the measured figure.
+std::size_t bytes_per_particle();
+
+}  // namespace wisp

@@ -1,0 +1,63 @@
+#pragma once
+// Writers of what a run leaves on disk. Every file is written whole to a
+// temporary name in its folder and renamed into place, so a reader (or a crash)
+// never sees half a file.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "wisp/error.h"
+#include "wisp/particles.h"
+#include "wisp/scene.h"
+
+namespace wisp {
+
+// Writes bytes to path atomically (temporary file, flush, rename).
+Status write_file_atomic(const std::string& path, std::string_view bytes);
+// Appends one line (a newline is added) in a single write, then flushes it.
+Status append_line(const std::string& path, std::string_view line);
+
+// Binary little-endian PLY of every exported attribute, in registry order.
+std::string encode_ply(const Particles& particles);
+Status write_ply(const std::string& path, const Particles& particles);
+
+// Reads a PLY written by encode_ply() back: attribute names and values as
+// doubles, row-major. For tests and tools; not a general PLY reader.
+struct PlyTable {
+  std::vector<std::string> names;
+  std::vector<std::string> types;  // "float", "uchar", "uint"
+  std::size_t rows = 0;
+  std::vector<double> values;      // rows * names.size()
+  double at(std::size_t row, std::string_view name) const;
+};
+Expected<PlyTable> read_ply(const std::string& path);
+
+// One stats.jsonl record.
+struct FrameStats {
+  int frame = 0;
+  double time = 0;
+  std::size_t particles = 0;
+  uint64_t steps = 0;
+  double dt = 0;
+  double kinetic_energy = 0;        // J
+  double centroid[3] = {0, 0, 0};   // m
+  double t_min = 0, t_mean = 0, t_max = 0;  // K
+  std::vector<std::pair<std::string, std::size_t>> by_composition;
+  double wall_seconds = 0;
+};
+FrameStats measure(const Particles& particles, const SceneDef& scene);
+std::string stats_json_line(const FrameStats& s);
+
+// A PNG of the particles from a fixed camera looking at the domain, coloured
+// by temperature between t_lo and t_hi, with the domain box and colliders.
+struct PreviewRange {
+  float t_lo, t_hi;
+};
+PreviewRange preview_range(const SceneDef& scene);
+std::string encode_preview_png(const Particles& particles, const SceneDef& scene, PreviewRange range);
+Status write_preview(const std::string& path, const Particles& particles, const SceneDef& scene,
+                     PreviewRange range);
+
+}  // namespace wisp

@@ -1,0 +1,74 @@
+#pragma once
+// Particle state as a structure of arrays with a registry of named attributes.
+// Every writer (PLY, later VDB/VTK, checkpoints) and the viewer walks the
+// registry, so an attribute added by a later feature is exported, reordered,
+// compacted and resized without touching them.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace wisp {
+
+enum class AttrType : uint8_t { f32, u32, u8 };
+
+struct AttrInfo {
+  std::string name;
+  AttrType type;
+  bool exported;  // written to frame files
+};
+
+using AttrId = uint32_t;
+
+class Particles {
+ public:
+  // The attributes every particle has, registered in this order so that frame
+  // files start with them: x y z vx vy vz density pressure temperature age
+  // composition id.
+  struct Core {
+    AttrId x, y, z, vx, vy, vz, density, pressure, temperature, age, composition, id, lifetime;
+  };
+
+  Particles();
+
+  AttrId add(std::string name, AttrType type, bool exported);
+  const std::vector<AttrInfo>& attributes() const { return info_; }
+  const Core& core() const { return core_; }
+  // An attribute's id by name, or attributes().size() when absent.
+  AttrId find(std::string_view name) const;
+
+  std::size_t size() const { return size_; }
+  void resize(std::size_t n);
+  void reserve(std::size_t n);
+
+  std::span<float> f32(AttrId a) { return std::get<Col<float>>(cols_[a]); }
+  std::span<const float> f32(AttrId a) const { return std::get<Col<float>>(cols_[a]); }
+  std::span<uint32_t> u32(AttrId a) { return std::get<Col<uint32_t>>(cols_[a]); }
+  std::span<const uint32_t> u32(AttrId a) const { return std::get<Col<uint32_t>>(cols_[a]); }
+  std::span<uint8_t> u8(AttrId a) { return std::get<Col<uint8_t>>(cols_[a]); }
+  std::span<const uint8_t> u8(AttrId a) const { return std::get<Col<uint8_t>>(cols_[a]); }
+
+  // Reorders every attribute: new[i] = old[order[i]]. `scratch` is reused
+  // between calls so a reorder allocates nothing once warmed up.
+  void permute(std::span<const uint32_t> order, std::vector<std::byte>& scratch);
+  // Keeps the particles whose flag is nonzero, in order.
+  void compact(std::span<const uint8_t> keep);
+
+  // Bytes held by all attribute arrays (capacity, not size).
+  std::size_t memory_bytes() const;
+
+ private:
+  template <class T>
+  using Col = std::vector<T>;
+  using Column = std::variant<Col<float>, Col<uint32_t>, Col<uint8_t>>;
+
+  std::vector<AttrInfo> info_;
+  std::vector<Column> cols_;
+  std::size_t size_ = 0;
+  Core core_{};
+};
+
+}  // namespace wisp

@@ -1,0 +1,52 @@
+#pragma once
+// Running a scene to its outputs: frames/frame_NNNNN.ply, stats.jsonl,
+// scene.resolved.json and previews/frame_NNNNN.png in one folder.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "wisp/error.h"
+#include "wisp/profile.h"
+#include "wisp/scene.h"
+
+namespace wisp {
+
+struct RunProgress {
+  int frame = 0;           // just written
+  int frames = 0;          // last frame number
+  double time = 0;         // s, simulated
+  double end_time = 0;     // s
+  std::size_t particles = 0;
+  uint64_t steps = 0;
+  double wall_seconds = 0;
+};
+
+struct RunOptions {
+  std::string out_dir;                 // created if missing
+  std::optional<int> frames;           // overrides output.frames
+  int threads = 0;                     // 0 = every core
+  std::function<void(const RunProgress&)> on_frame;  // after each frame is written
+};
+
+struct RunSummary {
+  int frames_written = 0;  // frame files, frame 0 included
+  uint64_t steps = 0;
+  double wall_seconds = 0;
+  Profile profile;
+};
+
+// Fails with Error::Kind::io when an output cannot be written and with
+// Error::Kind::diverged when the simulation blows up; frames written before
+// a failure stay whole and valid.
+Expected<RunSummary> run_scene(const SceneDef& scene, const RunOptions& options);
+
+// The file names of frame k.
+std::string frame_file_name(int frame);    // frame_00012.ply
+std::string preview_file_name(int frame);  // frame_00012.png
+
+// Sets the number of threads the simulation uses (0 = every core).
+void set_threads(int threads);
+
+}  // namespace wisp

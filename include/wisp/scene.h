@@ -1,0 +1,136 @@
+#pragma once
+// Scene definition: plain structs with physical defaults in SI units
+// (m, s, kg, K, Pa). A SceneDef is produced by load_scene() (scene_load.h),
+// which validates every value once; the engine trusts it afterwards.
+// docs/scene-format.md documents each key; the defaults live here only.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "wisp/vec3.h"
+
+namespace wisp {
+
+enum class Boundary { open, closed };
+enum class NeighbourMode { exact, cell_average };
+enum class EmitMode { continuous, burst };
+enum class ShapeType { point, sphere, disc, box, plane };
+
+// Where particles are simulated. Outside an "open" domain particles are removed;
+// a "closed" domain is a box of walls.
+struct DomainDef {
+  Vec3 min{-1, 0, -1};          // m
+  Vec3 max{1, 3, 1};            // m
+  Boundary boundary = Boundary::open;
+  float friction = 0.0f;        // Coulomb coefficient of the closed walls, 0 = slip
+  float restitution = 0.0f;     // normal velocity kept after a wall hit, 0..1
+};
+
+// The still air the smoke lives in.
+struct AmbientDef {
+  float temperature = 293.15f;  // K
+  Vec3 gravity{0, -9.81f, 0};   // m/s^2
+  Vec3 wind{0, 0, 0};           // m/s, the velocity drag relaxes toward
+};
+
+// Curl-noise turbulence (Bridson et al. 2007): divergence-free stirring.
+struct TurbulenceDef {
+  float amplitude = 0.5f;       // m/s^2
+  float scale = 0.2f;           // m, length scale of the noise
+  float frequency = 1.0f;       // 1/s, how fast the noise field evolves
+  uint32_t seed = 1;
+};
+
+struct TimeStepDef {
+  bool adaptive = true;
+  float fixed = 0.002f;         // s, used when !adaptive (rounded down to divide the frame interval)
+  float max = 0.004f;           // s, upper bound when adaptive
+  float cfl = 0.4f;             // Courant number on h / (sound speed + |v|max)
+};
+
+struct SolverDef {
+  float particle_spacing = 0;   // m, required: lattice spacing of emitted particles
+  float smoothing_ratio = 1.5f; // h = ratio * spacing (kernel support 2h)
+  float rest_density = 1.0f;    // kg/m^3; particle mass = rest_density * spacing^3
+  float stiffness = 20.0f;      // m^2/s^2, p = stiffness (rho - rho0); sound speed sqrt(stiffness)
+  bool clamp_pressure = true;   // p >= 0, so that sparse smoke is not pulled together
+  float viscosity = 0.01f;      // m^2/s, kinematic (effective at particle resolution)
+  float thermal_diffusivity = 0.001f;  // m^2/s
+  float cooling_rate = 0.3f;    // 1/s, relaxation of T toward ambient
+  float drag = 0.5f;            // 1/s, relaxation of v toward the wind
+  float vorticity_confinement = 0.2f;  // 1/s, epsilon in a = epsilon h (N x omega)
+  float damping = 0.0f;         // dimensionless, a = -damping |omega| (v - wind)
+  float buoyancy_scale = 1.0f;  // multiplier on the ideal-gas buoyancy, for art direction
+  float max_speed = 100.0f;     // m/s, a particle faster than this means the run diverged
+  TurbulenceDef turbulence;
+  NeighbourMode neighbours = NeighbourMode::exact;
+  TimeStepDef time_step;
+
+  float h() const { return smoothing_ratio * particle_spacing; }
+  float support() const { return 2.0f * h(); }
+  float particle_mass() const {
+    return rest_density * particle_spacing * particle_spacing * particle_spacing;
+  }
+};
+
+// What a smoke is made of. Only its look for now; the compositions issue adds
+// molar mass, aerosol loading and optics beside it.
+struct CompositionDef {
+  std::string name;
+  Vec3 color{0.8f, 0.8f, 0.8f};  // linear RGB, 0..1
+};
+
+// An emitter or collider shape. Which fields matter depends on the type:
+// point: center; sphere: center, radius; disc: center, radius, normal;
+// box: center, size; plane: center (a point on it), normal (pointing into the fluid).
+struct ShapeDef {
+  ShapeType type = ShapeType::point;
+  Vec3 center{0, 0, 0};         // m
+  float radius = 0.1f;          // m
+  Vec3 normal{0, 1, 0};         // unit
+  Vec3 size{0.1f, 0.1f, 0.1f};  // m, full edge lengths
+};
+
+struct EmitterDef {
+  int composition = 0;          // index into SceneDef::compositions
+  EmitMode mode = EmitMode::continuous;
+  ShapeDef shape;
+  float rate = 1000.0f;         // particles/s (continuous)
+  Vec3 velocity{0, 0, 0};       // m/s
+  float velocity_jitter = 0.0f; // m/s, radius of a uniform random ball added to velocity
+  float position_jitter = 0.0f; // fraction of the spacing, radius of a random ball
+  float temperature = 293.15f;  // K (defaults to the ambient temperature)
+  float lifetime = 10.0f;       // s
+  double start = 0.0;           // s
+  double stop = std::numeric_limits<double>::infinity();  // s (continuous)
+  uint64_t seed = 1;
+};
+
+struct ColliderDef {
+  ShapeDef shape;               // plane, box or sphere; the fluid is outside
+  float friction = 0.3f;        // Coulomb coefficient, 0 = slip
+  float restitution = 0.0f;     // 0..1
+};
+
+struct OutputDef {
+  float fps = 30.0f;            // frames per simulated second
+  int frames = 150;             // frames after frame 0
+  int preview_every = 10;       // a PNG every N frames (and the last); 0 = none
+  int preview_width = 640;      // px
+  int preview_height = 480;     // px
+};
+
+struct SceneDef {
+  std::string name = "scene";
+  DomainDef domain;
+  AmbientDef ambient;
+  SolverDef solver;
+  std::vector<CompositionDef> compositions;
+  std::vector<EmitterDef> emitters;
+  std::vector<ColliderDef> colliders;
+  OutputDef output;
+};
+
+}  // namespace wisp

@@ -1,0 +1,26 @@
+#pragma once
+// Reading and writing scene files (JSON). Every value is validated here, once:
+// unknown keys (with a "did you mean"), wrong types, out-of-range and
+// non-finite values are errors that name the JSON pointer; a syntax error
+// names the line and column. docs/scene-format.md documents the format.
+
+#include <string>
+#include <string_view>
+
+#include "wisp/error.h"
+#include "wisp/scene.h"
+
+namespace wisp {
+
+// Reads and validates a scene file. Error::where is "path" or "path:line:col"
+// or "path: /json/pointer".
+Expected<SceneDef> load_scene_file(const std::string& path);
+// Validates scene text; `origin` names it in errors (a path, or "<string>").
+Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin = "<string>");
+// The scene as JSON with every default filled in (scene.resolved.json);
+// parse_scene() of it gives the same scene back.
+std::string scene_to_json(const SceneDef& scene);
+// A name fit for a folder: lower case, letters, digits, '-' and '_'.
+std::string slug(std::string_view name);
+
+}  // namespace wisp

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages that wisp's build, tests and benchmarks need,
+# and only those that are missing. Quiet when everything is already there.
+set -euo pipefail
+
+packages=(
+  g++ cmake make pkg-config      # toolchain
+  nlohmann-json3-dev             # scene files (JSON with insertion order kept)
+  libcli11-dev                   # command line
+  libfmt-dev                     # formatting of messages and stats
+  libpng-dev                     # PNG previews
+  libgtest-dev libgmock-dev      # tests
+  libbenchmark-dev               # benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "wisp: missing packages: ${missing[*]}; run this script as root (or: sudo apt-get install ${missing[*]})" >&2
+  exit 1
+fi
+echo "wisp: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq >/dev/null
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,40 @@
+add_library(wisp
+  colliders/collider.cpp
+  io/atomic_file.cpp
+  io/ply.cpp
+  io/preview.cpp
+  io/stats.cpp
+  physics/turbulence.cpp
+  run/bench.cpp
+  run/estimate.cpp
+  run/runner.cpp
+  scene/json_reader.cpp
+  scene/load.cpp
+  scene/presets.cpp
+  scene/resolve.cpp
+  sim/cell_average.cpp
+  sim/collide.cpp
+  sim/density.cpp
+  sim/emit.cpp
+  sim/emitter_shapes.cpp
+  sim/forces.cpp
+  sim/grid.cpp
+  sim/grid_stage.cpp
+  sim/integrate.cpp
+  sim/particles.cpp
+  sim/retire.cpp
+  sim/timestep.cpp
+  sim/world.cpp
+)
+target_include_directories(wisp
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wisp
+  PUBLIC OpenMP::OpenMP_CXX
+  PRIVATE wisp_warnings nlohmann_json::nlohmann_json fmt::fmt PNG::PNG)
+target_compile_definitions(wisp PUBLIC WISP_VERSION="${PROJECT_VERSION}")
+
+# Internal headers for white-box tests (kernel, grid, presets).
+add_library(wisp_internal INTERFACE)
+target_include_directories(wisp_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wisp_internal INTERFACE wisp nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,62 @@
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "wisp/io.h"
+
+namespace wisp {
+namespace {
+
+Error io_error(const std::string& path, const std::string& what) {
+  return Error{Error::Kind::io, path, what};
+}
+
+Status write_all(int fd, std::string_view bytes, const std::string& path) {
+  const char* p = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return io_error(path, fmt::format("cannot write: {}", std::strerror(errno)));
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Status write_file_atomic(const std::string& path, std::string_view bytes) {
+  const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return io_error(path, fmt::format("cannot create: {}", std::strerror(errno)));
+  Status st = write_all(fd, bytes, path);
+  if (!st && ::fsync(fd) != 0) st = io_error(path, fmt::format("cannot flush: {}", std::strerror(errno)));
+  if (::close(fd) != 0 && !st) st = io_error(path, fmt::format("cannot close: {}", std::strerror(errno)));
+  if (!st && std::rename(tmp.c_str(), path.c_str()) != 0) {
+    st = io_error(path, fmt::format("cannot rename into place: {}", std::strerror(errno)));
+  }
+  if (st) ::unlink(tmp.c_str());
+  return st;
+}
+
+Status append_line(const std::string& path, std::string_view line) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) return io_error(path, fmt::format("cannot open: {}", std::strerror(errno)));
+  std::string buf(line);
+  buf += '\n';
+  // One write() of the whole line: an append of this size is never split.
+  Status st = write_all(fd, buf, path);
+  if (!st && ::fdatasync(fd) != 0) st = io_error(path, fmt::format("cannot flush: {}", std::strerror(errno)));
+  ::close(fd);
+  return st;
+}
+
+}  // namespace wisp

@@ -1,0 +1,208 @@
+// Preview images: particles splatted as soft discs from a fixed perspective
+// camera in front of the domain, a little above it, coloured by temperature
+// (blue below ambient, grey at ambient, orange to yellow above), with the
+// domain box and colliders drawn as lines. A glance at what happened; the
+// renderer issue brings images that look like smoke.
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "wisp/io.h"
+
+namespace wisp {
+namespace {
+
+struct Camera {
+  Vec3 eye, fwd, right, up;
+  float focal;  // px
+  int w, h;
+
+  // Pixel coordinates and depth; depth <= 0 is behind the camera.
+  bool project(Vec3 p, float& px, float& py, float& depth) const {
+    const Vec3 d = p - eye;
+    depth = dot(d, fwd);
+    if (depth <= 1e-4f) return false;
+    px = 0.5f * static_cast<float>(w) + focal * dot(d, right) / depth;
+    py = 0.5f * static_cast<float>(h) - focal * dot(d, up) / depth;
+    return true;
+  }
+};
+
+Camera make_camera(const SceneDef& s, int w, int h) {
+  const Vec3 lo = s.domain.min, hi = s.domain.max;
+  const Vec3 center = (lo + hi) * 0.5f;
+  const Vec3 ext = hi - lo;
+  const float radius = 0.5f * length(ext);
+  const float fov = 0.7f;  // vertical, radians
+  const float dist = radius / std::tan(0.5f * fov) * 1.05f;
+  Camera c;
+  c.w = w;
+  c.h = h;
+  c.eye = center + normalized(Vec3{0.35f, 0.3f, 1.0f}) * dist;
+  c.fwd = normalized(center - c.eye);
+  c.right = normalized(cross(c.fwd, Vec3{0, 1, 0}));
+  c.up = cross(c.right, c.fwd);
+  c.focal = 0.5f * static_cast<float>(h) / std::tan(0.5f * fov);
+  return c;
+}
+
+struct Image {
+  int w, h;
+  std::vector<float> rgb;
+  void add(int x, int y, Vec3 c, float a) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return;
+    float* p = &rgb[(static_cast<std::size_t>(y) * w + x) * 3];
+    p[0] += c.x * a; p[1] += c.y * a; p[2] += c.z * a;
+  }
+  void blend(int x, int y, Vec3 c, float a) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return;
+    float* p = &rgb[(static_cast<std::size_t>(y) * w + x) * 3];
+    p[0] += (c.x - p[0]) * a; p[1] += (c.y - p[1]) * a; p[2] += (c.z - p[2]) * a;
+  }
+};
+
+void draw_line(Image& img, const Camera& cam, Vec3 a, Vec3 b, Vec3 color) {
+  float ax, ay, ad, bx, by, bd;
+  if (!cam.project(a, ax, ay, ad) || !cam.project(b, bx, by, bd)) return;
+  const int steps = static_cast<int>(std::max(std::abs(bx - ax), std::abs(by - ay))) + 1;
+  if (steps > 20000) return;
+  for (int k = 0; k <= steps; ++k) {
+    const float t = static_cast<float>(k) / static_cast<float>(steps);
+    img.blend(static_cast<int>(ax + (bx - ax) * t), static_cast<int>(ay + (by - ay) * t), color, 0.8f);
+  }
+}
+
+void draw_box(Image& img, const Camera& cam, Vec3 lo, Vec3 hi, Vec3 color) {
+  const Vec3 c[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z},
+                     {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}};
+  const int e[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  for (const auto& k : e) draw_line(img, cam, c[k[0]], c[k[1]], color);
+}
+
+void draw_collider(Image& img, const Camera& cam, const ColliderDef& col, const SceneDef& s) {
+  const Vec3 grey{0.55f, 0.6f, 0.65f};
+  const ShapeDef& sh = col.shape;
+  switch (sh.type) {
+    case ShapeType::box: draw_box(img, cam, sh.center - sh.size * 0.5f, sh.center + sh.size * 0.5f, grey); break;
+    case ShapeType::sphere:
+      for (int ring = 0; ring < 3; ++ring) {
+        for (int k = 0; k < 64; ++k) {
+          const float a0 = 6.2831853f * static_cast<float>(k) / 64, a1 = 6.2831853f * static_cast<float>(k + 1) / 64;
+          auto pt = [&](float a) {
+            const float c = std::cos(a) * sh.radius, d = std::sin(a) * sh.radius;
+            return sh.center + (ring == 0 ? Vec3{c, d, 0} : ring == 1 ? Vec3{c, 0, d} : Vec3{0, c, d});
+          };
+          draw_line(img, cam, pt(a0), pt(a1), grey);
+        }
+      }
+      break;
+    case ShapeType::plane: {
+      // The plane's trace on the domain box, as a grid of lines through the point.
+      const Vec3 ext = s.domain.max - s.domain.min;
+      Vec3 t1 = normalized(cross(sh.normal, std::abs(sh.normal.x) < 0.9f ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+      Vec3 t2 = cross(sh.normal, t1);
+      const float r = 0.5f * length(ext);
+      for (int k = -4; k <= 4; ++k) {
+        const float o = r * static_cast<float>(k) / 4;
+        draw_line(img, cam, sh.center + t1 * o - t2 * r, sh.center + t1 * o + t2 * r, grey * 0.7f);
+        draw_line(img, cam, sh.center + t2 * o - t1 * r, sh.center + t2 * o + t1 * r, grey * 0.7f);
+      }
+      break;
+    }
+    default: break;
+  }
+}
+
+Vec3 temperature_color(float T, float ambient, PreviewRange r) {
+  const Vec3 cold{0.25f, 0.5f, 1.0f}, mid{0.75f, 0.75f, 0.78f}, warm{1.0f, 0.45f, 0.1f}, hot{1.0f, 0.95f, 0.4f};
+  if (T < ambient) {
+    const float s = std::clamp((ambient - T) / std::max(ambient - r.t_lo, 1e-3f), 0.0f, 1.0f);
+    return mid + (cold - mid) * s;
+  }
+  const float s = std::clamp((T - ambient) / std::max(r.t_hi - ambient, 1e-3f), 0.0f, 1.0f);
+  return s < 0.5f ? mid + (warm - mid) * (2 * s) : warm + (hot - warm) * (2 * s - 1);
+}
+
+void png_append(png_structp png, png_bytep data, png_size_t len) {
+  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+  out->append(reinterpret_cast<const char*>(data), len);
+}
+
+}  // namespace
+
+PreviewRange preview_range(const SceneDef& s) {
+  PreviewRange r{s.ambient.temperature, s.ambient.temperature};
+  for (const auto& e : s.emitters) {
+    r.t_lo = std::min(r.t_lo, e.temperature);
+    r.t_hi = std::max(r.t_hi, e.temperature);
+  }
+  return r;
+}
+
+std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRange range) {
+  const int w = s.output.preview_width, h = s.output.preview_height;
+  const Camera cam = make_camera(s, w, h);
+  Image img{w, h, std::vector<float>(static_cast<std::size_t>(w) * h * 3)};
+  for (int y = 0; y < h; ++y) {  // a dark vertical gradient
+    const float g = 0.04f + 0.06f * static_cast<float>(y) / static_cast<float>(h);
+    for (int x = 0; x < w; ++x) img.add(x, y, {g, g, g * 1.3f}, 1.0f);
+  }
+  draw_box(img, cam, s.domain.min, s.domain.max, {0.35f, 0.35f, 0.4f});
+  for (const auto& c : s.colliders) draw_collider(img, cam, c, s);
+
+  const auto& c = P.core();
+  const auto x = P.f32(c.x), y = P.f32(c.y), z = P.f32(c.z), T = P.f32(c.temperature);
+  const float spacing = s.solver.particle_spacing;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    float px, py, depth;
+    if (!cam.project({x[i], y[i], z[i]}, px, py, depth)) continue;
+    const float rad = std::clamp(cam.focal * spacing / depth, 0.75f, 12.0f);
+    const Vec3 col = temperature_color(T[i], s.ambient.temperature, range);
+    // Smaller discs are brighter per pixel so that total light tracks particle count.
+    const float alpha = std::min(0.35f, 0.6f / (rad * rad));
+    const int r = static_cast<int>(std::ceil(rad));
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        const float d2 = (static_cast<float>(dx * dx + dy * dy)) / (rad * rad);
+        if (d2 >= 1.0f) continue;
+        const float fall = (1.0f - d2) * (1.0f - d2);
+        img.add(static_cast<int>(px) + dx, static_cast<int>(py) + dy, col, alpha * fall);
+      }
+    }
+  }
+
+  std::string out;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return {};
+  }
+  png_set_write_fn(png, &out, png_append, nullptr);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  std::vector<png_byte> row(static_cast<std::size_t>(w) * 3);
+  for (int yy = 0; yy < h; ++yy) {
+    for (int k = 0; k < w * 3; ++k) {
+      // Soft tone map so dense smoke saturates gracefully.
+      const float v = img.rgb[static_cast<std::size_t>(yy) * w * 3 + k];
+      const float mapped = 1.0f - std::exp(-1.6f * v);
+      row[k] = static_cast<png_byte>(std::clamp(mapped, 0.0f, 1.0f) * 255.0f + 0.5f);
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+Status write_preview(const std::string& path, const Particles& particles, const SceneDef& scene,
+                     PreviewRange range) {
+  const std::string png = encode_preview_png(particles, scene, range);
+  if (png.empty()) return Error{Error::Kind::io, path, "PNG encoding failed"};
+  return write_file_atomic(path, png);
+}
+
+}  // namespace wisp

@@ -1,0 +1,62 @@
+// stats.jsonl: one JSON object per frame. Sums run serially in double, in
+// particle order, so they are the same for any thread count.
+#include <algorithm>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "wisp/io.h"
+
+namespace wisp {
+
+FrameStats measure(const Particles& P, const SceneDef& scene) {
+  FrameStats s;
+  const auto& c = P.core();
+  const auto x = P.f32(c.x), y = P.f32(c.y), z = P.f32(c.z);
+  const auto vx = P.f32(c.vx), vy = P.f32(c.vy), vz = P.f32(c.vz);
+  const auto T = P.f32(c.temperature);
+  const auto comp = P.u8(c.composition);
+  const double m = scene.solver.particle_mass();
+  const std::size_t n = P.size();
+  s.particles = n;
+  std::vector<std::size_t> counts(scene.compositions.size(), 0);
+  double ke = 0, cx = 0, cy = 0, cz = 0, tsum = 0;
+  double tmin = std::numeric_limits<double>::max(), tmax = std::numeric_limits<double>::lowest();
+  for (std::size_t i = 0; i < n; ++i) {
+    ke += 0.5 * m * (double(vx[i]) * vx[i] + double(vy[i]) * vy[i] + double(vz[i]) * vz[i]);
+    cx += x[i]; cy += y[i]; cz += z[i];
+    tsum += T[i];
+    tmin = std::min<double>(tmin, T[i]);
+    tmax = std::max<double>(tmax, T[i]);
+    if (comp[i] < counts.size()) ++counts[comp[i]];
+  }
+  s.kinetic_energy = ke;
+  if (n > 0) {
+    const auto dn = static_cast<double>(n);
+    s.centroid[0] = cx / dn; s.centroid[1] = cy / dn; s.centroid[2] = cz / dn;
+    s.t_min = tmin; s.t_mean = tsum / dn; s.t_max = tmax;
+  } else {
+    s.t_min = s.t_mean = s.t_max = scene.ambient.temperature;
+  }
+  for (std::size_t k = 0; k < counts.size(); ++k) s.by_composition.emplace_back(scene.compositions[k].name, counts[k]);
+  return s;
+}
+
+std::string stats_json_line(const FrameStats& s) {
+  nlohmann::ordered_json j;
+  j["frame"] = s.frame;
+  j["time"] = s.time;
+  j["particles"] = s.particles;
+  j["steps"] = s.steps;
+  j["dt"] = s.dt;
+  j["kinetic_energy"] = s.kinetic_energy;
+  j["centroid"] = {s.centroid[0], s.centroid[1], s.centroid[2]};
+  j["temperature"] = {{"min", s.t_min}, {"mean", s.t_mean}, {"max", s.t_max}};
+  nlohmann::ordered_json by = nlohmann::ordered_json::object();
+  for (const auto& [name, count] : s.by_composition) by[name] = count;
+  j["by_composition"] = by;
+  j["wall_seconds"] = s.wall_seconds;
+  return j.dump();
+}
+
+}  // namespace wisp

@@ -1,0 +1,13 @@
+#pragma once
+// Heat conduction (Cleary & Monaghan 1999) with one thermal diffusivity alpha:
+//   dT_i/dt = sum_j m_j alpha (1/rho_i + 1/rho_j) * F_ij * (T_i - T_j)
+// with F_ij as in viscosity.h. Antisymmetric in i and j, so sum m T is conserved
+// by the exchange.
+
+namespace wisp {
+
+inline float conduction_coefficient(float mass, float alpha, float inv_rho_i, float inv_rho_j) {
+  return mass * alpha * (inv_rho_i + inv_rho_j);
+}
+
+}  // namespace wisp

@@ -1,0 +1,361 @@
+// Scene file -> SceneDef. Reads each section in a fixed order (ambient before
+// emitters, whose temperature defaults to the ambient one), checks every
+// value, then checks what spans sections (an emitter's composition exists,
+// the spacing fits the domain).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "scene/json_reader.h"
+#include "scene/presets.h"
+#include "wisp/scene_load.h"
+
+namespace wisp {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+std::vector<std::string> shape_names(bool collider) {
+  return collider ? std::vector<std::string>{"plane", "box", "sphere"}
+                  : std::vector<std::string>{"point", "sphere", "disc", "box"};
+}
+
+ShapeType shape_type(const std::string& s) {
+  if (s == "point") return ShapeType::point;
+  if (s == "sphere") return ShapeType::sphere;
+  if (s == "disc") return ShapeType::disc;
+  if (s == "box") return ShapeType::box;
+  return ShapeType::plane;
+}
+
+Vec3 unit_normal(ObjectReader& r, std::string_view key, Vec3 def) {
+  const Vec3 n = r.vec3(key, def);
+  if (length(n) < 1e-6f) r.fail(key, "expected a non-zero direction [x, y, z]");
+  return normalized(n);
+}
+
+ShapeDef read_shape(const Json& j, const std::string& ptr, bool collider) {
+  ObjectReader r(j, ptr);
+  ShapeDef s;
+  if (!r.has("type")) r.fail("type", "missing; expected one of the shape types");
+  const std::string type = r.string("type", "", shape_names(collider));
+  s.type = shape_type(type);
+  switch (s.type) {
+    case ShapeType::point: s.center = r.vec3("center", s.center); break;
+    case ShapeType::sphere:
+      s.center = r.vec3("center", s.center);
+      s.radius = r.real("radius", s.radius, Range::above(0));
+      break;
+    case ShapeType::disc:
+      s.center = r.vec3("center", s.center);
+      s.radius = r.real("radius", s.radius, Range::above(0));
+      s.normal = unit_normal(r, "normal", s.normal);
+      break;
+    case ShapeType::box:
+      s.center = r.vec3("center", s.center);
+      s.size = r.vec3("size", s.size, Range::above(0));
+      break;
+    case ShapeType::plane:
+      s.center = r.vec3("point", s.center);
+      s.normal = unit_normal(r, "normal", s.normal);
+      break;
+  }
+  r.finish();
+  return s;
+}
+
+DomainDef read_domain(ObjectReader& root) {
+  DomainDef d;
+  const Json* j = root.child("domain");
+  if (!j) return d;
+  ObjectReader r(*j, root.child_pointer("domain"));
+  d.min = r.vec3("min", d.min);
+  d.max = r.vec3("max", d.max);
+  for (int a = 0; a < 3; ++a) {
+    if (!(d.max[a] > d.min[a])) {
+      r.fail("max", fmt::format("expected max > min on every axis; axis {} has min {:g}, max {:g}",
+                                "xyz"[a], d.min[a], d.max[a]));
+    }
+  }
+  d.boundary = r.string("boundary", "open", {"open", "closed"}) == "closed" ? Boundary::closed : Boundary::open;
+  d.friction = r.real("friction", d.friction, Range::at_least(0));
+  d.restitution = r.real("restitution", d.restitution, Range::between(0, 1));
+  r.finish();
+  return d;
+}
+
+AmbientDef read_ambient(ObjectReader& root) {
+  AmbientDef a;
+  const Json* j = root.child("ambient");
+  if (!j) return a;
+  ObjectReader r(*j, root.child_pointer("ambient"));
+  a.temperature = r.real("temperature", a.temperature, Range::above(0));
+  a.gravity = r.vec3("gravity", a.gravity);
+  a.wind = r.vec3("wind", a.wind);
+  r.finish();
+  return a;
+}
+
+TimeStepDef read_time_step(const Json& j, const std::string& ptr) {
+  TimeStepDef t;
+  ObjectReader r(j, ptr);
+  const bool fixed = r.has("fixed");
+  if (fixed && (r.has("max") || r.has("cfl"))) {
+    r.fail(r.has("max") ? "max" : "cfl", "a time step is either {\"fixed\": s} or {\"max\": s, \"cfl\": c}, not both");
+  }
+  if (fixed) {
+    t.adaptive = false;
+    t.fixed = r.real("fixed", t.fixed, Range::above(0));
+  } else {
+    t.max = r.real("max", t.max, Range::above(0));
+    t.cfl = r.real("cfl", t.cfl, {0, 1, true, false});
+  }
+  r.finish();
+  return t;
+}
+
+SolverDef read_solver(ObjectReader& root) {
+  SolverDef s;
+  const Json* j = root.child("solver");
+  if (!j) root.fail("solver", "missing; the solver section needs at least \"particle_spacing\" (m)");
+  ObjectReader r(*j, root.child_pointer("solver"));
+  if (!r.has("particle_spacing")) r.fail("particle_spacing", "missing; expected the particle spacing in m, e.g. 0.02");
+  s.particle_spacing = r.real("particle_spacing", 0, Range::above(0));
+  s.smoothing_ratio = r.real("smoothing_ratio", s.smoothing_ratio, Range::between(0.5, 4));
+  s.rest_density = r.real("rest_density", s.rest_density, Range::above(0));
+  s.stiffness = r.real("stiffness", s.stiffness, Range::above(0));
+  s.clamp_pressure = r.boolean("clamp_pressure", s.clamp_pressure);
+  s.viscosity = r.real("viscosity", s.viscosity, Range::at_least(0));
+  s.thermal_diffusivity = r.real("thermal_diffusivity", s.thermal_diffusivity, Range::at_least(0));
+  s.cooling_rate = r.real("cooling_rate", s.cooling_rate, Range::at_least(0));
+  s.drag = r.real("drag", s.drag, Range::at_least(0));
+  s.vorticity_confinement = r.real("vorticity_confinement", s.vorticity_confinement, Range::at_least(0));
+  s.damping = r.real("damping", s.damping, Range::at_least(0));
+  s.buoyancy_scale = r.real("buoyancy_scale", s.buoyancy_scale);
+  s.max_speed = r.real("max_speed", s.max_speed, Range::above(0));
+  if (const Json* t = r.child("turbulence")) {
+    ObjectReader tr(*t, r.child_pointer("turbulence"));
+    s.turbulence.amplitude = tr.real("amplitude", s.turbulence.amplitude, Range::at_least(0));
+    s.turbulence.scale = tr.real("scale", s.turbulence.scale, Range::above(0));
+    s.turbulence.frequency = tr.real("frequency", s.turbulence.frequency, Range::at_least(0));
+    s.turbulence.seed = static_cast<uint32_t>(tr.integer("seed", s.turbulence.seed, Range::between(0, 4294967295.0)));
+    tr.finish();
+  }
+  s.neighbours = r.string("neighbours", "exact", {"exact", "cell_average"}) == "cell_average"
+                     ? NeighbourMode::cell_average
+                     : NeighbourMode::exact;
+  if (const Json* t = r.child("time_step")) s.time_step = read_time_step(*t, r.child_pointer("time_step"));
+  r.finish();
+  return s;
+}
+
+std::vector<CompositionDef> read_compositions(ObjectReader& root) {
+  const Json* j = root.child("compositions");
+  if (!j) {
+    CompositionDef smoke = find_composition_preset("smoke")->def;
+    return {smoke};
+  }
+  const std::string ptr = root.child_pointer("compositions");
+  if (!j->is_object() || j->empty()) {
+    throw SceneError{ptr, fmt::format("expected an object of named compositions, e.g. {{\"smoke\": {{}}}}, got {}",
+                                      j->is_object() ? "an empty object" : json_kind(*j))};
+  }
+  if (j->size() > 255) throw SceneError{ptr, fmt::format("at most 255 compositions, got {}", j->size())};
+  std::vector<CompositionDef> out;
+  std::vector<std::string> preset_names;
+  for (const auto& p : composition_presets()) preset_names.push_back(p.name);
+  for (auto it = j->begin(); it != j->end(); ++it) {
+    ObjectReader r(it.value(), pointer_join(ptr, it.key()));
+    CompositionDef c;
+    if (r.has("preset")) {
+      const std::string name = r.string("preset", "", preset_names);
+      c = find_composition_preset(name)->def;
+    }
+    c.name = it.key();
+    c.color = r.vec3("color", c.color, Range::between(0, 1));
+    r.finish();
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<EmitterDef> read_emitters(ObjectReader& root, const std::vector<CompositionDef>& comps,
+                                      const AmbientDef& ambient) {
+  std::vector<EmitterDef> out;
+  const Json* j = root.child("emitters");
+  if (!j) return out;
+  const std::string ptr = root.child_pointer("emitters");
+  if (!j->is_array()) throw SceneError{ptr, fmt::format("expected an array of emitters, got {}", json_kind(*j))};
+  std::vector<std::string> names;
+  for (const auto& c : comps) names.push_back(c.name);
+  for (std::size_t k = 0; k < j->size(); ++k) {
+    ObjectReader r((*j)[k], fmt::format("{}/{}", ptr, k));
+    EmitterDef e;
+    const std::string comp = r.string("composition", comps.front().name, names);
+    e.composition = static_cast<int>(std::find(names.begin(), names.end(), comp) - names.begin());
+    e.mode = r.string("mode", "continuous", {"continuous", "burst"}) == "burst" ? EmitMode::burst
+                                                                                : EmitMode::continuous;
+    if (const Json* s = r.child("shape")) e.shape = read_shape(*s, r.child_pointer("shape"), false);
+    e.rate = r.real("rate", e.rate, Range::at_least(0));
+    e.velocity = r.vec3("velocity", e.velocity);
+    e.velocity_jitter = r.real("velocity_jitter", e.velocity_jitter, Range::at_least(0));
+    e.position_jitter = r.real("position_jitter", e.position_jitter, Range::at_least(0));
+    e.temperature = r.real("temperature", ambient.temperature, Range::above(0));
+    e.lifetime = r.real("lifetime", e.lifetime, Range::above(0));
+    e.start = r.number("start", e.start, Range::at_least(0));
+    if (const Json* stop = r.child("stop"); stop && !stop->is_null()) {
+      e.stop = checked_number(*stop, r.child_pointer("stop"), Range::at_least(e.start));
+    }
+    e.seed = static_cast<uint64_t>(r.integer("seed", static_cast<int64_t>(k) + 1, Range::between(0, 9.0e15)));
+    r.finish();
+    out.push_back(e);
+  }
+  return out;
+}
+
+std::vector<ColliderDef> read_colliders(ObjectReader& root) {
+  std::vector<ColliderDef> out;
+  const Json* j = root.child("colliders");
+  if (!j) return out;
+  const std::string ptr = root.child_pointer("colliders");
+  if (!j->is_array()) throw SceneError{ptr, fmt::format("expected an array of colliders, got {}", json_kind(*j))};
+  std::vector<std::string> materials;
+  for (const auto& m : material_presets()) materials.push_back(m.name);
+  for (std::size_t k = 0; k < j->size(); ++k) {
+    ObjectReader r((*j)[k], fmt::format("{}/{}", ptr, k));
+    ColliderDef c;
+    const Json* s = r.child("shape");
+    if (!s) r.fail("shape", "missing; expected a shape such as {\"type\": \"box\", \"center\": [...], \"size\": [...]}");
+    c.shape = read_shape(*s, r.child_pointer("shape"), true);
+    if (r.has("material")) {
+      const MaterialPreset* m = find_material_preset(r.string("material", "", materials));
+      c.friction = m->friction;
+      c.restitution = m->restitution;
+    }
+    c.friction = r.real("friction", c.friction, Range::at_least(0));
+    c.restitution = r.real("restitution", c.restitution, Range::between(0, 1));
+    r.finish();
+    out.push_back(c);
+  }
+  return out;
+}
+
+OutputDef read_output(ObjectReader& root) {
+  OutputDef o;
+  const Json* j = root.child("output");
+  if (!j) return o;
+  ObjectReader r(*j, root.child_pointer("output"));
+  o.fps = r.real("fps", o.fps, Range::above(0));
+  o.frames = static_cast<int>(r.integer("frames", o.frames, Range::between(0, 1e7)));
+  o.preview_every = static_cast<int>(r.integer("preview_every", o.preview_every, Range::at_least(0)));
+  if (const Json* sz = r.child("preview_size")) {
+    const std::string p = r.child_pointer("preview_size");
+    if (!sz->is_array() || sz->size() != 2) {
+      throw SceneError{p, fmt::format("expected [width, height] in pixels, got {}", json_kind(*sz))};
+    }
+    o.preview_width = static_cast<int>(checked_number((*sz)[0], p + "/0", Range::between(16, 8192)));
+    o.preview_height = static_cast<int>(checked_number((*sz)[1], p + "/1", Range::between(16, 8192)));
+  }
+  r.finish();
+  return o;
+}
+
+SceneDef read_scene(const Json& j, std::string_view default_name) {
+  ObjectReader root(j, "");
+  SceneDef s;
+  s.name = root.string("name", std::string(default_name));
+  if (s.name.empty()) root.fail("name", "expected a non-empty name");
+  s.domain = read_domain(root);
+  s.ambient = read_ambient(root);
+  s.solver = read_solver(root);
+  s.compositions = read_compositions(root);
+  s.emitters = read_emitters(root, s.compositions, s.ambient);
+  s.colliders = read_colliders(root);
+  s.output = read_output(root);
+  root.finish();
+
+  // Across sections.
+  const Vec3 extent = s.domain.max - s.domain.min;
+  const float smallest = std::min({extent.x, extent.y, extent.z});
+  if (s.solver.particle_spacing * 2 > smallest) {
+    throw SceneError{"/solver/particle_spacing",
+                     fmt::format("{:g} m is too coarse for a domain whose smallest side is {:g} m; "
+                                 "expected at most half of it", s.solver.particle_spacing, smallest)};
+  }
+  if (s.solver.time_step.adaptive == false && s.solver.time_step.fixed > 1.0 / s.output.fps) {
+    throw SceneError{"/solver/time_step/fixed",
+                     fmt::format("{:g} s is longer than one output frame (1/fps = {:g} s)",
+                                 s.solver.time_step.fixed, 1.0 / s.output.fps)};
+  }
+  return s;
+}
+
+// "line:col" of a byte offset.
+std::string line_col(std::string_view text, std::size_t byte) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+  }
+  return fmt::format("{}:{}", line, col);
+}
+
+std::string stem_of(std::string_view origin) {
+  const std::string stem = std::filesystem::path(std::string(origin)).stem().string();
+  return stem.empty() || origin == "<string>" ? "scene" : stem;
+}
+
+}  // namespace
+
+Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin) {
+  Json j;
+  try {
+    j = Json::parse(text.begin(), text.end());
+  } catch (const Json::parse_error& e) {
+    // e.byte is one past the offending character.
+    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    std::string what = e.what();
+    // Keep the parser's reason, drop its own position prefix.
+    if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
+    return Error{Error::Kind::invalid_input, fmt::format("{}:{}", origin, line_col(text, at)),
+                 "invalid JSON: " + what};
+  }
+  try {
+    return read_scene(j, stem_of(origin));
+  } catch (const SceneError& e) {
+    return Error{Error::Kind::invalid_input, fmt::format("{}: {}", origin, e.pointer.empty() ? "/" : e.pointer),
+                 e.message};
+  }
+}
+
+Expected<SceneDef> load_scene_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    return Error{Error::Kind::invalid_input, path, "no such scene file"};
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    return Error{Error::Kind::invalid_input, path, "is a folder, expected a scene file (.json)"};
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{Error::Kind::invalid_input, path, "cannot be read (permissions?)"};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path);
+}
+
+std::string slug(std::string_view name) {
+  std::string out;
+  for (char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u)) out += static_cast<char>(std::tolower(u));
+    else if (c == '-' || c == '_') out += c;
+    else if (!out.empty() && out.back() != '-') out += '-';
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out.empty() ? "scene" : out;
+}
+
+}  // namespace wisp

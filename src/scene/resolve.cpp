@@ -1,0 +1,101 @@
+// SceneDef -> JSON with every default written out (scene.resolved.json).
+#include <cmath>
+
+#include "scene/json_reader.h"
+#include "wisp/scene_load.h"
+
+namespace wisp {
+namespace {
+
+// Floats printed as the shortest decimal that reads back to the same float.
+Json num(float v) {
+  char buf[32];
+  for (int prec = 6; prec <= 9; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, static_cast<double>(v));
+    if (std::strtof(buf, nullptr) == v) break;
+  }
+  return Json::parse(buf);
+}
+Json vec(Vec3 v) { return Json::array({num(v.x), num(v.y), num(v.z)}); }
+
+Json shape_json(const ShapeDef& s) {
+  Json j;
+  switch (s.type) {
+    case ShapeType::point: j["type"] = "point"; j["center"] = vec(s.center); break;
+    case ShapeType::sphere: j["type"] = "sphere"; j["center"] = vec(s.center); j["radius"] = num(s.radius); break;
+    case ShapeType::disc:
+      j["type"] = "disc"; j["center"] = vec(s.center); j["radius"] = num(s.radius); j["normal"] = vec(s.normal);
+      break;
+    case ShapeType::box: j["type"] = "box"; j["center"] = vec(s.center); j["size"] = vec(s.size); break;
+    case ShapeType::plane: j["type"] = "plane"; j["point"] = vec(s.center); j["normal"] = vec(s.normal); break;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string scene_to_json(const SceneDef& s) {
+  Json j;
+  j["name"] = s.name;
+  j["domain"] = {{"min", vec(s.domain.min)},
+                 {"max", vec(s.domain.max)},
+                 {"boundary", s.domain.boundary == Boundary::closed ? "closed" : "open"},
+                 {"friction", num(s.domain.friction)},
+                 {"restitution", num(s.domain.restitution)}};
+  j["ambient"] = {{"temperature", num(s.ambient.temperature)},
+                  {"gravity", vec(s.ambient.gravity)},
+                  {"wind", vec(s.ambient.wind)}};
+  const SolverDef& v = s.solver;
+  Json ts = v.time_step.adaptive ? Json{{"max", num(v.time_step.max)}, {"cfl", num(v.time_step.cfl)}}
+                                 : Json{{"fixed", num(v.time_step.fixed)}};
+  j["solver"] = {{"particle_spacing", num(v.particle_spacing)},
+                 {"smoothing_ratio", num(v.smoothing_ratio)},
+                 {"rest_density", num(v.rest_density)},
+                 {"stiffness", num(v.stiffness)},
+                 {"clamp_pressure", v.clamp_pressure},
+                 {"viscosity", num(v.viscosity)},
+                 {"thermal_diffusivity", num(v.thermal_diffusivity)},
+                 {"cooling_rate", num(v.cooling_rate)},
+                 {"drag", num(v.drag)},
+                 {"vorticity_confinement", num(v.vorticity_confinement)},
+                 {"damping", num(v.damping)},
+                 {"buoyancy_scale", num(v.buoyancy_scale)},
+                 {"max_speed", num(v.max_speed)},
+                 {"turbulence", {{"amplitude", num(v.turbulence.amplitude)},
+                                 {"scale", num(v.turbulence.scale)},
+                                 {"frequency", num(v.turbulence.frequency)},
+                                 {"seed", v.turbulence.seed}}},
+                 {"neighbours", v.neighbours == NeighbourMode::cell_average ? "cell_average" : "exact"},
+                 {"time_step", ts}};
+  Json comps = Json::object();
+  for (const auto& c : s.compositions) comps[c.name] = {{"color", vec(c.color)}};
+  j["compositions"] = comps;
+  Json ems = Json::array();
+  for (const auto& e : s.emitters) {
+    ems.push_back({{"composition", s.compositions[e.composition].name},
+                   {"mode", e.mode == EmitMode::burst ? "burst" : "continuous"},
+                   {"shape", shape_json(e.shape)},
+                   {"rate", num(e.rate)},
+                   {"velocity", vec(e.velocity)},
+                   {"velocity_jitter", num(e.velocity_jitter)},
+                   {"position_jitter", num(e.position_jitter)},
+                   {"temperature", num(e.temperature)},
+                   {"lifetime", num(e.lifetime)},
+                   {"start", e.start},
+                   {"stop", std::isinf(e.stop) ? Json(nullptr) : Json(e.stop)},
+                   {"seed", e.seed}});
+  }
+  j["emitters"] = ems;
+  Json cols = Json::array();
+  for (const auto& c : s.colliders) {
+    cols.push_back({{"shape", shape_json(c.shape)}, {"friction", num(c.friction)}, {"restitution", num(c.restitution)}});
+  }
+  j["colliders"] = cols;
+  j["output"] = {{"fps", num(s.output.fps)},
+                 {"frames", s.output.frames},
+                 {"preview_every", s.output.preview_every},
+                 {"preview_size", {s.output.preview_width, s.output.preview_height}}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace wisp

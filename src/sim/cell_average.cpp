@@ -1,0 +1,159 @@
+#include "sim/cell_average.h"
+
+#include <cmath>
+
+#include "physics/heat_conduction.h"
+#include "physics/pressure.h"
+#include "physics/viscosity.h"
+#include "physics/vorticity.h"
+#include "sim/view.h"
+
+namespace wisp {
+namespace {
+
+// Calls f(cell, dx, dy, dz, r2) for each non-empty cell of the 27 around
+// particle i whose mean position lies within the support.
+template <class F>
+void for_each_cell_mean(const Grid& g, const CellAverages& c, float xi, float yi, float zi,
+                        float r2max, F&& f) {
+  const int32_t ci = g.coord(xi, 0), cj = g.coord(yi, 1), ck = g.coord(zi, 2);
+  for (int32_t k = ck - 1; k <= ck + 1; ++k) {
+    if (k < 0 || k >= g.dims[2]) continue;
+    for (int32_t j = cj - 1; j <= cj + 1; ++j) {
+      if (j < 0 || j >= g.dims[1]) continue;
+      for (int32_t i = ci - 1; i <= ci + 1; ++i) {
+        if (i < 0 || i >= g.dims[0]) continue;
+        const std::size_t cell = g.linear(i, j, k);
+        if (c.count[cell] == 0) continue;
+        const float dx = xi - c.x[cell], dy = yi - c.y[cell], dz = zi - c.z[cell];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 < r2max) f(cell, dx, dy, dz, r2);
+      }
+    }
+  }
+}
+
+void resize_cells(CellAverages& c, std::size_t cells) {
+  for (auto* v : {&c.count, &c.x, &c.y, &c.z, &c.vx, &c.vy, &c.vz, &c.temperature, &c.density,
+                  &c.pressure, &c.omega_mag}) {
+    v->assign(cells, 0.0f);
+  }
+}
+
+}  // namespace
+
+void cell_average_density(WorldState& w) {
+  ParticleView P(w);
+  const Grid& g = w.grid;
+  CellAverages& c = w.cells;
+  resize_cells(c, g.cell_count());
+
+  // Means of position, velocity and temperature per cell; each cell is one
+  // contiguous particle range, summed in index order.
+  const auto cells = static_cast<int64_t>(g.cell_count());
+#pragma omp parallel for schedule(static)
+  for (int64_t cell = 0; cell < cells; ++cell) {
+    const uint32_t b = g.begin[cell], e = g.end[cell];
+    if (b == e) continue;
+    float sx = 0, sy = 0, sz = 0, svx = 0, svy = 0, svz = 0, sT = 0;
+    for (uint32_t n = b; n < e; ++n) {
+      sx += P.x[n]; sy += P.y[n]; sz += P.z[n];
+      svx += P.vx[n]; svy += P.vy[n]; svz += P.vz[n];
+      sT += P.T[n];
+    }
+    const auto count = static_cast<float>(e - b);
+    const float inv = 1.0f / count;
+    c.count[cell] = count;
+    c.x[cell] = sx * inv; c.y[cell] = sy * inv; c.z[cell] = sz * inv;
+    c.vx[cell] = svx * inv; c.vy[cell] = svy * inv; c.vz[cell] = svz * inv;
+    c.temperature[cell] = sT * inv;
+  }
+
+  const SolverDef& sv = w.scene.solver;
+  const CubicSpline K = w.kernel;
+  const float m = w.mass;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    float rho = 0, ox = 0, oy = 0, oz = 0;
+    uint32_t count = 0;
+    for_each_cell_mean(g, c, P.x[i], P.y[i], P.z[i], K.support2,
+                       [&](std::size_t cell, float dx, float dy, float dz, float r2) {
+                         const float r = std::sqrt(r2);
+                         const float M = c.count[cell];
+                         rho += M * K.w(r);
+                         const float gf = M * K.grad_factor(r);
+                         const float dvx = c.vx[cell] - P.vx[i], dvy = c.vy[cell] - P.vy[i],
+                                     dvz = c.vz[cell] - P.vz[i];
+                         ox += gf * (dvy * dz - dvz * dy);
+                         oy += gf * (dvz * dx - dvx * dz);
+                         oz += gf * (dvx * dy - dvy * dx);
+                         ++count;
+                       });
+    // The own cell's mean can sit farther than the support in a sparse cell;
+    // a particle always counts itself.
+    rho = rho > 0 ? rho * m : m * K.w(0);
+    P.rho[i] = rho;
+    P.p[i] = equation_of_state(rho, sv.rest_density, sv.stiffness, sv.clamp_pressure);
+    const float s = m / rho;
+    P.wx[i] = ox * s; P.wy[i] = oy * s; P.wz[i] = oz * s;
+    P.wmag[i] = std::sqrt(P.wx[i] * P.wx[i] + P.wy[i] * P.wy[i] + P.wz[i] * P.wz[i]);
+    P.nn[i] = static_cast<uint16_t>(count);
+  }
+}
+
+void cell_average_forces(WorldState& w) {
+  ParticleView P(w);
+  const Grid& g = w.grid;
+  CellAverages& c = w.cells;
+
+  const auto cells = static_cast<int64_t>(g.cell_count());
+#pragma omp parallel for schedule(static)
+  for (int64_t cell = 0; cell < cells; ++cell) {
+    const uint32_t b = g.begin[cell], e = g.end[cell];
+    if (b == e) continue;
+    float srho = 0, sp = 0, sw = 0;
+    for (uint32_t n = b; n < e; ++n) {
+      srho += P.rho[n]; sp += P.p[n]; sw += P.wmag[n];
+    }
+    const float inv = 1.0f / static_cast<float>(e - b);
+    c.density[cell] = srho * inv;
+    c.pressure[cell] = sp * inv;
+    c.omega_mag[cell] = sw * inv;
+  }
+
+  const SolverDef& sv = w.scene.solver;
+  const CubicSpline K = w.kernel;
+  const float m = w.mass, h = K.h, eps_h2 = 0.01f * h * h;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    const float inv_rho_i = 1.0f / P.rho[i];
+    const float pf_i = pressure_factor(P.p[i], P.rho[i]);
+    float ax = 0, ay = 0, az = 0, dT = 0, ex = 0, ey = 0, ez = 0;
+    for_each_cell_mean(g, c, P.x[i], P.y[i], P.z[i], K.support2,
+                       [&](std::size_t cell, float dx, float dy, float dz, float r2) {
+                         const float r = std::sqrt(r2);
+                         const float M = m * c.count[cell];
+                         const float gf = K.grad_factor(r);
+                         const float inv_rho_c = 1.0f / c.density[cell];
+                         const float sp = -M * (pf_i + pressure_factor(c.pressure[cell], c.density[cell])) * gf;
+                         ax += sp * dx; ay += sp * dy; az += sp * dz;
+                         const float F = morris_f(r2, gf, eps_h2);
+                         const float s_v = viscosity_coefficient(M, sv.viscosity, inv_rho_i, inv_rho_c) * F;
+                         ax += s_v * (P.vx[i] - c.vx[cell]);
+                         ay += s_v * (P.vy[i] - c.vy[cell]);
+                         az += s_v * (P.vz[i] - c.vz[cell]);
+                         dT += conduction_coefficient(M, sv.thermal_diffusivity, inv_rho_i, inv_rho_c) * F *
+                               (P.T[i] - c.temperature[cell]);
+                         const float se = M * inv_rho_c * (c.omega_mag[cell] - P.wmag[i]) * gf;
+                         ex += se * dx; ey += se * dy; ez += se * dz;
+                       });
+    const Vec3 a_vc = confinement_acceleration({ex, ey, ez}, {P.wx[i], P.wy[i], P.wz[i]},
+                                               sv.vorticity_confinement, h);
+    P.ax[i] = ax + a_vc.x;
+    P.ay[i] = ay + a_vc.y;
+    P.az[i] = az + a_vc.z;
+    P.dT[i] = dT;
+  }
+}
+
+}  // namespace wisp

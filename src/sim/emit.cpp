@@ -1,0 +1,75 @@
+// Stage: emission. Continuous emitters owe rate * (overlap of the step with
+// [start, stop)) particles; the fraction left over carries to the next step, so
+// the count is exact in the long run. Bursts fill their shape once, in the step
+// that contains their start time.
+#include <algorithm>
+#include <cmath>
+
+#include "sim/emitter_shapes.h"
+#include "sim/stages.h"
+#include "sim/view.h"
+
+namespace wisp {
+namespace {
+
+void append(WorldState& w, const EmitterDef& e, EmitterState& st, const std::vector<Vec3>& where) {
+  if (where.empty()) return;
+  Particles& P = w.particles;
+  const std::size_t first = P.size();
+  P.resize(first + where.size());
+  ParticleView V(w);
+  const float jitter_radius = e.position_jitter * w.scene.solver.particle_spacing;
+  for (std::size_t k = 0; k < where.size(); ++k) {
+    const std::size_t i = first + k;
+    const Vec3 x = where[k] + sample_ball(jitter_radius, st.rng);
+    const Vec3 v = e.velocity + sample_ball(e.velocity_jitter, st.rng);
+    V.x[i] = x.x; V.y[i] = x.y; V.z[i] = x.z;
+    V.vx[i] = v.x; V.vy[i] = v.y; V.vz[i] = v.z;
+    V.rho[i] = w.scene.solver.rest_density;
+    V.p[i] = 0;
+    V.T[i] = e.temperature;
+    V.age[i] = 0;
+    V.lifetime[i] = e.lifetime;
+    V.comp[i] = static_cast<uint8_t>(e.composition);
+    V.id[i] = w.next_id++;
+  }
+}
+
+void fire_burst(WorldState& w, const EmitterDef& e, EmitterState& st, std::vector<Vec3>& where) {
+  lattice_points(e.shape, w.scene.solver.particle_spacing, where);
+  append(w, e, st, where);
+  st.fired = true;
+}
+
+}  // namespace
+
+void emit_initial(WorldState& w) {
+  std::vector<Vec3>& where = w.emit_points;
+  for (std::size_t k = 0; k < w.scene.emitters.size(); ++k) {
+    const EmitterDef& e = w.scene.emitters[k];
+    if (e.mode == EmitMode::burst && e.start <= 0.0) fire_burst(w, e, w.emitters[k], where);
+  }
+}
+
+void emit(WorldState& w, double dt) {
+  std::vector<Vec3>& where = w.emit_points;
+  const double t0 = w.time, t1 = w.time + dt;
+  for (std::size_t k = 0; k < w.scene.emitters.size(); ++k) {
+    const EmitterDef& e = w.scene.emitters[k];
+    EmitterState& st = w.emitters[k];
+    if (e.mode == EmitMode::burst) {
+      if (!st.fired && e.start < t1) fire_burst(w, e, st, where);
+      continue;
+    }
+    const double overlap = std::min(t1, e.stop) - std::max(t0, e.start);
+    if (overlap <= 0) continue;
+    st.carry += static_cast<double>(e.rate) * overlap;
+    const double whole = std::floor(st.carry);
+    st.carry -= whole;
+    where.resize(static_cast<std::size_t>(whole));
+    for (auto& p : where) p = sample_shape(e.shape, st.rng);
+    append(w, e, st, where);
+  }
+}
+
+}  // namespace wisp

@@ -1,0 +1,104 @@
+#include "sim/grid.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/morton.h"
+#include "wisp/particles.h"
+
+namespace wisp {
+namespace {
+
+// Stable LSD radix sort of (key, index) pairs on 30-bit keys, 10 bits a pass:
+// O(n), and its result is the same for any thread count.
+void radix_sort(std::vector<uint32_t>& keys, std::vector<uint32_t>& order,
+                std::vector<uint32_t>& keys_tmp, std::vector<uint32_t>& order_tmp) {
+  const std::size_t n = keys.size();
+  keys_tmp.resize(n);
+  order_tmp.resize(n);
+  for (uint32_t shift = 0; shift < 30; shift += 10) {
+    uint32_t count[1025] = {};
+    for (std::size_t i = 0; i < n; ++i) ++count[((keys[i] >> shift) & 1023u) + 1];
+    for (int b = 0; b < 1024; ++b) count[b + 1] += count[b];
+    for (std::size_t i = 0; i < n; ++i) {
+      const uint32_t dst = count[(keys[i] >> shift) & 1023u]++;
+      keys_tmp[dst] = keys[i];
+      order_tmp[dst] = order[i];
+    }
+    keys.swap(keys_tmp);
+    order.swap(order_tmp);
+  }
+}
+
+}  // namespace
+
+void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch) {
+  const std::size_t n = particles.size();
+  const auto& core = particles.core();
+  const float* x = particles.f32(core.x).data();
+  const float* y = particles.f32(core.y).data();
+  const float* z = particles.f32(core.z).data();
+
+  // Bounding box: min and max are exact in any order, so threads do not change it.
+  float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+                 std::numeric_limits<float>::max()};
+  float hi[3] = {std::numeric_limits<float>::lowest(), std::numeric_limits<float>::lowest(),
+                 std::numeric_limits<float>::lowest()};
+#pragma omp parallel for reduction(min : lo[:3]) reduction(max : hi[:3]) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[0] = std::min(lo[0], x[i]); hi[0] = std::max(hi[0], x[i]);
+    lo[1] = std::min(lo[1], y[i]); hi[1] = std::max(hi[1], y[i]);
+    lo[2] = std::min(lo[2], z[i]); hi[2] = std::max(hi[2], z[i]);
+  }
+  if (n == 0) {
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = 0;
+  }
+
+  // A hair wider than the support, so that float rounding of a distance just
+  // under the support can never put a neighbour two cells away. Wider still
+  // when the box would need more than 1024 cells on an axis (the Morton key's
+  // range) or far more cells than particles.
+  grid.cell = min_cell * 1.0001f;
+  const double max_cells = std::max<double>(1 << 20, 8.0 * static_cast<double>(n));
+  for (;;) {
+    double total = 1;
+    bool fits = true;
+    for (int a = 0; a < 3; ++a) {
+      const double d = std::floor((static_cast<double>(hi[a]) - lo[a]) / grid.cell) + 1;
+      fits = fits && d <= 1024;
+      total *= d;
+    }
+    if (fits && total <= max_cells) break;
+    grid.cell *= 1.25f;
+  }
+  for (int a = 0; a < 3; ++a) {
+    grid.origin[a] = lo[a];
+    grid.dims[a] = static_cast<int32_t>(std::floor((static_cast<double>(hi[a]) - lo[a]) / grid.cell)) + 1;
+  }
+
+  scratch.keys.resize(n);
+  scratch.order.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    scratch.keys[i] = morton3(static_cast<uint32_t>(grid.coord(x[i], 0)),
+                              static_cast<uint32_t>(grid.coord(y[i], 1)),
+                              static_cast<uint32_t>(grid.coord(z[i], 2)));
+    scratch.order[i] = static_cast<uint32_t>(i);
+  }
+  radix_sort(scratch.keys, scratch.order, scratch.keys_tmp, scratch.order_tmp);
+  particles.permute(scratch.order, scratch.permute);
+
+  // Cell ranges: after the sort each cell's particles are contiguous.
+  grid.begin.assign(grid.cell_count(), 0);
+  grid.end.assign(grid.cell_count(), 0);
+  for (std::size_t i = 0; i < n;) {
+    const std::size_t cell = grid.linear(grid.coord(x[i], 0), grid.coord(y[i], 1), grid.coord(z[i], 2));
+    std::size_t e = i + 1;
+    while (e < n && scratch.keys[e] == scratch.keys[i]) ++e;
+    grid.begin[cell] = static_cast<uint32_t>(i);
+    grid.end[cell] = static_cast<uint32_t>(e);
+    i = e;
+  }
+}
+
+}  // namespace wisp

@@ -1,0 +1,71 @@
+#pragma once
+// A compact uniform grid over the particles' bounding box, with cells at least
+// the kernel support wide, so every neighbour of a particle lies in the 27
+// cells around its own. build() sorts the particles by the Z-order key of
+// their cell; each cell's particles are then one contiguous index range.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "wisp/vec3.h"
+
+namespace wisp {
+
+class Particles;
+
+struct Grid {
+  float cell = 1;            // m, edge length
+  double origin[3] = {0, 0, 0};
+  int32_t dims[3] = {1, 1, 1};
+  std::vector<uint32_t> begin;  // per cell (x fastest), first particle
+  std::vector<uint32_t> end;    // per cell, one past the last particle
+
+  std::size_t cell_count() const {
+    return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+  }
+  int32_t coord(float p, int axis) const {
+    const auto c = static_cast<int32_t>(std::floor((static_cast<double>(p) - origin[axis]) / cell));
+    return c < 0 ? 0 : (c >= dims[axis] ? dims[axis] - 1 : c);
+  }
+  std::size_t linear(int32_t i, int32_t j, int32_t k) const {
+    return (static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + i;
+  }
+};
+
+// Scratch the build reuses between steps, so a steady state allocates nothing.
+struct GridScratch {
+  std::vector<uint32_t> keys, keys_tmp, order, order_tmp;
+  std::vector<std::byte> permute;
+};
+
+// Sorts `particles` by cell and fills `grid`. `min_cell` is the kernel support.
+void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch);
+
+// Calls f(j, dx, dy, dz, r2) for every particle j (i itself included) with
+// r2 = |x_i - x_j|^2 < r2max, in a fixed order that does not depend on threads.
+template <class F>
+inline void for_each_neighbour(const Grid& g, const float* x, const float* y, const float* z,
+                               uint32_t i, float r2max, F&& f) {
+  const float xi = x[i], yi = y[i], zi = z[i];
+  const int32_t ci = g.coord(xi, 0), cj = g.coord(yi, 1), ck = g.coord(zi, 2);
+  const int32_t i0 = ci > 0 ? ci - 1 : 0, i1 = ci + 1 < g.dims[0] ? ci + 1 : ci;
+  const int32_t j0 = cj > 0 ? cj - 1 : 0, j1 = cj + 1 < g.dims[1] ? cj + 1 : cj;
+  const int32_t k0 = ck > 0 ? ck - 1 : 0, k1 = ck + 1 < g.dims[2] ? ck + 1 : ck;
+  for (int32_t k = k0; k <= k1; ++k) {
+    for (int32_t j = j0; j <= j1; ++j) {
+      for (int32_t c = i0; c <= i1; ++c) {
+        const std::size_t cell = g.linear(c, j, k);
+        const uint32_t b = g.begin[cell], e = g.end[cell];
+        for (uint32_t n = b; n < e; ++n) {
+          const float dx = xi - x[n], dy = yi - y[n], dz = zi - z[n];
+          const float r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 < r2max) f(n, dx, dy, dz, r2);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace wisp

@@ -1,0 +1,48 @@
+// Stage: symplectic (semi-implicit) Euler, v += a dt then x += v dt, and the
+// divergence check: a non-finite value or a speed beyond solver.max_speed
+// stops the run within the step it happens.
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "sim/stages.h"
+#include "sim/view.h"
+
+namespace wisp {
+
+Status integrate(WorldState& w, double dt_d) {
+  ParticleView P(w);
+  const auto dt = static_cast<float>(dt_d);
+  const float vmax2 = w.scene.solver.max_speed * w.scene.solver.max_speed;
+  uint32_t bad = std::numeric_limits<uint32_t>::max();
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    P.vx[i] += P.ax[i] * dt;
+    P.vy[i] += P.ay[i] * dt;
+    P.vz[i] += P.az[i] * dt;
+    P.x[i] += P.vx[i] * dt;
+    P.y[i] += P.vy[i] * dt;
+    P.z[i] += P.vz[i] * dt;
+    P.T[i] += P.dT[i] * dt;
+    P.age[i] += dt;
+    const float v2 = P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i];
+    // !(v2 <= vmax2) also catches NaN.
+    if (!(v2 <= vmax2) || !std::isfinite(P.x[i] + P.y[i] + P.z[i] + P.T[i])) bad = std::min(bad, i);
+  }
+  if (bad == std::numeric_limits<uint32_t>::max()) return std::nullopt;
+
+  const uint32_t i = bad;
+  const float speed = std::sqrt(P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i]);
+  Error e;
+  e.kind = Error::Kind::diverged;
+  e.where = fmt::format("t = {:.6f} s", w.time + dt_d);
+  e.message = fmt::format(
+      "the simulation diverged: particle {} at ({:.4g}, {:.4g}, {:.4g}) m has speed {:.4g} m/s "
+      "and temperature {:.4g} K (limit solver.max_speed = {:g} m/s, step dt = {:.3g} s); "
+      "lower solver.time_step (max or cfl, or fixed) or solver.stiffness",
+      P.id[i], P.x[i], P.y[i], P.z[i], speed, P.T[i], w.scene.solver.max_speed, dt_d);
+  return e;
+}
+
+}  // namespace wisp

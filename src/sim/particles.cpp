@@ -1,0 +1,92 @@
+#include "wisp/particles.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace wisp {
+
+Particles::Particles() {
+  core_.x = add("x", AttrType::f32, true);
+  core_.y = add("y", AttrType::f32, true);
+  core_.z = add("z", AttrType::f32, true);
+  core_.vx = add("vx", AttrType::f32, true);
+  core_.vy = add("vy", AttrType::f32, true);
+  core_.vz = add("vz", AttrType::f32, true);
+  core_.density = add("density", AttrType::f32, true);
+  core_.pressure = add("pressure", AttrType::f32, true);
+  core_.temperature = add("temperature", AttrType::f32, true);
+  core_.age = add("age", AttrType::f32, true);
+  core_.composition = add("composition", AttrType::u8, true);
+  core_.id = add("id", AttrType::u32, true);
+  core_.lifetime = add("lifetime", AttrType::f32, false);
+}
+
+AttrId Particles::add(std::string name, AttrType type, bool exported) {
+  info_.push_back({std::move(name), type, exported});
+  switch (type) {
+    case AttrType::f32: cols_.emplace_back(Col<float>(size_)); break;
+    case AttrType::u32: cols_.emplace_back(Col<uint32_t>(size_)); break;
+    case AttrType::u8: cols_.emplace_back(Col<uint8_t>(size_)); break;
+  }
+  return static_cast<AttrId>(info_.size() - 1);
+}
+
+AttrId Particles::find(std::string_view name) const {
+  for (std::size_t a = 0; a < info_.size(); ++a) {
+    if (info_[a].name == name) return static_cast<AttrId>(a);
+  }
+  return static_cast<AttrId>(info_.size());
+}
+
+void Particles::resize(std::size_t n) {
+  for (auto& c : cols_) std::visit([n](auto& v) { v.resize(n); }, c);
+  size_ = n;
+}
+
+void Particles::reserve(std::size_t n) {
+  for (auto& c : cols_) std::visit([n](auto& v) { v.reserve(n); }, c);
+}
+
+void Particles::permute(std::span<const uint32_t> order, std::vector<std::byte>& scratch) {
+  const std::size_t n = size_;
+  // One byte buffer serves every attribute type; memcpy keeps it free of aliasing.
+  scratch.resize(n * 4);
+  for (auto& c : cols_) {
+    std::visit(
+        [&](auto& v) {
+          using T = typename std::decay_t<decltype(v)>::value_type;
+          const T* src = v.data();
+          std::byte* tmp = scratch.data();
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) std::memcpy(tmp + i * sizeof(T), src + order[i], sizeof(T));
+          std::memcpy(v.data(), tmp, n * sizeof(T));
+        },
+        c);
+  }
+}
+
+void Particles::compact(std::span<const uint8_t> keep) {
+  std::size_t kept = 0;
+  for (auto& c : cols_) {
+    std::visit(
+        [&](auto& v) {
+          std::size_t o = 0;
+          for (std::size_t i = 0; i < size_; ++i) {
+            if (keep[i]) v[o++] = v[i];
+          }
+          kept = o;
+        },
+        c);
+  }
+  resize(kept);
+}
+
+std::size_t Particles::memory_bytes() const {
+  std::size_t bytes = 0;
+  for (const auto& c : cols_) {
+    std::visit([&](const auto& v) { bytes += v.capacity() * sizeof(v[0]); }, c);
+  }
+  return bytes;
+}
+
+}  // namespace wisp

@@ -1,0 +1,29 @@
+#pragma once
+// The stages of a time step, in the order World::step() calls them.
+
+#include "wisp/error.h"
+
+namespace wisp {
+
+struct WorldState;
+
+// Creates the particles that emitters owe for [time, time + dt).
+void emit(WorldState& w, double dt);
+// Fires the bursts due at t = 0, before the first step.
+void emit_initial(WorldState& w);
+// Sorts particles by cell and rebuilds the grid.
+void build_grid(WorldState& w);
+// Density, pressure and vorticity from the neighbours.
+void compute_density(WorldState& w);
+// Accelerations and dT/dt: pair terms from the neighbours, then body forces.
+void compute_forces(WorldState& w);
+// Symplectic Euler. Fails when a value is non-finite or a speed runs away.
+Status integrate(WorldState& w, double dt);
+// Pushes particles out of colliders and closed domain walls.
+void collide(WorldState& w);
+// Removes particles past their lifetime or outside an open domain.
+void retire(WorldState& w);
+// The largest stable time step for the current state.
+double stable_dt(const WorldState& w);
+
+}  // namespace wisp

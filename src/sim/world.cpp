@@ -1,0 +1,111 @@
+#include "wisp/world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/stages.h"
+#include "sim/world_state.h"
+
+namespace wisp {
+
+World::World(const SceneDef& scene) : s_(std::make_unique<WorldState>()) {
+  WorldState& w = *s_;
+  w.scene = scene;
+  w.kernel = CubicSpline(scene.solver.h());
+  w.mass = scene.solver.particle_mass();
+  for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
+    // One independent stream per emitter: its seed, and its index as the stream.
+    w.emitters.push_back({Pcg32(scene.emitters[k].seed, k), 0.0, false});
+  }
+  for (const ColliderDef& c : scene.colliders) w.colliders.push_back({c.shape, c.friction, c.restitution});
+  emit_initial(w);
+  refresh();
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::refresh() {
+  build_grid(*s_);
+  compute_density(*s_);
+}
+
+Status World::step(double dt) {
+  WorldState& w = *s_;
+  Profile& prof = w.profile;
+  { StageTimer t(prof, Stage::emit); emit(w, dt); }
+  { StageTimer t(prof, Stage::grid); build_grid(w); }
+  { StageTimer t(prof, Stage::density); compute_density(w); }
+  { StageTimer t(prof, Stage::forces); compute_forces(w); }
+  Status diverged;
+  { StageTimer t(prof, Stage::integrate); diverged = integrate(w, dt); }
+  if (diverged) return diverged;
+  { StageTimer t(prof, Stage::collide); collide(w); }
+  { StageTimer t(prof, Stage::retire); retire(w); }
+  w.time += dt;
+  w.last_dt = dt;
+  ++w.steps;
+  ++prof.steps;
+  return std::nullopt;
+}
+
+Status World::advance_to(double t_end) {
+  WorldState& w = *s_;
+  while (w.time < t_end) {
+    // Split what is left into equal steps no longer than the stable one, so
+    // the last step lands on t_end exactly instead of leaving a sliver.
+    const double remaining = t_end - w.time;
+    const double limit = wisp::stable_dt(w);
+    const double steps = std::max(1.0, std::ceil(remaining / limit - 1e-9));
+    const double dt = steps <= 1.0 ? remaining : remaining / steps;
+    if (Status e = step(dt)) return e;
+    if (steps <= 1.0) w.time = t_end;  // no round-off drift across frames
+  }
+  return std::nullopt;
+}
+
+double World::stable_dt() const { return wisp::stable_dt(*s_); }
+const SceneDef& World::scene() const { return s_->scene; }
+const Particles& World::particles() const { return s_->particles; }
+Particles& World::particles_mut() { return s_->particles; }
+double World::time() const { return s_->time; }
+uint64_t World::step_count() const { return s_->steps; }
+double World::last_dt() const { return s_->last_dt; }
+const Profile& World::profile() const { return s_->profile; }
+void World::reset_profile() { s_->profile = Profile{}; }
+
+double World::mean_neighbours() const {
+  const auto& nn = s_->scratch.neighbours;
+  const std::size_t n = std::min(nn.size(), s_->particles.size());
+  if (n == 0) return 0;
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) sum += nn[i];
+  return sum / static_cast<double>(n);
+}
+
+uint32_t World::max_neighbours() const {
+  const auto& nn = s_->scratch.neighbours;
+  const std::size_t n = std::min(nn.size(), s_->particles.size());
+  uint32_t m = 0;
+  for (std::size_t i = 0; i < n; ++i) m = std::max<uint32_t>(m, nn[i]);
+  return m;
+}
+
+std::size_t World::memory_bytes() const {
+  const WorldState& w = *s_;
+  std::size_t b = w.particles.memory_bytes();
+  auto add = [&b](const auto& v) { b += v.capacity() * sizeof(v[0]); };
+  add(w.grid.begin); add(w.grid.end);
+  add(w.grid_scratch.keys); add(w.grid_scratch.keys_tmp);
+  add(w.grid_scratch.order); add(w.grid_scratch.order_tmp); add(w.grid_scratch.permute);
+  for (const auto* v : {&w.scratch.ax, &w.scratch.ay, &w.scratch.az, &w.scratch.dtemp, &w.scratch.wx,
+                        &w.scratch.wy, &w.scratch.wz, &w.scratch.wmag}) add(*v);
+  add(w.scratch.neighbours); add(w.scratch.keep);
+  for (const auto* v : {&w.cells.count, &w.cells.x, &w.cells.y, &w.cells.z, &w.cells.vx, &w.cells.vy,
+                        &w.cells.vz, &w.cells.temperature, &w.cells.density, &w.cells.pressure,
+                        &w.cells.omega_mag}) add(*v);
+  return b;
+}
+
+}  // namespace wisp

@@ -1,0 +1,63 @@
+#pragma once
+// Everything a World owns. The stages (stages.h) are free functions over it.
+
+#include <cstdint>
+#include <vector>
+
+#include "colliders/collider.h"
+#include "core/kernel.h"
+#include "core/rng.h"
+#include "sim/grid.h"
+#include "wisp/particles.h"
+#include "wisp/profile.h"
+#include "wisp/scene.h"
+
+namespace wisp {
+
+struct EmitterState {
+  Pcg32 rng{1, 0};
+  double carry = 0;      // fractional particles owed by a continuous emitter
+  bool fired = false;    // a burst fires once
+};
+
+// Per-cell means for the cell_average neighbour mode.
+struct CellAverages {
+  std::vector<float> count, x, y, z, vx, vy, vz, temperature, density, pressure, omega_mag;
+};
+
+// Per-particle quantities recomputed every step, kept between steps only to
+// reuse their memory.
+struct StepScratch {
+  std::vector<float> ax, ay, az, dtemp;      // accelerations, dT/dt
+  std::vector<float> wx, wy, wz, wmag;       // vorticity and its magnitude
+  std::vector<uint16_t> neighbours;          // count per particle, i included
+  std::vector<uint8_t> keep;
+  void resize(std::size_t n) {
+    for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag}) v->resize(n);
+    neighbours.resize(n);
+    keep.resize(n);
+  }
+};
+
+struct WorldState {
+  SceneDef scene;
+  CubicSpline kernel;
+  float mass = 0;        // kg per particle
+  Particles particles;
+  Grid grid;
+  GridScratch grid_scratch;
+  CellAverages cells;
+  StepScratch scratch;
+  std::vector<EmitterState> emitters;
+  std::vector<Vec3> emit_points;  // reused by the emit stage
+  std::vector<Collider> colliders;
+
+  double time = 0;
+  uint64_t steps = 0;
+  double last_dt = 0;
+  uint32_t next_id = 0;
+  float max_accel = 0;   // m/s^2, from the last forces pass (for the time step)
+  Profile profile;
+};
+
+}  // namespace wisp
