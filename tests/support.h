@@ -1,0 +1,72 @@
+#pragma once
+// Helpers shared by the tests: paths, running the wisp command, scenes.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "wisp/scene_load.h"
+
+namespace wisp::test {
+
+inline std::string source_path(const std::string& rel) { return std::string(WISP_SOURCE_DIR) + "/" + rel; }
+
+// A fresh, empty folder under the system temp folder.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / ("wisp-test-" + name);
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs the wisp executable with `args` (shell words) and captures its output.
+inline CliResult run_cli(const std::string& args) {
+  static int counter = 0;
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  const auto out = dir / ("wisp-cli-" + tag + ".out"), err = dir / ("wisp-cli-" + tag + ".err");
+  const std::string cmd = std::string(WISP_CLI) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+// Loads a scene from text; the test fails (and returns a default scene) if it is invalid.
+inline SceneDef scene_from(const std::string& json) {
+  auto s = parse_scene(json);
+  if (!s) {
+    ADD_FAILURE() << "scene did not load: " << s.error().text();
+    return SceneDef{};
+  }
+  return *s;
+}
+
+}  // namespace wisp::test
