@@ -1,5 +1,6 @@
 // Stage: collisions. Particles are pushed out of colliders and the walls of a
-// closed domain to a margin of a quarter spacing, with friction and
+// closed domain to a margin of half a spacing (the particle stands for a cube
+// of that edge centred on it), with friction and
 // restitution on the velocity (colliders/collider.h).
 #include <algorithm>
 
@@ -25,7 +26,7 @@ inline void wall(float& x, float& vn, float& vt1, float& vt2, float lo, float hi
 void collide(WorldState& w) {
   ParticleView P(w);
   const DomainDef& d = w.scene.domain;
-  const float margin = 0.25f * w.scene.solver.particle_spacing;
+  const float margin = 0.5f * w.scene.solver.particle_spacing;
   const bool closed = d.boundary == Boundary::closed;
   const std::vector<Collider>& colliders = w.colliders;
   if (!closed && colliders.empty()) return;

@@ -1,0 +1,56 @@
+// Results do not depend on the thread count: 1 and 2 threads write
+// byte-identical frame files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "support.h"
+#include "wisp/run.h"
+
+namespace wisp {
+namespace {
+
+void expect_identical_runs(const std::string& scene_path, int frames, const std::string& tag,
+                           NeighbourMode mode) {
+  auto scene = load_scene_file(test::source_path(scene_path));
+  ASSERT_TRUE(scene) << scene.error().text();
+  scene->solver.neighbours = mode;
+  std::vector<std::filesystem::path> dirs;
+  for (int threads : {1, 2}) {
+    const auto dir = test::temp_dir(tag + "-t" + std::to_string(threads));
+    RunOptions opt;
+    opt.out_dir = dir.string();
+    opt.frames = frames;
+    opt.threads = threads;
+    auto r = run_scene(*scene, opt);
+    ASSERT_TRUE(r) << r.error().text();
+    dirs.push_back(dir);
+  }
+  int compared = 0;
+  for (int f = 0; f <= frames; ++f) {
+    const std::string a = test::read_text(dirs[0] / "frames" / frame_file_name(f));
+    const std::string b = test::read_text(dirs[1] / "frames" / frame_file_name(f));
+    ASSERT_FALSE(a.empty());
+    ASSERT_EQ(a, b) << "frame " << f << " differs between 1 and 2 threads";
+    ++compared;
+  }
+  EXPECT_EQ(compared, frames + 1);
+  // Something happened, so the comparison is not of two empty scenes.
+  const std::string last = test::read_text(dirs[0] / "frames" / frame_file_name(frames));
+  EXPECT_GT(last.size(), 10000u);
+}
+
+TEST(Determinism, DefaultSceneExactModeIsByteIdenticalAcrossThreads) {
+  expect_identical_runs("scenes/default.json", 20, "det-exact", NeighbourMode::exact);
+}
+
+TEST(Determinism, DefaultSceneCellAverageModeIsByteIdenticalAcrossThreads) {
+  expect_identical_runs("scenes/default.json", 20, "det-cell", NeighbourMode::cell_average);
+}
+
+TEST(Determinism, ClosedBoxWithCollisionsIsByteIdenticalAcrossThreads) {
+  expect_identical_runs("scenes/lattice_at_rest.json", 5, "det-lattice", NeighbourMode::exact);
+}
+
+}  // namespace
+}  // namespace wisp

@@ -1,0 +1,107 @@
+// The spatial grid: neighbour sets equal brute force, sorting keeps every particle.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <vector>
+
+#include "core/rng.h"
+#include "sim/grid.h"
+#include "wisp/particles.h"
+
+namespace wisp {
+namespace {
+
+void fill(Particles& P, const std::vector<Vec3>& pts) {
+  P.resize(pts.size());
+  const auto& c = P.core();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    P.f32(c.x)[i] = pts[i].x;
+    P.f32(c.y)[i] = pts[i].y;
+    P.f32(c.z)[i] = pts[i].z;
+    P.u32(c.id)[i] = static_cast<uint32_t>(i);
+  }
+}
+
+// For each particle id, the ids within `support`, by the grid and by brute force.
+void expect_same_neighbours(std::vector<Vec3> pts, float support) {
+  Particles P;
+  fill(P, pts);
+  Grid g;
+  GridScratch scratch;
+  build_grid(P, support, g, scratch);
+  const auto& c = P.core();
+  const float* x = P.f32(c.x).data();
+  const float* y = P.f32(c.y).data();
+  const float* z = P.f32(c.z).data();
+  const uint32_t* id = P.u32(c.id).data();
+  const float r2max = support * support;
+
+  std::set<uint32_t> seen;
+  for (uint32_t i = 0; i < P.size(); ++i) seen.insert(id[i]);
+  ASSERT_EQ(seen.size(), pts.size()) << "sorting lost or duplicated particles";
+
+  for (uint32_t i = 0; i < P.size(); ++i) {
+    std::vector<uint32_t> grid_ids, brute_ids;
+    for_each_neighbour(g, x, y, z, i, r2max, [&](uint32_t j, float, float, float, float) { grid_ids.push_back(id[j]); });
+    for (uint32_t j = 0; j < P.size(); ++j) {
+      const float dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+      if (dx * dx + dy * dy + dz * dz < r2max) brute_ids.push_back(id[j]);
+    }
+    std::sort(grid_ids.begin(), grid_ids.end());
+    std::sort(brute_ids.begin(), brute_ids.end());
+    ASSERT_EQ(grid_ids, brute_ids) << "particle id " << id[i];
+  }
+}
+
+TEST(Grid, RandomParticlesMatchBruteForce) {
+  Pcg32 rng(42, 0);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 3000; ++i) pts.push_back({rng.uniform(-1, 1), rng.uniform(0, 0.5f), rng.uniform(-0.3f, 0.3f)});
+  expect_same_neighbours(pts, 0.08f);
+}
+
+TEST(Grid, ParticlesOnCellFacesAndFarOutside) {
+  // Points exactly on multiples of the support (cell faces) and a few far
+  // away: the grid covers wherever the particles are, not a domain.
+  const float s = 0.05f;
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 4; ++k) pts.push_back({i * s, j * s, k * s});
+  for (int i = 0; i < 8; ++i) pts.push_back({i * s * 0.5f, 0.0f, 0.0f});
+  pts.push_back({-40.0f, 3.0f, 7.0f});
+  pts.push_back({-40.0f + 0.5f * s, 3.0f, 7.0f});
+  pts.push_back({25.0f, -9.0f, 0.0f});
+  expect_same_neighbours(pts, s);
+}
+
+TEST(Grid, DuplicatePositionsAndSingleParticle) {
+  expect_same_neighbours({{0.1f, 0.2f, 0.3f}}, 0.1f);
+  expect_same_neighbours({{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0.05f, 0, 0}}, 0.1f);
+}
+
+TEST(Grid, SortPutsNearbyParticlesNearInMemory) {
+  // After the sort, each cell's particles form one contiguous run.
+  Pcg32 rng(7, 0);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 5000; ++i) pts.push_back({rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)});
+  Particles P;
+  fill(P, pts);
+  Grid g;
+  GridScratch scratch;
+  build_grid(P, 0.1f, g, scratch);
+  const auto& c = P.core();
+  std::size_t covered = 0;
+  for (std::size_t cell = 0; cell < g.cell_count(); ++cell) {
+    for (uint32_t n = g.begin[cell]; n < g.end[cell]; ++n) {
+      const std::size_t own = g.linear(g.coord(P.f32(c.x)[n], 0), g.coord(P.f32(c.y)[n], 1), g.coord(P.f32(c.z)[n], 2));
+      ASSERT_EQ(own, cell);
+    }
+    covered += g.end[cell] - g.begin[cell];
+  }
+  EXPECT_EQ(covered, pts.size());
+}
+
+}  // namespace
+}  // namespace wisp
