@@ -1,4 +1,4 @@
-// Results do not depend on the thread count: 1 and 2 threads write
+// Results do not depend on the thread count: 1, 2 and 3 threads write
 // byte-identical frame files.
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@ void expect_identical_runs(const std::string& scene_path, int frames, const std:
   ASSERT_TRUE(scene) << scene.error().text();
   scene->solver.neighbours = mode;
   std::vector<std::filesystem::path> dirs;
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     const auto dir = test::temp_dir(tag + "-t" + std::to_string(threads));
     RunOptions opt;
     opt.out_dir = dir.string();
@@ -29,9 +29,11 @@ void expect_identical_runs(const std::string& scene_path, int frames, const std:
   int compared = 0;
   for (int f = 0; f <= frames; ++f) {
     const std::string a = test::read_text(dirs[0] / "frames" / frame_file_name(f));
-    const std::string b = test::read_text(dirs[1] / "frames" / frame_file_name(f));
     ASSERT_FALSE(a.empty());
-    ASSERT_EQ(a, b) << "frame " << f << " differs between 1 and 2 threads";
+    for (std::size_t k = 1; k < dirs.size(); ++k) {
+      const std::string b = test::read_text(dirs[k] / "frames" / frame_file_name(f));
+      ASSERT_EQ(a, b) << "frame " << f << " differs between 1 and " << k + 1 << " threads";
+    }
     ++compared;
   }
   EXPECT_EQ(compared, frames + 1);

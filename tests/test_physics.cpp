@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/rng.h"
 #include "physics/turbulence.h"
@@ -49,6 +50,8 @@ TEST(LatticeAtRest, InteriorDensityIsRestDensityAndItStaysAtRest) {
     dmax = std::max(dmax, length(x - start[P.u32(c.id)[i]]));
   }
   const float sound = std::sqrt(s.solver.stiffness);
+  std::printf("lattice at rest after 1 s: max speed %.3g m/s (sound speed %.3g), max displacement %.3g spacings\n",
+              vmax, sound, dmax / s.solver.particle_spacing);
   EXPECT_LT(vmax, 1e-3f * sound) << "a lattice at rest must stay at rest";
   EXPECT_LT(dmax, 0.1f * s.solver.particle_spacing);
 }
@@ -83,6 +86,8 @@ TEST(Momentum, PairForcesConserveLinearMomentum) {
   for (int k = 0; k < 200; ++k) ASSERT_FALSE(w.step(0.001));
   double abs1 = 0;
   const double p1 = momentum(abs1);
+  std::printf("momentum of %zu particles: |P| %.3g -> %.3g kg m/s; sum |m v| %.3g; drift / sum = %.2g\n", P.size(), p0,
+              p1, abs1, std::abs(p1 - p0) / abs1);
   EXPECT_LT(std::abs(p1 - p0), 1e-5 * abs1) << "momentum before " << p0 << ", after " << p1;
   EXPECT_GT(abs1, 0.0);
   // The pressure did work: the cloud is not frozen, so the test measures something.
@@ -112,22 +117,26 @@ TEST(Buoyancy, HotRisesAmbientStaysColdSinks) {
     // a = g (1 - T / T_a), exactly, for a parcel with no neighbours and no drag.
     const double expected = -9.81 * (1.0 - T / 300.0) * 0.1;
     EXPECT_NEAR(vy, expected, 1e-4 + 1e-4 * std::abs(expected)) << "T = " << T;
-    if (T > 300) EXPECT_GT(w.particles().f32(c.y)[0], 0.0f);
-    if (T == 300) EXPECT_EQ(w.particles().f32(c.y)[0], 0.0f);
-    if (T < 300) EXPECT_LT(w.particles().f32(c.y)[0], 0.0f);
+    const float y = w.particles().f32(c.y)[0];
+    if (T > 300) {
+      EXPECT_GT(y, 0.0f);
+    } else if (T == 300) {
+      EXPECT_EQ(y, 0.0f);
+    } else {
+      EXPECT_LT(y, 0.0f);
+    }
   }
 }
 
 TEST(Drag, ReachesTheWindWithTheRightTimeConstant) {
   // At ambient temperature, at rest in a wind of 2 m/s, drag 4/s: v(t) = w (1 - e^{-4t}).
   World w = lone_particle(300.0f, R"(, "drag": 4.0)", "[2, 0, 0]");
-  const double dt = 1e-4;
   const auto& c = w.particles().core();
   for (double t_check : {0.1, 0.25, 0.5, 1.0}) {
     ASSERT_FALSE(w.advance_to(t_check));
-    (void)dt;
     const double v = w.particles().f32(c.vx)[0];
     const double expected = 2.0 * (1.0 - std::exp(-4.0 * t_check));
+    std::printf("drag: t = %.2f s, v = %.5f m/s, w (1 - exp(-c t)) = %.5f m/s\n", t_check, v, expected);
     EXPECT_NEAR(v, expected, 0.01 * 2.0) << "t = " << t_check;
   }
 }

@@ -374,7 +374,7 @@ TEST(SceneValidation, MissingParticleSpacing) {
 
 TEST(SceneValidation, TooManyCompositions) {
   Json j = Json::parse(R"({"solver": {"particle_spacing": 0.05}})");
-  for (int i = 0; i < 256; ++i) j["compositions"]["c" + std::to_string(i)] = Json::object();
+  for (int i = 0; i < 256; ++i) j["compositions"][std::string("c").append(std::to_string(i))] = Json::object();
   expect_invalid(j.dump(), "<string>: /compositions", "at most 255 compositions, got 256");
   j["compositions"].erase("c0");
   EXPECT_TRUE(parse_scene(j.dump())) << "255 compositions are allowed";
@@ -411,7 +411,7 @@ TEST(SceneValidation, SpacingOfExactlyHalfTheSmallestSideIsAccepted) {
 }
 
 TEST(SceneValidation, SyntaxErrorGivesLineAndColumn) {
-  // The stray comma is on line 3, column 8 (1-based).
+  // The stray comma is on line 3, column 11 (1-based).
   const std::string text = "{\n  \"solver\": {\"particle_spacing\": 0.05},\n  \"name\": ,\n}\n";
   const Error e = error_of(text);
   EXPECT_EQ(e.kind, Error::Kind::invalid_input);
@@ -630,11 +630,22 @@ TEST(SceneValidation, FixedTimeStepSceneRoundTrips) {
 
 TEST(SceneValidation, UnnormalisedDirectionsRoundTrip) {
   // A normal is stored normalised; reading that back must not move it again.
-  for (const char* normal : {"[1, 1, 0]", "[1, 2, 3]", "[0.3, -7, 0.01]", "[-1, -1, -1]", "[3, 4, 0]"}) {
-    SCOPED_TRACE(normal);
-    auto s = parse_scene(every_key_with("/emitters/0/shape/normal", Json::parse(normal)));
+  std::vector<Json> normals = {Json::parse("[1, 1, 0]"), Json::parse("[1, 2, 3]"), Json::parse("[0.3, -7, 0.01]"),
+                                Json::parse("[-1, -1, -1]"), Json::parse("[3, 4, 0]")};
+  // And a spread of awkward ones, the same every run.
+  for (int k = 1; k <= 200; ++k) {
+    normals.push_back(Json::array({std::sin(k * 1.7), std::cos(k * 0.37) * 3.1, std::sin(k * 0.11) * 0.07 + 0.001}));
+  }
+  for (const Json& normal : normals) {
+    SCOPED_TRACE(normal.dump());
+    Json j = Json::parse(kEveryKey);
+    j["emitters"][0]["shape"]["normal"] = normal;
+    j["colliders"][0]["shape"]["normal"] = normal;
+    auto s = parse_scene(j.dump());
     ASSERT_TRUE(s) << s.error().text();
+    EXPECT_NEAR(length(s->emitters[0].shape.normal), 1.0f, 1e-6f);
     expect_round_trip(*s);
+    if (HasFailure()) break;
   }
 }
 

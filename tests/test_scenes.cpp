@@ -70,6 +70,12 @@ TEST(Scenes, LatticeAtRestKeepsItsParticlesAndStaysStill) {
   RunOut r = run("scenes/lattice_at_rest.json", 15);
   ASSERT_EQ(r.stats.size(), 16u);
   EXPECT_EQ(r.stats.front()["particles"], r.stats.back()["particles"]);
+  // Frames come out at exactly the requested rate, whatever the time steps were.
+  for (std::size_t k = 0; k < r.stats.size(); ++k) {
+    EXPECT_EQ(r.stats[k]["frame"].get<int>(), static_cast<int>(k));
+    EXPECT_EQ(r.stats[k]["time"].get<double>(), static_cast<double>(k) / 30.0) << "frame " << k;
+  }
+  EXPECT_GT(r.stats.back()["steps"].get<int>(), 15);
   EXPECT_GT(r.stats.front()["particles"].get<int>(), 1000);
   const double m_total = r.stats.back()["particles"].get<double>() * 8e-6;
   // Mean speed from the kinetic energy: far below the sound speed (4.5 m/s).

@@ -62,10 +62,10 @@ void add_bench(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("bench", "Time the solver on a block of particles at rest");
   cmd->add_option("--particles", args->particles, "Particles in the block (default 100000)")
       ->check(CLI::Range(std::size_t{8}, std::size_t{50000000}));
-  cmd->add_option("--steps", args->steps, "Timed steps per repeat (default 10)")->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", args->steps, "Timed steps per repeat (default 10)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--threads", args->threads, "Most threads to time (default: every core); 1 is always timed")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--repeats", args->repeats, "Repeats; figures are medians (default 5)")->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--repeats", args->repeats, "Repeats; figures are medians (default 5)")->check(CLI::Range(1, 1000));
   cmd->callback([args, &exit_code] { exit_code = bench(*args); });
 }
 

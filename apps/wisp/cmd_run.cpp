@@ -60,8 +60,9 @@ void add_run(CLI::App& app, int& exit_code) {
   cmd->add_option("scene", args->scene, "Scene file (JSON)")->required();
   cmd->add_option("--out", args->out, "Output folder (default: out/<scene name>)");
   cmd->add_option("--frames", args->frames, "Number of frames after frame 0 (overrides output.frames)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threads", args->threads, "Threads to use (default: every core)")->check(CLI::PositiveNumber);
+      ->check(CLI::Range(0, 10000000));  // the bounds of output.frames
+  // Not CLI::PositiveNumber: its message reads "Value 0 not in range 0.000000 to 1.79e308".
+  cmd->add_option("--threads", args->threads, "Threads to use (default: every core)")->check(CLI::Range(1, 4096));
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

@@ -43,6 +43,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // A mistyped subcommand would otherwise read "A subcommand is required".
+    const auto extra = app.remaining();
+    if (app.get_subcommands().empty() && !extra.empty() && extra.front().rfind('-', 0) != 0) {
+      std::fprintf(stderr, "wisp: error: unknown subcommand \"%s\"; expected run, validate, presets or bench "
+                   "(see wisp --help)\n", extra.front().c_str());
+      return exit_invalid;
+    }
     std::fprintf(stderr, "wisp: error: %s (see wisp --help)\n", e.what());
     return exit_invalid;
   } catch (const std::exception& e) {

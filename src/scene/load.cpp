@@ -34,14 +34,22 @@ ShapeType shape_type(const std::string& s) {
 
 Vec3 unit_normal(ObjectReader& r, std::string_view key, Vec3 def) {
   const Vec3 n = r.vec3(key, def);
-  if (length(n) < 1e-6f) r.fail(key, "expected a non-zero direction [x, y, z]");
-  return normalized(n);
+  const float l = length(n);
+  if (l < 1e-6f) r.fail(key, "expected a non-zero direction [x, y, z]");
+  // A direction that is already unit to float precision, as scene_to_json()
+  // writes it, is kept: dividing it again moves it by an ulp, and the resolved
+  // scene would not read back as itself.
+  return std::abs(l - 1.0f) <= 1e-6f ? n : normalized(n);
 }
 
 ShapeDef read_shape(const Json& j, const std::string& ptr, bool collider) {
   ObjectReader r(j, ptr);
   ShapeDef s;
-  if (!r.has("type")) r.fail("type", "missing; expected one of the shape types");
+  if (!r.has("type")) {
+    std::string names;
+    for (const auto& n : shape_names(collider)) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+    r.fail("type", "missing; expected one of " + names);
+  }
   const std::string type = r.string("type", "", shape_names(collider));
   s.type = shape_type(type);
   switch (s.type) {
@@ -257,8 +265,16 @@ OutputDef read_output(ObjectReader& root) {
     if (!sz->is_array() || sz->size() != 2) {
       throw SceneError{p, fmt::format("expected [width, height] in pixels, got {}", json_kind(*sz))};
     }
-    o.preview_width = static_cast<int>(checked_number((*sz)[0], p + "/0", Range::between(16, 8192)));
-    o.preview_height = static_cast<int>(checked_number((*sz)[1], p + "/1", Range::between(16, 8192)));
+    auto pixels = [&](std::size_t k) {
+      const std::string pk = fmt::format("{}/{}", p, k);
+      const double v = checked_number((*sz)[k], pk, Range::between(16, 8192));
+      if (v != std::floor(v)) {
+        throw SceneError{pk, fmt::format("expected a whole number of pixels, got {}", (*sz)[k].dump())};
+      }
+      return static_cast<int>(v);
+    };
+    o.preview_width = pixels(0);
+    o.preview_height = pixels(1);
   }
   r.finish();
   return o;
@@ -308,12 +324,56 @@ std::string stem_of(std::string_view origin) {
   return stem.empty() || origin == "<string>" ? "scene" : stem;
 }
 
+// The JSON pointer of the value being parsed, followed through the parser's
+// callbacks: a number too large for a double (1e400) stops the parser with an
+// out_of_range error that carries no position, and it must still be named.
+class ParsePointer {
+ public:
+  bool on(Json::parse_event_t event, const Json& parsed) {
+    using E = Json::parse_event_t;
+    switch (event) {
+      case E::object_start: levels_.push_back({false, 0, {}}); break;
+      case E::array_start: levels_.push_back({true, 0, {}}); break;
+      case E::key: levels_.back().key = parsed.get<std::string>(); break;
+      case E::object_end:
+      case E::array_end: levels_.pop_back(); next(); break;
+      case E::value: next(); break;
+    }
+    return true;
+  }
+  std::string pointer() const {
+    std::string p;
+    for (const auto& l : levels_) p = l.array ? fmt::format("{}/{}", p, l.index) : pointer_join(p, l.key);
+    return p.empty() ? "/" : p;
+  }
+
+ private:
+  struct Level {
+    bool array;
+    std::size_t index;
+    std::string key;
+  };
+  void next() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+  }
+  std::vector<Level> levels_;
+};
+
 }  // namespace
 
 Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin) {
   Json j;
+  ParsePointer at_value;
   try {
-    j = Json::parse(text.begin(), text.end());
+    j = Json::parse(text.begin(), text.end(),
+                    [&at_value](int, Json::parse_event_t event, Json& parsed) { return at_value.on(event, parsed); });
+  } catch (const Json::out_of_range& e) {
+    // "number overflow parsing '1e400'": keep the number as written.
+    const std::string what = e.what();
+    const auto a = what.find('\''), b = what.rfind('\'');
+    const std::string number = a != std::string::npos && b > a ? what.substr(a + 1, b - a - 1) : "a number";
+    return Error{Error::Kind::invalid_input, fmt::format("{}: {}", origin, at_value.pointer()),
+                 fmt::format("expected a finite number, got {}, which is too large for a double", number)};
   } catch (const Json::parse_error& e) {
     // e.byte is one past the offending character.
     const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;

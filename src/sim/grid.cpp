@@ -60,21 +60,23 @@ void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& s
   // range) or far more cells than particles.
   grid.cell = min_cell * 1.0001f;
   const double max_cells = std::max<double>(1 << 20, 8.0 * static_cast<double>(n));
+  // The origin snaps to a multiple of the cell size, so cell faces stay fixed
+  // in space as particles move: the cell_average mode then sees no partition
+  // that follows the edge of the smoke (which would bias it toward -x, -y, -z).
+  double dims[3];
   for (;;) {
     double total = 1;
     bool fits = true;
     for (int a = 0; a < 3; ++a) {
-      const double d = std::floor((static_cast<double>(hi[a]) - lo[a]) / grid.cell) + 1;
-      fits = fits && d <= 1024;
-      total *= d;
+      grid.origin[a] = std::floor(static_cast<double>(lo[a]) / grid.cell) * grid.cell;
+      dims[a] = std::floor((static_cast<double>(hi[a]) - grid.origin[a]) / grid.cell) + 1;
+      fits = fits && dims[a] <= 1024;
+      total *= dims[a];
     }
     if (fits && total <= max_cells) break;
     grid.cell *= 1.25f;
   }
-  for (int a = 0; a < 3; ++a) {
-    grid.origin[a] = lo[a];
-    grid.dims[a] = static_cast<int32_t>(std::floor((static_cast<double>(hi[a]) - lo[a]) / grid.cell)) + 1;
-  }
+  for (int a = 0; a < 3; ++a) grid.dims[a] = static_cast<int32_t>(dims[a]);
 
   scratch.keys.resize(n);
   scratch.order.resize(n);

@@ -1,0 +1,429 @@
+// The wisp command end to end: exit codes, what goes to stdout and stderr,
+// and what a run leaves on disk.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support.h"
+#include "wisp/io.h"
+#include "wisp/run.h"
+
+namespace wisp {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_cli;
+
+// Appended piece by piece: "'" + std::string draws a spurious -Wrestrict warning.
+std::string shell_word(const fs::path& p) {
+  std::string s(1, '\'');
+  s += p.string();
+  s += '\'';
+  return s;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(line);
+  return out;
+}
+
+bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+// One error, reported as one line: what scripts and log scrapers rely on.
+void expect_one_error_line(const test::CliResult& r, const std::string& must_contain) {
+  const auto lines = lines_of(r.err);
+  ASSERT_EQ(lines.size(), 1u) << "stderr:\n" << r.err;
+  EXPECT_TRUE(starts_with(lines[0], "wisp: error: ")) << lines[0];
+  EXPECT_NE(lines[0].find(must_contain), std::string::npos) << lines[0] << "\nexpected to contain: " << must_contain;
+  EXPECT_EQ(r.err.back(), '\n');
+}
+
+// A scene that is wrong in one place only: /emitters/0/rate.
+const char* const kInvalidScene = R"({
+  "solver": {"particle_spacing": 0.05},
+  "emitters": [{"shape": {"type": "sphere", "radius": 0.1}, "rate": -5}]
+})";
+
+// ---------------------------------------------------------------------------
+// Arguments
+
+TEST(Cli, HelpPrintsUsageAndTheSubcommands) {
+  const auto r = run_cli("--help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Usage:"), std::string::npos) << r.out;
+  for (const char* sub : {"run", "validate", "presets", "bench"}) {
+    EXPECT_NE(r.out.find(sub), std::string::npos) << sub << " missing from:\n" << r.out;
+  }
+  EXPECT_NE(r.out.find("Exit codes"), std::string::npos) << r.out;
+}
+
+TEST(Cli, SubcommandHelpListsItsOptions) {
+  const auto r = run_cli("run --help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* opt : {"--out", "--frames", "--threads", "--quiet"}) {
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt << " missing from:\n" << r.out;
+  }
+}
+
+TEST(Cli, VersionPrintsTheVersion) {
+  const auto r = run_cli("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, std::string("wisp ") + WISP_VERSION + "\n");
+}
+
+TEST(Cli, NoSubcommandIsInvalid) {
+  const auto r = run_cli("");
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, "subcommand");
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(Cli, UnknownSubcommandIsNamed) {
+  const auto r = run_cli("valdate scene.json");
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, "valdate");
+}
+
+TEST(Cli, UnknownFlagIsNamed) {
+  const auto r = run_cli("validate " + shell_word(test::source_path("scenes/default.json")) + " --bogus");
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, "--bogus");
+}
+
+TEST(Cli, ZeroThreadsIsInvalid) {
+  const auto r = run_cli("run " + shell_word(test::source_path("scenes/default.json")) + " --threads 0");
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, "--threads");
+  EXPECT_NE(r.err.find("1 to"), std::string::npos) << "should say the lowest allowed value: " << r.err;
+}
+
+TEST(Cli, NegativeFramesIsInvalid) {
+  const auto dir = test::temp_dir("cli-negative-frames");
+  const auto r =
+      run_cli("run " + shell_word(test::source_path("scenes/default.json")) + " --frames -1 --out " + shell_word(dir / "o"));
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, "--frames");
+  EXPECT_FALSE(fs::exists(dir / "o")) << "nothing may run on bad arguments";
+}
+
+TEST(Cli, NonNumericFramesIsInvalid) {
+  const auto r = run_cli("run " + shell_word(test::source_path("scenes/default.json")) + " --frames many");
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, "--frames");
+}
+
+TEST(Cli, RunWithoutSceneIsInvalid) {
+  const auto r = run_cli("run");
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, "scene");
+}
+
+// ---------------------------------------------------------------------------
+// validate
+
+TEST(Cli, ValidatePrintsTheSummary) {
+  const std::string path = test::source_path("scenes/default.json");
+  const auto r = run_cli("validate " + shell_word(path));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find(path + ": valid scene \"plume under a plate\""), std::string::npos) << r.out;
+  // The default scene emits 3000/s for 4 s with a 6 s lifetime: 12000 alive at t = 4 s at most.
+  EXPECT_NE(r.out.find("particles at peak: 12000"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("memory estimate:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" MB"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("time step:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("adaptive, at most 4 ms, CFL 0.4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("151 frames at 30 fps"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ValidateOfAFixedStepSceneSaysFixed) {
+  const auto dir = test::temp_dir("cli-validate-fixed");
+  test::write_text(dir / "fixed.json", R"({"solver": {"particle_spacing": 0.05, "time_step": {"fixed": 0.0025}}})");
+  const auto r = run_cli("validate " + shell_word(dir / "fixed.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("time step:         2.5 ms (fixed)"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ValidateOfAnInvalidSceneNamesThePointer) {
+  const auto dir = test::temp_dir("cli-validate-invalid");
+  const auto path = dir / "bad.json";
+  test::write_text(path, kInvalidScene);
+  const auto r = run_cli("validate " + shell_word(path));
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, path.string() + ": /emitters/0/rate: expected a number >= 0, got -5");
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(Cli, ValidateOfASyntaxErrorNamesLineAndColumn) {
+  const auto dir = test::temp_dir("cli-validate-syntax");
+  const auto path = dir / "broken.json";
+  test::write_text(path, "{\n  \"solver\": {\"particle_spacing\": 0.05},\n  \"name\": ,\n}\n");
+  const auto r = run_cli("validate " + shell_word(path));
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, path.string() + ":3:11: invalid JSON");
+}
+
+TEST(Cli, ValidateOfAMissingFileSaysSo) {
+  const auto dir = test::temp_dir("cli-validate-missing");
+  const auto r = run_cli("validate " + shell_word(dir / "nowhere.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, (dir / "nowhere.json").string() + ": no such scene file");
+}
+
+TEST(Cli, ValidateOfAHugeNumberIsInvalidNotAnInternalError) {
+  const auto dir = test::temp_dir("cli-validate-overflow");
+  const auto path = dir / "huge.json";
+  test::write_text(path, R"({"solver": {"particle_spacing": 0.05, "stiffness": 1e400}})");
+  const auto r = run_cli("validate " + shell_word(path));
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, path.string() + ": /solver/stiffness: expected a finite number");
+}
+
+// ---------------------------------------------------------------------------
+// presets
+
+TEST(Cli, PresetsListsCompositionsAndMaterials) {
+  const auto r = run_cli("presets");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto comps = r.out.find("Compositions");
+  const auto mats = r.out.find("Materials");
+  ASSERT_NE(comps, std::string::npos) << r.out;
+  ASSERT_NE(mats, std::string::npos) << r.out;
+  EXPECT_LT(comps, mats);
+  for (const char* name : {"  smoke:", "  soot:"}) {
+    const auto at = r.out.find(name);
+    EXPECT_TRUE(at != std::string::npos && at > comps && at < mats) << name << " not a composition in:\n" << r.out;
+  }
+  for (const char* name : {"  smooth:", "  default:", "  rough:"}) {
+    const auto at = r.out.find(name);
+    EXPECT_TRUE(at != std::string::npos && at > mats) << name << " not a material in:\n" << r.out;
+  }
+  // Every value comes with its source.
+  EXPECT_NE(r.out.find("friction       1.0"), std::string::npos) << r.out;
+}
+
+// ---------------------------------------------------------------------------
+// run: one short real run, shared by the tests that look at what it left.
+
+class CliRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // Each test runs in a process of its own, possibly beside the others: one folder per process.
+    dir_ = new fs::path(test::temp_dir("cli-run-" + std::to_string(::getpid())));
+    result_ = new test::CliResult(
+        run_cli("run " + shell_word(test::source_path("scenes/default.json")) + " --frames 3 --out " + shell_word(out()) +
+                " --quiet --threads 2"));
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(*dir_, ec);
+    delete result_;
+    delete dir_;
+  }
+  static fs::path out() { return *dir_ / "out"; }
+  static const test::CliResult& result() { return *result_; }
+
+  // Every file under the output folder with its size and modification time.
+  static std::map<std::string, std::pair<std::uintmax_t, fs::file_time_type>> snapshot() {
+    std::map<std::string, std::pair<std::uintmax_t, fs::file_time_type>> files;
+    for (const auto& e : fs::recursive_directory_iterator(out())) {
+      if (e.is_regular_file()) files[e.path().string()] = {e.file_size(), e.last_write_time()};
+    }
+    return files;
+  }
+
+ private:
+  static fs::path* dir_;
+  static test::CliResult* result_;
+};
+
+fs::path* CliRun::dir_ = nullptr;
+test::CliResult* CliRun::result_ = nullptr;
+
+TEST_F(CliRun, ExitsZeroQuietlyAndSaysWhereTheFilesAre) {
+  EXPECT_EQ(result().exit_code, 0) << result().err;
+  EXPECT_TRUE(result().err.empty()) << "--quiet prints no progress: " << result().err;
+  EXPECT_NE(result().out.find("plume under a plate: 4 frames"), std::string::npos) << result().out;
+  EXPECT_NE(result().out.find(out().string() + "/stats.jsonl"), std::string::npos) << result().out;
+}
+
+TEST_F(CliRun, WritesEveryFrame) {
+  for (int f = 0; f <= 3; ++f) {
+    const fs::path p = out() / "frames" / frame_file_name(f);
+    ASSERT_TRUE(fs::is_regular_file(p)) << p;
+    auto t = read_ply(p.string());
+    ASSERT_TRUE(t) << t.error().text();
+  }
+  EXPECT_FALSE(fs::exists(out() / "frames" / frame_file_name(4)));
+  // The emitter starts at t = 0, so later frames have particles.
+  auto last = read_ply((out() / "frames" / frame_file_name(3)).string());
+  ASSERT_TRUE(last);
+  EXPECT_GT(last->rows, 0u);
+}
+
+TEST_F(CliRun, PlyHeaderListsTheAttributesInOrder) {
+  const std::string text = test::read_text(out() / "frames" / frame_file_name(3));
+  const auto end = text.find("end_header\n");
+  ASSERT_NE(end, std::string::npos);
+  std::vector<std::string> props;
+  for (const auto& line : lines_of(text.substr(0, end))) {
+    if (starts_with(line, "property ")) props.push_back(line);
+  }
+  const std::vector<std::string> expected = {
+      "property float x",       "property float y",           "property float z",
+      "property float vx",      "property float vy",          "property float vz",
+      "property float density", "property float pressure",    "property float temperature",
+      "property float age",     "property uchar composition", "property uint id"};
+  EXPECT_EQ(props, expected);
+  EXPECT_TRUE(starts_with(text, "ply\nformat binary_little_endian 1.0\n")) << text.substr(0, 40);
+}
+
+TEST_F(CliRun, StatsHaveOneParseableLinePerFrame) {
+  const auto lines = lines_of(test::read_text(out() / "stats.jsonl"));
+  ASSERT_EQ(lines.size(), 4u);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    SCOPED_TRACE(lines[i]);
+    nlohmann::json j;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(lines[i]));
+    for (const char* key : {"frame", "time", "particles", "steps", "dt", "kinetic_energy", "centroid", "temperature",
+                            "by_composition", "wall_seconds"}) {
+      EXPECT_TRUE(j.contains(key)) << key;
+    }
+    EXPECT_EQ(j["frame"], static_cast<int>(i));
+    EXPECT_NEAR(j["time"].get<double>(), static_cast<double>(i) / 30.0, 1e-9);
+    ASSERT_TRUE(j["centroid"].is_array());
+    EXPECT_EQ(j["centroid"].size(), 3u);
+    for (const char* key : {"min", "mean", "max"}) EXPECT_TRUE(j["temperature"].contains(key)) << key;
+    EXPECT_LE(j["temperature"]["min"].get<double>(), j["temperature"]["mean"].get<double>());
+    EXPECT_LE(j["temperature"]["mean"].get<double>(), j["temperature"]["max"].get<double>());
+    ASSERT_TRUE(j["by_composition"].contains("smoke"));
+    EXPECT_EQ(j["by_composition"]["smoke"], j["particles"]);
+    // Each line's particle count matches its frame file.
+    auto t = read_ply((out() / "frames" / frame_file_name(static_cast<int>(i))).string());
+    ASSERT_TRUE(t);
+    EXPECT_EQ(j["particles"].get<std::size_t>(), t->rows);
+  }
+}
+
+TEST_F(CliRun, WritesTheResolvedSceneWithTheFramesOverride) {
+  const fs::path p = out() / "scene.resolved.json";
+  ASSERT_TRUE(fs::is_regular_file(p));
+  auto s = load_scene_file(p.string());
+  ASSERT_TRUE(s) << s.error().text();
+  EXPECT_EQ(s->name, "plume under a plate");
+  EXPECT_EQ(s->output.frames, 3);
+}
+
+TEST_F(CliRun, WritesTheFirstAndLastPreview) {
+  // preview_every is 10: frame 0, and the last frame (3) always.
+  EXPECT_TRUE(fs::is_regular_file(out() / "previews" / preview_file_name(0)));
+  EXPECT_TRUE(fs::is_regular_file(out() / "previews" / preview_file_name(3)));
+  EXPECT_FALSE(fs::exists(out() / "previews" / preview_file_name(1)));
+  EXPECT_FALSE(fs::exists(out() / "previews" / preview_file_name(2)));
+  const std::string png = test::read_text(out() / "previews" / preview_file_name(3));
+  ASSERT_GE(png.size(), 8u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST_F(CliRun, FailedValidationLeavesAnEarlierRunUntouched) {
+  ASSERT_EQ(result().exit_code, 0);
+  const auto before = snapshot();
+  ASSERT_FALSE(before.empty());
+  const fs::path bad = out().parent_path() / "bad.json";
+  test::write_text(bad, kInvalidScene);
+  const auto r = run_cli("run " + shell_word(bad) + " --out " + shell_word(out()) + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, bad.string() + ": /emitters/0/rate");
+  EXPECT_EQ(snapshot(), before) << "a scene that does not validate must not touch the output folder";
+}
+
+TEST(Cli, FailedValidationCreatesNoOutputFolder) {
+  const auto dir = test::temp_dir("cli-run-invalid");
+  test::write_text(dir / "bad.json", kInvalidScene);
+  const auto r = run_cli("run " + shell_word(dir / "bad.json") + " --out " + shell_word(dir / "never") + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, "/emitters/0/rate: expected a number >= 0, got -5");
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
+TEST(Cli, UnwritableOutputFolderExitsFour) {
+  const auto dir = test::temp_dir("cli-run-unwritable");
+  test::write_text(dir / "blocker", "a regular file, not a folder");
+  const fs::path target = dir / "blocker" / "out";
+  const auto r = run_cli("run " + shell_word(test::source_path("scenes/default.json")) + " --frames 1 --out " +
+                         shell_word(target) + " --quiet");
+  EXPECT_EQ(r.exit_code, 4);
+  expect_one_error_line(r, target.string());
+  EXPECT_NE(r.err.find("cannot create folder"), std::string::npos) << r.err;
+  EXPECT_EQ(test::read_text(dir / "blocker"), "a regular file, not a folder");
+}
+
+// ---------------------------------------------------------------------------
+// Divergence: a stiff fluid with a long fixed step, packed to twice its rest
+// density by two overlapping bursts at t = 0.05 s. Frames 0 and 1 (t = 0 and
+// 1/30 s) are written before the bursts, with a few particles from a gentle
+// continuous emitter; the steps after the bursts explode.
+
+const char* const kDivergingScene = R"({
+  "name": "blow up",
+  "domain": {"min": [-0.5, 0, -0.5], "max": [0.5, 1, 0.5], "boundary": "closed"},
+  "solver": {"particle_spacing": 0.05, "stiffness": 1e6, "time_step": {"fixed": 0.01}},
+  "emitters": [
+    {"mode": "burst", "start": 0.05, "shape": {"type": "box", "center": [0, 0.5, 0], "size": [0.3, 0.3, 0.3]}},
+    {"mode": "burst", "start": 0.05, "position_jitter": 0.3,
+     "shape": {"type": "box", "center": [0.01, 0.5, 0], "size": [0.3, 0.3, 0.3]}},
+    {"rate": 300, "shape": {"type": "sphere", "center": [0, 0.2, 0], "radius": 0.1}}
+  ],
+  "output": {"fps": 30, "frames": 10, "preview_every": 0}
+})";
+
+TEST(Cli, DivergenceExitsThreeNamesTheTimeAndKeepsEarlierFrames) {
+  const auto dir = test::temp_dir("cli-run-diverge");
+  test::write_text(dir / "blowup.json", kDivergingScene);
+  const fs::path out = dir / "out";
+  const auto r = run_cli("run " + shell_word(dir / "blowup.json") + " --out " + shell_word(out) + " --quiet");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const auto lines = lines_of(r.err);
+  ASSERT_GE(lines.size(), 1u) << r.err;
+  EXPECT_TRUE(starts_with(lines[0], "wisp: error: t = ")) << lines[0];
+  EXPECT_NE(lines[0].find("diverged"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("lower solver.time_step"), std::string::npos) << "should suggest a fix: " << lines[0];
+  // The time is that of the step that failed: after the bursts, before frame 2.
+  const double t = std::stod(lines[0].substr(std::string("wisp: error: t = ").size()));
+  EXPECT_GT(t, 0.05);
+  EXPECT_LE(t, 2.0 / 30.0);
+
+  ASSERT_EQ(lines.size(), 2u) << r.err;
+  EXPECT_NE(lines[1].find((out / "frames").string() + " are complete"), std::string::npos) << lines[1];
+
+  // Frames 0 and 1 were written whole, and agree with their stats; nothing after them.
+  const auto stats = lines_of(test::read_text(out / "stats.jsonl"));
+  ASSERT_EQ(stats.size(), 2u);
+  for (int f = 0; f <= 1; ++f) {
+    auto ply = read_ply((out / "frames" / frame_file_name(f)).string());
+    ASSERT_TRUE(ply) << ply.error().text();
+    EXPECT_EQ(ply->names.size(), 12u);
+    EXPECT_EQ(ply->rows, nlohmann::json::parse(stats[f])["particles"].get<std::size_t>());
+  }
+  // The continuous emitter's 300/s for 1/30 s.
+  EXPECT_EQ(read_ply((out / "frames" / frame_file_name(1)).string())->rows, 10u);
+  EXPECT_FALSE(fs::exists(out / "frames" / frame_file_name(2)));
+  for (const auto& e : fs::directory_iterator(out / "frames")) {
+    EXPECT_EQ(e.path().extension(), ".ply") << "a temporary file was left behind: " << e.path();
+  }
+}
+
+}  // namespace
+}  // namespace wisp
