@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "core/rng.h"
 #include "physics/turbulence.h"
 #include "support.h"
@@ -95,15 +97,20 @@ TEST(Momentum, PairForcesConserveLinearMomentum) {
 }
 
 // A single particle, far from any other: only its own-state terms act.
-World lone_particle(float temperature, const std::string& extra_solver = "", const std::string& wind = "[0, 0, 0]") {
-  return World(scene_from(R"({
+// `solver` and `ambient` override the quiet defaults below.
+World lone_particle(float temperature, const nlohmann::json& solver = nlohmann::json::object(),
+                    const nlohmann::json& ambient = nlohmann::json::object()) {
+  nlohmann::json scene = nlohmann::json::parse(R"({
     "domain": {"min": [-100, -100, -100], "max": [100, 100, 100]},
-    "ambient": {"temperature": 300, "gravity": [0, -9.81, 0], "wind": )" + wind + R"(},
+    "ambient": {"temperature": 300, "gravity": [0, -9.81, 0]},
     "solver": {"particle_spacing": 0.02, "drag": 0, "cooling_rate": 0, "turbulence": {"amplitude": 0},
-               "vorticity_confinement": 0 )" + extra_solver + R"(},
-    "emitters": [{"mode": "burst", "shape": {"type": "point", "center": [0, 0, 0]},
-                  "temperature": )" + std::to_string(temperature) + R"(, "lifetime": 100}]
-  })"));
+               "vorticity_confinement": 0},
+    "emitters": [{"mode": "burst", "shape": {"type": "point", "center": [0, 0, 0]}, "lifetime": 100}]
+  })");
+  scene["emitters"][0]["temperature"] = temperature;
+  scene["solver"].update(solver);
+  scene["ambient"].update(ambient);
+  return World(scene_from(scene.dump()));
 }
 
 TEST(Buoyancy, HotRisesAmbientStaysColdSinks) {
@@ -130,7 +137,7 @@ TEST(Buoyancy, HotRisesAmbientStaysColdSinks) {
 
 TEST(Drag, ReachesTheWindWithTheRightTimeConstant) {
   // At ambient temperature, at rest in a wind of 2 m/s, drag 4/s: v(t) = w (1 - e^{-4t}).
-  World w = lone_particle(300.0f, R"(, "drag": 4.0)", "[2, 0, 0]");
+  World w = lone_particle(300.0f, {{"drag", 4.0}}, {{"wind", {2, 0, 0}}});
   const auto& c = w.particles().core();
   for (double t_check : {0.1, 0.25, 0.5, 1.0}) {
     ASSERT_FALSE(w.advance_to(t_check));
@@ -142,7 +149,7 @@ TEST(Drag, ReachesTheWindWithTheRightTimeConstant) {
 }
 
 TEST(Cooling, RelaxesTowardAmbient) {
-  World w = lone_particle(600.0f, R"(, "cooling_rate": 0.5, "buoyancy_scale": 0)");
+  World w = lone_particle(600.0f, {{"cooling_rate", 0.5}, {"buoyancy_scale", 0}});
   ASSERT_FALSE(w.advance_to(2.0));
   const auto& c = w.particles().core();
   const double T = w.particles().f32(c.temperature)[0];

@@ -316,7 +316,13 @@ const BadValue kBadValues[] = {
     {"OutputFramesNegative", "/output/frames", "-1", "/output/frames", "expected a number >= 0 and <= 1e+07, got -1"},
     {"OutputFramesFractional", "/output/frames", "2.5", "/output/frames", "expected a whole number, got 2.5"},
     {"OutputPreviewEveryNegative", "/output/preview_every", "-1", "/output/preview_every",
-     "expected a number >= 0, got -1"},
+     "expected a number >= 0 and <= 1e+07, got -1"},
+    {"OutputPreviewEveryHuge", "/output/preview_every", "4294967297", "/output/preview_every",
+     "expected a number >= 0 and <= 1e+07, got 4294967297"},
+    {"DragBeyondFloat", "/solver/drag", "1e39", "/solver/drag",
+     "expected a number >= 0 within single precision (magnitude below 3.4e38), got 1e+39"},
+    {"GravityBeyondFloat", "/ambient/gravity", "[0, -1e39, 0]", "/ambient/gravity/1",
+     "within single precision"},
     {"PreviewSizeOneNumber", "/output/preview_size", "[320]", "/output/preview_size",
      "expected [width, height] in pixels, got an array"},
     {"PreviewSizeWrongType", "/output/preview_size", R"("320x240")", "/output/preview_size",
@@ -647,6 +653,24 @@ TEST(SceneValidation, UnnormalisedDirectionsRoundTrip) {
     expect_round_trip(*s);
     if (HasFailure()) break;
   }
+}
+
+}  // namespace
+}  // namespace wisp
+
+namespace wisp {
+namespace {
+
+TEST(SceneValidationDuplicates, ADuplicateKeyIsAnErrorNamingIt) {
+  const Error e = error_of(R"({"solver": {"particle_spacing": 0.02, "drag": 1, "drag": 2}})");
+  EXPECT_EQ(e.kind, Error::Kind::invalid_input);
+  EXPECT_EQ(e.where, "<string>: /solver/drag");
+  EXPECT_NE(e.message.find("duplicate key \"drag\""), std::string::npos) << e.message;
+  const Error nested = error_of(
+      R"({"solver": {"particle_spacing": 0.02}, "emitters": [{}, {"rate": 1, "shape": {"type": "point", "type": "box"}}]})");
+  EXPECT_EQ(nested.where, "<string>: /emitters/1/shape/type");
+  // Equal keys in different objects are fine.
+  EXPECT_TRUE(parse_scene(R"({"solver": {"particle_spacing": 0.02}, "emitters": [{"rate": 1}, {"rate": 2}]})"));
 }
 
 }  // namespace

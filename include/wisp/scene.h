@@ -45,7 +45,8 @@ struct TurbulenceDef {
 
 struct TimeStepDef {
   bool adaptive = true;
-  float fixed = 0.002f;         // s, used when !adaptive (rounded down to divide the frame interval)
+  float fixed = 0.002f;         // s, when !adaptive; a scene that asks for a fixed step gives it
+                                // (rounded down to divide the frame interval evenly)
   float max = 0.004f;           // s, upper bound when adaptive
   float cfl = 0.4f;             // Courant number on h / (sound speed + |v|max)
 };
@@ -101,11 +102,11 @@ struct EmitterDef {
   Vec3 velocity{0, 0, 0};       // m/s
   float velocity_jitter = 0.0f; // m/s, radius of a uniform random ball added to velocity
   float position_jitter = 0.0f; // fraction of the spacing, radius of a random ball
-  float temperature = 293.15f;  // K (defaults to the ambient temperature)
+  float temperature = 293.15f;  // K; a scene that omits it gets the ambient temperature
   float lifetime = 10.0f;       // s
   double start = 0.0;           // s
   double stop = std::numeric_limits<double>::infinity();  // s (continuous)
-  uint64_t seed = 1;
+  uint64_t seed = 1;            // a scene that omits it gets 1 + the emitter's index
 };
 
 struct ColliderDef {
@@ -123,7 +124,7 @@ struct OutputDef {
 };
 
 struct SceneDef {
-  std::string name = "scene";
+  std::string name = "scene";   // a scene file that omits it is named after the file
   DomainDef domain;
   AmbientDef ambient;
   SolverDef solver;

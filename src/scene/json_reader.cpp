@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -88,6 +89,15 @@ double checked_number(const Json& j, const std::string& pointer, Range r) {
   return v;
 }
 
+float checked_float(const Json& j, const std::string& pointer, Range r) {
+  const double v = checked_number(j, pointer, r);
+  if (std::abs(v) > static_cast<double>(std::numeric_limits<float>::max())) {
+    throw SceneError{pointer, fmt::format("expected {} within single precision (magnitude below 3.4e38), got {}",
+                                          r.describe(), j.dump())};
+  }
+  return static_cast<float>(v);
+}
+
 ObjectReader::ObjectReader(const Json& j, std::string pointer) : j_(j), ptr_(std::move(pointer)) {
   if (!j_.is_object()) {
     throw SceneError{ptr_.empty() ? "/" : ptr_, fmt::format("expected an object, got {}", json_kind(j_))};
@@ -109,6 +119,11 @@ void ObjectReader::fail(std::string_view key, std::string message) const {
 double ObjectReader::number(std::string_view key, double def, Range r) {
   const Json* v = child(key);
   return v ? checked_number(*v, pointer_join(ptr_, key), r) : def;
+}
+
+float ObjectReader::real(std::string_view key, float def, Range r) {
+  const Json* v = child(key);
+  return v ? checked_float(*v, pointer_join(ptr_, key), r) : def;
 }
 
 int64_t ObjectReader::integer(std::string_view key, int64_t def, Range r) {
@@ -160,9 +175,9 @@ Vec3 ObjectReader::vec3(std::string_view key, Vec3 def, Range r) {
                                     v->is_array() ? fmt::format("an array of {}", v->size()) : json_kind(*v))};
   }
   Vec3 out;
-  out.x = static_cast<float>(checked_number((*v)[0], p + "/0", r));
-  out.y = static_cast<float>(checked_number((*v)[1], p + "/1", r));
-  out.z = static_cast<float>(checked_number((*v)[2], p + "/2", r));
+  out.x = checked_float((*v)[0], p + "/0", r);
+  out.y = checked_float((*v)[1], p + "/1", r);
+  out.z = checked_float((*v)[2], p + "/2", r);
   return out;
 }
 

@@ -46,9 +46,8 @@ class ObjectReader {
 
   bool has(std::string_view key);
   double number(std::string_view key, double def, Range r = Range::any());
-  float real(std::string_view key, float def, Range r = Range::any()) {
-    return static_cast<float>(number(key, def, r));
-  }
+  // A number stored as a float: also rejects values beyond float range (1e39).
+  float real(std::string_view key, float def, Range r = Range::any());
   int64_t integer(std::string_view key, int64_t def, Range r = Range::any());
   bool boolean(std::string_view key, bool def);
   std::string string(std::string_view key, std::string def,
@@ -70,5 +69,7 @@ class ObjectReader {
 
 // Checks one JSON number against a range; throws with the pointer.
 double checked_number(const Json& j, const std::string& pointer, Range r);
+// The same, for a value the engine stores as a float.
+float checked_float(const Json& j, const std::string& pointer, Range r);
 
 }  // namespace wisp

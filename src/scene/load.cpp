@@ -259,7 +259,7 @@ OutputDef read_output(ObjectReader& root) {
   ObjectReader r(*j, root.child_pointer("output"));
   o.fps = r.real("fps", o.fps, Range::above(0));
   o.frames = static_cast<int>(r.integer("frames", o.frames, Range::between(0, 1e7)));
-  o.preview_every = static_cast<int>(r.integer("preview_every", o.preview_every, Range::at_least(0)));
+  o.preview_every = static_cast<int>(r.integer("preview_every", o.preview_every, Range::between(0, 1e7)));
   if (const Json* sz = r.child("preview_size")) {
     const std::string p = r.child_pointer("preview_size");
     if (!sz->is_array() || sz->size() != 2) {
@@ -332,9 +332,18 @@ class ParsePointer {
   bool on(Json::parse_event_t event, const Json& parsed) {
     using E = Json::parse_event_t;
     switch (event) {
-      case E::object_start: levels_.push_back({false, 0, {}}); break;
-      case E::array_start: levels_.push_back({true, 0, {}}); break;
-      case E::key: levels_.back().key = parsed.get<std::string>(); break;
+      case E::object_start: levels_.push_back({false, 0, {}, {}}); break;
+      case E::array_start: levels_.push_back({true, 0, {}, {}}); break;
+      case E::key: {
+        // The parser keeps the last of two equal keys; a scene must not say two things.
+        Level& l = levels_.back();
+        l.key = parsed.get<std::string>();
+        if (std::find(l.seen.begin(), l.seen.end(), l.key) != l.seen.end()) {
+          throw SceneError{pointer(), fmt::format("duplicate key \"{}\"", l.key)};
+        }
+        l.seen.push_back(l.key);
+        break;
+      }
       case E::object_end:
       case E::array_end: levels_.pop_back(); next(); break;
       case E::value: next(); break;
@@ -352,6 +361,7 @@ class ParsePointer {
     bool array;
     std::size_t index;
     std::string key;
+    std::vector<std::string> seen;  // keys of this object so far
   };
   void next() {
     if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
@@ -362,6 +372,10 @@ class ParsePointer {
 }  // namespace
 
 Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin) {
+  auto located = [origin](const SceneError& e) {
+    return Error{Error::Kind::invalid_input, fmt::format("{}: {}", origin, e.pointer.empty() ? "/" : e.pointer),
+                 e.message};
+  };
   Json j;
   ParsePointer at_value;
   try {
@@ -382,12 +396,13 @@ Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin) {
     if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
     return Error{Error::Kind::invalid_input, fmt::format("{}:{}", origin, line_col(text, at)),
                  "invalid JSON: " + what};
+  } catch (const SceneError& e) {
+    return located(e);  // a duplicate key
   }
   try {
     return read_scene(j, stem_of(origin));
   } catch (const SceneError& e) {
-    return Error{Error::Kind::invalid_input, fmt::format("{}: {}", origin, e.pointer.empty() ? "/" : e.pointer),
-                 e.message};
+    return located(e);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "sim/grid.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/morton.h"
@@ -58,7 +59,9 @@ void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& s
   // under the support can never put a neighbour two cells away. Wider still
   // when the box would need more than 1024 cells on an axis (the Morton key's
   // range) or far more cells than particles.
-  grid.cell = min_cell * 1.0001f;
+  // A validated scene always has a positive support; a hand-made one might not,
+  // and a zero cell would never grow into a grid that fits.
+  grid.cell = (min_cell > 0 && std::isfinite(min_cell) ? min_cell : 1.0f) * 1.0001f;
   const double max_cells = std::max<double>(1 << 20, 8.0 * static_cast<double>(n));
   // The origin snaps to a multiple of the cell size, so cell faces stay fixed
   // in space as particles move: the cell_average mode then sees no partition
