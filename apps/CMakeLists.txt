@@ -7,4 +7,4 @@ add_executable(wisp_cli
   wisp/progress.cpp
 )
 set_target_properties(wisp_cli PROPERTIES OUTPUT_NAME wisp RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(wisp_cli PRIVATE wisp wisp_internal wisp_warnings CLI11::CLI11 fmt::fmt)
+target_link_libraries(wisp_cli PRIVATE wisp wisp_warnings CLI11::CLI11 fmt::fmt)

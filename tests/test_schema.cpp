@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scene/presets.h"
+#include "wisp/presets.h"
 #include "support.h"
 #include "wisp/scene_load.h"
 

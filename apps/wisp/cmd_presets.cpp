@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "scene/presets.h"
+#include "wisp/presets.h"
 
 namespace wisp::cli {
 namespace {

@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 
 #include "scene/json_reader.h"
-#include "scene/presets.h"
+#include "wisp/presets.h"
 #include "wisp/scene_load.h"
 
 namespace wisp {

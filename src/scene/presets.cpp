@@ -1,4 +1,4 @@
-#include "scene/presets.h"
+#include "wisp/presets.h"
 
 namespace wisp {
 
