@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -343,6 +344,25 @@ const BadValue kBadValues[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(SceneValidation, RejectsBadValue, ::testing::ValuesIn(kBadValues),
+                         [](const ::testing::TestParamInfo<BadValue>& i) { return std::string(i.param.name); });
+
+// The same rules through the command line: each is exit code 2 and one line on
+// stderr that begins "wisp: error:" and names the file and the pointer.
+class CliRejectsBadValue : public ::testing::TestWithParam<BadValue> {};
+
+TEST_P(CliRejectsBadValue, ExitsTwoWithOneLineNamingThePointer) {
+  const BadValue& c = GetParam();
+  const auto dir = test::temp_dir(std::string("cli-bad-") + c.name);
+  const auto path = dir / "scene.json";
+  test::write_text(path, every_key_with(c.pointer, Json::parse(c.value)));
+  const test::CliResult r = test::run_cli("validate " + path.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("wisp: error: " + path.string() + ": " + c.where + ": ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(SceneValidation, CliRejectsBadValue, ::testing::ValuesIn(kBadValues),
                          [](const ::testing::TestParamInfo<BadValue>& i) { return std::string(i.param.name); });
 
 // ---------------------------------------------------------------------------

@@ -1,9 +1,13 @@
-// Stage: spatial grid. Sorts the particles by cell and rebuilds the cell ranges.
+// Stage: spatial grid. Sorts the particles by cell and rebuilds the cell ranges;
+// the particle set is fixed from here to retirement, so the step scratch is sized here.
 #include "sim/stages.h"
 #include "sim/world_state.h"
 
 namespace wisp {
 
-void build_grid(WorldState& w) { build_grid(w.particles, w.kernel.support, w.grid, w.grid_scratch); }
+void build_grid(WorldState& w) {
+  build_grid(w.particles, w.kernel.support, w.grid, w.grid_scratch);
+  w.scratch.resize(w.particles.size());
+}
 
 }  // namespace wisp

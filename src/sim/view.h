@@ -1,6 +1,7 @@
 #pragma once
 // Raw pointers into the particle arrays and step scratch, taken once per stage
-// so the hot loops see plain float arrays.
+// so the hot loops see plain float arrays. The scratch arrays are sized to the
+// particles by the grid stage; a view taken before it (emission) must not use them.
 
 #include <cstdint>
 
@@ -20,7 +21,6 @@ struct ParticleView {
     Particles& P = w.particles;
     const auto& c = P.core();
     n = static_cast<uint32_t>(P.size());
-    w.scratch.resize(n);
     x = P.f32(c.x).data(); y = P.f32(c.y).data(); z = P.f32(c.z).data();
     vx = P.f32(c.vx).data(); vy = P.f32(c.vy).data(); vz = P.f32(c.vz).data();
     rho = P.f32(c.density).data(); p = P.f32(c.pressure).data();
