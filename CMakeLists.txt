@@ -32,7 +32,7 @@ if(WISP_NATIVE)
   target_compile_options(wisp_warnings INTERFACE -march=native -ffp-contract=off)
 endif()
 if(WISP_SANITIZE)
-  target_compile_options(wisp_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_compile_options(wisp_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(wisp_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -49,6 +49,7 @@ void Particles::reserve(std::size_t n) {
 
 void Particles::permute(std::span<const uint32_t> order, std::vector<std::byte>& scratch) {
   const std::size_t n = size_;
+  if (n == 0) return;  // empty arrays may have no storage, and memcpy must not see null
   // One byte buffer serves every attribute type; memcpy keeps it free of aliasing.
   scratch.resize(n * 4);
   for (auto& c : cols_) {
