@@ -11,6 +11,7 @@ packages=(
   libpng-dev                     # PNG previews
   libgtest-dev libgmock-dev      # tests
   libbenchmark-dev               # benchmarks
+  bsdutils                       # script(1): the progress-bar test runs wisp on a terminal
 )
 
 missing=()

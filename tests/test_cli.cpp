@@ -371,6 +371,41 @@ TEST(Cli, UnwritableOutputFolderExitsFour) {
 }
 
 // ---------------------------------------------------------------------------
+// Progress: plain lines for logs, a bar redrawn in place on a terminal.
+
+TEST(Cli, ProgressIsPlainLinesWhenStderrIsNotATerminal) {
+  const auto dir = test::temp_dir("cli-progress-plain");
+  const auto r = run_cli("run " + shell_word(test::source_path("scenes/default.json")) + " --frames 20 --out " +
+                         shell_word(dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no bar redraws in a log";
+  const auto lines = lines_of(r.err);
+  ASSERT_GE(lines.size(), 3u) << r.err;
+  for (const auto& l : lines) EXPECT_TRUE(starts_with(l, "wisp: frame ")) << l;
+  EXPECT_TRUE(starts_with(lines.front(), "wisp: frame 0/20")) << lines.front();
+  EXPECT_TRUE(starts_with(lines.back(), "wisp: frame 20/20")) << lines.back();
+  EXPECT_NE(lines.back().find("particles"), std::string::npos);
+  EXPECT_NE(lines.back().find("steps/s"), std::string::npos);
+  EXPECT_NE(lines.back().find("left"), std::string::npos);
+}
+
+TEST(Cli, ProgressIsABarOnATerminal) {
+  // `script` runs the command on a pseudo-terminal and copies what it shows.
+  const auto dir = test::temp_dir("cli-progress-bar");
+  const auto shown = dir / "terminal.txt";
+  const std::string cmd = std::string(WISP_CLI) + " run " + shell_word(test::source_path("scenes/default.json")) +
+                          " --frames 6 --out " + shell_word(dir / "out");
+  // Double quotes outside, so the single-quoted words inside reach script's shell intact.
+  const std::string wrapped = "script -qec \"" + cmd + "\" /dev/null > " + shell_word(shown) + " 2>&1";
+  ASSERT_EQ(std::system(wrapped.c_str()), 0);
+  const std::string text = test::read_text(shown);
+  EXPECT_NE(text.find("\r["), std::string::npos) << text;
+  EXPECT_NE(text.find("frame 6/6"), std::string::npos) << text;
+  EXPECT_NE(text.find("########################"), std::string::npos) << "a full bar at the end: " << text;
+  EXPECT_EQ(text.find("wisp: frame "), std::string::npos) << "no plain lines on a terminal";
+}
+
+// ---------------------------------------------------------------------------
 // Divergence: a stiff fluid with a long fixed step, packed to twice its rest
 // density by two overlapping bursts at t = 0.05 s. Frames 0 and 1 (t = 0 and
 // 1/30 s) are written before the bursts, with a few particles from a gentle
