@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "progress.h"
+#include "wisp/estimate.h"
 #include "wisp/run.h"
 #include "wisp/scene_load.h"
 
@@ -25,6 +26,10 @@ struct RunArgs {
 int run(const RunArgs& a) {
   auto scene = load_scene_file(a.scene);
   if (!scene) return report(scene.error());
+  if (a.frames >= 0) scene->output.frames = a.frames;
+  for (const auto& w : estimate(*scene).warnings) {
+    std::fprintf(stderr, "wisp: warning: %s: %s\n", a.scene.c_str(), w.c_str());
+  }
   RunOptions opt;
   opt.out_dir = a.out.empty() ? "out/" + slug(scene->name) : a.out;
   if (a.frames >= 0) opt.frames = a.frames;

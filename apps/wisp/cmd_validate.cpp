@@ -36,6 +36,7 @@ int validate(const std::string& path) {
               s.h(), s.support(), s.particle_mass(), std::sqrt(static_cast<double>(s.stiffness)));
   std::printf("  output:            %d frames at %g fps, up to %s of frame files\n", scene->output.frames + 1,
               scene->output.fps, bytes_text(static_cast<double>(e.output_bytes)).c_str());
+  for (const auto& w : e.warnings) std::fprintf(stderr, "wisp: warning: %s: %s\n", path.c_str(), w.c_str());
   return exit_ok;
 }
 

@@ -2,6 +2,8 @@
 // What a scene will cost, worked out from the scene alone (wisp validate).
 
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "wisp/scene.h"
 
@@ -15,6 +17,10 @@ struct SceneEstimate {
   double duration = 0;             // s, simulated time
   std::size_t steps = 0;           // time steps over the duration at that dt
   std::size_t output_bytes = 0;    // frame files at the peak count, upper bound
+  // Things in a valid scene that are probably not what its author meant, each
+  // "/json/pointer: what and why" (an emitter outside the domain, one that
+  // starts after the run ends, no emitters at all, ...).
+  std::vector<std::string> warnings;
 };
 
 SceneEstimate estimate(const SceneDef& scene);

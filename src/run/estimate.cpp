@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "sim/emitter_shapes.h"
 #include "sim/timestep.h"
 #include "wisp/particles.h"
@@ -16,6 +18,37 @@ double alive(const EmitterDef& e, double t, std::size_t burst_count) {
   if (e.mode == EmitMode::burst) return (t >= e.start && t < e.start + e.lifetime) ? double(burst_count) : 0.0;
   const double from = std::max(e.start, t - e.lifetime), to = std::min(e.stop, t);
   return to > from ? e.rate * (to - from) : 0.0;
+}
+
+bool inside(const DomainDef& d, Vec3 p) {
+  return p.x >= d.min.x && p.x <= d.max.x && p.y >= d.min.y && p.y <= d.max.y && p.z >= d.min.z && p.z <= d.max.z;
+}
+
+std::vector<std::string> scene_warnings(const SceneDef& s, double duration) {
+  std::vector<std::string> out;
+  if (s.emitters.empty()) out.push_back("/emitters: the scene has no emitters, so every frame is empty");
+  for (std::size_t k = 0; k < s.emitters.size(); ++k) {
+    const EmitterDef& e = s.emitters[k];
+    const std::string at = fmt::format("/emitters/{}", k);
+    const Vec3 c = e.shape.center;
+    if (!inside(s.domain, c)) {
+      out.push_back(fmt::format("{}/shape/center: ({:g}, {:g}, {:g}) is outside the domain; {}", at, c.x, c.y, c.z,
+                                s.domain.boundary == Boundary::open ? "its particles are removed as soon as they appear"
+                                                                    : "its particles are pushed onto the walls"));
+    }
+    if (e.start >= duration) {
+      out.push_back(fmt::format("{}/start: {:g} s is not before the end of the run ({:g} s), so it emits nothing", at,
+                                e.start, duration));
+    } else if (e.mode == EmitMode::continuous && (e.rate == 0 || e.stop <= e.start)) {
+      out.push_back(fmt::format("{}: emits nothing ({})", at, e.rate == 0 ? "rate is 0" : "stop is not after start"));
+    }
+    const bool round = e.shape.type == ShapeType::sphere || e.shape.type == ShapeType::disc;
+    if (round && e.shape.radius < 0.5f * s.solver.particle_spacing) {
+      out.push_back(fmt::format("{}/shape/radius: {:g} m is under half the particle spacing ({:g} m); the shape is "
+                                "about a point", at, e.shape.radius, s.solver.particle_spacing));
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -77,6 +110,7 @@ SceneEstimate estimate(const SceneDef& s) {
     if (a.exported) row += a.type == AttrType::u8 ? 1 : 4;
   }
   est.output_bytes = (static_cast<std::size_t>(s.output.frames) + 1) * (n * row + 512);
+  est.warnings = scene_warnings(s, est.duration);
   return est;
 }
 

@@ -1,0 +1,98 @@
+// wisp validate's estimate: peak particles, time step, and warnings about
+// scenes that are valid but probably not what their author meant.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support.h"
+#include "wisp/estimate.h"
+#include "wisp/world.h"
+
+namespace wisp {
+namespace {
+
+using test::scene_from;
+
+bool has_warning(const SceneEstimate& e, const std::string& part) {
+  for (const auto& w : e.warnings) {
+    if (w.find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(Estimate, PeakOfOverlappingEmittersMatchesASimulation) {
+  // Continuous 1000/s for 0.5 s lifetimes (500 alive) plus a burst of 10 x 10 x 10
+  // from t = 0.3 s for 1 s: the peak is 1500 between 0.5 s and 1.3 s.
+  const SceneDef s = scene_from(R"({
+    "domain": {"min": [-10, -10, -10], "max": [10, 10, 10]},
+    "ambient": {"gravity": [0, 0, 0]},
+    "solver": {"particle_spacing": 0.05, "drag": 0, "turbulence": {"amplitude": 0}, "time_step": {"fixed": 0.001}},
+    "emitters": [
+      {"shape": {"type": "sphere", "radius": 3}, "rate": 1000, "lifetime": 0.5, "stop": 1.0},
+      {"mode": "burst", "start": 0.3, "lifetime": 1.0, "shape": {"type": "box", "size": [0.5, 0.5, 0.5]}}
+    ],
+    "output": {"fps": 10, "frames": 20}
+  })");
+  const SceneEstimate e = estimate(s);
+  EXPECT_EQ(e.peak_particles, 1500u);
+  EXPECT_GE(e.peak_time, 0.3);
+  EXPECT_LE(e.peak_time, 1.3);
+  EXPECT_DOUBLE_EQ(e.duration, 2.0);
+  EXPECT_NEAR(e.dt, 0.001, 1e-9);
+  EXPECT_EQ(e.steps, 2000u);
+  EXPECT_TRUE(e.warnings.empty());
+
+  // The simulated count never exceeds the estimate by more than one step's emission.
+  World w(s);
+  std::size_t most = 0;
+  for (int f = 1; f <= 20; ++f) {
+    ASSERT_FALSE(w.advance_to(f * 0.1));
+    most = std::max(most, w.particles().size());
+  }
+  EXPECT_NEAR(static_cast<double>(most), 1500.0, 3.0);
+  EXPECT_GT(e.memory_bytes, most * bytes_per_particle());
+}
+
+TEST(Estimate, AdaptiveStepFollowsTheSoundSpeedAndEmitterSpeed) {
+  const SceneDef s = scene_from(R"({"solver": {"particle_spacing": 0.02, "stiffness": 100, "viscosity": 0,
+      "thermal_diffusivity": 0, "time_step": {"max": 1, "cfl": 0.4}},
+      "emitters": [{"velocity": [0, 5, 0], "velocity_jitter": 1}]})");
+  // cfl h / (c + v) = 0.4 * 0.03 / (10 + 6)
+  EXPECT_NEAR(estimate(s).dt, 0.4 * 0.03 / 16.0, 1e-9);
+}
+
+TEST(Estimate, WarnsAboutScenesThatDoNothingUseful) {
+  EXPECT_TRUE(has_warning(estimate(scene_from(R"({"solver": {"particle_spacing": 0.02}})")), "/emitters: the scene has no emitters"));
+
+  const SceneEstimate e = estimate(scene_from(R"({
+    "domain": {"min": [0, 0, 0], "max": [1, 1, 1], "boundary": "open"},
+    "solver": {"particle_spacing": 0.02},
+    "emitters": [
+      {"shape": {"type": "point", "center": [2, 0.5, 0.5]}},
+      {"shape": {"type": "point", "center": [0.5, 0.5, 0.5]}, "start": 99},
+      {"shape": {"type": "point", "center": [0.5, 0.5, 0.5]}, "rate": 0},
+      {"shape": {"type": "disc", "center": [0.5, 0.5, 0.5], "radius": 0.005}}
+    ],
+    "output": {"fps": 10, "frames": 10}
+  })"));
+  ASSERT_EQ(e.warnings.size(), 4u);
+  EXPECT_TRUE(has_warning(e, "/emitters/0/shape/center: (2, 0.5, 0.5) is outside the domain; its particles are removed"));
+  EXPECT_TRUE(has_warning(e, "/emitters/1/start: 99 s is not before the end of the run (1 s)"));
+  EXPECT_TRUE(has_warning(e, "/emitters/2: emits nothing (rate is 0)"));
+  EXPECT_TRUE(has_warning(e, "/emitters/3/shape/radius: 0.005 m is under half the particle spacing"));
+}
+
+TEST(Estimate, WarningsReachTheCommandLineWithoutFailingIt) {
+  const auto dir = test::temp_dir("estimate-cli");
+  test::write_text(dir / "s.json", R"({"solver": {"particle_spacing": 0.05}, "output": {"frames": 2}})");
+  const auto v = test::run_cli("validate " + (dir / "s.json").string());
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.err.find("wisp: warning: " + (dir / "s.json").string() + ": /emitters: the scene has no emitters"),
+            std::string::npos) << v.err;
+  const auto r = test::run_cli("run " + (dir / "s.json").string() + " --quiet --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.err.find("wisp: warning:"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace wisp
