@@ -15,8 +15,10 @@ option(WISP_BUILD_TESTS "Build the test suite" ${WISP_TOP_LEVEL})
 option(WISP_BUILD_BENCH "Build the Google Benchmark suite" ${WISP_TOP_LEVEL})
 option(WISP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(WISP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# Off by default: results must be bit-identical on every x86-64 machine, and
-# -march=native lets the compiler contract a*b+c into FMAs differently per loop.
+# Off by default: the default build runs on any x86-64 machine and gives the
+# same frames on every run. With it, results still do not depend on the thread
+# count (FMA contraction is turned off so that vectorised and scalar loop
+# remainders round alike), but they may differ from a default build's.
 option(WISP_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 
 find_package(OpenMP REQUIRED)

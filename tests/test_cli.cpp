@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -161,7 +162,7 @@ TEST(Cli, ValidateOfAnInvalidSceneNamesThePointer) {
   test::write_text(path, kInvalidScene);
   const auto r = run_cli("validate " + shell_word(path));
   EXPECT_EQ(r.exit_code, 2);
-  expect_one_error_line(r, path.string() + ": /emitters/0/rate: expected a number >= 0, got -5");
+  expect_one_error_line(r, path.string() + ": /emitters/0/rate: expected a number >= 0 and <= 1e+09, got -5");
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
@@ -353,7 +354,7 @@ TEST(Cli, FailedValidationCreatesNoOutputFolder) {
   test::write_text(dir / "bad.json", kInvalidScene);
   const auto r = run_cli("run " + shell_word(dir / "bad.json") + " --out " + shell_word(dir / "never") + " --quiet");
   EXPECT_EQ(r.exit_code, 2);
-  expect_one_error_line(r, "/emitters/0/rate: expected a number >= 0, got -5");
+  expect_one_error_line(r, "/emitters/0/rate: expected a number >= 0 and <= 1e+09, got -5");
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_FALSE(fs::exists(dir / "never"));
 }
@@ -458,6 +459,37 @@ TEST(Cli, DivergenceExitsThreeNamesTheTimeAndKeepsEarlierFrames) {
   for (const auto& e : fs::directory_iterator(out / "frames")) {
     EXPECT_EQ(e.path().extension(), ".ply") << "a temporary file was left behind: " << e.path();
   }
+}
+
+}  // namespace
+}  // namespace wisp
+
+namespace wisp {
+namespace {
+
+std::vector<std::string> file_names(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(Cli, ANewRunReplacesAnEarlierOneInTheSameFolder) {
+  // A longer run first, then one that diverges after two frames: what is left
+  // is the second run alone, not a mix of the two.
+  const auto dir = std::filesystem::temp_directory_path() / "wisp-test-cli-replace";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(test::run_cli("run " + test::source_path("scenes/default.json") + " --frames 12 --quiet --out " + out).exit_code, 0);
+  ASSERT_EQ(file_names(dir / "out" / "frames").size(), 13u);
+  test::write_text(dir / "blowup.json", kDivergingScene);
+  const auto r = test::run_cli("run " + (dir / "blowup.json").string() + " --quiet --out " + out);
+  ASSERT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(file_names(dir / "out" / "frames"), (std::vector<std::string>{"frame_00000.ply", "frame_00001.ply"}));
+  EXPECT_TRUE(file_names(dir / "out" / "previews").empty()) << "the second scene writes no previews";
+  EXPECT_EQ(lines_of(test::read_text(dir / "out" / "stats.jsonl")).size(), 2u);
+  EXPECT_NE(test::read_text(dir / "out" / "scene.resolved.json").find("blow up"), std::string::npos);
 }
 
 }  // namespace

@@ -121,3 +121,31 @@ TEST(Emitters, ContinuousEmissionIsInsideItsShapeWithItsVelocity) {
 
 }  // namespace
 }  // namespace wisp
+
+namespace wisp {
+namespace {
+
+TEST(Emitters, LatticeCountAgreesWithTheLatticeItself) {
+  // The count checks a scene before anything is allocated; it must be the
+  // number of points a burst really makes.
+  std::vector<Vec3> pts;
+  for (ShapeType type : {ShapeType::point, ShapeType::box, ShapeType::sphere, ShapeType::disc}) {
+    for (float size : {0.01f, 0.05f, 0.1f, 0.137f, 0.3f, 0.5f}) {
+      ShapeDef s;
+      s.type = type;
+      s.radius = size;
+      s.size = {size, 0.7f * size, 1.3f * size};
+      s.normal = normalized(Vec3{0.2f, 1.0f, -0.4f});
+      lattice_points(s, 0.02f, pts);
+      EXPECT_EQ(lattice_count(s, 0.02f), static_cast<double>(pts.size())) << static_cast<int>(type) << " " << size;
+    }
+  }
+  // Far too large to build: counted, not built.
+  ShapeDef huge;
+  huge.type = ShapeType::sphere;
+  huge.radius = 1000.0f;
+  EXPECT_NEAR(lattice_count(huge, 0.01f), 4.18879e15, 1e13);
+}
+
+}  // namespace
+}  // namespace wisp

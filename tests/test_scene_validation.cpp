@@ -229,9 +229,11 @@ const BadValue kBadValues[] = {
     // emitters
     {"EmittersWrongType", "/emitters", "{}", "/emitters", "expected an array of emitters, got an object"},
     {"EmitterWrongType", "/emitters/1", "5", "/emitters/1", "expected an object, got 5"},
-    {"EmitterRateNegative", "/emitters/0/rate", "-5", "/emitters/0/rate", "expected a number >= 0, got -5"},
+    {"EmitterRateNegative", "/emitters/0/rate", "-5", "/emitters/0/rate", "expected a number >= 0 and <= 1e+09, got -5"},
+    {"EmitterRateHuge", "/emitters/0/rate", "1e30", "/emitters/0/rate", "expected a number >= 0 and <= 1e+09, got 1e+30"},
+    {"BurstTooLarge", "/emitters/1/shape/size", "[100, 100, 100]", "/emitters/1/shape", "more than a scene may hold (2^31)"},
     {"EmitterRateWrongType", "/emitters/0/rate", R"("fast")", "/emitters/0/rate",
-     R"(expected a number >= 0, got the string "fast")"},
+     R"(expected a number >= 0 and <= 1e+09, got the string "fast")"},
     {"EmitterCompositionUnknown", "/emitters/0/composition", R"("dakr")", "/emitters/0/composition",
      R"(expected one of "smoke", "dark", "tinted", got "dakr" (did you mean "dark"?))"},
     {"EmitterCompositionUnrelated", "/emitters/3/composition", R"("fire")", "/emitters/3/composition",
@@ -521,7 +523,7 @@ TEST(SceneValidation, ErrorsInAFileNameTheFileAndThePointer) {
   auto s = load_scene_file(path);
   ASSERT_FALSE(s);
   EXPECT_EQ(s.error().where, path + ": /emitters/0/rate");
-  EXPECT_EQ(s.error().text(), path + ": /emitters/0/rate: expected a number >= 0, got -1");
+  EXPECT_EQ(s.error().text(), path + ": /emitters/0/rate: expected a number >= 0 and <= 1e+09, got -1");
 }
 
 // ---------------------------------------------------------------------------

@@ -32,7 +32,6 @@ int run(const RunArgs& a) {
   }
   RunOptions opt;
   opt.out_dir = a.out.empty() ? "out/" + slug(scene->name) : a.out;
-  if (a.frames >= 0) opt.frames = a.frames;
   opt.threads = a.threads;
   ProgressReporter progress(a.quiet, ::isatty(STDERR_FILENO) != 0);
   opt.on_frame = [&](const RunProgress& p) { progress.update(p); };

@@ -27,7 +27,7 @@ int validate(const std::string& path) {
               e.peak_particles, e.peak_time);
   std::printf("  memory estimate:   %s\n", bytes_text(static_cast<double>(e.memory_bytes)).c_str());
   if (s.time_step.adaptive) {
-    std::printf("  time step:         %.3g ms (adaptive, at most %.3g ms, CFL %.2g), about %zu steps for %.2f s\n",
+    std::printf("  time step:         %.3g ms (adaptive, at most %.3g ms, CFL %.2g), at least %zu steps for %.2f s\n",
                 e.dt * 1e3, s.time_step.max * 1e3, s.time_step.cfl, e.steps, e.duration);
   } else {
     std::printf("  time step:         %.3g ms (fixed), %zu steps for %.2f s\n", e.dt * 1e3, e.steps, e.duration);

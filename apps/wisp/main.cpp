@@ -2,6 +2,7 @@
 // library errors into one line on stderr and a documented exit code.
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include <fmt/format.h>
 
@@ -51,6 +52,11 @@ int main(int argc, char** argv) {
       return exit_invalid;
     }
     std::fprintf(stderr, "wisp: error: %s (see wisp --help)\n", e.what());
+    return exit_invalid;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "wisp: error: out of memory: the scene needs more particles than this machine can hold; "
+                         "check it with wisp validate, then lower emitter rates, lifetimes or burst sizes, or raise "
+                         "solver.particle_spacing\n");
     return exit_invalid;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wisp: error: internal error: %s\n", e.what());

@@ -15,7 +15,7 @@ struct SceneEstimate {
   std::size_t memory_bytes = 0;    // at the peak, all simulation arrays
   double dt = 0;                   // s, time step for the emitters' speeds at rest density
   double duration = 0;             // s, simulated time
-  std::size_t steps = 0;           // time steps over the duration at that dt
+  std::size_t steps = 0;           // time steps over the duration at that dt (at least: dt shrinks as smoke speeds up)
   std::size_t output_bytes = 0;    // frame files at the peak count, upper bound
   // Things in a valid scene that are probably not what its author meant, each
   // "/json/pointer: what and why" (an emitter outside the domain, one that

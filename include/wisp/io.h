@@ -1,7 +1,8 @@
 #pragma once
 // Writers of what a run leaves on disk. Every file is written whole to a
 // temporary name in its folder and renamed into place, so a reader (or a crash)
-// never sees half a file.
+// never sees half a file; stats.jsonl, which grows by a line a frame, is
+// appended a whole line at a time instead.
 
 #include <cstdint>
 #include <string>
@@ -16,7 +17,8 @@ namespace wisp {
 
 // Writes bytes to path atomically (temporary file, flush, rename).
 Status write_file_atomic(const std::string& path, std::string_view bytes);
-// Appends one line (a newline is added) in a single write, then flushes it.
+// Appends one line (a newline is added) and flushes it; a failed append is cut
+// back so the file still ends with a whole line.
 Status append_line(const std::string& path, std::string_view line);
 
 // Binary little-endian PLY of every exported attribute, in registry order.

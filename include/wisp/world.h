@@ -32,24 +32,26 @@ class World {
   double stable_dt() const;
 
   const SceneDef& scene() const;
+  // The particles, sorted by grid cell: their order changes every step, so
+  // follow a particle by its "id" attribute, not its index.
   const Particles& particles() const;
-  // Mutable access for tests and tools that set up states by hand; call
-  // refresh() afterwards so density and pressure match the new positions.
-  Particles& particles_mut();
-  void refresh();
 
   double time() const;
   uint64_t step_count() const;
   double last_dt() const;
   const Profile& profile() const;
   void reset_profile();
-  // Mean and largest neighbour count (i included) in the last density pass.
+  // Mean and largest neighbour count (i included) of the last density pass
+  // (in cell_average mode, the cell means within the support).
   double mean_neighbours() const;
   uint32_t max_neighbours() const;
   // Bytes held by the world: particle attributes, grid and step scratch.
   std::size_t memory_bytes() const;
 
  private:
+  // Sorts into the grid and computes density and pressure for the current state.
+  void refresh();
+
   std::unique_ptr<WorldState> s_;
 };
 

@@ -52,8 +52,11 @@ Status append_line(const std::string& path, std::string_view line) {
   if (fd < 0) return io_error(path, fmt::format("cannot open: {}", std::strerror(errno)));
   std::string buf(line);
   buf += '\n';
-  // One write() of the whole line: an append of this size is never split.
+  // A write that fails part-way (a full disk) is cut back, so the file never
+  // ends in half a line.
+  const off_t before = ::lseek(fd, 0, SEEK_END);
   Status st = write_all(fd, buf, path);
+  if (st && before >= 0 && ::ftruncate(fd, before) != 0) st->message += " (and could not cut the partial line back)";
   if (!st && ::fdatasync(fd) != 0) st = io_error(path, fmt::format("cannot flush: {}", std::strerror(errno)));
   ::close(fd);
   return st;

@@ -65,8 +65,10 @@ struct Image {
 void draw_line(Image& img, const Camera& cam, Vec3 a, Vec3 b, Vec3 color) {
   float ax, ay, ad, bx, by, bd;
   if (!cam.project(a, ax, ay, ad) || !cam.project(b, bx, by, bd)) return;
-  const int steps = static_cast<int>(std::max(std::abs(bx - ax), std::abs(by - ay))) + 1;
-  if (steps > 20000) return;
+  // A line far longer than the image (a plane seen edge-on) is not drawn.
+  const float span = std::max(std::abs(bx - ax), std::abs(by - ay));
+  if (!(span < 20000.0f)) return;
+  const int steps = static_cast<int>(span) + 1;
   for (int k = 0; k <= steps; ++k) {
     const float t = static_cast<float>(k) / static_cast<float>(steps);
     img.blend(static_cast<int>(ax + (bx - ax) * t), static_cast<int>(ay + (by - ay) * t), color, 0.8f);

@@ -56,7 +56,7 @@ BenchResult run_block_bench(const BenchConfig& cfg) {
   BenchResult r;
   r.particles = world.particles().size();
   std::vector<std::pair<double, Profile>> runs;
-  for (int k = 0; k < cfg.repeats; ++k) {
+  for (int k = 0; k < std::max(1, cfg.repeats); ++k) {
     world.reset_profile();
     for (int s = 0; s < cfg.steps; ++s) {
       if (world.step(dt)) break;

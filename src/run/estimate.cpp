@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "sim/emitter_shapes.h"
+#include "sim/world_state.h"
 #include "sim/timestep.h"
 #include "wisp/particles.h"
 
@@ -14,8 +15,8 @@ namespace wisp {
 namespace {
 
 // Particles alive at time t from one emitter, ignoring removal at borders.
-double alive(const EmitterDef& e, double t, std::size_t burst_count) {
-  if (e.mode == EmitMode::burst) return (t >= e.start && t < e.start + e.lifetime) ? double(burst_count) : 0.0;
+double alive(const EmitterDef& e, double t, double burst_count) {
+  if (e.mode == EmitMode::burst) return (t >= e.start && t < e.start + e.lifetime) ? burst_count : 0.0;
   const double from = std::max(e.start, t - e.lifetime), to = std::min(e.stop, t);
   return to > from ? e.rate * (to - from) : 0.0;
 }
@@ -54,34 +55,28 @@ std::vector<std::string> scene_warnings(const SceneDef& s, double duration) {
 }  // namespace
 
 std::size_t bytes_per_particle() {
-  // Attributes from the registry, plus the step scratch (8 floats, a uint16
-  // neighbour count and a keep flag) and the sort (4 uint32 arrays and a
-  // 4-byte permutation buffer).
+  // Attributes from the registry, plus the step scratch and the sort buffers.
   Particles probe;
   std::size_t attrs = 0;
   for (const auto& a : probe.attributes()) attrs += a.type == AttrType::u8 ? 1 : 4;
-  return attrs + 8 * 4 + 2 + 1 + 4 * 4 + 4;
+  return attrs + StepScratch::bytes_per_particle + GridScratch::bytes_per_particle;
 }
 
 SceneEstimate estimate(const SceneDef& s) {
   SceneEstimate est;
   est.duration = s.output.frames / static_cast<double>(s.output.fps);
 
-  std::vector<std::size_t> bursts;
+  std::vector<double> bursts;
   std::vector<double> events{0.0, est.duration};
-  std::vector<Vec3> pts;
   for (const auto& e : s.emitters) {
-    if (e.mode == EmitMode::burst) {
-      lattice_points(e.shape, s.solver.particle_spacing, pts);
-      bursts.push_back(pts.size());
-    } else {
-      bursts.push_back(0);
-    }
+    bursts.push_back(e.mode == EmitMode::burst ? lattice_count(e.shape, s.solver.particle_spacing) : 0.0);
     // The count of alive particles is piecewise linear; its maximum is at one of these.
     for (double t : {e.start, e.stop, e.start + e.lifetime, e.stop + e.lifetime}) {
       if (std::isfinite(t) && t <= est.duration) events.push_back(t);
     }
   }
+  // In time order, so that the peak time is where a plateau begins.
+  std::sort(events.begin(), events.end());
   double peak = 0;
   for (double t : events) {
     for (double tt : {t, std::nextafter(t, -1.0)}) {
@@ -93,7 +88,8 @@ SceneEstimate estimate(const SceneDef& s) {
       }
     }
   }
-  est.peak_particles = static_cast<std::size_t>(std::ceil(peak));
+  // Far beyond any machine, but keeps the byte counts below from overflowing.
+  est.peak_particles = static_cast<std::size_t>(std::ceil(std::min(peak, 1e15)));
 
   double vmax = 0;
   for (const auto& e : s.emitters) vmax = std::max(vmax, double(length(e.velocity) + e.velocity_jitter));
@@ -101,9 +97,11 @@ SceneEstimate estimate(const SceneDef& s) {
   est.steps = static_cast<std::size_t>(std::ceil(est.duration / est.dt));
 
   // Vectors grow by doubling, so allow up to twice the peak; the grid holds
-  // two uint32 per cell and has at most max(2^20, 8 n) cells.
+  // two uint32 per cell (eleven floats more in cell_average mode) and has at
+  // most max(2^20, 8 n) cells.
   const std::size_t n = est.peak_particles;
-  est.memory_bytes = 2 * n * bytes_per_particle() + 8 * std::max<std::size_t>(1u << 20, 8 * n);
+  const std::size_t cell_bytes = s.solver.neighbours == NeighbourMode::cell_average ? 8 + 11 * 4 : 8;
+  est.memory_bytes = 2 * n * bytes_per_particle() + cell_bytes * std::max<std::size_t>(1u << 20, 8 * n);
   std::size_t row = 0;
   Particles probe;
   for (const auto& a : probe.attributes()) {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <regex>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -28,17 +29,18 @@ Status make_dir(const fs::path& p) {
   return std::nullopt;
 }
 
-// Frames and previews of an earlier run into the same folder that this run
-// will not overwrite would mix two runs; `ours` says which numbers it writes.
-template <class Ours>
-void remove_stale(const fs::path& dir, Ours ours) {
-  static const std::regex name(R"(frame_(\d{5,})\.(ply|png))");
+// Frame and preview files other than frame 0's: an earlier run into the same
+// folder must not leave any of them behind to mix with this run's.
+void remove_earlier_frames(const fs::path& dir) {
+  static const std::regex name(R"(frame_(\d{5,9})\.(ply|png))");
   std::error_code ec;
+  std::vector<fs::path> stale;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     std::smatch m;
     const std::string f = entry.path().filename().string();
-    if (std::regex_match(f, m, name) && !ours(std::stoi(m[1]))) fs::remove(entry.path(), ec);
+    if (std::regex_match(f, m, name) && std::stoi(m[1]) != 0) stale.push_back(entry.path());
   }
+  for (const auto& p : stale) fs::remove(p, ec);
 }
 
 }  // namespace
@@ -56,8 +58,6 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     if (Status e = make_dir(p)) return *e;
   }
   const std::string stats_path = (dir / "stats.jsonl").string();
-  if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
-  if (Status e = write_file_atomic(stats_path, "")) return *e;
 
   World world(scene);
   const PreviewRange range = preview_range(scene);
@@ -65,15 +65,16 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   const int every = scene.output.preview_every;
   RunSummary summary;
 
-  auto is_frame = [last](int f) { return f <= last; };
-  auto is_preview = [last, every](int f) { return every > 0 && f <= last && (f % every == 0 || f == last); };
-
-  auto write_frame = [&](int f) -> Status {
+  auto write_files = [&](int f) -> Status {
     const Particles& P = world.particles();
     if (Status e = write_ply((frames_dir / frame_file_name(f)).string(), P)) return e;
-    if (is_preview(f)) {
+    if (every > 0 && (f % every == 0 || f == last)) {
       if (Status e = write_preview((previews_dir / preview_file_name(f)).string(), P, scene, range)) return e;
     }
+    return std::nullopt;
+  };
+  auto write_stats = [&](int f) -> Status {
+    const Particles& P = world.particles();
     FrameStats st = measure(P, scene);
     st.frame = f;
     st.time = world.time();
@@ -89,15 +90,24 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     return std::nullopt;
   };
 
-  if (Status e = write_frame(0)) return *e;
-  // Only once this run has its first frame, so a run that fails to start
-  // leaves the earlier one whole.
-  remove_stale(frames_dir, is_frame);
-  remove_stale(previews_dir, is_preview);
+  // An earlier run in this folder stays whole until this run has its frame 0;
+  // then all of it is replaced.
+  if (Status e = write_files(0)) return *e;
+  remove_earlier_frames(frames_dir);
+  remove_earlier_frames(previews_dir);
+  if (every == 0) {
+    std::error_code ec;
+    fs::remove(previews_dir / preview_file_name(0), ec);
+  }
+  if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
+  if (Status e = write_file_atomic(stats_path, "")) return *e;
+  if (Status e = write_stats(0)) return *e;
+
   for (int f = 1; f <= last; ++f) {
     // Frame times from the frame number, not by adding 1/fps, so they are exact.
     if (Status e = world.advance_to(f / static_cast<double>(scene.output.fps))) return *e;
-    if (Status e = write_frame(f)) return *e;
+    if (Status e = write_files(f)) return *e;
+    if (Status e = write_stats(f)) return *e;
   }
   summary.steps = world.step_count();
   summary.profile = world.profile();

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "scene/json_reader.h"
+#include "sim/emitter_shapes.h"
 #include "wisp/presets.h"
 #include "wisp/scene_load.h"
 
@@ -208,7 +209,7 @@ std::vector<EmitterDef> read_emitters(ObjectReader& root, const std::vector<Comp
     e.mode = r.string("mode", "continuous", {"continuous", "burst"}) == "burst" ? EmitMode::burst
                                                                                 : EmitMode::continuous;
     if (const Json* s = r.child("shape")) e.shape = read_shape(*s, r.child_pointer("shape"), false);
-    e.rate = r.real("rate", e.rate, Range::at_least(0));
+    e.rate = r.real("rate", e.rate, Range::between(0, 1e9));
     e.velocity = r.vec3("velocity", e.velocity);
     e.velocity_jitter = r.real("velocity_jitter", e.velocity_jitter, Range::at_least(0));
     e.position_jitter = r.real("position_jitter", e.position_jitter, Range::at_least(0));
@@ -301,6 +302,17 @@ SceneDef read_scene(const Json& j, std::string_view default_name) {
     throw SceneError{"/solver/particle_spacing",
                      fmt::format("{:g} m is too coarse for a domain whose smallest side is {:g} m; "
                                  "expected at most half of it", s.solver.particle_spacing, smallest)};
+  }
+  for (std::size_t k = 0; k < s.emitters.size(); ++k) {
+    const EmitterDef& e = s.emitters[k];
+    if (e.mode != EmitMode::burst) continue;
+    // Particle ids are 32-bit; a burst that large would not fit in memory anyway.
+    const double n = lattice_count(e.shape, s.solver.particle_spacing);
+    if (n > 2147483647.0) {
+      throw SceneError{fmt::format("/emitters/{}/shape", k),
+                       fmt::format("a burst of {:.3g} particles is more than a scene may hold (2^31); make the shape "
+                                   "smaller or solver.particle_spacing larger", n)};
+    }
   }
   if (s.solver.time_step.adaptive == false && s.solver.time_step.fixed > 1.0 / s.output.fps) {
     throw SceneError{"/solver/time_step/fixed",

@@ -1,11 +1,13 @@
 #include "sim/cell_average.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/heat_conduction.h"
 #include "physics/pressure.h"
 #include "physics/viscosity.h"
 #include "physics/vorticity.h"
+#include "sim/stages.h"
 #include "sim/view.h"
 
 namespace wisp {
@@ -72,7 +74,9 @@ void cell_average_density(WorldState& w) {
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
   const float m = w.mass;
-#pragma omp parallel for schedule(dynamic, 64)
+  uint64_t nsum = 0;
+  uint32_t nmax = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : nsum) reduction(max : nmax)
   for (uint32_t i = 0; i < P.n; ++i) {
     float rho = 0, ox = 0, oy = 0, oz = 0;
     uint32_t count = 0;
@@ -90,15 +94,17 @@ void cell_average_density(WorldState& w) {
                          ++count;
                        });
     // The own cell's mean can sit farther than the support in a sparse cell;
-    // a particle always counts itself.
-    rho = rho > 0 ? rho * m : m * K.w(0);
+    // a particle always counts at least itself.
+    rho = std::max(rho * m, m * K.w(0));
     P.rho[i] = rho;
     P.p[i] = equation_of_state(rho, sv.rest_density, sv.stiffness, sv.clamp_pressure);
     const float s = m / rho;
     P.wx[i] = ox * s; P.wy[i] = oy * s; P.wz[i] = oz * s;
     P.wmag[i] = std::sqrt(P.wx[i] * P.wx[i] + P.wy[i] * P.wy[i] + P.wz[i] * P.wz[i]);
-    P.nn[i] = static_cast<uint16_t>(count);
+    nsum += count;
+    nmax = std::max(nmax, count);
   }
+  record_neighbours(w, nsum, nmax);
 }
 
 void cell_average_forces(WorldState& w) {

@@ -1,4 +1,5 @@
 // Stage: density, pressure and vorticity from the neighbours (exact SPH sums).
+#include <algorithm>
 #include <cmath>
 
 #include "physics/pressure.h"
@@ -19,7 +20,9 @@ void compute_density(WorldState& w) {
   const float m = w.mass;
   const Grid& g = w.grid;
 
-#pragma omp parallel for schedule(dynamic, 64)
+  uint64_t nsum = 0;
+  uint32_t nmax = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : nsum) reduction(max : nmax)
   for (uint32_t i = 0; i < P.n; ++i) {
     float rho = 0, ox = 0, oy = 0, oz = 0;
     uint32_t count = 0;
@@ -42,8 +45,10 @@ void compute_density(WorldState& w) {
     const float s = m / rho;
     P.wx[i] = ox * s; P.wy[i] = oy * s; P.wz[i] = oz * s;
     P.wmag[i] = std::sqrt(P.wx[i] * P.wx[i] + P.wy[i] * P.wy[i] + P.wz[i] * P.wz[i]);
-    P.nn[i] = static_cast<uint16_t>(count < 65535u ? count : 65535u);
+    nsum += count;
+    nmax = std::max(nmax, count);
   }
+  record_neighbours(w, nsum, nmax);
 }
 
 }  // namespace wisp

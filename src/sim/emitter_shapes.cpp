@@ -1,6 +1,8 @@
 #include "sim/emitter_shapes.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace wisp {
 
@@ -46,12 +48,62 @@ float lattice_offset(int i, int count, float spacing) {
   return (static_cast<float>(i) - 0.5f * static_cast<float>(count - 1)) * spacing;
 }
 
-int points_across(float extent, float spacing) {
-  // A hair of tolerance so that a box of exactly N spacings holds N points.
-  return std::max(1, static_cast<int>(std::floor(extent / spacing + 1e-3f)));
+// Points along one edge of a box. A hair of tolerance so that a box of
+// exactly N spacings holds N points.
+double points_across(float extent, float spacing) {
+  return std::max(1.0, std::floor(static_cast<double>(extent) / spacing + 1e-3));
 }
 
+// Lattice steps from the centre to the radius.
+double steps_within(float radius, float spacing) { return std::floor(static_cast<double>(radius) / spacing); }
+
 }  // namespace
+
+double lattice_count(const ShapeDef& s, float spacing) {
+  constexpr double too_many = 9.0e15;
+  switch (s.type) {
+    case ShapeType::point:
+    case ShapeType::plane: return 1;
+    case ShapeType::box: {
+      const double n = points_across(s.size.x, spacing) * points_across(s.size.y, spacing) *
+                       points_across(s.size.z, spacing);
+      return n < too_many ? n : std::numeric_limits<double>::infinity();
+    }
+    case ShapeType::sphere:
+    case ShapeType::disc: {
+      const double k = steps_within(s.radius, spacing);
+      const bool ball = s.type == ShapeType::sphere;
+      if ((ball ? (2 * k + 1) * (2 * k + 1) : 2 * k + 1) > 1e8) {
+        // Too many rows to count one by one: the volume is within a few percent.
+        const double r = s.radius / spacing;
+        return ball ? 4.18879020479 * r * r * r : 3.14159265359 * r * r;
+      }
+      // Whole rows at once: the same tests as lattice_points(), in float.
+      const float r2 = s.radius * s.radius * (1.0f + 1e-5f);
+      const auto kk = static_cast<int64_t>(k);
+      double n = 0;
+      for (int64_t b = -kk; b <= kk; ++b) {
+        for (int64_t a = ball ? -kk : 0; a <= (ball ? kk : 0); ++a) {
+          // Points (a, b, c) of the ball, or (c, b) of the disc, inside the
+          // radius: start from the square root, then settle c by the float test.
+          const float u = static_cast<float>(a) * spacing, v = static_cast<float>(b) * spacing;
+          const float uv = u * u + v * v;
+          if (uv > r2) continue;
+          auto w2 = [spacing](int64_t c) {
+            const float w = static_cast<float>(c) * spacing;
+            return w * w;
+          };
+          auto c = std::min<int64_t>(kk, static_cast<int64_t>(std::sqrt(std::max(0.0f, r2 - uv)) / spacing));
+          while (c > 0 && uv + w2(c) > r2) --c;
+          while (c < kk && uv + w2(c + 1) <= r2) ++c;
+          n += static_cast<double>(2 * c + 1);
+        }
+      }
+      return n;
+    }
+  }
+  return 0;
+}
 
 void lattice_points(const ShapeDef& s, float spacing, std::vector<Vec3>& out) {
   out.clear();
@@ -59,8 +111,9 @@ void lattice_points(const ShapeDef& s, float spacing, std::vector<Vec3>& out) {
     case ShapeType::point:
     case ShapeType::plane: out.push_back(s.center); return;
     case ShapeType::box: {
-      const int nx = points_across(s.size.x, spacing), ny = points_across(s.size.y, spacing),
-                nz = points_across(s.size.z, spacing);
+      const auto nx = static_cast<int>(points_across(s.size.x, spacing));
+      const auto ny = static_cast<int>(points_across(s.size.y, spacing));
+      const auto nz = static_cast<int>(points_across(s.size.z, spacing));
       out.reserve(static_cast<std::size_t>(nx) * ny * nz);
       for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)
@@ -70,7 +123,7 @@ void lattice_points(const ShapeDef& s, float spacing, std::vector<Vec3>& out) {
       return;
     }
     case ShapeType::sphere: {
-      const int k = static_cast<int>(std::floor(s.radius / spacing));
+      const auto k = static_cast<int>(steps_within(s.radius, spacing));
       const float r2 = s.radius * s.radius * (1.0f + 1e-5f);
       for (int c = -k; c <= k; ++c)
         for (int b = -k; b <= k; ++b)
@@ -83,7 +136,7 @@ void lattice_points(const ShapeDef& s, float spacing, std::vector<Vec3>& out) {
     case ShapeType::disc: {
       Vec3 t1, t2;
       orthonormal_basis(s.normal, t1, t2);
-      const int k = static_cast<int>(std::floor(s.radius / spacing));
+      const auto k = static_cast<int>(steps_within(s.radius, spacing));
       const float r2 = s.radius * s.radius * (1.0f + 1e-5f);
       for (int b = -k; b <= k; ++b)
         for (int a = -k; a <= k; ++a) {

@@ -19,6 +19,9 @@ Vec3 sample_ball(float radius, Pcg32& rng);
 // The lattice points at `spacing` that fill the shape, centred on it. A disc
 // gets one layer in its plane; a point, one particle.
 void lattice_points(const ShapeDef& s, float spacing, std::vector<Vec3>& out);
+// How many points lattice_points() gives, counted without building them (so a
+// scene can be checked before anything is allocated); +inf beyond 2^53.
+double lattice_count(const ShapeDef& s, float spacing);
 // Two unit vectors that with n form an orthonormal basis.
 void orthonormal_basis(Vec3 n, Vec3& t1, Vec3& t2);
 

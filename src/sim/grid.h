@@ -1,7 +1,7 @@
 #pragma once
 // A compact uniform grid over the particles' bounding box, with cells at least
 // the kernel support wide, so every neighbour of a particle lies in the 27
-// cells around its own. build() sorts the particles by the Z-order key of
+// cells around its own. build_grid() sorts the particles by the Z-order key of
 // their cell; each cell's particles are then one contiguous index range.
 
 #include <cmath>
@@ -37,7 +37,8 @@ struct Grid {
 // Scratch the build reuses between steps, so a steady state allocates nothing.
 struct GridScratch {
   std::vector<uint32_t> keys, keys_tmp, order, order_tmp;
-  std::vector<std::byte> permute;
+  std::vector<std::byte> permute;  // 4 bytes per particle
+  static constexpr std::size_t bytes_per_particle = 4 * sizeof(uint32_t) + 4;
 };
 
 // Sorts `particles` by cell and fills `grid`. `min_cell` is the kernel support.

@@ -10,4 +10,10 @@ void build_grid(WorldState& w) {
   w.scratch.resize(w.particles.size());
 }
 
+void record_neighbours(WorldState& w, uint64_t sum, uint32_t max) {
+  w.neighbour_sum = sum;
+  w.neighbour_max = max;
+  w.neighbour_particles = w.particles.size();
+}
+
 }  // namespace wisp

@@ -40,7 +40,8 @@ Status integrate(WorldState& w, double dt_d) {
   e.message = fmt::format(
       "the simulation diverged: particle {} at ({:.4g}, {:.4g}, {:.4g}) m has speed {:.4g} m/s "
       "and temperature {:.4g} K (limit solver.max_speed = {:g} m/s, step dt = {:.3g} s); "
-      "lower solver.time_step (max or cfl, or fixed) or solver.stiffness",
+      "lower solver.time_step (max or cfl, or fixed) or solver.stiffness, or raise solver.max_speed "
+      "if the smoke is meant to move that fast",
       P.id[i], P.x[i], P.y[i], P.z[i], speed, P.T[i], w.scene.solver.max_speed, dt_d);
   return e;
 }

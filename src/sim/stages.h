@@ -1,6 +1,8 @@
 #pragma once
 // The stages of a time step, in the order World::step() calls them.
 
+#include <cstdint>
+
 #include "wisp/error.h"
 
 namespace wisp {
@@ -15,6 +17,8 @@ void emit_initial(WorldState& w);
 void build_grid(WorldState& w);
 // Density, pressure and vorticity from the neighbours.
 void compute_density(WorldState& w);
+// Keeps the density pass's neighbour count (sum and largest) for statistics.
+void record_neighbours(WorldState& w, uint64_t sum, uint32_t max);
 // Accelerations and dT/dt: pair terms from the neighbours, then body forces.
 void compute_forces(WorldState& w);
 // Symplectic Euler. Fails when a value is non-finite or a speed runs away.

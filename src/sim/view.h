@@ -14,7 +14,6 @@ struct ParticleView {
   uint8_t* comp;
   uint32_t* id;
   float *ax, *ay, *az, *dT, *wx, *wy, *wz, *wmag;
-  uint16_t* nn;
   uint32_t n;
 
   explicit ParticleView(WorldState& w) {
@@ -30,7 +29,6 @@ struct ParticleView {
     StepScratch& s = w.scratch;
     ax = s.ax.data(); ay = s.ay.data(); az = s.az.data(); dT = s.dtemp.data();
     wx = s.wx.data(); wy = s.wy.data(); wz = s.wz.data(); wmag = s.wmag.data();
-    nn = s.neighbours.data();
   }
 };
 

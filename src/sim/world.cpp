@@ -68,7 +68,6 @@ Status World::advance_to(double t_end) {
 double World::stable_dt() const { return wisp::stable_dt(*s_); }
 const SceneDef& World::scene() const { return s_->scene; }
 const Particles& World::particles() const { return s_->particles; }
-Particles& World::particles_mut() { return s_->particles; }
 double World::time() const { return s_->time; }
 uint64_t World::step_count() const { return s_->steps; }
 double World::last_dt() const { return s_->last_dt; }
@@ -76,21 +75,11 @@ const Profile& World::profile() const { return s_->profile; }
 void World::reset_profile() { s_->profile = Profile{}; }
 
 double World::mean_neighbours() const {
-  const auto& nn = s_->scratch.neighbours;
-  const std::size_t n = std::min(nn.size(), s_->particles.size());
-  if (n == 0) return 0;
-  double sum = 0;
-  for (std::size_t i = 0; i < n; ++i) sum += nn[i];
-  return sum / static_cast<double>(n);
+  const WorldState& w = *s_;
+  return w.neighbour_particles ? static_cast<double>(w.neighbour_sum) / static_cast<double>(w.neighbour_particles) : 0.0;
 }
 
-uint32_t World::max_neighbours() const {
-  const auto& nn = s_->scratch.neighbours;
-  const std::size_t n = std::min(nn.size(), s_->particles.size());
-  uint32_t m = 0;
-  for (std::size_t i = 0; i < n; ++i) m = std::max<uint32_t>(m, nn[i]);
-  return m;
-}
+uint32_t World::max_neighbours() const { return s_->neighbour_max; }
 
 std::size_t World::memory_bytes() const {
   const WorldState& w = *s_;
@@ -101,7 +90,7 @@ std::size_t World::memory_bytes() const {
   add(w.grid_scratch.order); add(w.grid_scratch.order_tmp); add(w.grid_scratch.permute);
   for (const auto* v : {&w.scratch.ax, &w.scratch.ay, &w.scratch.az, &w.scratch.dtemp, &w.scratch.wx,
                         &w.scratch.wy, &w.scratch.wz, &w.scratch.wmag}) add(*v);
-  add(w.scratch.neighbours); add(w.scratch.keep);
+  add(w.scratch.keep);
   for (const auto* v : {&w.cells.count, &w.cells.x, &w.cells.y, &w.cells.z, &w.cells.vx, &w.cells.vy,
                         &w.cells.vz, &w.cells.temperature, &w.cells.density, &w.cells.pressure,
                         &w.cells.omega_mag}) add(*v);

@@ -30,11 +30,10 @@ struct CellAverages {
 struct StepScratch {
   std::vector<float> ax, ay, az, dtemp;      // accelerations, dT/dt
   std::vector<float> wx, wy, wz, wmag;       // vorticity and its magnitude
-  std::vector<uint16_t> neighbours;          // count per particle, i included
   std::vector<uint8_t> keep;
+  static constexpr std::size_t bytes_per_particle = 8 * sizeof(float) + sizeof(uint8_t);
   void resize(std::size_t n) {
     for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag}) v->resize(n);
-    neighbours.resize(n);
     keep.resize(n);
   }
 };
@@ -57,6 +56,9 @@ struct WorldState {
   double last_dt = 0;
   uint32_t next_id = 0;
   float max_accel = 0;   // m/s^2, from the last forces pass (for the time step)
+  uint64_t neighbour_sum = 0;  // over particles, from the last density pass
+  uint32_t neighbour_max = 0;
+  std::size_t neighbour_particles = 0;
   Profile profile;
 };
 
