@@ -66,10 +66,11 @@ TEST(Grid, ParticlesOnCellFacesAndFarOutside) {
   // away: the grid covers wherever the particles are, not a domain.
   const float s = 0.05f;
   std::vector<Vec3> pts;
+  auto f = [](int v) { return static_cast<float>(v); };
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j)
-      for (int k = 0; k < 4; ++k) pts.push_back({i * s, j * s, k * s});
-  for (int i = 0; i < 8; ++i) pts.push_back({i * s * 0.5f, 0.0f, 0.0f});
+      for (int k = 0; k < 4; ++k) pts.push_back({f(i) * s, f(j) * s, f(k) * s});
+  for (int i = 0; i < 8; ++i) pts.push_back({f(i) * s * 0.5f, 0.0f, 0.0f});
   pts.push_back({-40.0f, 3.0f, 7.0f});
   pts.push_back({-40.0f + 0.5f * s, 3.0f, 7.0f});
   pts.push_back({25.0f, -9.0f, 0.0f});
