@@ -3,10 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "physics/heat_conduction.h"
-#include "physics/pressure.h"
-#include "physics/viscosity.h"
 #include "physics/vorticity.h"
+#include "sim/pair_terms.h"
 #include "sim/stages.h"
 #include "sim/view.h"
 
@@ -78,29 +76,15 @@ void cell_average_density(WorldState& w) {
   uint32_t nmax = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : nsum) reduction(max : nmax)
   for (uint32_t i = 0; i < P.n; ++i) {
-    float rho = 0, ox = 0, oy = 0, oz = 0;
+    DensitySums sum;
     uint32_t count = 0;
     for_each_cell_mean(g, c, P.x[i], P.y[i], P.z[i], K.support2,
                        [&](std::size_t cell, float dx, float dy, float dz, float r2) {
-                         const float r = std::sqrt(r2);
-                         const float M = c.count[cell];
-                         rho += M * K.w(r);
-                         const float gf = M * K.grad_factor(r);
-                         const float dvx = c.vx[cell] - P.vx[i], dvy = c.vy[cell] - P.vy[i],
-                                     dvz = c.vz[cell] - P.vz[i];
-                         ox += gf * (dvy * dz - dvz * dy);
-                         oy += gf * (dvz * dx - dvx * dz);
-                         oz += gf * (dvx * dy - dvy * dx);
+                         sum.add(K, c.count[cell], std::sqrt(r2), dx, dy, dz, c.vx[cell] - P.vx[i],
+                                 c.vy[cell] - P.vy[i], c.vz[cell] - P.vz[i]);
                          ++count;
                        });
-    // The own cell's mean can sit farther than the support in a sparse cell;
-    // a particle always counts at least itself.
-    rho = std::max(rho * m, m * K.w(0));
-    P.rho[i] = rho;
-    P.p[i] = equation_of_state(rho, sv.rest_density, sv.stiffness, sv.clamp_pressure);
-    const float s = m / rho;
-    P.wx[i] = ox * s; P.wy[i] = oy * s; P.wz[i] = oz * s;
-    P.wmag[i] = std::sqrt(P.wx[i] * P.wx[i] + P.wy[i] * P.wy[i] + P.wz[i] * P.wz[i]);
+    finish_density(P, i, sum, m, K, sv);
     nsum += count;
     nmax = std::max(nmax, count);
   }
@@ -129,36 +113,24 @@ void cell_average_forces(WorldState& w) {
 
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
-  const float m = w.mass, h = K.h, eps_h2 = 0.01f * h * h;
+  const float m = w.mass;
+  const PairConstants pc{sv.viscosity, sv.thermal_diffusivity, 0.01f * K.h * K.h};
 #pragma omp parallel for schedule(dynamic, 64)
   for (uint32_t i = 0; i < P.n; ++i) {
-    const float inv_rho_i = 1.0f / P.rho[i];
-    const float pf_i = pressure_factor(P.p[i], P.rho[i]);
-    float ax = 0, ay = 0, az = 0, dT = 0, ex = 0, ey = 0, ez = 0;
+    const PairSide pi{1.0f / P.rho[i], pressure_factor(P.p[i], P.rho[i]), P.vx[i], P.vy[i], P.vz[i], P.T[i], P.wmag[i]};
+    ForceSums sum;
     for_each_cell_mean(g, c, P.x[i], P.y[i], P.z[i], K.support2,
                        [&](std::size_t cell, float dx, float dy, float dz, float r2) {
-                         const float r = std::sqrt(r2);
-                         const float M = m * c.count[cell];
-                         const float gf = K.grad_factor(r);
-                         const float inv_rho_c = 1.0f / c.density[cell];
-                         const float sp = -M * (pf_i + pressure_factor(c.pressure[cell], c.density[cell])) * gf;
-                         ax += sp * dx; ay += sp * dy; az += sp * dz;
-                         const float F = morris_f(r2, gf, eps_h2);
-                         const float s_v = viscosity_coefficient(M, sv.viscosity, inv_rho_i, inv_rho_c) * F;
-                         ax += s_v * (P.vx[i] - c.vx[cell]);
-                         ay += s_v * (P.vy[i] - c.vy[cell]);
-                         az += s_v * (P.vz[i] - c.vz[cell]);
-                         dT += conduction_coefficient(M, sv.thermal_diffusivity, inv_rho_i, inv_rho_c) * F *
-                               (P.T[i] - c.temperature[cell]);
-                         const float se = M * inv_rho_c * (c.omega_mag[cell] - P.wmag[i]) * gf;
-                         ex += se * dx; ey += se * dy; ez += se * dz;
+                         const PairSide pj{1.0f / c.density[cell], pressure_factor(c.pressure[cell], c.density[cell]),
+                                           c.vx[cell], c.vy[cell], c.vz[cell], c.temperature[cell], c.omega_mag[cell]};
+                         sum.add(pc, pi, pj, m * c.count[cell], dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)));
                        });
-    const Vec3 a_vc = confinement_acceleration({ex, ey, ez}, {P.wx[i], P.wy[i], P.wz[i]},
-                                               sv.vorticity_confinement, h);
-    P.ax[i] = ax + a_vc.x;
-    P.ay[i] = ay + a_vc.y;
-    P.az[i] = az + a_vc.z;
-    P.dT[i] = dT;
+    const Vec3 a_vc = confinement_acceleration({sum.ex, sum.ey, sum.ez}, {P.wx[i], P.wy[i], P.wz[i]},
+                                               sv.vorticity_confinement, K.h);
+    P.ax[i] = sum.ax + a_vc.x;
+    P.ay[i] = sum.ay + a_vc.y;
+    P.az[i] = sum.az + a_vc.z;
+    P.dT[i] = sum.dT;
   }
 }
 

@@ -8,12 +8,11 @@
 #include "physics/buoyancy.h"
 #include "physics/cooling.h"
 #include "physics/drag.h"
-#include "physics/heat_conduction.h"
 #include "physics/pressure.h"
 #include "physics/turbulence.h"
-#include "physics/viscosity.h"
 #include "physics/vorticity.h"
 #include "sim/cell_average.h"
+#include "sim/pair_terms.h"
 #include "sim/stages.h"
 #include "sim/view.h"
 
@@ -24,42 +23,28 @@ void pair_forces_exact(WorldState& w) {
   ParticleView P(w);
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
-  const float m = w.mass, h = K.h, eps_h2 = 0.01f * h * h;
-  const float nu = sv.viscosity, alpha = sv.thermal_diffusivity;
-  const float epsilon = sv.vorticity_confinement;
+  const float m = w.mass;
+  const PairConstants pc{sv.viscosity, sv.thermal_diffusivity, 0.01f * K.h * K.h};
   const Grid& g = w.grid;
+  auto side = [&P](uint32_t j) {
+    return PairSide{1.0f / P.rho[j], pressure_factor(P.p[j], P.rho[j]), P.vx[j], P.vy[j], P.vz[j], P.T[j], P.wmag[j]};
+  };
 
 #pragma omp parallel for schedule(dynamic, 64)
   for (uint32_t i = 0; i < P.n; ++i) {
-    const float inv_rho_i = 1.0f / P.rho[i];
-    const float pf_i = pressure_factor(P.p[i], P.rho[i]);
-    const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i], Ti = P.T[i], wi = P.wmag[i];
-    float ax = 0, ay = 0, az = 0, dT = 0, ex = 0, ey = 0, ez = 0;
+    const PairSide pi = side(i);
+    ForceSums sum;
     for_each_neighbour(g, P.x, P.y, P.z, i, K.support2,
                        [&](uint32_t j, float dx, float dy, float dz, float r2) {
                          if (j == i) return;
-                         const float r = std::sqrt(r2);
-                         const float gf = K.grad_factor(r);  // grad W_ij = d * gf
-                         const float inv_rho_j = 1.0f / P.rho[j];
-                         // Pressure (symmetric form).
-                         const float sp = -m * (pf_i + pressure_factor(P.p[j], P.rho[j])) * gf;
-                         ax += sp * dx; ay += sp * dy; az += sp * dz;
-                         // Viscosity and heat (Morris / Cleary-Monaghan).
-                         const float F = morris_f(r2, gf, eps_h2);
-                         const float sv_ = viscosity_coefficient(m, nu, inv_rho_i, inv_rho_j) * F;
-                         ax += sv_ * (vxi - P.vx[j]);
-                         ay += sv_ * (vyi - P.vy[j]);
-                         az += sv_ * (vzi - P.vz[j]);
-                         dT += conduction_coefficient(m, alpha, inv_rho_i, inv_rho_j) * F * (Ti - P.T[j]);
-                         // grad |omega|.
-                         const float se = m * inv_rho_j * (P.wmag[j] - wi) * gf;
-                         ex += se * dx; ey += se * dy; ez += se * dz;
+                         sum.add(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)));
                        });
-    const Vec3 a_vc = confinement_acceleration({ex, ey, ez}, {P.wx[i], P.wy[i], P.wz[i]}, epsilon, h);
-    P.ax[i] = ax + a_vc.x;
-    P.ay[i] = ay + a_vc.y;
-    P.az[i] = az + a_vc.z;
-    P.dT[i] = dT;
+    const Vec3 a_vc = confinement_acceleration({sum.ex, sum.ey, sum.ez}, {P.wx[i], P.wy[i], P.wz[i]},
+                                               sv.vorticity_confinement, K.h);
+    P.ax[i] = sum.ax + a_vc.x;
+    P.ay[i] = sum.ay + a_vc.y;
+    P.az[i] = sum.az + a_vc.z;
+    P.dT[i] = sum.dT;
   }
 }
 

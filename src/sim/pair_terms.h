@@ -1,0 +1,84 @@
+#pragma once
+// What one neighbour does to a particle, written once for both neighbour
+// modes: in "exact" the neighbour is another particle, in "cell_average" the
+// averaged particle of a cell. The physics of each term is in src/physics/.
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/kernel.h"
+#include "physics/heat_conduction.h"
+#include "physics/pressure.h"
+#include "physics/viscosity.h"
+#include "sim/view.h"
+
+namespace wisp {
+
+// Density and the vorticity sum of one particle (physics/vorticity.h), in
+// units of the particle mass: finish_density() multiplies by it once.
+struct DensitySums {
+  float rho = 0, ox = 0, oy = 0, oz = 0;
+
+  // A neighbour of n particle masses (1 for a particle, the count for a cell)
+  // at x_i - x_j = (dx, dy, dz), |x_ij| = r, moving at dv = v_j - v_i.
+  void add(const CubicSpline& k, float n, float r, float dx, float dy, float dz, float dvx, float dvy, float dvz) {
+    rho += n * k.w(r);
+    // n (v_j - v_i) x grad W_ij, grad W_ij = (x_i - x_j) * grad_factor
+    const float gf = n * k.grad_factor(r);
+    ox += gf * (dvy * dz - dvz * dy);
+    oy += gf * (dvz * dx - dvx * dz);
+    oz += gf * (dvx * dy - dvy * dx);
+  }
+};
+
+// Density, pressure, vorticity and |vorticity| of particle i from its sums. A
+// particle always counts at least itself (in cell_average mode the mean of its
+// own cell can lie beyond the support).
+inline void finish_density(const ParticleView& P, uint32_t i, const DensitySums& sum, float m, const CubicSpline& k,
+                           const SolverDef& sv) {
+  const float rho = std::max(sum.rho * m, m * k.w(0.0f));
+  P.rho[i] = rho;
+  P.p[i] = equation_of_state(rho, sv.rest_density, sv.stiffness, sv.clamp_pressure);
+  const float s = m / rho;
+  P.wx[i] = sum.ox * s; P.wy[i] = sum.oy * s; P.wz[i] = sum.oz * s;
+  P.wmag[i] = std::sqrt(P.wx[i] * P.wx[i] + P.wy[i] * P.wy[i] + P.wz[i] * P.wz[i]);
+}
+
+// One side of a pair as the force terms see it.
+struct PairSide {
+  float inv_rho;      // 1 / rho
+  float p_over_rho2;  // p / rho^2
+  float vx, vy, vz;
+  float T;            // K
+  float omega_mag;    // |omega|
+};
+
+struct PairConstants {
+  float nu;      // kinematic viscosity
+  float alpha;   // thermal diffusivity
+  float eps_h2;  // 0.01 h^2, keeps F_ij finite at r -> 0
+};
+
+// Accelerations, dT/dt and grad |omega| of one particle.
+struct ForceSums {
+  float ax = 0, ay = 0, az = 0, dT = 0, ex = 0, ey = 0, ez = 0;
+
+  // Neighbour j of mass m at x_i - x_j = (dx, dy, dz), |x_ij|^2 = r2, with the
+  // kernel's grad_factor gf at that distance.
+  void add(const PairConstants& c, const PairSide& i, const PairSide& j, float m, float dx, float dy, float dz,
+           float r2, float gf) {
+    // Pressure, symmetric form.
+    const float sp = -m * (i.p_over_rho2 + j.p_over_rho2) * gf;
+    ax += sp * dx; ay += sp * dy; az += sp * dz;
+    // Viscosity and heat conduction.
+    const float F = morris_f(r2, gf, c.eps_h2);
+    const float s_v = viscosity_coefficient(m, c.nu, i.inv_rho, j.inv_rho) * F;
+    ax += s_v * (i.vx - j.vx); ay += s_v * (i.vy - j.vy); az += s_v * (i.vz - j.vz);
+    dT += conduction_coefficient(m, c.alpha, i.inv_rho, j.inv_rho) * F * (i.T - j.T);
+    // grad |omega|, for vorticity confinement.
+    const float se = m * j.inv_rho * (j.omega_mag - i.omega_mag) * gf;
+    ex += se * dx; ey += se * dy; ez += se * dz;
+  }
+};
+
+}  // namespace wisp
