@@ -125,12 +125,7 @@ void cell_average_forces(WorldState& w) {
                                            c.vx[cell], c.vy[cell], c.vz[cell], c.temperature[cell], c.omega_mag[cell]};
                          sum.add(pc, pi, pj, m * c.count[cell], dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)));
                        });
-    const Vec3 a_vc = confinement_acceleration({sum.ex, sum.ey, sum.ez}, {P.wx[i], P.wy[i], P.wz[i]},
-                                               sv.vorticity_confinement, K.h);
-    P.ax[i] = sum.ax + a_vc.x;
-    P.ay[i] = sum.ay + a_vc.y;
-    P.az[i] = sum.az + a_vc.z;
-    P.dT[i] = sum.dT;
+    finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
   }
 }
 

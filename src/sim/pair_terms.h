@@ -10,6 +10,7 @@
 #include "physics/heat_conduction.h"
 #include "physics/pressure.h"
 #include "physics/viscosity.h"
+#include "physics/vorticity.h"
 #include "sim/view.h"
 
 namespace wisp {
@@ -80,5 +81,15 @@ struct ForceSums {
     ex += se * dx; ey += se * dy; ez += se * dz;
   }
 };
+
+// Stores particle i's pair accelerations and dT/dt, with vorticity
+// confinement from its grad |omega| sum (physics/vorticity.h).
+inline void finish_forces(const ParticleView& P, uint32_t i, const ForceSums& sum, float epsilon, float h) {
+  const Vec3 a_vc = confinement_acceleration({sum.ex, sum.ey, sum.ez}, {P.wx[i], P.wy[i], P.wz[i]}, epsilon, h);
+  P.ax[i] = sum.ax + a_vc.x;
+  P.ay[i] = sum.ay + a_vc.y;
+  P.az[i] = sum.az + a_vc.z;
+  P.dT[i] = sum.dT;
+}
 
 }  // namespace wisp
