@@ -21,40 +21,7 @@ using Json = nlohmann::ordered_json;
 
 // A valid scene that uses every key the format has, each with a value other
 // than its default, so that a round trip that drops or resets a key shows.
-const char* const kEveryKey = R"({
-  "name": "every key",
-  "domain": {"min": [-1, 0, -1], "max": [1, 2, 1], "boundary": "closed", "friction": 0.2, "restitution": 0.5},
-  "ambient": {"temperature": 290, "gravity": [0, -9.5, 0.25], "wind": [0.5, 0, 0.1]},
-  "solver": {
-    "particle_spacing": 0.05, "smoothing_ratio": 1.4, "rest_density": 1.2, "stiffness": 25,
-    "clamp_pressure": false, "viscosity": 0.02, "thermal_diffusivity": 0.002, "cooling_rate": 0.4,
-    "drag": 0.6, "vorticity_confinement": 0.3, "damping": 0.1, "buoyancy_scale": 1.5, "max_speed": 80,
-    "turbulence": {"amplitude": 0.4, "scale": 0.3, "frequency": 2, "seed": 7},
-    "neighbours": "cell_average",
-    "time_step": {"max": 0.003, "cfl": 0.3}
-  },
-  "compositions": {
-    "smoke": {"color": [0.7, 0.7, 0.7]},
-    "dark": {"preset": "soot"},
-    "tinted": {"preset": "smoke", "color": [0.9, 0.5, 0.2]}
-  },
-  "emitters": [
-    {"composition": "dark", "mode": "continuous",
-     "shape": {"type": "disc", "center": [0, 0.1, 0], "radius": 0.1, "normal": [1, 2, 3]},
-     "rate": 500, "velocity": [0, 1, 0], "velocity_jitter": 0.1, "position_jitter": 0.2,
-     "temperature": 500, "lifetime": 3, "start": 0.5, "stop": 2.5, "seed": 42},
-    {"mode": "burst", "shape": {"type": "box", "center": [0, 0.5, 0], "size": [0.2, 0.2, 0.2]}},
-    {"composition": "tinted", "shape": {"type": "sphere", "center": [0.3, 0.3, 0], "radius": 0.05}, "stop": null},
-    {"shape": {"type": "point", "center": [0, 1, 0]}, "start": 0.1}
-  ],
-  "colliders": [
-    {"shape": {"type": "plane", "point": [0, 0.01, 0], "normal": [0.1, 1, 0]}, "material": "rough"},
-    {"shape": {"type": "box", "center": [0, 1, 0], "size": [0.5, 0.05, 0.5]}, "material": "smooth",
-     "friction": 0.1, "restitution": 0.2},
-    {"shape": {"type": "sphere", "center": [0.5, 0.5, 0.5], "radius": 0.1}}
-  ],
-  "output": {"fps": 24, "frames": 10, "preview_every": 5, "preview_size": [320, 240]}
-})";
+const std::string kEveryKey = test::read_text(test::source_path("tests/scenes/every_key.json"));
 
 // kEveryKey with the value at `pointer` replaced (or added), as scene text.
 std::string every_key_with(const std::string& pointer, const Json& value) {

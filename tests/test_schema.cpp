@@ -224,37 +224,8 @@ std::vector<std::string> walk_all(const json& scene, const std::function<void(co
 // ---------------------------------------------------------------------------
 // Scenes.
 
-// Every key the loader reads, and every shape type.
-const char* kFullScene = R"({
-  "name": "every key",
-  "domain": {"min": [-1, 0, -1], "max": [1, 2.5, 1], "boundary": "closed", "friction": 0.2, "restitution": 0.1},
-  "ambient": {"temperature": 290, "gravity": [0, -9.81, 0], "wind": [0.5, 0, 0]},
-  "solver": {
-    "particle_spacing": 0.05, "smoothing_ratio": 1.6, "rest_density": 1.2, "stiffness": 25,
-    "clamp_pressure": false, "viscosity": 0.02, "thermal_diffusivity": 0.002, "cooling_rate": 0.4,
-    "drag": 0.6, "vorticity_confinement": 0.3, "damping": 0.1, "buoyancy_scale": 1.5, "max_speed": 50,
-    "turbulence": {"amplitude": 0.4, "scale": 0.3, "frequency": 2, "seed": 7},
-    "neighbours": "cell_average",
-    "time_step": {"max": 0.003, "cfl": 0.5}
-  },
-  "compositions": {"smoke": {"preset": "smoke"}, "soot": {"preset": "soot", "color": [0.1, 0.1, 0.1]}},
-  "emitters": [
-    {"composition": "smoke", "mode": "continuous", "shape": {"type": "point", "center": [0, 0.1, 0]},
-     "rate": 500, "velocity": [0, 1, 0], "velocity_jitter": 0.1, "position_jitter": 0.2, "temperature": 500,
-     "lifetime": 4, "start": 0.5, "stop": 2, "seed": 11},
-    {"composition": "soot", "mode": "burst", "shape": {"type": "sphere", "center": [0, 0.5, 0], "radius": 0.15},
-     "temperature": 400, "lifetime": 3},
-    {"shape": {"type": "disc", "center": [0.3, 0.1, 0], "radius": 0.2, "normal": [0, 2, 0]}, "stop": null},
-    {"shape": {"type": "box", "center": [-0.3, 0.2, 0], "size": [0.2, 0.1, 0.2]}, "rate": 200}
-  ],
-  "colliders": [
-    {"shape": {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0]}, "material": "rough"},
-    {"shape": {"type": "box", "center": [0, 1.5, 0], "size": [0.5, 0.05, 0.5]}, "material": "smooth",
-     "friction": 0.1, "restitution": 0.2},
-    {"shape": {"type": "sphere", "center": [0.5, 1, 0], "radius": 0.2}}
-  ],
-  "output": {"fps": 24, "frames": 48, "preview_every": 6, "preview_size": [320, 240]}
-})";
+// Every key the loader reads, and every shape type (shared with the validation tests).
+const std::string kFullScene = test::read_text(test::source_path("tests/scenes/every_key.json"));
 
 json full_input(bool fixed_step) {
   json j = json::parse(kFullScene);
