@@ -19,6 +19,7 @@ add_library(wisp
   sim/emitter_shapes.cpp
   sim/forces.cpp
   sim/grid.cpp
+  sim/neighbour_gather.cpp
   sim/grid_stage.cpp
   sim/integrate.cpp
   sim/particles.cpp

@@ -7,6 +7,7 @@
 
 #include "core/rng.h"
 #include "sim/grid.h"
+#include "sim/neighbour_gather.h"
 #include "wisp/particles.h"
 
 namespace wisp {
@@ -102,6 +103,69 @@ TEST(Grid, SortPutsNearbyParticlesNearInMemory) {
     covered += g.end[cell] - g.begin[cell];
   }
   EXPECT_EQ(covered, pts.size());
+}
+
+TEST(Grid, EveryGatherPathFindsTheSameNeighboursInTheSameOrder) {
+  // A dense clump inside sparse smoke, so spans run from empty to long and
+  // their lengths are not multiples of the vector width.
+  Pcg32 rng(11, 0);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 4000; ++i) pts.push_back({rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)});
+  for (int i = 0; i < 3000; ++i) pts.push_back({rng.uniform(0.4f, 0.45f), rng.uniform(0.5f, 0.52f), rng.uniform(0, 1)});
+  Particles P;
+  fill(P, pts);
+  Grid g;
+  GridScratch scratch;
+  const float support = 0.06f;
+  build_grid(P, support, g, scratch);
+  const auto& c = P.core();
+  const float* x = P.f32(c.x).data();
+  const float* y = P.f32(c.y).data();
+  const float* z = P.f32(c.z).data();
+  int paths = 0;
+  for (const GatherPath path : {GatherPath::scalar, GatherPath::avx2, GatherPath::avx512}) {
+    if (!gather_path_supported(path)) continue;
+    ++paths;
+    for (uint32_t i = 0; i < P.size(); ++i) {
+      const NeighbourSpans s = neighbour_spans(g, x[i], y[i], z[i]);
+      std::vector<uint32_t> got(s.total + 16), want;
+      got.resize(gather_in_spans(path, s, x, y, z, x[i], y[i], z[i], support * support, got.data()));
+      for_each_neighbour(g, x, y, z, i, support * support,
+                         [&](uint32_t j, float, float, float, float) { want.push_back(j); });
+      ASSERT_EQ(got, want) << gather_path_name(path) << ", particle " << i;
+    }
+  }
+  EXPECT_GE(paths, 1);
+}
+
+TEST(Grid, QueryReusesSpansOnlyWithinOneCell) {
+  // Consecutive particles of different cells must not share spans: the
+  // query's neighbours equal brute force for every particle in sorted order.
+  Pcg32 rng(5, 0);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 3000; ++i) pts.push_back({rng.uniform(0, 0.6f), rng.uniform(0, 0.6f), rng.uniform(0, 0.3f)});
+  Particles P;
+  fill(P, pts);
+  Grid g;
+  GridScratch scratch;
+  const float support = 0.05f;
+  build_grid(P, support, g, scratch);
+  const auto& c = P.core();
+  const float* x = P.f32(c.x).data();
+  const float* y = P.f32(c.y).data();
+  const float* z = P.f32(c.z).data();
+  NeighbourQuery query(g, scratch, x, y, z, support * support);
+  std::vector<uint32_t> buf;
+  for (uint32_t i = 0; i < P.size(); ++i) {
+    const uint32_t n = query.gather(i, buf);
+    std::vector<uint32_t> got(buf.begin(), buf.begin() + n), want;
+    for (uint32_t j = 0; j < P.size(); ++j) {
+      const float dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+      if (dx * dx + dy * dy + dz * dz < support * support) want.push_back(j);
+    }
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, want) << "particle " << i;
+  }
 }
 
 }  // namespace

@@ -6,19 +6,31 @@
 
 namespace wisp {
 
-// Spreads the low 10 bits of v so that two zero bits separate each.
-constexpr uint32_t morton_spread10(uint32_t v) {
-  v &= 0x3ffu;
-  v = (v | (v << 16)) & 0x030000ffu;
-  v = (v | (v << 8)) & 0x0300f00fu;
-  v = (v | (v << 4)) & 0x030c30c3u;
-  v = (v | (v << 2)) & 0x09249249u;
-  return v;
+// 20-bit key of a cell row (y, z) with coordinates below 1024.
+constexpr uint32_t morton2(uint32_t j, uint32_t k) {
+  auto spread = [](uint32_t v) {
+    v &= 0x3ffu;
+    v = (v | (v << 8)) & 0x00ff00ffu;
+    v = (v | (v << 4)) & 0x0f0f0f0fu;
+    v = (v | (v << 2)) & 0x33333333u;
+    v = (v | (v << 1)) & 0x55555555u;
+    return v;
+  };
+  return spread(j) | (spread(k) << 1);
 }
 
-// 30-bit key of a cell with coordinates below 1024 on each axis.
-constexpr uint32_t morton3(uint32_t i, uint32_t j, uint32_t k) {
-  return morton_spread10(i) | (morton_spread10(j) << 1) | (morton_spread10(k) << 2);
+// Inverse of morton2.
+constexpr void morton2_decode(uint32_t key, uint32_t& j, uint32_t& k) {
+  auto compact = [](uint32_t v) {
+    v &= 0x55555555u;
+    v = (v | (v >> 1)) & 0x33333333u;
+    v = (v | (v >> 2)) & 0x0f0f0f0fu;
+    v = (v | (v >> 4)) & 0x00ff00ffu;
+    v = (v | (v >> 8)) & 0x0000ffffu;
+    return v;
+  };
+  j = compact(key);
+  k = compact(key >> 1);
 }
 
 }  // namespace wisp

@@ -1,8 +1,12 @@
 // Stage: density, pressure and vorticity from the neighbours (exact SPH sums).
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "sim/cell_average.h"
+#include "sim/neighbour_gather.h"
 #include "sim/stages.h"
 #include "sim/pair_terms.h"
 #include "sim/view.h"
@@ -22,19 +26,26 @@ void compute_density(WorldState& w) {
 
   uint64_t nsum = 0;
   uint32_t nmax = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : nsum) reduction(max : nmax)
-  for (uint32_t i = 0; i < P.n; ++i) {
-    DensitySums sum;
-    uint32_t count = 0;
-    const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
-    for_each_neighbour(g, P.x, P.y, P.z, i, K.support2,
-                       [&](uint32_t j, float dx, float dy, float dz, float r2) {
-                         sum.add(K, 1.0f, std::sqrt(r2), dx, dy, dz, P.vx[j] - vxi, P.vy[j] - vyi, P.vz[j] - vzi);
-                         ++count;
-                       });
-    finish_density(P, i, sum, m, K, sv);
-    nsum += count;
-    nmax = std::max(nmax, count);
+#pragma omp parallel reduction(+ : nsum) reduction(max : nmax)
+  {
+    std::vector<uint32_t>& nbr = w.scratch.neighbours[static_cast<std::size_t>(omp_get_thread_num())];
+    NeighbourQuery query(g, w.grid_scratch, P.x, P.y, P.z, K.support2);
+#pragma omp for schedule(dynamic, 64)
+    for (uint32_t i = 0; i < P.n; ++i) {
+      const uint32_t count = query.gather(i, nbr);
+      const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
+      const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
+      DensitySums sum;
+      for (uint32_t k = 0; k < count; ++k) {
+        const uint32_t j = nbr[k];
+        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+        const float r = std::sqrt(dx * dx + dy * dy + dz * dz);
+        sum.add(K, 1.0f, r, dx, dy, dz, P.vx[j] - vxi, P.vy[j] - vyi, P.vz[j] - vzi);
+      }
+      finish_density(P, i, sum, m, K, sv);
+      nsum += count;
+      nmax = std::max(nmax, count);
+    }
   }
   record_neighbours(w, nsum, nmax);
 }

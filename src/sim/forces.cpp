@@ -2,8 +2,11 @@
 // viscosity, heat conduction, vorticity confinement), then the terms each
 // particle gets from its own state (buoyancy, drag, vorticity damping,
 // turbulence, cooling).
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "physics/buoyancy.h"
 #include "physics/cooling.h"
@@ -13,6 +16,7 @@
 #include "physics/vorticity.h"
 #include "sim/cell_average.h"
 #include "sim/pair_terms.h"
+#include "sim/neighbour_gather.h"
 #include "sim/stages.h"
 #include "sim/view.h"
 
@@ -27,19 +31,28 @@ void pair_forces_exact(WorldState& w) {
   const PairConstants pc{sv.viscosity, sv.thermal_diffusivity, 0.01f * K.h * K.h};
   const Grid& g = w.grid;
   auto side = [&P](uint32_t j) {
-    return PairSide{1.0f / P.rho[j], pressure_factor(P.p[j], P.rho[j]), P.vx[j], P.vy[j], P.vz[j], P.T[j], P.wmag[j]};
+    return PairSide{P.inv_rho[j], P.p_rho2[j], P.vx[j], P.vy[j], P.vz[j], P.T[j], P.wmag[j]};
   };
 
-#pragma omp parallel for schedule(dynamic, 64)
-  for (uint32_t i = 0; i < P.n; ++i) {
-    const PairSide pi = side(i);
-    ForceSums sum;
-    for_each_neighbour(g, P.x, P.y, P.z, i, K.support2,
-                       [&](uint32_t j, float dx, float dy, float dz, float r2) {
-                         if (j == i) return;
-                         sum.add(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)));
-                       });
-    finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
+#pragma omp parallel
+  {
+    std::vector<uint32_t>& nbr = w.scratch.neighbours[static_cast<std::size_t>(omp_get_thread_num())];
+    NeighbourQuery query(g, w.grid_scratch, P.x, P.y, P.z, K.support2);
+#pragma omp for schedule(dynamic, 64)
+    for (uint32_t i = 0; i < P.n; ++i) {
+      const uint32_t count = query.gather(i, nbr);
+      const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
+      const PairSide pi = side(i);
+      ForceSums sum;
+      for (uint32_t k = 0; k < count; ++k) {
+        const uint32_t j = nbr[k];
+        if (j == i) continue;
+        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        sum.add(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)));
+      }
+      finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
+    }
   }
 }
 

@@ -85,24 +85,49 @@ void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& s
   scratch.order.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    scratch.keys[i] = morton3(static_cast<uint32_t>(grid.coord(x[i], 0)),
-                              static_cast<uint32_t>(grid.coord(y[i], 1)),
-                              static_cast<uint32_t>(grid.coord(z[i], 2)));
+    scratch.keys[i] = (morton2(static_cast<uint32_t>(grid.coord(y[i], 1)), static_cast<uint32_t>(grid.coord(z[i], 2)))
+                       << 10) |
+                      static_cast<uint32_t>(grid.coord(x[i], 0));
     scratch.order[i] = static_cast<uint32_t>(i);
   }
   radix_sort(scratch.keys, scratch.order, scratch.keys_tmp, scratch.order_tmp);
   particles.permute(scratch.order, scratch.permute);
 
-  // Cell ranges: after the sort each cell's particles are contiguous.
+  // Cell ranges: after the sort each cell's particles are contiguous, and
+  // the first and last particle of each run of equal keys mark its range.
   grid.begin.assign(grid.cell_count(), 0);
   grid.end.assign(grid.cell_count(), 0);
-  for (std::size_t i = 0; i < n;) {
-    const std::size_t cell = grid.linear(grid.coord(x[i], 0), grid.coord(y[i], 1), grid.coord(z[i], 2));
-    std::size_t e = i + 1;
-    while (e < n && scratch.keys[e] == scratch.keys[i]) ++e;
-    grid.begin[cell] = static_cast<uint32_t>(i);
-    grid.end[cell] = static_cast<uint32_t>(e);
-    i = e;
+  const uint32_t* key = scratch.keys.data();
+  auto cell_of = [&grid](uint32_t k) {
+    uint32_t j = 0, kk = 0;
+    morton2_decode(k >> 10, j, kk);
+    return grid.linear(static_cast<int32_t>(k & 1023u), static_cast<int32_t>(j), static_cast<int32_t>(kk));
+  };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == 0 || key[i] != key[i - 1]) grid.begin[cell_of(key[i])] = static_cast<uint32_t>(i);
+    if (i + 1 == n || key[i] != key[i + 1]) grid.end[cell_of(key[i])] = static_cast<uint32_t>(i + 1);
+  }
+  // An empty cell takes the empty range where the next non-empty cell of its
+  // row starts (or where the row ends), so any run of cells in a row is one
+  // range. A non-empty cell always ends past 0.
+  const auto rows = static_cast<int64_t>(grid.dims[1]) * grid.dims[2];
+  const auto d0 = static_cast<std::size_t>(grid.dims[0]);
+#pragma omp parallel for schedule(static)
+  for (int64_t row = 0; row < rows; ++row) {
+    uint32_t* b = grid.begin.data() + static_cast<std::size_t>(row) * d0;
+    uint32_t* e = grid.end.data() + static_cast<std::size_t>(row) * d0;
+    std::size_t last = d0;
+    while (last > 0 && e[last - 1] == 0) --last;
+    if (last == 0) continue;  // an empty row: every range is [0, 0)
+    uint32_t next = e[last - 1];
+    for (std::size_t c = d0; c-- > 0;) {
+      if (e[c] == 0) {
+        b[c] = e[c] = next;
+      } else {
+        next = b[c];
+      }
+    }
   }
 }
 

@@ -1,8 +1,11 @@
 #pragma once
 // A compact uniform grid over the particles' bounding box, with cells at least
 // the kernel support wide, so every neighbour of a particle lies in the 27
-// cells around its own. build_grid() sorts the particles by the Z-order key of
-// their cell; each cell's particles are then one contiguous index range.
+// cells around its own. build_grid() sorts the particles by cell: rows of
+// cells along x in the Z-order of their (y, z), and along each row by x. Each
+// cell's particles are then one contiguous index range, and so are the three
+// cells of a row around a particle: a neighbour query walks 9 contiguous
+// ranges instead of 27.
 
 #include <cmath>
 #include <cstddef>
@@ -19,8 +22,11 @@ struct Grid {
   float cell = 1;            // m, edge length
   double origin[3] = {0, 0, 0};
   int32_t dims[3] = {1, 1, 1};
-  std::vector<uint32_t> begin;  // per cell (x fastest), first particle
-  std::vector<uint32_t> end;    // per cell, one past the last particle
+  // Per cell (x fastest), the particle range [begin, end). An empty cell
+  // holds an empty range at the place its particles would be, so cells a..b
+  // of one row are the single range [begin[a], end[b]).
+  std::vector<uint32_t> begin;
+  std::vector<uint32_t> end;
 
   std::size_t cell_count() const {
     return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
@@ -44,27 +50,45 @@ struct GridScratch {
 // Sorts `particles` by cell and fills `grid`. `min_cell` is the kernel support.
 void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch);
 
+// The particle ranges that can hold neighbours of the point (x, y, z): one
+// per row of the 3 x 3 rows of cells around its cell.
+struct NeighbourSpans {
+  uint32_t begin[9], end[9];
+  int count = 0;
+  uint32_t total = 0;  // particles in all ranges
+};
+
+inline NeighbourSpans neighbour_spans(const Grid& g, float x, float y, float z) {
+  NeighbourSpans s;
+  const int32_t ci = g.coord(x, 0), cj = g.coord(y, 1), ck = g.coord(z, 2);
+  const int32_t i0 = ci > 0 ? ci - 1 : 0, i1 = ci + 1 < g.dims[0] ? ci + 1 : ci;
+  const int32_t j0 = cj > 0 ? cj - 1 : 0, j1 = cj + 1 < g.dims[1] ? cj + 1 : cj;
+  const int32_t k0 = ck > 0 ? ck - 1 : 0, k1 = ck + 1 < g.dims[2] ? ck + 1 : ck;
+  for (int32_t k = k0; k <= k1; ++k) {
+    for (int32_t j = j0; j <= j1; ++j) {
+      const uint32_t b = g.begin[g.linear(i0, j, k)], e = g.end[g.linear(i1, j, k)];
+      if (b == e) continue;
+      s.begin[s.count] = b;
+      s.end[s.count] = e;
+      ++s.count;
+      s.total += e - b;
+    }
+  }
+  return s;
+}
+
 // Calls f(j, dx, dy, dz, r2) for every particle j (i itself included) with
 // r2 = |x_i - x_j|^2 < r2max, in a fixed order that does not depend on threads.
 template <class F>
 inline void for_each_neighbour(const Grid& g, const float* x, const float* y, const float* z,
                                uint32_t i, float r2max, F&& f) {
   const float xi = x[i], yi = y[i], zi = z[i];
-  const int32_t ci = g.coord(xi, 0), cj = g.coord(yi, 1), ck = g.coord(zi, 2);
-  const int32_t i0 = ci > 0 ? ci - 1 : 0, i1 = ci + 1 < g.dims[0] ? ci + 1 : ci;
-  const int32_t j0 = cj > 0 ? cj - 1 : 0, j1 = cj + 1 < g.dims[1] ? cj + 1 : cj;
-  const int32_t k0 = ck > 0 ? ck - 1 : 0, k1 = ck + 1 < g.dims[2] ? ck + 1 : ck;
-  for (int32_t k = k0; k <= k1; ++k) {
-    for (int32_t j = j0; j <= j1; ++j) {
-      for (int32_t c = i0; c <= i1; ++c) {
-        const std::size_t cell = g.linear(c, j, k);
-        const uint32_t b = g.begin[cell], e = g.end[cell];
-        for (uint32_t n = b; n < e; ++n) {
-          const float dx = xi - x[n], dy = yi - y[n], dz = zi - z[n];
-          const float r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 < r2max) f(n, dx, dy, dz, r2);
-        }
-      }
+  const NeighbourSpans s = neighbour_spans(g, xi, yi, zi);
+  for (int r = 0; r < s.count; ++r) {
+    for (uint32_t n = s.begin[r]; n < s.end[r]; ++n) {
+      const float dx = xi - x[n], dy = yi - y[n], dz = zi - z[n];
+      const float r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 < r2max) f(n, dx, dy, dz, r2);
     }
   }
 }

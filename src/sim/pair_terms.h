@@ -32,7 +32,8 @@ struct DensitySums {
   }
 };
 
-// Density, pressure, vorticity and |vorticity| of particle i from its sums. A
+// Density, pressure, vorticity and |vorticity| of particle i from its sums,
+// and the per-particle factors every pair reads (1/rho, p/rho^2). A
 // particle always counts at least itself (in cell_average mode the mean of its
 // own cell can lie beyond the support).
 inline void finish_density(const ParticleView& P, uint32_t i, const DensitySums& sum, float m, const CubicSpline& k,
@@ -40,6 +41,8 @@ inline void finish_density(const ParticleView& P, uint32_t i, const DensitySums&
   const float rho = std::max(sum.rho * m, m * k.w(0.0f));
   P.rho[i] = rho;
   P.p[i] = equation_of_state(rho, sv.rest_density, sv.stiffness, sv.clamp_pressure);
+  P.inv_rho[i] = 1.0f / rho;
+  P.p_rho2[i] = pressure_factor(P.p[i], rho);
   const float s = m / rho;
   P.wx[i] = sum.ox * s; P.wy[i] = sum.oy * s; P.wz[i] = sum.oz * s;
   P.wmag[i] = std::sqrt(P.wx[i] * P.wx[i] + P.wy[i] * P.wy[i] + P.wz[i] * P.wz[i]);

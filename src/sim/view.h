@@ -13,7 +13,7 @@ struct ParticleView {
   float *x, *y, *z, *vx, *vy, *vz, *rho, *p, *T, *age, *lifetime;
   uint8_t* comp;
   uint32_t* id;
-  float *ax, *ay, *az, *dT, *wx, *wy, *wz, *wmag;
+  float *ax, *ay, *az, *dT, *wx, *wy, *wz, *wmag, *inv_rho, *p_rho2;
   uint32_t n;
 
   explicit ParticleView(WorldState& w) {
@@ -29,6 +29,7 @@ struct ParticleView {
     StepScratch& s = w.scratch;
     ax = s.ax.data(); ay = s.ay.data(); az = s.az.data(); dT = s.dtemp.data();
     wx = s.wx.data(); wy = s.wy.data(); wz = s.wz.data(); wmag = s.wmag.data();
+    inv_rho = s.inv_rho.data(); p_rho2 = s.p_rho2.data();
   }
 };
 

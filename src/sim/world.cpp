@@ -89,7 +89,8 @@ std::size_t World::memory_bytes() const {
   add(w.grid_scratch.keys); add(w.grid_scratch.keys_tmp);
   add(w.grid_scratch.order); add(w.grid_scratch.order_tmp); add(w.grid_scratch.permute);
   for (const auto* v : {&w.scratch.ax, &w.scratch.ay, &w.scratch.az, &w.scratch.dtemp, &w.scratch.wx,
-                        &w.scratch.wy, &w.scratch.wz, &w.scratch.wmag}) add(*v);
+                        &w.scratch.wy, &w.scratch.wz, &w.scratch.wmag, &w.scratch.inv_rho, &w.scratch.p_rho2}) add(*v);
+  for (const auto& v : w.scratch.neighbours) add(v);
   add(w.scratch.keep);
   for (const auto* v : {&w.cells.count, &w.cells.x, &w.cells.y, &w.cells.z, &w.cells.vx, &w.cells.vy,
                         &w.cells.vz, &w.cells.temperature, &w.cells.density, &w.cells.pressure,

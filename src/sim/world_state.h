@@ -30,11 +30,14 @@ struct CellAverages {
 struct StepScratch {
   std::vector<float> ax, ay, az, dtemp;      // accelerations, dT/dt
   std::vector<float> wx, wy, wz, wmag;       // vorticity and its magnitude
+  std::vector<float> inv_rho, p_rho2;        // 1/rho and p/rho^2, read by every pair
   std::vector<uint8_t> keep;
-  static constexpr std::size_t bytes_per_particle = 8 * sizeof(float) + sizeof(uint8_t);
-  void resize(std::size_t n) {
-    for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag}) v->resize(n);
+  std::vector<std::vector<uint32_t>> neighbours;  // one query buffer per thread
+  static constexpr std::size_t bytes_per_particle = 10 * sizeof(float) + sizeof(uint8_t);
+  void resize(std::size_t n, int threads) {
+    for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag, &inv_rho, &p_rho2}) v->resize(n);
     keep.resize(n);
+    if (neighbours.size() < static_cast<std::size_t>(threads)) neighbours.resize(static_cast<std::size_t>(threads));
   }
 };
 
