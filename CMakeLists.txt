@@ -21,6 +21,11 @@ option(WISP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 # remainders round alike), but they may differ from a default build's.
 option(WISP_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 
+# Lets the pair loops run as vectors: sqrt without errno (wisp never reads
+# it) and selects that may evaluate both sides (no code relies on floating
+# point traps). Neither reorders arithmetic, so no result changes.
+add_compile_options(-fno-math-errno -fno-trapping-math)
+
 find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)

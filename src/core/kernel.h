@@ -11,6 +11,8 @@
 // The original write-up's (1/(pi h^5)) {3q - 6; -3(2 - q)} is neither this nor
 // W''; it does not integrate to zero.
 
+#include <algorithm>
+
 namespace wisp {
 
 struct CubicSpline {
@@ -21,37 +23,29 @@ struct CubicSpline {
       : h(h_), inv_h(1.0f / h_), sigma(1.0f / (3.14159265358979f * h_ * h_ * h_)),
         support(2.0f * h_), support2(4.0f * h_ * h_) {}
 
+  // Branch-free forms, so that the pair loops run as vectors: with
+  // t = max(2 - q, 0) and a = max(1 - q, 0), W = sigma (t^3/4 - a^3) is the
+  // piecewise polynomial above on both pieces and zero beyond.
   float w(float r) const {
     const float q = r * inv_h;
-    if (q < 1.0f) return sigma * (1.0f - 1.5f * q * q + 0.75f * q * q * q);
-    if (q < 2.0f) {
-      const float t = 2.0f - q;
-      return sigma * 0.25f * t * t * t;
-    }
-    return 0.0f;
+    const float t = std::max(2.0f - q, 0.0f), a = std::max(1.0f - q, 0.0f);
+    return sigma * (0.25f * t * t * t - a * a * a);
   }
 
   float dw_dr(float r) const {
     const float q = r * inv_h;
-    if (q < 1.0f) return sigma * inv_h * (-3.0f * q + 2.25f * q * q);
-    if (q < 2.0f) {
-      const float t = 2.0f - q;
-      return sigma * inv_h * (-0.75f * t * t);
-    }
-    return 0.0f;
+    const float t = std::max(2.0f - q, 0.0f), a = std::max(1.0f - q, 0.0f);
+    return sigma * inv_h * (3.0f * a * a - 0.75f * t * t);
   }
 
-  // (dW/dr) / r, finite at r = 0, so that grad W(d) = d * grad_factor(|d|)
-  // without a division by r in the neighbour loop.
+  // (dW/dr) / r, so that grad W(d) = d * grad_factor(|d|) without a division
+  // by r in the neighbour loop. At r = 0 it is 0, not its limit -3 sigma/h^2:
+  // the gradient there is multiplied by d = 0 anyway, and a particle's own
+  // term in a pair loop then adds exactly nothing.
   float grad_factor(float r) const {
     const float q = r * inv_h;
-    const float s = sigma * inv_h * inv_h;
-    if (q < 1.0f) return s * (-3.0f + 2.25f * q);
-    if (q < 2.0f) {
-      const float t = 2.0f - q;
-      return s * (-0.75f * t * t / q);
-    }
-    return 0.0f;
+    const float t = std::max(2.0f - q, 0.0f), a = std::max(1.0f - q, 0.0f);
+    return sigma * inv_h * inv_h * (3.0f * a * a - 0.75f * t * t) / std::max(q, 1e-12f);
   }
 
   float laplacian(float r) const {

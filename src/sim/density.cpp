@@ -33,15 +33,22 @@ void compute_density(WorldState& w) {
 #pragma omp for schedule(dynamic, 64)
     for (uint32_t i = 0; i < P.n; ++i) {
       const uint32_t count = query.gather(i, nbr);
+      const uint32_t padded = pad_to_lanes(nbr.data(), count, i);
       const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
       const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
-      DensitySums sum;
-      for (uint32_t k = 0; k < count; ++k) {
-        const uint32_t j = nbr[k];
-        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-        const float r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        sum.add(K, 1.0f, r, dx, dy, dz, P.vx[j] - vxi, P.vy[j] - vyi, P.vz[j] - vzi);
+      float rho[kLanes] = {}, ox[kLanes] = {}, oy[kLanes] = {}, oz[kLanes] = {};
+      for (uint32_t b = 0; b < padded; b += kLanes) {
+#pragma omp simd
+        for (uint32_t l = 0; l < kLanes; ++l) {
+          const uint32_t j = nbr[b + l];
+          const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+          const float r = std::sqrt(dx * dx + dy * dy + dz * dz);
+          const float n = b + l < count ? 1.0f : 0.0f;  // padding counts nothing
+          add_density_pair(K, n, r, dx, dy, dz, P.vx[j] - vxi, P.vy[j] - vyi, P.vz[j] - vzi, rho[l], ox[l], oy[l],
+                           oz[l]);
+        }
       }
+      const DensitySums sum{sum_lanes(rho), sum_lanes(ox), sum_lanes(oy), sum_lanes(oz)};
       finish_density(P, i, sum, m, K, sv);
       nsum += count;
       nmax = std::max(nmax, count);

@@ -40,17 +40,24 @@ void pair_forces_exact(WorldState& w) {
     NeighbourQuery query(g, w.grid_scratch, P.x, P.y, P.z, K.support2);
 #pragma omp for schedule(dynamic, 64)
     for (uint32_t i = 0; i < P.n; ++i) {
-      const uint32_t count = query.gather(i, nbr);
+      const uint32_t padded = pad_to_lanes(nbr.data(), query.gather(i, nbr), i);
       const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
       const PairSide pi = side(i);
-      ForceSums sum;
-      for (uint32_t k = 0; k < count; ++k) {
-        const uint32_t j = nbr[k];
-        if (j == i) continue;
-        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-        const float r2 = dx * dx + dy * dy + dz * dz;
-        sum.add(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)));
+      // Particle i itself is in the list (and pads it): its terms are zero.
+      float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {}, dT[kLanes] = {};
+      float ex[kLanes] = {}, ey[kLanes] = {}, ez[kLanes] = {};
+      for (uint32_t b = 0; b < padded; b += kLanes) {
+#pragma omp simd
+        for (uint32_t l = 0; l < kLanes; ++l) {
+          const uint32_t j = nbr[b + l];
+          const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+          const float r2 = dx * dx + dy * dy + dz * dz;
+          add_force_pair(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)), ax[l], ay[l], az[l], dT[l],
+                         ex[l], ey[l], ez[l]);
+        }
       }
+      const ForceSums sum{sum_lanes(ax), sum_lanes(ay), sum_lanes(az), sum_lanes(dT),
+                          sum_lanes(ex), sum_lanes(ey), sum_lanes(ez)};
       finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
     }
   }

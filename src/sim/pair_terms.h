@@ -15,22 +15,48 @@
 
 namespace wisp {
 
-// Density and the vorticity sum of one particle (physics/vorticity.h), in
-// units of the particle mass: finish_density() multiplies by it once.
+// What one neighbour of n particle masses (1 for a particle, the count for a
+// cell) at x_i - x_j = (dx, dy, dz), |x_ij| = r, moving at dv = v_j - v_i,
+// adds to the density sum and the vorticity sum (physics/vorticity.h), in
+// units of the particle mass.
+inline void add_density_pair(const CubicSpline& k, float n, float r, float dx, float dy, float dz, float dvx,
+                             float dvy, float dvz, float& rho, float& ox, float& oy, float& oz) {
+  rho += n * k.w(r);
+  // n (v_j - v_i) x grad W_ij, grad W_ij = (x_i - x_j) * grad_factor
+  const float gf = n * k.grad_factor(r);
+  ox += gf * (dvy * dz - dvz * dy);
+  oy += gf * (dvz * dx - dvx * dz);
+  oz += gf * (dvx * dy - dvy * dx);
+}
+
 struct DensitySums {
   float rho = 0, ox = 0, oy = 0, oz = 0;
 
-  // A neighbour of n particle masses (1 for a particle, the count for a cell)
-  // at x_i - x_j = (dx, dy, dz), |x_ij| = r, moving at dv = v_j - v_i.
   void add(const CubicSpline& k, float n, float r, float dx, float dy, float dz, float dvx, float dvy, float dvz) {
-    rho += n * k.w(r);
-    // n (v_j - v_i) x grad W_ij, grad W_ij = (x_i - x_j) * grad_factor
-    const float gf = n * k.grad_factor(r);
-    ox += gf * (dvy * dz - dvz * dy);
-    oy += gf * (dvz * dx - dvx * dz);
-    oz += gf * (dvx * dy - dvy * dx);
+    add_density_pair(k, n, r, dx, dy, dz, dvx, dvy, dvz, rho, ox, oy, oz);
   }
 };
+
+// Sums over a neighbour list kLanes at a time: lane l takes neighbours l,
+// l + kLanes, ... and the lanes are added in a fixed order at the end. The
+// compiler runs the lanes as vectors of any width, and the rounding depends
+// only on the list, not on the vector width or the thread count. A list is
+// padded to whole lanes with the particle itself, whose terms are zero
+// (density masks it out).
+constexpr uint32_t kLanes = 8;
+
+inline uint32_t pad_to_lanes(uint32_t* list, uint32_t count, uint32_t self) {
+  const uint32_t padded = (count + kLanes - 1) / kLanes * kLanes;
+  for (uint32_t k = count; k < padded; ++k) list[k] = self;
+  return padded;
+}
+
+template <class T>
+inline T sum_lanes(const T (&lane)[kLanes]) {
+  T s = lane[0];
+  for (uint32_t l = 1; l < kLanes; ++l) s += lane[l];
+  return s;
+}
 
 // Density, pressure, vorticity and |vorticity| of particle i from its sums,
 // and the per-particle factors every pair reads (1/rho, p/rho^2). A
@@ -63,25 +89,32 @@ struct PairConstants {
   float eps_h2;  // 0.01 h^2, keeps F_ij finite at r -> 0
 };
 
+// What neighbour j of mass m at x_i - x_j = (dx, dy, dz), |x_ij|^2 = r2, with
+// the kernel's grad_factor gf at that distance, adds to particle i's
+// acceleration a, dT/dt and grad |omega| (e).
+inline void add_force_pair(const PairConstants& c, const PairSide& i, const PairSide& j, float m, float dx, float dy,
+                           float dz, float r2, float gf, float& ax, float& ay, float& az, float& dT, float& ex,
+                           float& ey, float& ez) {
+  // Pressure, symmetric form.
+  const float sp = -m * (i.p_over_rho2 + j.p_over_rho2) * gf;
+  ax += sp * dx; ay += sp * dy; az += sp * dz;
+  // Viscosity and heat conduction.
+  const float F = morris_f(r2, gf, c.eps_h2);
+  const float s_v = viscosity_coefficient(m, c.nu, i.inv_rho, j.inv_rho) * F;
+  ax += s_v * (i.vx - j.vx); ay += s_v * (i.vy - j.vy); az += s_v * (i.vz - j.vz);
+  dT += conduction_coefficient(m, c.alpha, i.inv_rho, j.inv_rho) * F * (i.T - j.T);
+  // grad |omega|, for vorticity confinement.
+  const float se = m * j.inv_rho * (j.omega_mag - i.omega_mag) * gf;
+  ex += se * dx; ey += se * dy; ez += se * dz;
+}
+
 // Accelerations, dT/dt and grad |omega| of one particle.
 struct ForceSums {
   float ax = 0, ay = 0, az = 0, dT = 0, ex = 0, ey = 0, ez = 0;
 
-  // Neighbour j of mass m at x_i - x_j = (dx, dy, dz), |x_ij|^2 = r2, with the
-  // kernel's grad_factor gf at that distance.
   void add(const PairConstants& c, const PairSide& i, const PairSide& j, float m, float dx, float dy, float dz,
            float r2, float gf) {
-    // Pressure, symmetric form.
-    const float sp = -m * (i.p_over_rho2 + j.p_over_rho2) * gf;
-    ax += sp * dx; ay += sp * dy; az += sp * dz;
-    // Viscosity and heat conduction.
-    const float F = morris_f(r2, gf, c.eps_h2);
-    const float s_v = viscosity_coefficient(m, c.nu, i.inv_rho, j.inv_rho) * F;
-    ax += s_v * (i.vx - j.vx); ay += s_v * (i.vy - j.vy); az += s_v * (i.vz - j.vz);
-    dT += conduction_coefficient(m, c.alpha, i.inv_rho, j.inv_rho) * F * (i.T - j.T);
-    // grad |omega|, for vorticity confinement.
-    const float se = m * j.inv_rho * (j.omega_mag - i.omega_mag) * gf;
-    ex += se * dx; ey += se * dy; ez += se * dz;
+    add_force_pair(c, i, j, m, dx, dy, dz, r2, gf, ax, ay, az, dT, ex, ey, ez);
   }
 };
 
