@@ -74,7 +74,7 @@ void cell_average_density(WorldState& w) {
   const float m = w.mass;
   uint64_t nsum = 0;
   uint32_t nmax = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : nsum) reduction(max : nmax)
+#pragma omp parallel for schedule(static) reduction(+ : nsum) reduction(max : nmax)
   for (uint32_t i = 0; i < P.n; ++i) {
     DensitySums sum;
     uint32_t count = 0;
@@ -115,7 +115,7 @@ void cell_average_forces(WorldState& w) {
   const CubicSpline K = w.kernel;
   const float m = w.mass;
   const PairConstants pc{sv.viscosity, sv.thermal_diffusivity, 0.01f * K.h * K.h};
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) {
     const PairSide pi{1.0f / P.rho[i], pressure_factor(P.p[i], P.rho[i]), P.vx[i], P.vy[i], P.vz[i], P.T[i], P.wmag[i]};
     ForceSums sum;

@@ -30,7 +30,7 @@ void compute_density(WorldState& w) {
   {
     std::vector<uint32_t>& nbr = w.scratch.neighbours[static_cast<std::size_t>(omp_get_thread_num())];
     NeighbourQuery query(g, w.grid_scratch, P.x, P.y, P.z, K.support2);
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(static)
     for (uint32_t i = 0; i < P.n; ++i) {
       const uint32_t count = query.gather(i, nbr);
       const uint32_t padded = pad_to_lanes(nbr.data(), count, i);
