@@ -1,5 +1,7 @@
 #include "sim/grid.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,21 +12,49 @@
 namespace wisp {
 namespace {
 
-// Stable LSD radix sort of (key, index) pairs on 30-bit keys, 10 bits a pass:
-// O(n), and its result is the same for any thread count.
+// Stable LSD radix sort of (key, index) pairs on 30-bit keys, 10 bits a
+// pass: O(n). Each thread counts and scatters one contiguous chunk, and the
+// chunks' places in each bucket follow their order, so the result is the
+// serial stable sort's whatever the thread count.
 void radix_sort(std::vector<uint32_t>& keys, std::vector<uint32_t>& order,
                 std::vector<uint32_t>& keys_tmp, std::vector<uint32_t>& order_tmp) {
+  constexpr uint32_t kBuckets = 1024;
   const std::size_t n = keys.size();
   keys_tmp.resize(n);
   order_tmp.resize(n);
+  const int threads = n >= 50000 ? omp_get_max_threads() : 1;
+  std::vector<uint32_t> count(static_cast<std::size_t>(threads) * kBuckets);
   for (uint32_t shift = 0; shift < 30; shift += 10) {
-    uint32_t count[1025] = {};
-    for (std::size_t i = 0; i < n; ++i) ++count[((keys[i] >> shift) & 1023u) + 1];
-    for (int b = 0; b < 1024; ++b) count[b + 1] += count[b];
-    for (std::size_t i = 0; i < n; ++i) {
-      const uint32_t dst = count[(keys[i] >> shift) & 1023u]++;
-      keys_tmp[dst] = keys[i];
-      order_tmp[dst] = order[i];
+    const uint32_t* k_in = keys.data();
+    const uint32_t* o_in = order.data();
+    uint32_t* k_out = keys_tmp.data();
+    uint32_t* o_out = order_tmp.data();
+#pragma omp parallel num_threads(threads)
+    {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+      uint32_t* c = count.data() + t * kBuckets;
+      std::fill(c, c + kBuckets, 0u);
+      for (std::size_t i = lo; i < hi; ++i) ++c[(k_in[i] >> shift) & (kBuckets - 1)];
+#pragma omp barrier
+#pragma omp single
+      {
+        // Exclusive prefix over (bucket, chunk): bucket-major, chunks in order.
+        uint32_t run = 0;
+        for (uint32_t b = 0; b < kBuckets; ++b) {
+          for (std::size_t u = 0; u < nt; ++u) {
+            const uint32_t here = count[u * kBuckets + b];
+            count[u * kBuckets + b] = run;
+            run += here;
+          }
+        }
+      }
+      for (std::size_t i = lo; i < hi; ++i) {
+        const uint32_t dst = c[(k_in[i] >> shift) & (kBuckets - 1)]++;
+        k_out[dst] = k_in[i];
+        o_out[dst] = o_in[i];
+      }
     }
     keys.swap(keys_tmp);
     order.swap(order_tmp);
@@ -80,6 +110,7 @@ void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& s
     grid.cell *= 1.25f;
   }
   for (int a = 0; a < 3; ++a) grid.dims[a] = static_cast<int32_t>(dims[a]);
+  grid.inv_cell = 1.0 / static_cast<double>(grid.cell);
 
   scratch.keys.resize(n);
   scratch.order.resize(n);
@@ -91,7 +122,12 @@ void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& s
     scratch.order[i] = static_cast<uint32_t>(i);
   }
   radix_sort(scratch.keys, scratch.order, scratch.keys_tmp, scratch.order_tmp);
-  particles.permute(scratch.order, scratch.permute);
+  // Particles at rest, or slow against the cell size, are often in order
+  // already: then there is nothing to move.
+  bool sorted = true;
+#pragma omp parallel for schedule(static) reduction(&& : sorted)
+  for (std::size_t i = 0; i < n; ++i) sorted = sorted && scratch.order[i] == i;
+  if (!sorted) particles.permute(scratch.order, scratch.permute);
 
   // Cell ranges: after the sort each cell's particles are contiguous, and
   // the first and last particle of each run of equal keys mark its range.

@@ -20,6 +20,7 @@ class Particles;
 
 struct Grid {
   float cell = 1;            // m, edge length
+  double inv_cell = 1;       // 1 / cell
   double origin[3] = {0, 0, 0};
   int32_t dims[3] = {1, 1, 1};
   // Per cell (x fastest), the particle range [begin, end). An empty cell
@@ -32,7 +33,7 @@ struct Grid {
     return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
   }
   int32_t coord(float p, int axis) const {
-    const auto c = static_cast<int32_t>(std::floor((static_cast<double>(p) - origin[axis]) / cell));
+    const auto c = static_cast<int32_t>(std::floor((static_cast<double>(p) - origin[axis]) * inv_cell));
     return c < 0 ? 0 : (c >= dims[axis] ? dims[axis] - 1 : c);
   }
   std::size_t linear(int32_t i, int32_t j, int32_t k) const {

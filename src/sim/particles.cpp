@@ -60,7 +60,9 @@ void Particles::permute(std::span<const uint32_t> order, std::vector<std::byte>&
           std::byte* tmp = scratch.data();
 #pragma omp parallel for schedule(static)
           for (std::size_t i = 0; i < n; ++i) std::memcpy(tmp + i * sizeof(T), src + order[i], sizeof(T));
-          std::memcpy(v.data(), tmp, n * sizeof(T));
+          T* dst = v.data();
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) std::memcpy(dst + i, tmp + i * sizeof(T), sizeof(T));
         },
         c);
   }
