@@ -37,6 +37,7 @@ target_compile_options(wisp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wno-sign-conversion $<$<BOOL:${WISP_WARNINGS_AS_ERRORS}>:-Werror>)
 if(WISP_NATIVE)
   target_compile_options(wisp_warnings INTERFACE -march=native -ffp-contract=off)
+  target_compile_definitions(wisp_warnings INTERFACE WISP_NATIVE_BUILD=1)
 endif()
 if(WISP_SANITIZE)
   target_compile_options(wisp_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

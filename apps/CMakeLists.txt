@@ -1,5 +1,6 @@
 add_executable(wisp_cli
   wisp/main.cpp
+  wisp/bench_report.cpp
   wisp/cmd_bench.cpp
   wisp/cmd_presets.cpp
   wisp/cmd_run.cpp

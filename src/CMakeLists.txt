@@ -6,6 +6,8 @@ add_library(wisp
   io/stats.cpp
   physics/turbulence.cpp
   run/bench.cpp
+  run/bench_plume.cpp
+  run/bench_search.cpp
   run/estimate.cpp
   run/runner.cpp
   scene/json_reader.cpp

@@ -1,57 +1,160 @@
-// wisp bench [--particles N] [--steps K] [--threads T] [--repeats R]
-// The block benchmark at smoothing ratios 1.5 and 1.0, in both neighbour
-// modes, with 1 and T threads.
+// wisp bench [--suite block|scaling|search|plume|all] [--particles N] [--steps K]
+//            [--threads T] [--repeats R] [--csv FILE] [--markdown FILE]
+//            [--plume-scene FILE]... [--steady-scene FILE]...
+// The benchmark suite (wisp/bench.h), each case with 1 and T threads.
+#include <fmt/format.h>
 #include <omp.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <vector>
 
+#include "bench_report.h"
 #include "commands.h"
 #include "wisp/bench.h"
+#include "wisp/io.h"
+#include "wisp/scene_load.h"
 
 namespace wisp::cli {
 namespace {
 
 struct BenchArgs {
+  std::string suite = "block";
   std::size_t particles = 100000;
   int steps = 10;
   int threads = 0;
   int repeats = 5;
+  std::string csv_path, markdown_path;
+  std::vector<std::string> plume_scenes{"scenes/default.json"};
+  std::vector<std::string> steady_scenes{"scenes/plume_100k.json"};
+  std::string command;
 };
 
-int bench(const BenchArgs& a) {
-  const int most = a.threads > 0 ? a.threads : omp_get_num_procs();
-  std::vector<int> threads{1};
-  if (most > 1) threads.push_back(most);
-  std::printf("block benchmark: ~%zu particles, %d steps x %d repeats (medians), Release build\n", a.particles,
-              a.steps, a.repeats);
-  std::printf("%-12s %5s %3s %9s %8s %9s %8s %8s %8s %8s %8s %10s %8s %8s\n", "mode", "ratio", "thr", "particles",
-              "nbrs", "nbrs max", "step ms", "grid", "density", "forces", "int+col", "Mpart-st/s", "B/part", "RSS B/p");
-  for (const float ratio : {1.5f, 1.0f}) {
-    for (const NeighbourMode mode : {NeighbourMode::exact, NeighbourMode::cell_average}) {
-      for (const int t : threads) {
-        BenchConfig cfg;
-        cfg.particles = a.particles;
-        cfg.steps = a.steps;
-        cfg.repeats = a.repeats;
-        cfg.threads = t;
-        cfg.smoothing_ratio = ratio;
-        cfg.mode = mode;
-        const BenchResult r = run_block_bench(cfg);
-        auto ms = [&](Stage s) { return r.stage_ms[static_cast<int>(s)]; };
-        std::printf("%-12s %5.2f %3d %9zu %8.1f %9u %8.2f %8.2f %8.2f %8.2f %8.2f %10.2f %8.0f %8.0f\n",
-                    mode == NeighbourMode::exact ? "exact" : "cell_average", ratio, t, r.particles,
-                    r.mean_neighbours, r.max_neighbours, r.step_ms, ms(Stage::grid) + ms(Stage::emit),
-                    ms(Stage::density), ms(Stage::forces),
-                    ms(Stage::integrate) + ms(Stage::collide) + ms(Stage::retire),
-                    r.particle_steps_per_second / 1e6, r.world_bytes_per_particle, r.rss_bytes_per_particle);
-        std::fflush(stdout);
+class Suite {
+ public:
+  explicit Suite(const BenchArgs& a) : a_(a) {
+    const int most = a.threads > 0 ? a.threads : omp_get_num_procs();
+    threads_.push_back(1);
+    if (most > 1) threads_.push_back(most);
+  }
+
+  void add(BenchResult r) {
+    std::fputs(terminal_row(r).c_str(), stdout);
+    std::fflush(stdout);
+    rows_.push_back(std::move(r));
+  }
+
+  void block() {
+    for (const float ratio : {1.0f, 1.5f}) {
+      for (const NeighbourMode mode : {NeighbourMode::exact, NeighbourMode::cell_average}) {
+        for (const int t : threads_) add(run_block_bench(config(a_.particles, a_.steps, ratio, mode, t)));
       }
     }
   }
-  std::printf("grid = grid build and sort; int+col = integration, collisions and retirement; nbrs include the\n"
-              "particle itself; B/part = arrays held by the world; RSS B/p = process peak memory / particles\n");
+
+  void scaling() {
+    for (const std::size_t n : {10000u, 50000u, 100000u, 200000u, 1000000u, 2000000u}) {
+      // Fewer steps for big blocks, so each size takes about as long.
+      const int steps = std::max(2, static_cast<int>(a_.steps * 100000.0 / static_cast<double>(n)));
+      for (const int t : threads_) {
+        BenchResult r = run_block_bench(config(n, std::min(steps, 50), 1.0f, NeighbourMode::exact, t));
+        r.suite = "scaling";
+        r.name = fmt::format("block {}k", n / 1000);
+        add(std::move(r));
+      }
+    }
+  }
+
+  void search() {
+    for (const std::size_t n : {100000u, 1000000u}) {
+      for (const bool clustered : {false, true}) {
+        for (const int t : threads_) {
+          BenchResult r = run_search_bench(n, clustered, t, a_.repeats);
+          r.name = fmt::format("{} {}k", r.name, n / 1000);
+          add(std::move(r));
+        }
+      }
+    }
+  }
+
+  // Whole runs of the plume scenes; the steady scenes from the time their
+  // emission and retirement balance (the longest emitter lifetime).
+  Status plume() {
+    for (const std::string& path : a_.plume_scenes) {
+      Expected<SceneDef> scene = load_scene_file(path);
+      if (!scene) return scene.error();
+      for (const int t : threads_) add(run_plume_bench(*scene, t, a_.repeats));
+    }
+    for (const std::string& path : a_.steady_scenes) {
+      Expected<SceneDef> scene = load_scene_file(path);
+      if (!scene) return scene.error();
+      double steady = 0;
+      for (const EmitterDef& e : scene->emitters) steady = std::max<double>(steady, e.lifetime);
+      for (BenchResult& r : run_steady_plume_bench(*scene, threads_, a_.repeats, steady, std::max(10, a_.steps * 3))) {
+        r.name += " (steady)";
+        add(std::move(r));
+      }
+    }
+    return std::nullopt;
+  }
+
+  const std::vector<BenchResult>& rows() const { return rows_; }
+
+ private:
+  BenchConfig config(std::size_t n, int steps, float ratio, NeighbourMode mode, int threads) const {
+    BenchConfig c;
+    c.particles = n;
+    c.steps = steps;
+    c.smoothing_ratio = ratio;
+    c.mode = mode;
+    c.threads = threads;
+    c.repeats = a_.repeats;
+    return c;
+  }
+
+  const BenchArgs& a_;
+  std::vector<int> threads_;
+  std::vector<BenchResult> rows_;
+};
+
+int bench(const BenchArgs& a) {
+  // Check the outputs' folders and the scenes first, not after minutes of timing.
+  for (const std::string& p : {a.csv_path, a.markdown_path}) {
+    if (p.empty()) continue;
+    const auto dir = std::filesystem::path(p).parent_path();
+    if (!dir.empty() && !std::filesystem::is_directory(dir)) {
+      return report(Error{Error::Kind::io, p, "its folder does not exist"});
+    }
+  }
+  const bool all = a.suite == "all";
+  if (all || a.suite == "plume") {
+    for (const auto* list : {&a.plume_scenes, &a.steady_scenes}) {
+      for (const std::string& path : *list) {
+        if (Expected<SceneDef> s = load_scene_file(path); !s) return report(s.error());
+      }
+    }
+  }
+  const BenchMeta meta = bench_meta(a.command);
+  std::printf("wisp benchmark: %s\n%s; %s; medians of %d repeats\n", a.suite.c_str(), meta.machine.c_str(),
+              meta.build.c_str(), a.repeats);
+  std::fputs(terminal_header().c_str(), stdout);
+  Suite suite(a);
+  if (all || a.suite == "block") suite.block();
+  if (all || a.suite == "scaling") suite.scaling();
+  if (all || a.suite == "search") suite.search();
+  if (all || a.suite == "plume") {
+    if (Status e = suite.plume()) return report(*e);
+  }
+  std::printf("other = emit + integrate + collide + retire; nbrs include the particle itself; B/p = arrays the\n"
+              "world holds per particle; RSS/p = process peak memory per particle; search: grid = grid build and\n"
+              "sort, density column = the queries\n");
+  if (!a.csv_path.empty()) {
+    if (Status e = write_file_atomic(a.csv_path, csv(suite.rows(), meta))) return report(*e);
+  }
+  if (!a.markdown_path.empty()) {
+    if (Status e = write_file_atomic(a.markdown_path, markdown(suite.rows(), meta))) return report(*e);
+  }
   return exit_ok;
 }
 
@@ -59,14 +162,28 @@ int bench(const BenchArgs& a) {
 
 void add_bench(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "Time the solver on a block of particles at rest");
-  cmd->add_option("--particles", args->particles, "Particles in the block (default 100000)")
+  CLI::App* cmd = app.add_subcommand("bench", "Time the solver: block, scaling, search and plume benchmarks");
+  cmd->add_option("--suite", args->suite, "block (default), scaling, search, plume or all")
+      ->check(CLI::IsMember({"block", "scaling", "search", "plume", "all"}));
+  cmd->add_option("--particles", args->particles, "Particles in the block suite's block (default 100000)")
       ->check(CLI::Range(std::size_t{8}, std::size_t{50000000}));
-  cmd->add_option("--steps", args->steps, "Timed steps per repeat (default 10)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--steps", args->steps, "Timed steps per repeat at 100 000 particles (default 10)")
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--threads", args->threads, "Most threads to time (default: every core); 1 is always timed")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--repeats", args->repeats, "Repeats; figures are medians (default 5)")->check(CLI::Range(1, 1000));
-  cmd->callback([args, &exit_code] { exit_code = bench(*args); });
+  cmd->add_option("--csv", args->csv_path, "Write the results as CSV to FILE");
+  cmd->add_option("--markdown", args->markdown_path, "Write the results as Markdown tables to FILE");
+  cmd->add_option("--plume-scene", args->plume_scenes, "Scene the plume suite runs whole (default scenes/default.json)");
+  cmd->add_option("--steady-scene", args->steady_scenes,
+                  "Scene the plume suite times once emission and retirement balance (default scenes/plume_100k.json)");
+  cmd->callback([args, &exit_code] {
+    const BenchArgs& a = *args;
+    args->command = fmt::format("wisp bench --suite {} --particles {} --steps {} --repeats {}", a.suite, a.particles,
+                                a.steps, a.repeats);
+    if (a.threads > 0) args->command += fmt::format(" --threads {}", a.threads);
+    exit_code = bench(*args);
+  });
 }
 
 }  // namespace wisp::cli

@@ -1,11 +1,18 @@
 #pragma once
-// The block benchmark: a closed box filled with a lattice at rest, no gravity,
-// the full pair-force set on (pressure, viscosity, heat, vorticity and its
-// confinement). Shared by `wisp bench` and bench/.
+// The benchmark suite behind `wisp bench` and bench/:
+//   block    a closed box filled with a lattice at rest, no gravity, every pair
+//            term on (pressure, viscosity, heat, vorticity and confinement);
+//   scaling  the block from 10 000 to 2 000 000 particles;
+//   plume    a scene run as a user runs it, with its adaptive time step;
+//   search   the neighbour search alone (grid build, sort, and one query per
+//            particle), on uniform and clustered particles.
+// Every figure is a median over repeats.
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "wisp/profile.h"
 #include "wisp/scene.h"
@@ -24,20 +31,52 @@ struct BenchConfig {
   NeighbourMode mode = NeighbourMode::exact;
 };
 
+// One line of results. Fields a benchmark does not measure stay 0.
 struct BenchResult {
-  std::size_t particles = 0;
+  std::string suite, name;      // e.g. "scaling", "block 1000k"
+  std::string mode = "exact";   // neighbour mode
+  float smoothing_ratio = 0;
+  int threads = 1;
+  int repeats = 0;
+  std::size_t particles = 0;    // mean over the timed steps for a plume
   double mean_neighbours = 0;   // i included
   uint32_t max_neighbours = 0;
   double step_ms = 0;           // median over repeats of the mean step time
   std::array<double, static_cast<int>(Stage::count)> stage_ms{};  // per step, from the median repeat
   double particle_steps_per_second = 0;
+  double steps_per_second = 0;
+  double wall_per_sim_second = 0;   // plume: wall seconds per simulated second
+  double search_ms = 0, search_grid_ms = 0, search_query_ms = 0;  // search suite
   double world_bytes_per_particle = 0;  // arrays the world holds
   double rss_bytes_per_particle = 0;    // process peak resident memory / particles
 };
 
 BenchResult run_block_bench(const BenchConfig& config);
 
-// Peak resident memory of this process so far (bytes), from /proc.
+// `repeats` whole runs of a scene (to its last frame) at `threads`: what a
+// user waits for.
+BenchResult run_plume_bench(const SceneDef& scene, int threads, int repeats);
+
+// A scene run untimed to warmup_seconds, then, for each thread count,
+// `repeats` runs of `steps` steps going on from there: the figures of a
+// plume at the size it has then.
+std::vector<BenchResult> run_steady_plume_bench(const SceneDef& scene, const std::vector<int>& threads, int repeats,
+                                                double warmup_seconds, int steps);
+
+// Grid build and sort plus one neighbour query per particle, with the
+// support of the block at ratio 1.0 (2 x spacing). Before each repeat the
+// particles are moved by up to a quarter of their spacing, so the sort has
+// work to do. Clustered: half the particles in four dense blobs.
+BenchResult run_search_bench(std::size_t particles, bool clustered, int threads, int repeats);
+
+// What the figures were measured with: "native" (-march=native) or
+// "x86-64", and the neighbour query's vector path ("avx512", "avx2", "scalar").
+std::string build_kind();
+std::string query_path();
+
+// Peak resident memory of this process so far (bytes), from /proc, and a
+// reset of that peak so the next benchmark measures its own.
 std::size_t peak_rss_bytes();
+void reset_peak_rss();
 
 }  // namespace wisp

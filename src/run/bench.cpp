@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "run/bench_support.h"
+#include "sim/neighbour_gather.h"
 #include "wisp/run.h"
 #include "wisp/world.h"
 
@@ -38,6 +40,16 @@ SceneDef block_scene(std::size_t particles, float smoothing_ratio, NeighbourMode
   return scene;
 }
 
+std::string build_kind() {
+#ifdef WISP_NATIVE_BUILD
+  return "native";
+#else
+  return "x86-64";
+#endif
+}
+
+std::string query_path() { return gather_path_name(gather_path()); }
+
 std::size_t peak_rss_bytes() {
   std::ifstream in("/proc/self/status");
   std::string line;
@@ -47,32 +59,38 @@ std::size_t peak_rss_bytes() {
   return 0;
 }
 
+void reset_peak_rss() {
+  // "5" resets the peak resident set size the kernel reports (Linux 4.0 on).
+  std::ofstream("/proc/self/clear_refs") << "5";
+}
+
 BenchResult run_block_bench(const BenchConfig& cfg) {
   set_threads(cfg.threads);
+  reset_peak_rss();
   World world(block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode));
   const double dt = 1e-4;
   if (world.step(dt)) return {};  // warm-up: first-touch allocation of all scratch
 
   BenchResult r;
+  r.suite = "block";
+  r.name = "block";
+  r.mode = cfg.mode == NeighbourMode::exact ? "exact" : "cell_average";
+  r.smoothing_ratio = cfg.smoothing_ratio;
+  r.threads = cfg.threads;
+  r.repeats = std::max(1, cfg.repeats);
   r.particles = world.particles().size();
-  std::vector<std::pair<double, Profile>> runs;
-  for (int k = 0; k < std::max(1, cfg.repeats); ++k) {
+  std::vector<Profile> runs;
+  for (int k = 0; k < r.repeats; ++k) {
     world.reset_profile();
     for (int s = 0; s < cfg.steps; ++s) {
       if (world.step(dt)) break;
     }
-    const Profile& p = world.profile();
-    runs.emplace_back(p.total() / static_cast<double>(std::max<uint64_t>(1, p.steps)), p);
+    runs.push_back(world.profile());
   }
-  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  const auto& [median, prof] = runs[runs.size() / 2];
-  r.step_ms = median * 1e3;
-  for (int s = 0; s < static_cast<int>(Stage::count); ++s) {
-    r.stage_ms[s] = prof.seconds[s] / static_cast<double>(std::max<uint64_t>(1, prof.steps)) * 1e3;
-  }
+  const Profile& median = bench::median_profile(runs);
+  bench::fill_step_figures(r, median);
   r.mean_neighbours = world.mean_neighbours();
   r.max_neighbours = world.max_neighbours();
-  r.particle_steps_per_second = median > 0 ? static_cast<double>(r.particles) / median : 0;
   r.world_bytes_per_particle = static_cast<double>(world.memory_bytes()) / static_cast<double>(r.particles);
   r.rss_bytes_per_particle = static_cast<double>(peak_rss_bytes()) / static_cast<double>(r.particles);
   return r;
