@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages that wisp's build, tests and benchmarks need,
 # and only those that are missing. Quiet when everything is already there.
+# With --bench, also what scripts/bench.sh needs to draw its plots.
 set -euo pipefail
 
 packages=(
@@ -13,6 +14,9 @@ packages=(
   libbenchmark-dev               # benchmarks
   bsdutils                       # script(1): the progress-bar test runs wisp on a terminal
 )
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(gnuplot-nox)        # the benchmark plots in docs/images/
+fi
 
 missing=()
 for p in "${packages[@]}"; do
