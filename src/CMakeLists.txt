@@ -22,6 +22,7 @@ add_library(wisp
   sim/forces.cpp
   sim/grid.cpp
   sim/neighbour_gather.cpp
+  sim/pressure_solve.cpp
   sim/grid_stage.cpp
   sim/integrate.cpp
   sim/particles.cpp

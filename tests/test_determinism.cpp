@@ -11,10 +11,11 @@ namespace wisp {
 namespace {
 
 void expect_identical_runs(const std::string& scene_path, int frames, const std::string& tag,
-                           NeighbourMode mode) {
+                           NeighbourMode mode, PressureSolver solver = PressureSolver::wcsph) {
   auto scene = load_scene_file(test::source_path(scene_path));
   ASSERT_TRUE(scene) << scene.error().text();
   scene->solver.neighbours = mode;
+  scene->solver.pressure_solver = solver;
   std::vector<std::filesystem::path> dirs;
   for (int threads : {1, 2, 3}) {
     const auto dir = test::temp_dir(tag + "-t" + std::to_string(threads));
@@ -48,6 +49,13 @@ TEST(Determinism, DefaultSceneExactModeIsByteIdenticalAcrossThreads) {
 
 TEST(Determinism, DefaultSceneCellAverageModeIsByteIdenticalAcrossThreads) {
   expect_identical_runs("scenes/default.json", 20, "det-cell", NeighbourMode::cell_average);
+}
+
+TEST(Determinism, DefaultSceneDfsphIsByteIdenticalAcrossThreads) {
+  // The solves stop on a mean error: it is summed in a fixed order, so the
+  // iteration counts, and the frames, agree too.
+  expect_identical_runs("scenes/default.json", 20, "det-dfsph", NeighbourMode::exact, PressureSolver::dfsph);
+  expect_identical_runs("scenes/default.json", 10, "det-dfsph-cell", NeighbourMode::cell_average, PressureSolver::dfsph);
 }
 
 TEST(Determinism, ClosedBoxWithCollisionsIsByteIdenticalAcrossThreads) {

@@ -149,6 +149,13 @@ const BadValue kBadValues[] = {
      R"(unknown key "frequncy" (did you mean "frequency"?))"},
 
     // solver.time_step
+    {"PressureSolverMisspelt", "/solver/pressure_solver", R"("dfsp")", "/solver/pressure_solver",
+     R"(expected one of "wcsph", "dfsph", got "dfsp" (did you mean "dfsph"?))"},
+    {"DfsphDensityErrorTooLarge", "/solver/dfsph/max_density_error", "0.6", "/solver/dfsph/max_density_error",
+     "got 0.6"},
+    {"DfsphIterationsZero", "/solver/dfsph/max_iterations", "0", "/solver/dfsph/max_iterations", "got 0"},
+    {"DfsphUnknownKey", "/solver/dfsph/max_iters", "5", "/solver/dfsph/max_iters",
+     R"(unknown key "max_iters"; known keys here: max_density_error, max_divergence_error, max_iterations)"},
     {"TimeStepWrongType", "/solver/time_step", R"("adaptive")", "/solver/time_step",
      R"(expected an object, got the string "adaptive")"},
     {"TimeStepFixedAndMax", "/solver/time_step", R"({"fixed": 0.001, "max": 0.002})", "/solver/time_step/max",

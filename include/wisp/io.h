@@ -48,6 +48,7 @@ struct FrameStats {
   double t_min = 0, t_mean = 0, t_max = 0;  // K
   std::vector<std::pair<std::string, std::size_t>> by_composition;
   double wall_seconds = 0;
+  double dfsph_iterations = -1;     // mean corrections per step so far; < 0: not a dfsph scene (omitted)
 };
 FrameStats measure(const Particles& particles, const SceneDef& scene);
 std::string stats_json_line(const FrameStats& s);

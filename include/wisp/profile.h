@@ -9,10 +9,11 @@
 
 namespace wisp {
 
-enum class Stage : uint8_t { emit, grid, density, forces, integrate, collide, retire, count };
+// pressure: the dfsph solves (zero with wcsph, whose pressure is a force).
+enum class Stage : uint8_t { emit, grid, density, pressure, forces, integrate, collide, retire, count };
 
 constexpr std::array<std::string_view, static_cast<int>(Stage::count)> stage_names = {
-    "emit", "grid", "density", "forces", "integrate", "collide", "retire"};
+    "emit", "grid", "density", "pressure", "forces", "integrate", "collide", "retire"};
 
 struct Profile {
   std::array<double, static_cast<int>(Stage::count)> seconds{};  // per stage

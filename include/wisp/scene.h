@@ -15,6 +15,7 @@ namespace wisp {
 
 enum class Boundary { open, closed };
 enum class NeighbourMode { exact, cell_average };
+enum class PressureSolver { wcsph, dfsph };
 enum class EmitMode { continuous, burst };
 enum class ShapeType { point, sphere, disc, box, plane };
 
@@ -43,6 +44,15 @@ struct TurbulenceDef {
   uint32_t seed = 1;
 };
 
+// The divergence-free solver (Bender & Koschier 2015): pressure from two
+// iterative solves per step instead of an equation of state, so the time
+// step follows the flow speed, not a sound speed.
+struct DfsphDef {
+  float max_density_error = 0.001f;     // mean compression the density solve leaves, fraction of rest density
+  float max_divergence_error = 0.001f;  // mean compression rate the divergence solve leaves, fraction per step
+  int max_iterations = 100;             // per solve
+};
+
 struct TimeStepDef {
   bool adaptive = true;
   float fixed = 0.002f;         // s, when !adaptive; a scene that asks for a fixed step gives it
@@ -67,6 +77,8 @@ struct SolverDef {
   float max_speed = 100.0f;     // m/s, a particle faster than this means the run diverged
   TurbulenceDef turbulence;
   NeighbourMode neighbours = NeighbourMode::exact;
+  PressureSolver pressure_solver = PressureSolver::wcsph;  // wcsph: p from stiffness; dfsph: iterative
+  DfsphDef dfsph;
   TimeStepDef time_step;
 
   float h() const { return smoothing_ratio * particle_spacing; }

@@ -45,6 +45,8 @@ class World {
   // (in cell_average mode, the cell means within the support).
   double mean_neighbours() const;
   uint32_t max_neighbours() const;
+  // Corrections the dfsph solves made, both solves, over all steps so far.
+  uint64_t pressure_iterations() const;
   // Bytes held by the world: particle attributes, grid and step scratch.
   std::size_t memory_bytes() const;
 

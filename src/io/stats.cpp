@@ -56,6 +56,7 @@ std::string stats_json_line(const FrameStats& s) {
   for (const auto& [name, count] : s.by_composition) by[name] = count;
   j["by_composition"] = by;
   j["wall_seconds"] = s.wall_seconds;
+  if (s.dfsph_iterations >= 0) j["dfsph_iterations"] = s.dfsph_iterations;
   return j.dump();
 }
 

@@ -81,6 +81,10 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     st.steps = world.step_count();
     st.dt = world.last_dt();
     st.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    if (scene.solver.pressure_solver == PressureSolver::dfsph && world.step_count() > 0) {
+      st.dfsph_iterations =
+          static_cast<double>(world.pressure_iterations()) / static_cast<double>(world.step_count());
+    }
     if (Status e = append_line(stats_path, stats_json_line(st))) return e;
     ++summary.frames_written;
     if (opt.on_frame) {

@@ -157,6 +157,16 @@ SolverDef read_solver(ObjectReader& root) {
   s.neighbours = r.string("neighbours", "exact", {"exact", "cell_average"}) == "cell_average"
                      ? NeighbourMode::cell_average
                      : NeighbourMode::exact;
+  s.pressure_solver = r.string("pressure_solver", "wcsph", {"wcsph", "dfsph"}) == "dfsph" ? PressureSolver::dfsph
+                                                                                         : PressureSolver::wcsph;
+  if (const Json* d = r.child("dfsph")) {
+    ObjectReader dr(*d, r.child_pointer("dfsph"));
+    s.dfsph.max_density_error = dr.real("max_density_error", s.dfsph.max_density_error, Range::between(1e-6, 0.5));
+    s.dfsph.max_divergence_error =
+        dr.real("max_divergence_error", s.dfsph.max_divergence_error, Range::between(1e-6, 0.5));
+    s.dfsph.max_iterations = static_cast<int>(dr.integer("max_iterations", s.dfsph.max_iterations, Range::between(1, 10000)));
+    dr.finish();
+  }
   if (const Json* t = r.child("time_step")) s.time_step = read_time_step(*t, r.child_pointer("time_step"));
   r.finish();
   return s;

@@ -66,6 +66,10 @@ std::string scene_to_json(const SceneDef& s) {
                                  {"frequency", num(v.turbulence.frequency)},
                                  {"seed", v.turbulence.seed}}},
                  {"neighbours", v.neighbours == NeighbourMode::cell_average ? "cell_average" : "exact"},
+                 {"pressure_solver", v.pressure_solver == PressureSolver::dfsph ? "dfsph" : "wcsph"},
+                 {"dfsph", {{"max_density_error", num(v.dfsph.max_density_error)},
+                            {"max_divergence_error", num(v.dfsph.max_divergence_error)},
+                            {"max_iterations", v.dfsph.max_iterations}}},
                  {"time_step", ts}};
   Json comps = Json::object();
   for (const auto& c : s.compositions) comps[c.name] = {{"color", vec(c.color)}};

@@ -115,13 +115,16 @@ void cell_average_forces(WorldState& w) {
   const CubicSpline K = w.kernel;
   const float m = w.mass;
   const PairConstants pc{sv.viscosity, sv.thermal_diffusivity, 0.01f * K.h * K.h};
+  const bool eos = sv.pressure_solver == PressureSolver::wcsph;
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) {
-    const PairSide pi{1.0f / P.rho[i], pressure_factor(P.p[i], P.rho[i]), P.vx[i], P.vy[i], P.vz[i], P.T[i], P.wmag[i]};
+    const PairSide pi{P.inv_rho[i], P.p_rho2[i], P.vx[i], P.vy[i], P.vz[i], P.T[i], P.wmag[i]};
     ForceSums sum;
     for_each_cell_mean(g, c, P.x[i], P.y[i], P.z[i], K.support2,
                        [&](std::size_t cell, float dx, float dy, float dz, float r2) {
-                         const PairSide pj{1.0f / c.density[cell], pressure_factor(c.pressure[cell], c.density[cell]),
+                         // With dfsph the pressure is the solves', not a force term.
+                         const float pr2 = eos ? pressure_factor(c.pressure[cell], c.density[cell]) : 0.0f;
+                         const PairSide pj{1.0f / c.density[cell], pr2,
                                            c.vx[cell], c.vy[cell], c.vz[cell], c.temperature[cell], c.omega_mag[cell]};
                          sum.add(pc, pi, pj, m * c.count[cell], dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)));
                        });

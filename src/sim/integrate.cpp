@@ -1,6 +1,7 @@
 // Stage: symplectic (semi-implicit) Euler, v += a dt then x += v dt, and the
 // divergence check: a non-finite value or a speed beyond solver.max_speed
-// stops the run within the step it happens.
+// stops the run within the step it happens. The halves are apart so that the
+// dfsph density solve can correct the velocities between them.
 #include <cmath>
 #include <limits>
 
@@ -11,16 +12,24 @@
 
 namespace wisp {
 
-Status integrate(WorldState& w, double dt_d) {
+void integrate_velocity(WorldState& w, double dt_d) {
+  ParticleView P(w);
+  const auto dt = static_cast<float>(dt_d);
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    P.vx[i] += P.ax[i] * dt;
+    P.vy[i] += P.ay[i] * dt;
+    P.vz[i] += P.az[i] * dt;
+  }
+}
+
+Status integrate_position(WorldState& w, double dt_d) {
   ParticleView P(w);
   const auto dt = static_cast<float>(dt_d);
   const float vmax2 = w.scene.solver.max_speed * w.scene.solver.max_speed;
   uint32_t bad = std::numeric_limits<uint32_t>::max();
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (uint32_t i = 0; i < P.n; ++i) {
-    P.vx[i] += P.ax[i] * dt;
-    P.vy[i] += P.ay[i] * dt;
-    P.vz[i] += P.az[i] * dt;
     P.x[i] += P.vx[i] * dt;
     P.y[i] += P.vy[i] * dt;
     P.z[i] += P.vz[i] * dt;

@@ -68,7 +68,8 @@ inline void finish_density(const ParticleView& P, uint32_t i, const DensitySums&
   P.rho[i] = rho;
   P.p[i] = equation_of_state(rho, sv.rest_density, sv.stiffness, sv.clamp_pressure);
   P.inv_rho[i] = 1.0f / rho;
-  P.p_rho2[i] = pressure_factor(P.p[i], rho);
+  // With dfsph the pressure is not a force term: its solves move the velocities.
+  P.p_rho2[i] = sv.pressure_solver == PressureSolver::dfsph ? 0.0f : pressure_factor(P.p[i], rho);
   const float s = m / rho;
   P.wx[i] = sum.ox * s; P.wy[i] = sum.oy * s; P.wz[i] = sum.oz * s;
   P.wmag[i] = std::sqrt(P.wx[i] * P.wx[i] + P.wy[i] * P.wy[i] + P.wz[i] * P.wz[i]);

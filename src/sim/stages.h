@@ -21,8 +21,15 @@ void compute_density(WorldState& w);
 void record_neighbours(WorldState& w, uint64_t sum, uint32_t max);
 // Accelerations and dT/dt: pair terms from the neighbours, then body forces.
 void compute_forces(WorldState& w);
-// Symplectic Euler. Fails when a value is non-finite or a speed runs away.
-Status integrate(WorldState& w, double dt);
+// Symplectic Euler in two halves: v += a dt, then x += v dt (and T, age).
+// The second fails when a value is non-finite or a speed runs away.
+void integrate_velocity(WorldState& w, double dt);
+Status integrate_position(WorldState& w, double dt);
+// pressure_solver "dfsph": removes the velocity field's compression rate
+// (after the density pass), and the compression the step would make (after
+// integrate_velocity). Both change velocities only.
+void solve_divergence(WorldState& w, double dt);
+void solve_density(WorldState& w, double dt);
 // Pushes particles out of colliders and closed domain walls.
 void collide(WorldState& w);
 // Removes particles past their lifetime or outside an open domain.

@@ -14,7 +14,9 @@ double stable_dt_bound(const SolverDef& sv, double vmax, double amax) {
   if (!sv.time_step.adaptive) return sv.time_step.fixed;
   const double h = sv.h();
   double dt = sv.time_step.max;
-  dt = std::min(dt, sv.time_step.cfl * h / (std::sqrt(static_cast<double>(sv.stiffness)) + vmax));
+  // WCSPH must resolve its sound speed sqrt(stiffness); dfsph only the flow.
+  const double sound = sv.pressure_solver == PressureSolver::dfsph ? 0.0 : std::sqrt(static_cast<double>(sv.stiffness));
+  if (sound + vmax > 0) dt = std::min(dt, sv.time_step.cfl * h / (sound + vmax));
   if (amax > 0) dt = std::min(dt, 0.25 * std::sqrt(h / amax));
   if (sv.viscosity > 0) dt = std::min(dt, 0.125 * h * h / sv.viscosity);
   if (sv.thermal_diffusivity > 0) dt = std::min(dt, 0.125 * h * h / sv.thermal_diffusivity);

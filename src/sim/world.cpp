@@ -37,9 +37,13 @@ Status World::step(double dt) {
   { StageTimer t(prof, Stage::emit); emit(w, dt); }
   { StageTimer t(prof, Stage::grid); build_grid(w); }
   { StageTimer t(prof, Stage::density); compute_density(w); }
+  const bool dfsph = w.scene.solver.pressure_solver == PressureSolver::dfsph;
+  if (dfsph) { StageTimer t(prof, Stage::pressure); solve_divergence(w, dt); }
   { StageTimer t(prof, Stage::forces); compute_forces(w); }
+  { StageTimer t(prof, Stage::integrate); integrate_velocity(w, dt); }
+  if (dfsph) { StageTimer t(prof, Stage::pressure); solve_density(w, dt); }
   Status diverged;
-  { StageTimer t(prof, Stage::integrate); diverged = integrate(w, dt); }
+  { StageTimer t(prof, Stage::integrate); diverged = integrate_position(w, dt); }
   if (diverged) return diverged;
   { StageTimer t(prof, Stage::collide); collide(w); }
   { StageTimer t(prof, Stage::retire); retire(w); }
@@ -81,6 +85,10 @@ double World::mean_neighbours() const {
 
 uint32_t World::max_neighbours() const { return s_->neighbour_max; }
 
+uint64_t World::pressure_iterations() const {
+  return s_->dfsph_divergence_iterations + s_->dfsph_density_iterations;
+}
+
 std::size_t World::memory_bytes() const {
   const WorldState& w = *s_;
   std::size_t b = w.particles.memory_bytes();
@@ -91,6 +99,7 @@ std::size_t World::memory_bytes() const {
   for (const auto* v : {&w.scratch.ax, &w.scratch.ay, &w.scratch.az, &w.scratch.dtemp, &w.scratch.wx,
                         &w.scratch.wy, &w.scratch.wz, &w.scratch.wmag, &w.scratch.inv_rho, &w.scratch.p_rho2}) add(*v);
   for (const auto& v : w.scratch.neighbours) add(v);
+  add(w.scratch.dfsph.alpha); add(w.scratch.dfsph.kappa_rho); add(w.scratch.dfsph.error);
   add(w.scratch.keep);
   for (const auto* v : {&w.cells.count, &w.cells.x, &w.cells.y, &w.cells.z, &w.cells.vx, &w.cells.vy,
                         &w.cells.vz, &w.cells.temperature, &w.cells.density, &w.cells.pressure,

@@ -25,6 +25,14 @@ struct CellAverages {
   std::vector<float> count, x, y, z, vx, vy, vz, temperature, density, pressure, omega_mag;
 };
 
+// Per-particle state of the dfsph solves, sized only when the scene uses them.
+struct DfsphScratch {
+  std::vector<float> alpha, kappa_rho, error;  // alpha factor, kappa / rho, each particle's error
+  void resize(std::size_t n) {
+    for (auto* v : {&alpha, &kappa_rho, &error}) v->resize(n);
+  }
+};
+
 // Per-particle quantities recomputed every step, kept between steps only to
 // reuse their memory.
 struct StepScratch {
@@ -33,6 +41,7 @@ struct StepScratch {
   std::vector<float> inv_rho, p_rho2;        // 1/rho and p/rho^2, read by every pair
   std::vector<uint8_t> keep;
   std::vector<std::vector<uint32_t>> neighbours;  // one query buffer per thread
+  DfsphScratch dfsph;
   static constexpr std::size_t bytes_per_particle = 10 * sizeof(float) + sizeof(uint8_t);
   void resize(std::size_t n, int threads) {
     for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag, &inv_rho, &p_rho2}) v->resize(n);
@@ -62,6 +71,8 @@ struct WorldState {
   uint64_t neighbour_sum = 0;  // over particles, from the last density pass
   uint32_t neighbour_max = 0;
   std::size_t neighbour_particles = 0;
+  uint64_t dfsph_divergence_iterations = 0;  // corrections made, over all steps
+  uint64_t dfsph_density_iterations = 0;
   Profile profile;
 };
 

@@ -1,0 +1,136 @@
+// Stage (pressure_solver "dfsph" only): the divergence and density solves of
+// physics/dfsph.h, each a loop of two passes over the neighbours until the
+// mean error is small enough.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "physics/dfsph.h"
+#include "sim/pair_loop.h"
+#include "sim/stages.h"
+#include "sim/view.h"
+
+namespace wisp {
+namespace {
+
+enum class Solve { divergence, density };
+
+// Sum of err[] in fixed blocks added in order: the same for any thread count,
+// so the iteration count is too.
+double deterministic_sum(const std::vector<float>& err) {
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t blocks = (err.size() + kBlock - 1) / kBlock;
+  std::vector<double> part(blocks);
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double s = 0;
+    for (std::size_t i = b * kBlock; i < std::min(err.size(), (b + 1) * kBlock); ++i) s += err[i];
+    part[b] = s;
+  }
+  double total = 0;
+  for (double s : part) total += s;
+  return total;
+}
+
+// D rho / Dt of every particle, and from it kappa / rho and the error; the
+// first pass of a step also finds alpha. Returns the mean error.
+double source_pass(WorldState& w, Solve solve, float dt, bool with_alpha) {
+  ParticleView P(w);
+  DfsphScratch& d = w.scratch.dfsph;
+  const CubicSpline K = w.kernel;
+  const float m = w.mass, rho0 = w.scene.solver.rest_density;
+  for_each_particle_and_neighbours(w, P.x, P.y, P.z, [&](uint32_t i, const uint32_t* nbr, uint32_t, uint32_t padded) {
+    const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
+    const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
+    float div[kLanes] = {}, gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {}, g2[kLanes] = {};
+    for (uint32_t b = 0; b < padded; b += kLanes) {
+#pragma omp simd
+      for (uint32_t l = 0; l < kLanes; ++l) {
+        const uint32_t j = nbr[b + l];
+        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+        // grad_ij = m grad W_ij; zero for i itself and the padding.
+        const float s = m * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+        const float ax = s * dx, ay = s * dy, az = s * dz;
+        div[l] += (vxi - P.vx[j]) * ax + (vyi - P.vy[j]) * ay + (vzi - P.vz[j]) * az;
+        gx[l] += ax; gy[l] += ay; gz[l] += az;
+        g2[l] += ax * ax + ay * ay + az * az;
+      }
+    }
+    const float rho = P.rho[i];
+    if (with_alpha) d.alpha[i] = dfsph_alpha(rho, sum_lanes(gx), sum_lanes(gy), sum_lanes(gz), sum_lanes(g2));
+    const float drho = sum_lanes(div);
+    if (solve == Solve::divergence) {
+      d.kappa_rho[i] = divergence_kappa_over_rho(drho, d.alpha[i], rho, dt);
+      d.error[i] = std::max(drho, 0.0f) * dt / rho0;
+    } else {
+      const float rho_star = rho + dt * drho;
+      d.kappa_rho[i] = density_kappa_over_rho(rho_star, rho0, d.alpha[i], rho, dt);
+      d.error[i] = std::max(rho_star - rho0, 0.0f) / rho0;
+    }
+  });
+  return deterministic_sum(d.error) / static_cast<double>(std::max<std::size_t>(1, w.particles.size()));
+}
+
+// v_i -= dt sum_j (kappa_i / rho_i + kappa_j / rho_j) m grad W_ij. It reads
+// kappa and positions only, so velocities change in place.
+void apply_pass(WorldState& w, float dt) {
+  ParticleView P(w);
+  const DfsphScratch& d = w.scratch.dfsph;
+  const CubicSpline K = w.kernel;
+  const float m = w.mass;
+  for_each_particle_and_neighbours(w, P.x, P.y, P.z, [&](uint32_t i, const uint32_t* nbr, uint32_t, uint32_t padded) {
+    const float xi = P.x[i], yi = P.y[i], zi = P.z[i], ki = d.kappa_rho[i];
+    float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
+    for (uint32_t b = 0; b < padded; b += kLanes) {
+#pragma omp simd
+      for (uint32_t l = 0; l < kLanes; ++l) {
+        const uint32_t j = nbr[b + l];
+        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+        const float s = m * (ki + d.kappa_rho[j]) * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+        ax[l] += s * dx; ay[l] += s * dy; az[l] += s * dz;
+      }
+    }
+    P.vx[i] -= dt * sum_lanes(ax);
+    P.vy[i] -= dt * sum_lanes(ay);
+    P.vz[i] -= dt * sum_lanes(az);
+  });
+}
+
+// At least two corrections, as in the paper, then until the mean error is
+// below the bound or the iterations run out. Returns the corrections made.
+int solve(WorldState& w, Solve which, double dt_d, bool with_alpha, float max_error) {
+  const auto dt = static_cast<float>(dt_d);
+  const int most = w.scene.solver.dfsph.max_iterations;
+  int iterations = 0;
+  for (;;) {
+    const double err = source_pass(w, which, dt, with_alpha && iterations == 0);
+    if ((iterations >= 2 && err <= max_error) || iterations >= most) break;
+    apply_pass(w, dt);
+    if (which == Solve::density) {
+      ParticleView P(w);
+      // The pressure the density solve applied, for the output: p = rho^2 sum kappa / rho.
+#pragma omp parallel for schedule(static)
+      for (uint32_t i = 0; i < P.n; ++i) P.p[i] += P.rho[i] * P.rho[i] * w.scratch.dfsph.kappa_rho[i];
+    }
+    ++iterations;
+  }
+  return iterations;
+}
+
+}  // namespace
+
+void solve_divergence(WorldState& w, double dt) {
+  w.scratch.dfsph.resize(w.particles.size());
+  w.dfsph_divergence_iterations += static_cast<uint64_t>(
+      solve(w, Solve::divergence, dt, true, w.scene.solver.dfsph.max_divergence_error));
+}
+
+void solve_density(WorldState& w, double dt) {
+  ParticleView P(w);
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < P.n; ++i) P.p[i] = 0;
+  w.dfsph_density_iterations +=
+      static_cast<uint64_t>(solve(w, Solve::density, dt, false, w.scene.solver.dfsph.max_density_error));
+}
+
+}  // namespace wisp

@@ -1,0 +1,107 @@
+// The dfsph pressure solver: it keeps smoke incompressible where WCSPH
+// compresses it, conserves momentum, and its time step follows the flow.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/timestep.h"
+#include "support.h"
+#include "wisp/world.h"
+
+namespace wisp {
+namespace {
+
+using test::scene_from;
+
+// Cold smoke (200 K in 293 K air sinks at about 4.6 m/s^2) filling the lower
+// part of a closed box. Its weight compresses the bottom layers.
+SceneDef cold_layer(const char* solver) {
+  nlohmann::json s = nlohmann::json::parse(R"({
+    "domain": {"min": [0, 0, 0], "max": [0.3, 0.4, 0.3], "boundary": "closed"},
+    "ambient": {"temperature": 293.15, "gravity": [0, -9.81, 0]},
+    "solver": {"particle_spacing": 0.02, "drag": 0, "cooling_rate": 0, "thermal_diffusivity": 0,
+               "vorticity_confinement": 0, "turbulence": {"amplitude": 0}, "viscosity": 0.02},
+    "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0.15, 0.1, 0.15], "size": [0.3, 0.2, 0.3]},
+                  "temperature": 200, "lifetime": 100}]
+  })");
+  s["solver"]["pressure_solver"] = solver;
+  return scene_from(s.dump());
+}
+
+// Mean compression max(rho / rho0 - 1, 0) over the particles after `seconds`.
+double mean_compression(const SceneDef& scene, double seconds) {
+  World w(scene);
+  EXPECT_FALSE(w.advance_to(seconds));
+  const Particles& P = w.particles();
+  const float* rho = P.f32(P.core().density).data();
+  double sum = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) sum += std::max(0.0, rho[i] / scene.solver.rest_density - 1.0);
+  return sum / static_cast<double>(P.size());
+}
+
+TEST(Dfsph, KeepsASettlingColdLayerIncompressibleWhereWcsphCompressesIt) {
+  const double wcsph = mean_compression(cold_layer("wcsph"), 0.5);
+  const double dfsph = mean_compression(cold_layer("dfsph"), 0.5);
+  std::printf("mean compression after 0.5 s: wcsph %.4f, dfsph %.4f\n", wcsph, dfsph);
+  // WCSPH at stiffness 20 Pa per (kg/m^3): rho g' H / k is about 5 % at the
+  // bottom of the 0.2 m layer, about 1 % averaged over it.
+  EXPECT_GT(wcsph, 0.006);
+  // dfsph's bound is 0.1 % on the predicted density; a step's motion adds a little.
+  EXPECT_LT(dfsph, 0.005);
+  EXPECT_LT(dfsph, wcsph / 4);
+}
+
+TEST(Dfsph, ConservesLinearMomentum) {
+  // A jittered, moving cloud with no external force: the solves' pressure is
+  // symmetric in each pair, as the WCSPH pressure is.
+  SceneDef s = scene_from(R"({
+    "domain": {"min": [-5, -5, -5], "max": [5, 5, 5], "boundary": "open"},
+    "ambient": {"gravity": [0, 0, 0]},
+    "solver": {"particle_spacing": 0.02, "drag": 0, "vorticity_confinement": 0, "cooling_rate": 0,
+               "turbulence": {"amplitude": 0}, "time_step": {"fixed": 0.002}, "pressure_solver": "dfsph"},
+    "emitters": [{"mode": "burst", "shape": {"type": "sphere", "center": [0, 0, 0], "radius": 0.15},
+                  "position_jitter": 0.3, "velocity_jitter": 0.5, "temperature": 400, "lifetime": 100}]
+  })");
+  World w(s);
+  const Particles& P = w.particles();
+  const auto& c = P.core();
+  auto momentum = [&](double& abs_sum) {
+    double px = 0, py = 0, pz = 0;
+    abs_sum = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const double vx = P.f32(c.vx)[i], vy = P.f32(c.vy)[i], vz = P.f32(c.vz)[i];
+      px += vx; py += vy; pz += vz;
+      abs_sum += std::sqrt(vx * vx + vy * vy + vz * vz);
+    }
+    return std::sqrt(px * px + py * py + pz * pz);
+  };
+  double abs0 = 0;
+  const double p0 = momentum(abs0);
+  for (int k = 0; k < 100; ++k) ASSERT_FALSE(w.step(0.002));
+  double abs1 = 0;
+  const double p1 = momentum(abs1);
+  EXPECT_LT(std::abs(p1 - p0), 1e-5 * abs1) << "momentum before " << p0 << ", after " << p1;
+  // The solves did work: they ran beyond their two-iteration minimum at least once.
+  EXPECT_GT(w.pressure_iterations(), 4u * 100u);
+}
+
+TEST(Dfsph, TimeStepFollowsTheFlowNotASoundSpeed) {
+  SolverDef sv;
+  sv.particle_spacing = 0.02f;
+  sv.viscosity = 0;
+  sv.thermal_diffusivity = 0;
+  sv.time_step.max = 1.0f;
+  const double h = sv.h(), vmax = 0.5;
+  sv.pressure_solver = PressureSolver::wcsph;
+  EXPECT_NEAR(stable_dt_bound(sv, vmax, 0), sv.time_step.cfl * h / (std::sqrt(sv.stiffness) + vmax), 1e-9);
+  sv.pressure_solver = PressureSolver::dfsph;
+  EXPECT_NEAR(stable_dt_bound(sv, vmax, 0), sv.time_step.cfl * h / vmax, 1e-9);
+  // Nothing moving: the step is the largest allowed.
+  EXPECT_DOUBLE_EQ(stable_dt_bound(sv, 0, 0), sv.time_step.max);
+}
+
+}  // namespace
+}  // namespace wisp
