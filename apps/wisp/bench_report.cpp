@@ -48,13 +48,13 @@ BenchMeta bench_meta(const std::string& command) {
 }
 
 std::string terminal_header() {
-  return fmt::format("{:<8} {:<16} {:<12} {:>5} {:>3} {:>9} {:>6} {:>5} {:>8} {:>7} {:>8} {:>8} {:>7} {:>8} {:>7} {:>8} {:>6} {:>6}\n",
+  return fmt::format("{:<8} {:<44} {:<12} {:>5} {:>3} {:>9} {:>6} {:>5} {:>8} {:>7} {:>8} {:>8} {:>7} {:>8} {:>7} {:>8} {:>6} {:>6}\n",
                      "suite", "case", "mode", "ratio", "thr", "particles", "nbrs", "max", "step ms", "grid",
                      "density", "forces", "other", "Mp-st/s", "ns/p-st", "wall/sim", "B/p", "RSS/p");
 }
 
 std::string terminal_row(const BenchResult& r) {
-  return fmt::format("{:<8} {:<16} {:<12} {:>5.2f} {:>3} {:>9} {:>6.1f} {:>5} {:>8.2f} {:>7.2f} {:>8.2f} {:>8.2f} {:>7.2f} {:>8.2f} {:>7.1f} {:>8.2f} {:>6.0f} {:>6.0f}\n",
+  return fmt::format("{:<8} {:<44} {:<12} {:>5.2f} {:>3} {:>9} {:>6.1f} {:>5} {:>8.2f} {:>7.2f} {:>8.2f} {:>8.2f} {:>7.2f} {:>8.2f} {:>7.1f} {:>8.2f} {:>6.0f} {:>6.0f}\n",
                      r.suite, r.name, r.mode, r.smoothing_ratio, r.threads, r.particles, r.mean_neighbours,
                      r.max_neighbours, r.step_ms, r.suite == "search" ? r.search_grid_ms : ms(r, Stage::grid),
                      r.suite == "search" ? r.search_query_ms : ms(r, Stage::density), ms(r, Stage::forces),

@@ -79,21 +79,27 @@ class Suite {
   }
 
   // Whole runs of the plume scenes; the steady scenes from the time their
-  // emission and retirement balance (the longest emitter lifetime).
+  // emission and retirement balance (the longest emitter lifetime). Each
+  // with both pressure solvers, whatever the scene names.
   Status plume() {
     for (const std::string& path : a_.plume_scenes) {
       Expected<SceneDef> scene = load_scene_file(path);
       if (!scene) return scene.error();
-      for (const int t : threads_) add(run_plume_bench(*scene, t, a_.repeats));
+      for (const PressureSolver solver : {PressureSolver::wcsph, PressureSolver::dfsph}) {
+        const SceneDef s = with_solver(*scene, solver);
+        for (const int t : threads_) add(named(run_plume_bench(s, t, a_.repeats), solver, ""));
+      }
     }
     for (const std::string& path : a_.steady_scenes) {
       Expected<SceneDef> scene = load_scene_file(path);
       if (!scene) return scene.error();
       double steady = 0;
       for (const EmitterDef& e : scene->emitters) steady = std::max<double>(steady, e.lifetime);
-      for (BenchResult& r : run_steady_plume_bench(*scene, threads_, a_.repeats, steady, std::max(10, a_.steps * 3))) {
-        r.name += " (steady)";
-        add(std::move(r));
+      for (const PressureSolver solver : {PressureSolver::wcsph, PressureSolver::dfsph}) {
+        const SceneDef s = with_solver(*scene, solver);
+        for (BenchResult& r : run_steady_plume_bench(s, threads_, a_.repeats, steady, std::max(10, a_.steps * 3))) {
+          add(named(std::move(r), solver, ", steady"));
+        }
       }
     }
     return std::nullopt;
@@ -102,6 +108,15 @@ class Suite {
   const std::vector<BenchResult>& rows() const { return rows_; }
 
  private:
+  static SceneDef with_solver(SceneDef s, PressureSolver solver) {
+    s.solver.pressure_solver = solver;
+    return s;
+  }
+  static BenchResult named(BenchResult r, PressureSolver solver, const char* suffix) {
+    r.name = fmt::format("{} ({}{})", r.name, solver == PressureSolver::dfsph ? "dfsph" : "wcsph", suffix);
+    return r;
+  }
+
   BenchConfig config(std::size_t n, int steps, float ratio, NeighbourMode mode, int threads) const {
     BenchConfig c;
     c.particles = n;

@@ -21,10 +21,21 @@ Vec3 lattice_gradient(int32_t i, int32_t j, int32_t k, uint32_t seed) {
 
 }  // namespace
 
-NoiseSample gradient_noise(Vec3 p, uint32_t seed) {
+NoiseSample gradient_noise(Vec3 p, uint32_t seed, NoiseCorners& c) {
   const float fx = std::floor(p.x), fy = std::floor(p.y), fz = std::floor(p.z);
   const auto i = static_cast<int32_t>(fx), j = static_cast<int32_t>(fy), k = static_cast<int32_t>(fz);
   const Vec3 f{p.x - fx, p.y - fy, p.z - fz};
+  if (!c.valid || c.i != i || c.j != j || c.k != k || c.seed != seed) {
+    c.g[0] = lattice_gradient(i, j, k, seed);
+    c.g[1] = lattice_gradient(i + 1, j, k, seed);
+    c.g[2] = lattice_gradient(i, j + 1, k, seed);
+    c.g[3] = lattice_gradient(i + 1, j + 1, k, seed);
+    c.g[4] = lattice_gradient(i, j, k + 1, seed);
+    c.g[5] = lattice_gradient(i + 1, j, k + 1, seed);
+    c.g[6] = lattice_gradient(i, j + 1, k + 1, seed);
+    c.g[7] = lattice_gradient(i + 1, j + 1, k + 1, seed);
+    c.i = i; c.j = j; c.k = k; c.seed = seed; c.valid = true;
+  }
 
   // Quintic fade u(f) = 6f^5 - 15f^4 + 10f^3 and its derivative.
   auto fade = [](float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); };
@@ -33,11 +44,8 @@ NoiseSample gradient_noise(Vec3 p, uint32_t seed) {
   const Vec3 du{dfade(f.x), dfade(f.y), dfade(f.z)};
 
   // Corner gradients and their ramps dot(g, f - corner).
-  const Vec3 ga = lattice_gradient(i, j, k, seed), gb = lattice_gradient(i + 1, j, k, seed);
-  const Vec3 gc = lattice_gradient(i, j + 1, k, seed), gd = lattice_gradient(i + 1, j + 1, k, seed);
-  const Vec3 ge = lattice_gradient(i, j, k + 1, seed), gf = lattice_gradient(i + 1, j, k + 1, seed);
-  const Vec3 gg = lattice_gradient(i, j + 1, k + 1, seed);
-  const Vec3 gh = lattice_gradient(i + 1, j + 1, k + 1, seed);
+  const Vec3 ga = c.g[0], gb = c.g[1], gc = c.g[2], gd = c.g[3];
+  const Vec3 ge = c.g[4], gf = c.g[5], gg = c.g[6], gh = c.g[7];
   const float va = dot(ga, f), vb = dot(gb, f - Vec3{1, 0, 0});
   const float vc = dot(gc, f - Vec3{0, 1, 0}), vd = dot(gd, f - Vec3{1, 1, 0});
   const float ve = dot(ge, f - Vec3{0, 0, 1}), vf = dot(gf, f - Vec3{1, 0, 1});
@@ -62,18 +70,28 @@ NoiseSample gradient_noise(Vec3 p, uint32_t seed) {
   return s;
 }
 
-Vec3 curl_noise(Vec3 u, uint32_t seed) {
+NoiseSample gradient_noise(Vec3 p, uint32_t seed) {
+  NoiseCorners c;
+  return gradient_noise(p, seed, c);
+}
+
+Vec3 curl_noise(Vec3 u, uint32_t seed, NoiseCorners (&cache)[3]) {
   // Three decorrelated potentials: different seeds and offsets.
   auto component_seed = [seed](uint32_t c) {
     return static_cast<uint32_t>(mix64((static_cast<uint64_t>(seed) << 2) | c));
   };
-  const Vec3 d1 = gradient_noise(u, component_seed(0)).gradient;
-  const Vec3 d2 = gradient_noise(u + Vec3{31.416f, 47.853f, 12.679f}, component_seed(1)).gradient;
-  const Vec3 d3 = gradient_noise(u + Vec3{-19.1f, 33.4f, 27.7f}, component_seed(2)).gradient;
+  const Vec3 d1 = gradient_noise(u, component_seed(0), cache[0]).gradient;
+  const Vec3 d2 = gradient_noise(u + Vec3{31.416f, 47.853f, 12.679f}, component_seed(1), cache[1]).gradient;
+  const Vec3 d3 = gradient_noise(u + Vec3{-19.1f, 33.4f, 27.7f}, component_seed(2), cache[2]).gradient;
   return {d3.y - d2.z, d1.z - d3.x, d2.x - d1.y};
 }
 
-Vec3 turbulence_acceleration(const TurbulenceDef& def, Vec3 x, double t) {
+Vec3 curl_noise(Vec3 u, uint32_t seed) {
+  NoiseCorners cache[3];
+  return curl_noise(u, seed, cache);
+}
+
+Vec3 turbulence_acceleration(const TurbulenceDef& def, Vec3 x, double t, TurbulenceCache& cache) {
   if (def.amplitude == 0.0f) return {};
   const Vec3 u = x / def.scale;
   const double phase = t * def.frequency;
@@ -81,9 +99,14 @@ Vec3 turbulence_acceleration(const TurbulenceDef& def, Vec3 x, double t) {
   const auto s = static_cast<float>(phase - slice);
   const float blend = s * s * (3.0f - 2.0f * s);  // smooth in time
   const uint32_t base = def.seed * 7919u + static_cast<uint32_t>(static_cast<int64_t>(slice));
-  const Vec3 c0 = curl_noise(u, base);
-  const Vec3 c1 = curl_noise(u, base + 1u);
+  const Vec3 c0 = curl_noise(u, base, cache.slice[0]);
+  const Vec3 c1 = curl_noise(u, base + 1u, cache.slice[1]);
   return (c0 * (1.0f - blend) + c1 * blend) * def.amplitude;
+}
+
+Vec3 turbulence_acceleration(const TurbulenceDef& def, Vec3 x, double t) {
+  TurbulenceCache cache;
+  return turbulence_acceleration(def, x, t, cache);
 }
 
 }  // namespace wisp
