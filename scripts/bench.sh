@@ -46,7 +46,7 @@ mv "$tmp/performance.md" docs/performance.md
 awk -F, '$1 == "scaling" && $5 == 1' "$csv" >"$tmp/scaling1.dat"
 awk -F, '$1 == "scaling" && $5 != 1' "$csv" >"$tmp/scaling2.dat"
 awk -F, '($1 == "block" && $3 == "exact" && $4 == "1.00") || ($1 == "scaling" && $2 == "block 1000k") {
-  printf "\"%s, %s thr\" %s %s %s %s\n", $2, $5, $12, $13, $14, $11 + $15 + $16 + $17 }' "$csv" >"$tmp/stages.dat"
+  printf "\"%s, %s thr\" %s %s %s %s\n", $2, $5, $12, $13, $15, $11 + $16 + $17 + $18 }' "$csv" >"$tmp/stages.dat"
 threads=$(awk -F, '$1 == "scaling" && $5 != 1 { print $5; exit }' "$csv")
 gnuplot <<GNUPLOT
 set terminal pngcairo size 900,540 font "Sans,11"
@@ -59,8 +59,8 @@ set yrange [0:*]
 set grid
 set key top left
 set datafile separator ","
-plot "$tmp/scaling1.dat" using 7:21 with linespoints lw 2 pt 7 title "1 thread", \
-     "$tmp/scaling2.dat" using 7:21 with linespoints lw 2 pt 7 title "${threads:-2} threads"
+plot "$tmp/scaling1.dat" using 7:22 with linespoints lw 2 pt 7 title "1 thread", \
+     "$tmp/scaling2.dat" using 7:22 with linespoints lw 2 pt 7 title "${threads:-2} threads"
 set output "docs/images/perf_stages.png"
 set datafile separator whitespace
 unset logscale x

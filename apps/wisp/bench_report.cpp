@@ -48,16 +48,17 @@ BenchMeta bench_meta(const std::string& command) {
 }
 
 std::string terminal_header() {
-  return fmt::format("{:<8} {:<44} {:<12} {:>5} {:>3} {:>9} {:>6} {:>5} {:>8} {:>7} {:>8} {:>8} {:>7} {:>8} {:>7} {:>8} {:>6} {:>6}\n",
+  return fmt::format("{:<8} {:<44} {:<12} {:>5} {:>3} {:>9} {:>6} {:>5} {:>8} {:>7} {:>8} {:>8} {:>8} {:>7} {:>8} {:>7} {:>8} {:>6} {:>6}\n",
                      "suite", "case", "mode", "ratio", "thr", "particles", "nbrs", "max", "step ms", "grid",
-                     "density", "forces", "other", "Mp-st/s", "ns/p-st", "wall/sim", "B/p", "RSS/p");
+                     "density", "pressure", "forces", "other", "Mp-st/s", "ns/p-st", "wall/sim", "B/p", "RSS/p");
 }
 
 std::string terminal_row(const BenchResult& r) {
-  return fmt::format("{:<8} {:<44} {:<12} {:>5.2f} {:>3} {:>9} {:>6.1f} {:>5} {:>8.2f} {:>7.2f} {:>8.2f} {:>8.2f} {:>7.2f} {:>8.2f} {:>7.1f} {:>8.2f} {:>6.0f} {:>6.0f}\n",
+  return fmt::format("{:<8} {:<44} {:<12} {:>5.2f} {:>3} {:>9} {:>6.1f} {:>5} {:>8.2f} {:>7.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>7.2f} {:>8.2f} {:>7.1f} {:>8.2f} {:>6.0f} {:>6.0f}\n",
                      r.suite, r.name, r.mode, r.smoothing_ratio, r.threads, r.particles, r.mean_neighbours,
                      r.max_neighbours, r.step_ms, r.suite == "search" ? r.search_grid_ms : ms(r, Stage::grid),
-                     r.suite == "search" ? r.search_query_ms : ms(r, Stage::density), ms(r, Stage::forces),
+                     r.suite == "search" ? r.search_query_ms : ms(r, Stage::density), ms(r, Stage::pressure),
+                     ms(r, Stage::forces),
                      other_ms(r), r.particle_steps_per_second / 1e6, ns_per_particle_step(r), r.wall_per_sim_second,
                      r.world_bytes_per_particle, r.rss_bytes_per_particle);
 }
@@ -66,15 +67,15 @@ std::string csv(const std::vector<BenchResult>& rows, const BenchMeta& meta) {
   std::string out = fmt::format("# machine: {}\n# build: {}\n# date: {}\n# command: {}\n", meta.machine, meta.build,
                                 meta.date, meta.command);
   out += "suite,case,mode,smoothing_ratio,threads,repeats,particles,neighbours_mean,neighbours_max,step_ms,"
-         "emit_ms,grid_ms,density_ms,forces_ms,integrate_ms,collide_ms,retire_ms,search_grid_ms,search_query_ms,"
+         "emit_ms,grid_ms,density_ms,pressure_ms,forces_ms,integrate_ms,collide_ms,retire_ms,search_grid_ms,search_query_ms,"
          "particle_steps_per_s,ns_per_particle_step,steps_per_s,wall_s_per_sim_s,world_bytes_per_particle,"
          "rss_bytes_per_particle\n";
   for (const BenchResult& r : rows) {
     out += fmt::format("{},{},{},{:.2f},{},{},{},{:.2f},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
-                       "{:.3f},{:.3f},{:.0f},{:.2f},{:.2f},{:.3f},{:.1f},{:.1f}\n",
+                       "{:.3f},{:.3f},{:.3f},{:.0f},{:.2f},{:.2f},{:.3f},{:.1f},{:.1f}\n",
                        r.suite, r.name, r.mode, r.smoothing_ratio, r.threads, r.repeats, r.particles,
                        r.mean_neighbours, r.max_neighbours, r.step_ms, ms(r, Stage::emit), ms(r, Stage::grid),
-                       ms(r, Stage::density), ms(r, Stage::forces), ms(r, Stage::integrate), ms(r, Stage::collide),
+                       ms(r, Stage::density), ms(r, Stage::pressure), ms(r, Stage::forces), ms(r, Stage::integrate), ms(r, Stage::collide),
                        ms(r, Stage::retire), r.search_grid_ms, r.search_query_ms, r.particle_steps_per_second,
                        ns_per_particle_step(r), r.steps_per_second, r.wall_per_sim_second,
                        r.world_bytes_per_particle, r.rss_bytes_per_particle);
@@ -102,15 +103,16 @@ std::string markdown(const std::vector<BenchResult>& rows, const BenchMeta& meta
       return;
     }
     out += "| case | mode | ratio | threads | particles | neighbours mean / max | ms per step | grid + sort | "
-           "density | forces | other | M particle-steps/s | ns per particle-step | steps/s | wall s per sim s | "
-           "bytes per particle (world / peak RSS) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "density | pressure solves | forces | other | M particle-steps/s | ns per particle-step | steps/s | "
+           "wall s per sim s | bytes per particle (world / peak RSS) |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchResult& r : rows) {
       if (r.suite != suite) continue;
       out += fmt::format("| {} | {} | {:.1f} | {} | {} | {:.1f} / {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | "
-                         "{:.2f} | {:.1f} | {:.1f} | {} | {:.0f} / {:.0f} |\n",
+                         "{:.2f} | {:.2f} | {:.1f} | {:.1f} | {} | {:.0f} / {:.0f} |\n",
                          r.name, r.mode, r.smoothing_ratio, r.threads, r.particles, r.mean_neighbours,
                          r.max_neighbours, r.step_ms, ms(r, Stage::grid), ms(r, Stage::density),
-                         ms(r, Stage::forces), other_ms(r), r.particle_steps_per_second / 1e6,
+                         ms(r, Stage::pressure), ms(r, Stage::forces), other_ms(r), r.particle_steps_per_second / 1e6,
                          ns_per_particle_step(r), r.steps_per_second,
                          r.wall_per_sim_second > 0 ? fmt::format("{:.2f}", r.wall_per_sim_second) : "",
                          r.world_bytes_per_particle, r.rss_bytes_per_particle);
