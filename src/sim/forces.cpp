@@ -2,8 +2,6 @@
 // viscosity, heat conduction, vorticity confinement), then the terms each
 // particle gets from its own state (buoyancy, drag, vorticity damping,
 // turbulence, cooling).
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -16,7 +14,7 @@
 #include "physics/vorticity.h"
 #include "sim/cell_average.h"
 #include "sim/pair_terms.h"
-#include "sim/neighbour_gather.h"
+#include "sim/pair_loop.h"
 #include "sim/stages.h"
 #include "sim/view.h"
 
@@ -29,38 +27,30 @@ void pair_forces_exact(WorldState& w) {
   const CubicSpline K = w.kernel;
   const float m = w.mass;
   const PairConstants pc{sv.viscosity, sv.thermal_diffusivity, 0.01f * K.h * K.h};
-  const Grid& g = w.grid;
   auto side = [&P](uint32_t j) {
     return PairSide{P.inv_rho[j], P.p_rho2[j], P.vx[j], P.vy[j], P.vz[j], P.T[j], P.wmag[j]};
   };
 
-#pragma omp parallel
-  {
-    std::vector<uint32_t>& nbr = w.scratch.neighbours[static_cast<std::size_t>(omp_get_thread_num())];
-    NeighbourQuery query(g, w.grid_scratch, P.x, P.y, P.z, K.support2);
-#pragma omp for schedule(static)
-    for (uint32_t i = 0; i < P.n; ++i) {
-      const uint32_t padded = pad_to_lanes(nbr.data(), query.gather(i, nbr), i);
-      const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
-      const PairSide pi = side(i);
-      // Particle i itself is in the list (and pads it): its terms are zero.
-      float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {}, dT[kLanes] = {};
-      float ex[kLanes] = {}, ey[kLanes] = {}, ez[kLanes] = {};
-      for (uint32_t b = 0; b < padded; b += kLanes) {
+  for_each_particle_and_neighbours(w, P.x, P.y, P.z, [&](uint32_t i, const uint32_t* nbr, uint32_t, uint32_t padded) {
+    const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
+    const PairSide pi = side(i);
+    // Particle i itself is in the list (and pads it): its terms are zero.
+    float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {}, dT[kLanes] = {};
+    float ex[kLanes] = {}, ey[kLanes] = {}, ez[kLanes] = {};
+    for (uint32_t b = 0; b < padded; b += kLanes) {
 #pragma omp simd
-        for (uint32_t l = 0; l < kLanes; ++l) {
-          const uint32_t j = nbr[b + l];
-          const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-          const float r2 = dx * dx + dy * dy + dz * dz;
-          add_force_pair(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)), ax[l], ay[l], az[l], dT[l],
-                         ex[l], ey[l], ez[l]);
-        }
+      for (uint32_t l = 0; l < kLanes; ++l) {
+        const uint32_t j = nbr[b + l];
+        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        add_force_pair(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)), ax[l], ay[l], az[l], dT[l],
+                       ex[l], ey[l], ez[l]);
       }
-      const ForceSums sum{sum_lanes(ax), sum_lanes(ay), sum_lanes(az), sum_lanes(dT),
-                          sum_lanes(ex), sum_lanes(ey), sum_lanes(ez)};
-      finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
     }
-  }
+    const ForceSums sum{sum_lanes(ax), sum_lanes(ay), sum_lanes(az), sum_lanes(dT),
+                        sum_lanes(ex), sum_lanes(ey), sum_lanes(ez)};
+    finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
+  });
 }
 
 void body_forces(WorldState& w) {

@@ -36,13 +36,19 @@ class NeighbourQuery {
   // Neighbours of particle i (i included) into out, which grows when it must
   // (so once warm the query allocates nothing); returns how many.
   uint32_t gather(uint32_t i, std::vector<uint32_t>& out) {
+    const NeighbourSpans& s = spans(i);
+    if (out.size() < s.total + 16) out.resize(s.total + s.total / 2 + 16);
+    return gather_in_spans(path_, s, x_, y_, z_, x_[i], y_[i], z_[i], r2max_, out.data());
+  }
+
+  // The ranges of particle i's cell.
+  const NeighbourSpans& spans(uint32_t i) {
     if (keys_[i] != key_ || !have_) {
       spans_ = neighbour_spans(g_, x_[i], y_[i], z_[i]);
       key_ = keys_[i];
       have_ = true;
     }
-    if (out.size() < spans_.total + 16) out.resize(spans_.total + spans_.total / 2 + 16);
-    return gather_in_spans(path_, spans_, x_, y_, z_, x_[i], y_[i], z_[i], r2max_, out.data());
+    return spans_;
   }
 
  private:
