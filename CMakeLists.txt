@@ -23,8 +23,10 @@ option(WISP_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 
 # Lets the pair loops run as vectors: sqrt without errno (wisp never reads
 # it) and selects that may evaluate both sides (no code relies on floating
-# point traps). Neither reorders arithmetic, so no result changes.
-add_compile_options(-fno-math-errno -fno-trapping-math)
+# point traps). Neither reorders arithmetic, so no result changes. No fused
+# multiply-add either: the code compiled for AVX2 or AVX-512 beside the
+# baseline (chosen at run time) must round as the baseline does.
+add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
 
 find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -176,6 +177,32 @@ TEST(Turbulence, CurlNoiseIsDivergenceFreeAndNotZero) {
   }
   EXPECT_GT(sum_grad, 1.0);
   EXPECT_LT(sum_div, 0.02 * sum_grad);
+}
+
+TEST(Turbulence, VectorisedRunGivesTheOnePointValuesBitForBit) {
+  // add_turbulence runs whichever of its AVX-512, AVX2 or baseline builds the
+  // CPU has; each must match the scalar function exactly, or results would
+  // depend on the machine.
+  TurbulenceDef def;
+  def.amplitude = 0.7f;
+  def.scale = 0.15f;
+  Pcg32 rng(9, 0);
+  const uint32_t n = 5000;
+  std::vector<float> x(n), y(n), z(n), ax(n, 0.0f), ay(n, 0.0f), az(n, 0.0f);
+  for (uint32_t i = 0; i < n; ++i) {
+    x[i] = rng.uniform(-3, 3); y[i] = rng.uniform(-1, 4); z[i] = rng.uniform(-3, 3);
+  }
+  const double t = 1.37;
+  add_turbulence(def, t, n, x.data(), y.data(), z.data(), ax.data(), ay.data(), az.data());
+  int nonzero = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    const Vec3 a = turbulence_acceleration(def, {x[i], y[i], z[i]}, t);
+    ASSERT_EQ(a.x, ax[i]) << i;
+    ASSERT_EQ(a.y, ay[i]) << i;
+    ASSERT_EQ(a.z, az[i]) << i;
+    nonzero += length(a) > 1e-3f;
+  }
+  EXPECT_GT(nonzero, static_cast<int>(n) / 2);
 }
 
 TEST(Turbulence, ChangesWithTimeAndSeed) {

@@ -58,22 +58,18 @@ void body_forces(WorldState& w) {
   const SolverDef& sv = w.scene.solver;
   const AmbientDef& amb = w.scene.ambient;
   const double t = w.time;
+  add_turbulence(sv.turbulence, t, P.n, P.x, P.y, P.z, P.ax, P.ay, P.az);
   float amax = 0;
-#pragma omp parallel reduction(max : amax)
-  {
-    TurbulenceCache cache;  // per thread: its particles are one sorted run
-#pragma omp for schedule(static)
-    for (uint32_t i = 0; i < P.n; ++i) {
-      const Vec3 v{P.vx[i], P.vy[i], P.vz[i]};
-      Vec3 a{P.ax[i], P.ay[i], P.az[i]};
-      a += buoyancy_acceleration(amb.gravity, P.T[i], amb.temperature, sv.buoyancy_scale);
-      a += drag_acceleration(v, amb.wind, sv.drag);
-      a += vorticity_damping(v, amb.wind, P.wmag[i], sv.damping);
-      a += turbulence_acceleration(sv.turbulence, {P.x[i], P.y[i], P.z[i]}, t, cache);
-      P.ax[i] = a.x; P.ay[i] = a.y; P.az[i] = a.z;
-      P.dT[i] += cooling_rate(P.T[i], amb.temperature, sv.cooling_rate);
-      amax = std::max(amax, dot(a, a));
-    }
+#pragma omp parallel for schedule(static) reduction(max : amax)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    const Vec3 v{P.vx[i], P.vy[i], P.vz[i]};
+    Vec3 a{P.ax[i], P.ay[i], P.az[i]};
+    a += buoyancy_acceleration(amb.gravity, P.T[i], amb.temperature, sv.buoyancy_scale);
+    a += drag_acceleration(v, amb.wind, sv.drag);
+    a += vorticity_damping(v, amb.wind, P.wmag[i], sv.damping);
+    P.ax[i] = a.x; P.ay[i] = a.y; P.az[i] = a.z;
+    P.dT[i] += cooling_rate(P.T[i], amb.temperature, sv.cooling_rate);
+    amax = std::max(amax, dot(a, a));
   }
   w.max_accel = std::sqrt(amax);
 }
