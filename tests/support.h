@@ -4,12 +4,14 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "wisp/particles.h"
 #include "wisp/scene_load.h"
 
 namespace wisp::test {
@@ -67,6 +69,20 @@ inline SceneDef scene_from(const std::string& json) {
     return SceneDef{};
   }
   return *s;
+}
+
+// |sum of m v| over the particles (kg m/s) for particle mass m, and in
+// abs_sum the sum of |m v|, the scale a momentum error is measured against.
+inline double total_momentum(const Particles& P, double m, double& abs_sum) {
+  const auto& c = P.core();
+  double px = 0, py = 0, pz = 0;
+  abs_sum = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double vx = P.f32(c.vx)[i], vy = P.f32(c.vy)[i], vz = P.f32(c.vz)[i];
+    px += m * vx; py += m * vy; pz += m * vz;
+    abs_sum += m * std::sqrt(vx * vx + vy * vy + vz * vz);
+  }
+  return std::sqrt(px * px + py * py + pz * pz);
 }
 
 }  // namespace wisp::test

@@ -66,23 +66,11 @@ TEST(Dfsph, ConservesLinearMomentum) {
                   "position_jitter": 0.3, "velocity_jitter": 0.5, "temperature": 400, "lifetime": 100}]
   })");
   World w(s);
-  const Particles& P = w.particles();
-  const auto& c = P.core();
-  auto momentum = [&](double& abs_sum) {
-    double px = 0, py = 0, pz = 0;
-    abs_sum = 0;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      const double vx = P.f32(c.vx)[i], vy = P.f32(c.vy)[i], vz = P.f32(c.vz)[i];
-      px += vx; py += vy; pz += vz;
-      abs_sum += std::sqrt(vx * vx + vy * vy + vz * vz);
-    }
-    return std::sqrt(px * px + py * py + pz * pz);
-  };
   double abs0 = 0;
-  const double p0 = momentum(abs0);
+  const double p0 = test::total_momentum(w.particles(), 1.0, abs0);
   for (int k = 0; k < 100; ++k) ASSERT_FALSE(w.step(0.002));
   double abs1 = 0;
-  const double p1 = momentum(abs1);
+  const double p1 = test::total_momentum(w.particles(), 1.0, abs1);
   EXPECT_LT(std::abs(p1 - p0), 1e-5 * abs1) << "momentum before " << p0 << ", after " << p1;
   // The solves did work: they ran beyond their two-iteration minimum at least once.
   EXPECT_GT(w.pressure_iterations(), 4u * 100u);

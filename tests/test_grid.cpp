@@ -24,6 +24,24 @@ void fill(Particles& P, const std::vector<Vec3>& pts) {
   }
 }
 
+// Particles at `pts`, sorted into a grid of cells `support` wide, with
+// pointers to their sorted positions.
+struct SortedCloud {
+  Particles P;
+  Grid g;
+  GridScratch scratch;
+  const float *x = nullptr, *y = nullptr, *z = nullptr;
+
+  SortedCloud(const std::vector<Vec3>& pts, float support) {
+    fill(P, pts);
+    build_grid(P, support, g, scratch);
+    const auto& c = P.core();
+    x = P.f32(c.x).data();
+    y = P.f32(c.y).data();
+    z = P.f32(c.z).data();
+  }
+};
+
 // For each particle id, the ids within `support`, by the grid and by brute force.
 void expect_same_neighbours(std::vector<Vec3> pts, float support) {
   Particles P;
@@ -112,21 +130,15 @@ TEST(Grid, EveryGatherPathFindsTheSameNeighboursInTheSameOrder) {
   std::vector<Vec3> pts;
   for (int i = 0; i < 4000; ++i) pts.push_back({rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)});
   for (int i = 0; i < 3000; ++i) pts.push_back({rng.uniform(0.4f, 0.45f), rng.uniform(0.5f, 0.52f), rng.uniform(0, 1)});
-  Particles P;
-  fill(P, pts);
-  Grid g;
-  GridScratch scratch;
   const float support = 0.06f;
-  build_grid(P, support, g, scratch);
-  const auto& c = P.core();
-  const float* x = P.f32(c.x).data();
-  const float* y = P.f32(c.y).data();
-  const float* z = P.f32(c.z).data();
+  const SortedCloud cloud(pts, support);
+  const Grid& g = cloud.g;
+  const float *x = cloud.x, *y = cloud.y, *z = cloud.z;
   int paths = 0;
   for (const GatherPath path : {GatherPath::scalar, GatherPath::avx2, GatherPath::avx512}) {
     if (!gather_path_supported(path)) continue;
     ++paths;
-    for (uint32_t i = 0; i < P.size(); ++i) {
+    for (uint32_t i = 0; i < cloud.P.size(); ++i) {
       const NeighbourSpans s = neighbour_spans(g, x[i], y[i], z[i]);
       std::vector<uint32_t> got(s.total + 16), want;
       got.resize(gather_in_spans(path, s, x, y, z, x[i], y[i], z[i], support * support, got.data()));
@@ -144,22 +156,16 @@ TEST(Grid, QueryReusesSpansOnlyWithinOneCell) {
   Pcg32 rng(5, 0);
   std::vector<Vec3> pts;
   for (int i = 0; i < 3000; ++i) pts.push_back({rng.uniform(0, 0.6f), rng.uniform(0, 0.6f), rng.uniform(0, 0.3f)});
-  Particles P;
-  fill(P, pts);
-  Grid g;
-  GridScratch scratch;
   const float support = 0.05f;
-  build_grid(P, support, g, scratch);
-  const auto& c = P.core();
-  const float* x = P.f32(c.x).data();
-  const float* y = P.f32(c.y).data();
-  const float* z = P.f32(c.z).data();
-  NeighbourQuery query(g, scratch, x, y, z, support * support);
+  const SortedCloud cloud(pts, support);
+  const float *x = cloud.x, *y = cloud.y, *z = cloud.z;
+  const auto n_particles = static_cast<uint32_t>(cloud.P.size());
+  NeighbourQuery query(cloud.g, cloud.scratch, x, y, z, support * support);
   std::vector<uint32_t> buf;
-  for (uint32_t i = 0; i < P.size(); ++i) {
+  for (uint32_t i = 0; i < n_particles; ++i) {
     const uint32_t n = query.gather(i, buf);
     std::vector<uint32_t> got(buf.begin(), buf.begin() + n), want;
-    for (uint32_t j = 0; j < P.size(); ++j) {
+    for (uint32_t j = 0; j < n_particles; ++j) {
       const float dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
       if (dx * dx + dy * dy + dz * dz < support * support) want.push_back(j);
     }

@@ -72,23 +72,13 @@ TEST(Momentum, PairForcesConserveLinearMomentum) {
   })");
   World w(s);
   const Particles& P = w.particles();
-  const auto& c = P.core();
-  auto momentum = [&](double& abs_sum) {
-    double px = 0, py = 0, pz = 0;
-    abs_sum = 0;
-    const double m = s.solver.particle_mass();
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      px += m * P.f32(c.vx)[i]; py += m * P.f32(c.vy)[i]; pz += m * P.f32(c.vz)[i];
-      abs_sum += m * speed(P, i);
-    }
-    return std::sqrt(px * px + py * py + pz * pz);
-  };
+  const double m = s.solver.particle_mass();
   double abs0 = 0;
-  const double p0 = momentum(abs0);
+  const double p0 = test::total_momentum(P, m, abs0);
   ASSERT_GT(P.size(), 1000u);
   for (int k = 0; k < 200; ++k) ASSERT_FALSE(w.step(0.001));
   double abs1 = 0;
-  const double p1 = momentum(abs1);
+  const double p1 = test::total_momentum(P, m, abs1);
   std::printf("momentum of %zu particles: |P| %.3g -> %.3g kg m/s; sum |m v| %.3g; drift / sum = %.2g\n", P.size(), p0,
               p1, abs1, std::abs(p1 - p0) / abs1);
   EXPECT_LT(std::abs(p1 - p0), 1e-5 * abs1) << "momentum before " << p0 << ", after " << p1;
