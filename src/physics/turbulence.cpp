@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/rng.h"
+#include "core/simd.h"
 
 namespace wisp {
 namespace noise {
@@ -42,11 +43,9 @@ Vec3 turbulence_acceleration(const TurbulenceDef& def, Vec3 x, double t) {
 
 namespace {
 
-// One thread's particles [lo, hi). Compiled for AVX-512, AVX2 and baseline
-// x86-64 and chosen at run time: baseline SSE2 has no vector floor, so the
-// loop would run scalar. None of the versions fuses a multiply-add, so all
-// give the same values.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void turbulence_run(
+// One thread's particles [lo, hi), in vector clones (core/simd.h): baseline
+// SSE2 has no vector floor, so there the loop would run scalar.
+WISP_VECTOR_CLONES void turbulence_run(
     const noise::Field& f, uint32_t lo, uint32_t hi, const float* x, const float* y, const float* z, float* ax,
     float* ay, float* az) {
   const float inv_scale = f.inv_scale, blend = f.blend, amplitude = f.amplitude;

@@ -10,34 +10,45 @@
 #include "sim/view.h"
 
 namespace wisp {
+namespace {
+
+WISP_VECTOR_CLONES NeighbourCount density_range(WorldState& w, uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+  ParticleView P(w);
+  const SolverDef& sv = w.scene.solver;
+  const CubicSpline K = w.kernel;
+  const float m = w.mass;
+  return for_range_and_neighbours(
+      w, P.x, P.y, P.z, lo, hi, nbr,
+      [&](uint32_t i, const uint32_t* list, uint32_t count, uint32_t padded) __attribute__((always_inline)) {
+        const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
+        const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
+        float rho[kLanes] = {}, ox[kLanes] = {}, oy[kLanes] = {}, oz[kLanes] = {};
+        for (uint32_t b = 0; b < padded; b += kLanes) {
+#pragma omp simd
+          for (uint32_t l = 0; l < kLanes; ++l) {
+            const uint32_t j = list[b + l];
+            const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+            const float r = std::sqrt(dx * dx + dy * dy + dz * dz);
+            const float n = b + l < count ? 1.0f : 0.0f;  // padding counts nothing
+            add_density_pair(K, n, r, dx, dy, dz, P.vx[j] - vxi, P.vy[j] - vyi, P.vz[j] - vzi, rho[l], ox[l],
+                             oy[l], oz[l]);
+          }
+        }
+        const DensitySums sum{sum_lanes(rho), sum_lanes(ox), sum_lanes(oy), sum_lanes(oz)};
+        finish_density(P, i, sum, m, K, sv);
+      });
+}
+
+}  // namespace
 
 void compute_density(WorldState& w) {
   if (w.scene.solver.neighbours == NeighbourMode::cell_average) {
     cell_average_density(w);
     return;
   }
-  ParticleView P(w);
-  const SolverDef& sv = w.scene.solver;
-  const CubicSpline K = w.kernel;
-  const float m = w.mass;
-  for_each_particle_counting(w, P.x, P.y, P.z, [&](uint32_t i, const uint32_t* nbr, uint32_t count, uint32_t padded) {
-    const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
-    const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
-    float rho[kLanes] = {}, ox[kLanes] = {}, oy[kLanes] = {}, oz[kLanes] = {};
-    for (uint32_t b = 0; b < padded; b += kLanes) {
-#pragma omp simd
-      for (uint32_t l = 0; l < kLanes; ++l) {
-        const uint32_t j = nbr[b + l];
-        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-        const float r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        const float n = b + l < count ? 1.0f : 0.0f;  // padding counts nothing
-        add_density_pair(K, n, r, dx, dy, dz, P.vx[j] - vxi, P.vy[j] - vyi, P.vz[j] - vzi, rho[l], ox[l], oy[l],
-                         oz[l]);
-      }
-    }
-    const DensitySums sum{sum_lanes(rho), sum_lanes(ox), sum_lanes(oy), sum_lanes(oz)};
-    finish_density(P, i, sum, m, K, sv);
-  });
+  const NeighbourCount c = on_threads(
+      w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return density_range(w, lo, hi, nbr); });
+  record_neighbours(w, c.sum, c.max);
 }
 
 }  // namespace wisp

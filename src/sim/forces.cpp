@@ -21,36 +21,41 @@
 namespace wisp {
 namespace {
 
-void pair_forces_exact(WorldState& w) {
+WISP_VECTOR_CLONES NeighbourCount forces_range(WorldState& w, uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
   const float m = w.mass;
   const PairConstants pc{sv.viscosity, sv.thermal_diffusivity, 0.01f * K.h * K.h};
-  auto side = [&P](uint32_t j) {
+  auto side = [&P](uint32_t j) __attribute__((always_inline)) {
     return PairSide{P.inv_rho[j], P.p_rho2[j], P.vx[j], P.vy[j], P.vz[j], P.T[j], P.wmag[j]};
   };
-
-  for_each_particle_and_neighbours(w, P.x, P.y, P.z, [&](uint32_t i, const uint32_t* nbr, uint32_t, uint32_t padded) {
-    const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
-    const PairSide pi = side(i);
-    // Particle i itself is in the list (and pads it): its terms are zero.
-    float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {}, dT[kLanes] = {};
-    float ex[kLanes] = {}, ey[kLanes] = {}, ez[kLanes] = {};
-    for (uint32_t b = 0; b < padded; b += kLanes) {
+  return for_range_and_neighbours(
+      w, P.x, P.y, P.z, lo, hi, nbr,
+      [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
+        const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
+        const PairSide pi = side(i);
+        // Particle i itself is in the list (and pads it): its terms are zero.
+        float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {}, dT[kLanes] = {};
+        float ex[kLanes] = {}, ey[kLanes] = {}, ez[kLanes] = {};
+        for (uint32_t b = 0; b < padded; b += kLanes) {
 #pragma omp simd
-      for (uint32_t l = 0; l < kLanes; ++l) {
-        const uint32_t j = nbr[b + l];
-        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-        const float r2 = dx * dx + dy * dy + dz * dz;
-        add_force_pair(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)), ax[l], ay[l], az[l], dT[l],
-                       ex[l], ey[l], ez[l]);
-      }
-    }
-    const ForceSums sum{sum_lanes(ax), sum_lanes(ay), sum_lanes(az), sum_lanes(dT),
-                        sum_lanes(ex), sum_lanes(ey), sum_lanes(ez)};
-    finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
-  });
+          for (uint32_t l = 0; l < kLanes; ++l) {
+            const uint32_t j = list[b + l];
+            const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+            const float r2 = dx * dx + dy * dy + dz * dz;
+            add_force_pair(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)), ax[l], ay[l], az[l],
+                           dT[l], ex[l], ey[l], ez[l]);
+          }
+        }
+        const ForceSums sum{sum_lanes(ax), sum_lanes(ay), sum_lanes(az), sum_lanes(dT),
+                            sum_lanes(ex), sum_lanes(ey), sum_lanes(ez)};
+        finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
+      });
+}
+
+void pair_forces_exact(WorldState& w) {
+  on_threads(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return forces_range(w, lo, hi, nbr); });
 }
 
 void body_forces(WorldState& w) {

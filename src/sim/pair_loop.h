@@ -1,7 +1,12 @@
 #pragma once
-// The loop every exact pair pass shares: each thread takes one contiguous run
-// of sorted particles (schedule(static)), and for each particle gathers its
-// neighbours into the thread's buffer, padded to whole lanes (pair_terms.h).
+// The loop every exact pair pass shares. Each thread takes one contiguous run
+// of the sorted particles, and for each particle gathers its neighbours into
+// the thread's buffer, padded to whole lanes (pair_terms.h). A pass is a
+// function over one thread's run, marked WISP_VECTOR_CLONES (core/simd.h),
+// that calls for_range_and_neighbours with its pair loop; on_threads runs it
+// on every thread. Each pass searches the grid again: keeping the density
+// pass's lists (2 bytes a neighbour) for the later passes measured slower and
+// took the world from 111 to 199 bytes per particle (docs/performance.md).
 
 #include <omp.h>
 
@@ -9,55 +14,53 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/simd.h"
 #include "sim/neighbour_gather.h"
 #include "sim/pair_terms.h"
-#include "sim/stages.h"
 #include "sim/world_state.h"
 
 namespace wisp {
 
-// Calls body(i, list, count, padded) for every particle i; list[0, count) are
-// its neighbours (i included), list[count, padded) is padding with i. Each
-// pass searches the grid again: keeping the density pass's lists (2 bytes a
-// neighbour) for the later passes measured slower, and took the world from
-// 111 to 199 bytes per particle (docs/performance.md).
+// Neighbour counts of a pass, for statistics.
+struct NeighbourCount {
+  uint64_t sum = 0;
+  uint32_t max = 0;
+};
+
+// Calls body(i, list, count, padded) for particles lo..hi-1; list[0, count)
+// are the neighbours of i (i included), list[count, padded) is padding with i.
 template <class Body>
-void for_each_particle_and_neighbours(WorldState& w, const float* x, const float* y, const float* z, Body&& body) {
-  const auto n = static_cast<uint32_t>(w.particles.size());
-  const float r2 = w.kernel.support2;
-#pragma omp parallel
-  {
-    std::vector<uint32_t>& nbr = w.scratch.neighbours[static_cast<std::size_t>(omp_get_thread_num())];
-    NeighbourQuery query(w.grid, w.grid_scratch, x, y, z, r2);
-#pragma omp for schedule(static)
-    for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t count = query.gather(i, nbr);
-      const uint32_t padded = pad_to_lanes(nbr.data(), count, i);
-      body(i, nbr.data(), count, padded);
-    }
+[[gnu::always_inline]] inline NeighbourCount for_range_and_neighbours(const WorldState& w, const float* x,
+                                                                      const float* y, const float* z, uint32_t lo,
+                                                                      uint32_t hi, std::vector<uint32_t>& nbr,
+                                                                      Body&& body) {
+  NeighbourQuery query(w.grid, w.grid_scratch, x, y, z, w.kernel.support2);
+  NeighbourCount counted;
+  for (uint32_t i = lo; i < hi; ++i) {
+    const uint32_t count = query.gather(i, nbr);
+    body(i, nbr.data(), count, pad_to_lanes(nbr.data(), count, i));
+    counted.sum += count;
+    counted.max = std::max(counted.max, count);
   }
+  return counted;
 }
 
-// As above, and keeps the neighbour statistics (the density pass's).
-template <class Body>
-void for_each_particle_counting(WorldState& w, const float* x, const float* y, const float* z, Body&& body) {
-  const auto n = static_cast<uint32_t>(w.particles.size());
-  const float r2 = w.kernel.support2;
-  uint64_t nsum = 0;
-  uint32_t nmax = 0;
-#pragma omp parallel reduction(+ : nsum) reduction(max : nmax)
+// Calls run(lo, hi, buffer) on every thread with its contiguous run of the
+// particles and its neighbour buffer; returns the neighbour counts summed.
+template <class Run>
+NeighbourCount on_threads(WorldState& w, Run&& run) {
+  const auto n = static_cast<uint64_t>(w.particles.size());
+  uint64_t sum = 0;
+  uint32_t most = 0;
+#pragma omp parallel reduction(+ : sum) reduction(max : most)
   {
-    std::vector<uint32_t>& nbr = w.scratch.neighbours[static_cast<std::size_t>(omp_get_thread_num())];
-    NeighbourQuery query(w.grid, w.grid_scratch, x, y, z, r2);
-#pragma omp for schedule(static)
-    for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t count = query.gather(i, nbr);
-      body(i, nbr.data(), count, pad_to_lanes(nbr.data(), count, i));
-      nsum += count;
-      nmax = std::max(nmax, count);
-    }
+    const auto t = static_cast<uint64_t>(omp_get_thread_num()), nt = static_cast<uint64_t>(omp_get_num_threads());
+    const NeighbourCount c = run(static_cast<uint32_t>(n * t / nt), static_cast<uint32_t>(n * (t + 1) / nt),
+                                 w.scratch.neighbours[t]);
+    sum += c.sum;
+    most = std::max(most, c.max);
   }
-  record_neighbours(w, nsum, nmax);
+  return {sum, most};
 }
 
 }  // namespace wisp

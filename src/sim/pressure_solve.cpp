@@ -32,68 +32,85 @@ double deterministic_sum(const std::vector<float>& err) {
   return total;
 }
 
-// D rho / Dt of every particle, and from it kappa / rho and the error; the
-// first pass of a step also finds alpha. Returns the mean error.
-double source_pass(WorldState& w, Solve solve, float dt, bool with_alpha) {
+// D rho / Dt of particles lo..hi-1, and from it kappa / rho and the error;
+// the first pass of a step also finds alpha.
+WISP_VECTOR_CLONES NeighbourCount source_range(WorldState& w, Solve solve, float dt, bool with_alpha, uint32_t lo,
+                                               uint32_t hi, std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
   const float m = w.mass, rho0 = w.scene.solver.rest_density;
-  for_each_particle_and_neighbours(w, P.x, P.y, P.z, [&](uint32_t i, const uint32_t* nbr, uint32_t, uint32_t padded) {
-    const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
-    const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
-    float div[kLanes] = {}, gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {}, g2[kLanes] = {};
-    for (uint32_t b = 0; b < padded; b += kLanes) {
+  return for_range_and_neighbours(
+      w, P.x, P.y, P.z, lo, hi, nbr,
+      [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
+        const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
+        const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
+        float div[kLanes] = {}, gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {}, g2[kLanes] = {};
+        for (uint32_t b = 0; b < padded; b += kLanes) {
 #pragma omp simd
-      for (uint32_t l = 0; l < kLanes; ++l) {
-        const uint32_t j = nbr[b + l];
-        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-        // grad_ij = m grad W_ij; zero for i itself and the padding.
-        const float s = m * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
-        const float ax = s * dx, ay = s * dy, az = s * dz;
-        div[l] += (vxi - P.vx[j]) * ax + (vyi - P.vy[j]) * ay + (vzi - P.vz[j]) * az;
-        gx[l] += ax; gy[l] += ay; gz[l] += az;
-        g2[l] += ax * ax + ay * ay + az * az;
-      }
-    }
-    const float rho = P.rho[i];
-    if (with_alpha) d.alpha[i] = dfsph_alpha(rho, sum_lanes(gx), sum_lanes(gy), sum_lanes(gz), sum_lanes(g2));
-    const float drho = sum_lanes(div);
-    if (solve == Solve::divergence) {
-      d.kappa_rho[i] = divergence_kappa_over_rho(drho, d.alpha[i], rho, dt);
-      d.error[i] = std::max(drho, 0.0f) * dt / rho0;
-    } else {
-      const float rho_star = rho + dt * drho;
-      d.kappa_rho[i] = density_kappa_over_rho(rho_star, rho0, d.alpha[i], rho, dt);
-      d.error[i] = std::max(rho_star - rho0, 0.0f) / rho0;
-    }
+          for (uint32_t l = 0; l < kLanes; ++l) {
+            const uint32_t j = list[b + l];
+            const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+            // grad_ij = m grad W_ij; zero for i itself and the padding.
+            const float s = m * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+            const float ax = s * dx, ay = s * dy, az = s * dz;
+            div[l] += (vxi - P.vx[j]) * ax + (vyi - P.vy[j]) * ay + (vzi - P.vz[j]) * az;
+            gx[l] += ax; gy[l] += ay; gz[l] += az;
+            g2[l] += ax * ax + ay * ay + az * az;
+          }
+        }
+        const float rho = P.rho[i];
+        if (with_alpha) d.alpha[i] = dfsph_alpha(rho, sum_lanes(gx), sum_lanes(gy), sum_lanes(gz), sum_lanes(g2));
+        const float drho = sum_lanes(div);
+        if (solve == Solve::divergence) {
+          d.kappa_rho[i] = divergence_kappa_over_rho(drho, d.alpha[i], rho, dt);
+          d.error[i] = std::max(drho, 0.0f) * dt / rho0;
+        } else {
+          const float rho_star = rho + dt * drho;
+          d.kappa_rho[i] = density_kappa_over_rho(rho_star, rho0, d.alpha[i], rho, dt);
+          d.error[i] = std::max(rho_star - rho0, 0.0f) / rho0;
+        }
+      });
+}
+
+// Returns the mean error.
+double source_pass(WorldState& w, Solve solve, float dt, bool with_alpha) {
+  on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+    return source_range(w, solve, dt, with_alpha, lo, hi, nbr);
   });
-  return deterministic_sum(d.error) / static_cast<double>(std::max<std::size_t>(1, w.particles.size()));
+  return deterministic_sum(w.scratch.dfsph.error) / static_cast<double>(std::max<std::size_t>(1, w.particles.size()));
 }
 
 // v_i -= dt sum_j (kappa_i / rho_i + kappa_j / rho_j) m grad W_ij. It reads
 // kappa and positions only, so velocities change in place.
-void apply_pass(WorldState& w, float dt) {
+WISP_VECTOR_CLONES NeighbourCount apply_range(WorldState& w, float dt, uint32_t lo, uint32_t hi,
+                                              std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   const DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
   const float m = w.mass;
-  for_each_particle_and_neighbours(w, P.x, P.y, P.z, [&](uint32_t i, const uint32_t* nbr, uint32_t, uint32_t padded) {
-    const float xi = P.x[i], yi = P.y[i], zi = P.z[i], ki = d.kappa_rho[i];
-    float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
-    for (uint32_t b = 0; b < padded; b += kLanes) {
+  return for_range_and_neighbours(
+      w, P.x, P.y, P.z, lo, hi, nbr,
+      [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
+        const float xi = P.x[i], yi = P.y[i], zi = P.z[i], ki = d.kappa_rho[i];
+        float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
+        for (uint32_t b = 0; b < padded; b += kLanes) {
 #pragma omp simd
-      for (uint32_t l = 0; l < kLanes; ++l) {
-        const uint32_t j = nbr[b + l];
-        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-        const float s = m * (ki + d.kappa_rho[j]) * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
-        ax[l] += s * dx; ay[l] += s * dy; az[l] += s * dz;
-      }
-    }
-    P.vx[i] -= dt * sum_lanes(ax);
-    P.vy[i] -= dt * sum_lanes(ay);
-    P.vz[i] -= dt * sum_lanes(az);
-  });
+          for (uint32_t l = 0; l < kLanes; ++l) {
+            const uint32_t j = list[b + l];
+            const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+            const float s = m * (ki + d.kappa_rho[j]) * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+            ax[l] += s * dx; ay[l] += s * dy; az[l] += s * dz;
+          }
+        }
+        P.vx[i] -= dt * sum_lanes(ax);
+        P.vy[i] -= dt * sum_lanes(ay);
+        P.vz[i] -= dt * sum_lanes(az);
+      });
+}
+
+void apply_pass(WorldState& w, float dt) {
+  on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return apply_range(w, dt, lo, hi, nbr); });
 }
 
 // At least two corrections, as in the paper, then until the mean error is

@@ -1,0 +1,12 @@
+#pragma once
+// WISP_VECTOR_CLONES before a hot function compiles it for AVX-512, AVX2 and
+// baseline x86-64, and picks one at run time for the CPU it runs on, so the
+// portable build's loops run as wide as the CPU allows. Every version rounds
+// alike (no fused multiply-add, -ffp-contract=off; sums in fixed lanes), so
+// results do not depend on the choice. Inline callees get the clone's target
+// only when inlined into it: mark them [[gnu::always_inline]].
+#if defined(__x86_64__) && !defined(WISP_NATIVE_BUILD)
+#define WISP_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define WISP_VECTOR_CLONES
+#endif
