@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -74,6 +76,28 @@ TEST(Dfsph, ConservesLinearMomentum) {
   EXPECT_LT(std::abs(p1 - p0), 1e-5 * abs1) << "momentum before " << p0 << ", after " << p1;
   // The solves did work: they ran beyond their two-iteration minimum at least once.
   EXPECT_GT(w.pressure_iterations(), 4u * 100u);
+}
+
+TEST(Dfsph, StatsReportTheSolvesIterationsOnlyForDfsphScenes) {
+  auto scene = nlohmann::json::parse(test::read_text(test::source_path("scenes/default.json")));
+  const auto dir = test::temp_dir("dfsph-stats");
+  for (const char* solver : {"dfsph", "wcsph"}) {
+    scene["solver"]["pressure_solver"] = solver;
+    const auto file = dir / (std::string(solver) + ".json");
+    test::write_text(file, scene.dump());
+    const auto r = test::run_cli("run " + file.string() + " --out " + (dir / solver).string() + " --frames 3 --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::istringstream lines(test::read_text(dir / solver / "stats.jsonl"));
+    std::string line, last;
+    while (std::getline(lines, line)) last = line;
+    const auto stats = nlohmann::json::parse(last);
+    if (std::string(solver) == "dfsph") {
+      ASSERT_TRUE(stats.contains("dfsph_iterations")) << last;
+      EXPECT_GE(stats["dfsph_iterations"].get<double>(), 4.0);  // two solves of at least two corrections
+    } else {
+      EXPECT_FALSE(stats.contains("dfsph_iterations")) << last;
+    }
+  }
 }
 
 TEST(Dfsph, TimeStepFollowsTheFlowNotASoundSpeed) {
