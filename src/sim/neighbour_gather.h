@@ -41,6 +41,7 @@ class NeighbourQuery {
     return gather_in_spans(path_, s, x_, y_, z_, x_[i], y_[i], z_[i], r2max_, out.data());
   }
 
+ private:
   // The ranges of particle i's cell.
   const NeighbourSpans& spans(uint32_t i) {
     if (keys_[i] != key_ || !have_) {
@@ -51,7 +52,6 @@ class NeighbourQuery {
     return spans_;
   }
 
- private:
   const Grid& g_;
   const uint32_t* keys_;
   const float *x_, *y_, *z_;

@@ -82,8 +82,10 @@ double source_pass(WorldState& w, Solve solve, float dt, bool with_alpha) {
 }
 
 // v_i -= dt sum_j (kappa_i / rho_i + kappa_j / rho_j) m grad W_ij. It reads
-// kappa and positions only, so velocities change in place.
-WISP_VECTOR_CLONES NeighbourCount apply_range(WorldState& w, float dt, uint32_t lo, uint32_t hi,
+// kappa and positions only, so velocities change in place. With
+// add_pressure, the pressure this correction applied, p = rho^2 kappa / rho,
+// is added to the output's pressure.
+WISP_VECTOR_CLONES NeighbourCount apply_range(WorldState& w, float dt, bool add_pressure, uint32_t lo, uint32_t hi,
                                               std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   const DfsphScratch& d = w.scratch.dfsph;
@@ -106,11 +108,14 @@ WISP_VECTOR_CLONES NeighbourCount apply_range(WorldState& w, float dt, uint32_t 
         P.vx[i] -= dt * sum_lanes(ax);
         P.vy[i] -= dt * sum_lanes(ay);
         P.vz[i] -= dt * sum_lanes(az);
+        if (add_pressure) P.p[i] += P.rho[i] * P.rho[i] * ki;
       });
 }
 
-void apply_pass(WorldState& w, float dt) {
-  on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return apply_range(w, dt, lo, hi, nbr); });
+void apply_pass(WorldState& w, float dt, bool add_pressure) {
+  on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+    return apply_range(w, dt, add_pressure, lo, hi, nbr);
+  });
 }
 
 // At least two corrections, as in the paper, then until the mean error is
@@ -122,13 +127,8 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_alpha, float max_er
   for (;;) {
     const double err = source_pass(w, which, dt, with_alpha && iterations == 0);
     if ((iterations >= 2 && err <= max_error) || iterations >= most) break;
-    apply_pass(w, dt);
-    if (which == Solve::density) {
-      ParticleView P(w);
-      // The pressure the density solve applied, for the output: p = rho^2 sum kappa / rho.
-#pragma omp parallel for schedule(static)
-      for (uint32_t i = 0; i < P.n; ++i) P.p[i] += P.rho[i] * P.rho[i] * w.scratch.dfsph.kappa_rho[i];
-    }
+    // The density solve's corrections are the pressure the output shows.
+    apply_pass(w, dt, which == Solve::density);
     ++iterations;
   }
   return iterations;
