@@ -19,12 +19,14 @@ add_library(wisp
   sim/density.cpp
   sim/emit.cpp
   sim/emitter_shapes.cpp
+  sim/exchange.cpp
   sim/forces.cpp
   sim/grid.cpp
   sim/neighbour_gather.cpp
   sim/pressure_solve.cpp
   sim/grid_stage.cpp
   sim/integrate.cpp
+  sim/mixture.cpp
   sim/particles.cpp
   sim/retire.cpp
   sim/timestep.cpp

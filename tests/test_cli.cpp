@@ -285,7 +285,10 @@ TEST_F(CliRun, PlyHeaderListsTheAttributesInOrder) {
       "property float x",       "property float y",           "property float z",
       "property float vx",      "property float vy",          "property float vz",
       "property float density", "property float pressure",    "property float temperature",
-      "property float age",     "property uchar composition", "property uint id"};
+      "property float age",     "property uchar composition", "property uint id",
+      // The mixture's (compositions): mass, derived gas state, then one mass fraction per species.
+      "property float mass",    "property float molar_mass",  "property float loading",
+      "property float visibility", "property float Y_air"};
   EXPECT_EQ(props, expected);
   EXPECT_TRUE(starts_with(text, "ply\nformat binary_little_endian 1.0\n")) << text.substr(0, 40);
 }
@@ -450,7 +453,7 @@ TEST(Cli, DivergenceExitsThreeNamesTheTimeAndKeepsEarlierFrames) {
   for (int f = 0; f <= 1; ++f) {
     auto ply = read_ply((out / "frames" / frame_file_name(f)).string());
     ASSERT_TRUE(ply) << ply.error().text();
-    EXPECT_EQ(ply->names.size(), 12u);
+    EXPECT_EQ(ply->names.size(), 17u);
     EXPECT_EQ(ply->rows, nlohmann::json::parse(stats[f])["particles"].get<std::size_t>());
   }
   // The continuous emitter's 300/s for 1/30 s.

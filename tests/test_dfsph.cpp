@@ -33,14 +33,17 @@ SceneDef cold_layer(const char* solver) {
   return scene_from(s.dump());
 }
 
-// Mean compression max(rho / rho0 - 1, 0) over the particles after `seconds`.
+// Mean compression max(rho / rho0 - 1, 0) over the particles after `seconds`;
+// a particle's rest density is its mass over the spacing cubed.
 double mean_compression(const SceneDef& scene, double seconds) {
   World w(scene);
   EXPECT_FALSE(w.advance_to(seconds));
   const Particles& P = w.particles();
   const float* rho = P.f32(P.core().density).data();
+  const float* m = P.f32(P.find("mass")).data();
+  const double volume = std::pow(scene.solver.particle_spacing, 3.0);
   double sum = 0;
-  for (std::size_t i = 0; i < P.size(); ++i) sum += std::max(0.0, rho[i] / scene.solver.rest_density - 1.0);
+  for (std::size_t i = 0; i < P.size(); ++i) sum += std::max(0.0, rho[i] * volume / m[i] - 1.0);
   return sum / static_cast<double>(P.size());
 }
 
@@ -105,6 +108,7 @@ TEST(Dfsph, TimeStepFollowsTheFlowNotASoundSpeed) {
   sv.particle_spacing = 0.02f;
   sv.viscosity = 0;
   sv.thermal_diffusivity = 0;
+  sv.mixing_diffusivity = 0;
   sv.time_step.max = 1.0f;
   const double h = sv.h(), vmax = 0.5;
   sv.pressure_solver = PressureSolver::wcsph;

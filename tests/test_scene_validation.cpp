@@ -191,9 +191,9 @@ const BadValue kBadValues[] = {
     {"CompositionColorNegative", "/compositions/tinted/color/2", "-0.5", "/compositions/tinted/color/2",
      "expected a number >= 0 and <= 1, got -0.5"},
     {"CompositionPresetMisspelt", "/compositions/dark/preset", R"("sooot")", "/compositions/dark/preset",
-     R"(expected one of "smoke", "soot", got "sooot" (did you mean "soot"?))"},
+     R"(expected one of "smoke", "soot", "wood_smoke", "cigarette_smoke", "candle_soot", "dry_ice_fog", "steam", "glycol_fog", "incense", "mushroom_burst", got "sooot" (did you mean "soot"?))"},
     {"CompositionPresetWrongType", "/compositions/dark/preset", "1", "/compositions/dark/preset",
-     R"(expected one of "smoke", "soot", got 1)"},
+     R"(expected one of "smoke", "soot", "wood_smoke", "cigarette_smoke", "candle_soot", "dry_ice_fog", "steam", "glycol_fog", "incense", "mushroom_burst", got 1)"},
     {"CompositionUnknownKey", "/compositions/smoke/colour", "[0, 0, 0]", "/compositions/smoke/colour",
      R"(unknown key "colour" (did you mean "color"?))"},
     // A name with '/' is escaped as ~1 in the pointer.
@@ -209,9 +209,9 @@ const BadValue kBadValues[] = {
     {"EmitterRateWrongType", "/emitters/0/rate", R"("fast")", "/emitters/0/rate",
      R"(expected a number >= 0 and <= 1e+09, got the string "fast")"},
     {"EmitterCompositionUnknown", "/emitters/0/composition", R"("dakr")", "/emitters/0/composition",
-     R"(expected one of "smoke", "dark", "tinted", got "dakr" (did you mean "dark"?))"},
+     R"(expected one of "smoke", "dark", "tinted", "fog", "custom", got "dakr" (did you mean "dark"?))"},
     {"EmitterCompositionUnrelated", "/emitters/3/composition", R"("fire")", "/emitters/3/composition",
-     R"(expected one of "smoke", "dark", "tinted", got "fire")"},
+     R"(expected one of "smoke", "dark", "tinted", "fog", "custom", got "fire")"},
     {"EmitterModeMisspelt", "/emitters/0/mode", R"("bursts")", "/emitters/0/mode",
      R"(expected one of "continuous", "burst", got "bursts" (did you mean "burst"?))"},
     {"EmitterVelocityTooShort", "/emitters/0/velocity", "[0, 1]", "/emitters/0/velocity",
@@ -518,7 +518,7 @@ TEST(SceneValidation, EveryKeyIsRead) {
   EXPECT_TRUE(s.solver.time_step.adaptive);
   EXPECT_FLOAT_EQ(s.solver.time_step.cfl, 0.3f);
 
-  ASSERT_EQ(s.compositions.size(), 3u);
+  ASSERT_EQ(s.compositions.size(), 5u);
   EXPECT_EQ(s.compositions[0].name, "smoke");
   EXPECT_EQ(s.compositions[1].name, "dark");
   EXPECT_FLOAT_EQ(s.compositions[1].color.x, 0.15f);  // from the soot preset
@@ -576,7 +576,13 @@ TEST(SceneValidation, MinimalSceneGetsEveryDefault) {
   EXPECT_EQ(j["solver"]["turbulence"]["seed"], 1);
   EXPECT_EQ(j["solver"]["neighbours"], "exact");
   EXPECT_EQ(j["solver"]["time_step"], Json::parse(R"({"max": 0.004, "cfl": 0.4})"));
-  EXPECT_EQ(j["compositions"], Json::parse(R"({"smoke": {"color": [0.8, 0.8, 0.8]}})"));
+  // The default composition is air at the ambient temperature, without aerosol.
+  const Json& smoke = j["compositions"]["smoke"];
+  EXPECT_EQ(smoke["species"], Json::parse(R"({"air": 1})"));
+  EXPECT_EQ(smoke["temperature"], 293.15);
+  EXPECT_EQ(smoke["cooling_rate"], 0.3);
+  EXPECT_EQ(smoke["aerosol"]["loading"], 0);
+  EXPECT_EQ(smoke["color"], Json::parse("[0.8, 0.8, 0.8]"));
   EXPECT_EQ(j["output"], Json::parse(R"({"fps": 30, "frames": 150, "preview_every": 10, "preview_size": [640, 480]})"));
 }
 

@@ -30,7 +30,7 @@ using Pointer = json::json_pointer;
 
 const std::set<std::string> kKeywords = {
     "$schema", "$defs", "$ref", "title", "description", "default", "type", "enum", "const",
-    "properties", "additionalProperties", "required", "minProperties", "maxProperties",
+    "properties", "additionalProperties", "propertyNames", "required", "minProperties", "maxProperties",
     "items", "minItems", "maxItems", "minimum", "maximum", "exclusiveMinimum", "minLength", "oneOf"};
 
 // Object keys whose values are JSON data, not subschemas.
@@ -94,6 +94,7 @@ class Schema {
         }
       }
       for (auto it = v.begin(); it != v.end(); ++it) {
+        if (s.contains("propertyNames") && !valid(json(it.key()), ptr + "/propertyNames")) return false;
         if (s.contains("properties") && s["properties"].contains(it.key())) {
           if (!valid(it.value(), ptr + "/properties/" + escape(it.key()))) return false;
         } else if (s.contains("additionalProperties")) {
@@ -324,8 +325,12 @@ TEST(Schema, EveryObjectRejectsUnknownKeys) {
     ++objects;
     ASSERT_TRUE(n.contains("additionalProperties")) << ptr;
     if (ptr == "/properties/compositions") {
-      // The one map: any name is a composition, each one a closed object.
+      // A map: any name is a composition, each one a closed object.
       EXPECT_TRUE(n["additionalProperties"].is_object()) << ptr;
+    } else if (ptr == "/$defs/composition/properties/species") {
+      // A map whose names are the known species.
+      EXPECT_TRUE(n["additionalProperties"].is_object()) << ptr;
+      EXPECT_TRUE(n.contains("propertyNames")) << ptr;
     } else {
       EXPECT_EQ(n["additionalProperties"], false) << ptr;
     }
@@ -522,6 +527,9 @@ TEST(Schema, RangesAreTheLoadersRanges) {
     const auto errors = walk_all(base, [&](const Visit& v) {
       if (!v.value.is_number() && !v.value.is_null()) return;
       if (!done.insert(v.iptr).second) return;
+      // A species fraction cannot vary alone: the fractions must add up to 1
+      // (SceneValidation tests that check).
+      if (v.iptr.find("/species/") != std::string::npos) return;
       const json& s = schema().at(schema().deref(v.sptr));
       const json types = s.contains("type") ? (s["type"].is_array() ? s["type"] : json::array({s["type"]})) : json();
       const bool integer = std::find(types.begin(), types.end(), "integer") != types.end();
@@ -552,9 +560,11 @@ TEST(Schema, RangesAreTheLoadersRanges) {
         // A number (not only a whole one) inside the range loads.
         const json lo = s.contains("minimum") ? s["minimum"] : s.value("exclusiveMinimum", json());
         const json hi = s.value("maximum", json());
-        const double x = lo.is_null() ? 0.375
+        const double width = lo.is_null() || hi.is_null() ? 0.0 : hi.get<double>() - lo.get<double>();
+        const double x = lo.is_null()  ? 0.375
                          : hi.is_null() ? lo.get<double>() + 0.00375
-                                        : std::floor(lo.get<double>() + 0.37 * (hi.get<double>() - lo.get<double>())) + 0.375;
+                         : width < 2    ? lo.get<double>() + 0.375 * width
+                                        : std::floor(lo.get<double>() + 0.37 * width) + 0.375;
         if (!v.iptr.starts_with("/domain/m")) expect_verdict(base, v.iptr, x, true);
       }
       // A number where there is no bound at all: any finite number loads.
@@ -637,8 +647,19 @@ TEST(Schema, CrossSectionChecksHold) {
   }
   {
     json m = base;
-    m["emitters"][0]["composition"] = "fog";
+    m["emitters"][0]["composition"] = "fire";
     rejects(m, "/emitters/0/composition");
+  }
+  {
+    json m = base;
+    m["compositions"]["fog"]["species"]["CO2"] = 0.5;  // the fractions now add up to 1.2
+    EXPECT_TRUE(schema().valid(m, ""));
+    rejects(m, "/compositions/fog/species");
+  }
+  {
+    json m = base;
+    m["compositions"]["custom"]["species"] = {{"air", 1.0}};  // beside its molar_mass
+    rejects(m, "/compositions/custom/molar_mass");
   }
   {
     json m = base;

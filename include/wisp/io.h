@@ -47,6 +47,9 @@ struct FrameStats {
   double centroid[3] = {0, 0, 0};   // m
   double t_min = 0, t_mean = 0, t_max = 0;  // K
   std::vector<std::pair<std::string, std::size_t>> by_composition;
+  double mass = 0;                  // kg, of all particles
+  // kg of airborne aerosol per composition that carries one, wherever it has mixed to.
+  std::vector<std::pair<std::string, double>> aerosol_mass;
   double wall_seconds = 0;
   double dfsph_iterations = -1;     // mean corrections per step so far; < 0: not a dfsph scene (omitted)
 };

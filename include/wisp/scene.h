@@ -32,6 +32,7 @@ struct DomainDef {
 // The still air the smoke lives in.
 struct AmbientDef {
   float temperature = 293.15f;  // K
+  float pressure = 101325.0f;   // Pa, sets the ideal-gas densities of air and smoke
   Vec3 gravity{0, -9.81f, 0};   // m/s^2
   Vec3 wind{0, 0, 0};           // m/s, the velocity drag relaxes toward
 };
@@ -64,12 +65,14 @@ struct TimeStepDef {
 struct SolverDef {
   float particle_spacing = 0;   // m, required: lattice spacing of emitted particles
   float smoothing_ratio = 1.5f; // h = ratio * spacing (kernel support 2h)
-  float rest_density = 1.0f;    // kg/m^3; particle mass = rest_density * spacing^3
+  float rest_density = 1.0f;    // kg/m^3, the SPH density of ambient air; a particle's mass is
+                                // rest_density * spacing^3 * (its gas density / the air's) at emission
   float stiffness = 20.0f;      // m^2/s^2, p = stiffness (rho - rho0); sound speed sqrt(stiffness)
   bool clamp_pressure = true;   // p >= 0, so that sparse smoke is not pulled together
   float viscosity = 0.01f;      // m^2/s, kinematic (effective at particle resolution)
-  float thermal_diffusivity = 0.001f;  // m^2/s
-  float cooling_rate = 0.3f;    // 1/s, relaxation of T toward ambient
+  float thermal_diffusivity = 0.001f;  // m^2/s, effective (eddy) value; compositions add theirs
+  float cooling_rate = 0.3f;    // 1/s, relaxation of T toward ambient; compositions may set their own
+  float mixing_diffusivity = 0.001f;   // m^2/s, effective diffusivity of species and aerosol between particles
   float drag = 0.5f;            // 1/s, relaxation of v toward the wind
   float vorticity_confinement = 0.2f;  // 1/s, epsilon in a = epsilon h (N x omega)
   float damping = 0.0f;         // dimensionless, a = -damping |omega| (v - wind)
@@ -88,11 +91,39 @@ struct SolverDef {
   }
 };
 
-// What a smoke is made of. Only its look for now; the compositions issue adds
-// molar mass, aerosol loading and optics beside it.
+// One gas species of a composition's carrier gas, by mass fraction.
+struct SpeciesFraction {
+  std::string species;          // a name from gas_species() (physics/gas.h), or "<composition>_gas"
+  float mass_fraction = 1.0f;
+};
+
+// What a composition's gas carries: droplets, soot or ash, all of one size.
+struct AerosolDef {
+  float loading = 0.0f;         // kg aerosol per kg gas
+  float diameter = 1e-6f;       // m
+  float density = 1000.0f;      // kg/m^3, of the particle material
+  float evaporation_rate = 0.0f;  // 1/s, the aerosol turns into gas at this rate
+  std::string evaporates_to = "H2O";  // the species the evaporated mass becomes
+};
+
+// What a smoke is made of, in physical units (physics.md sections 2-3); the
+// presets (presets.h) say where each value comes from.
 struct CompositionDef {
   std::string name;
+  std::vector<SpeciesFraction> species{{"air", 1.0f}};  // the carrier gas, fractions summing to 1
+  float molar_mass = 0;         // kg/mol of a gas given by its molar mass alone (one species
+                                // "<name>_gas"); 0 = the species' mixture
+  float temperature = 0;        // K, at the source; 0 = the ambient temperature (resolved at load)
+  float cooling_rate = -1;      // 1/s, toward ambient; < 0 = solver.cooling_rate (resolved at load)
+  float thermal_diffusivity = 2.2e-5f;  // m^2/s, molecular, added to the solver's effective value
+  float entrainment_rate = 0.0f;  // 1/s, relaxation toward air where the smoke meets the ambient
+  AerosolDef aerosol;
   Vec3 color{0.8f, 0.8f, 0.8f};  // linear RGB, 0..1
+  float albedo = 0.9f;          // single-scattering albedo, 0..1
+  float extinction = 4400.0f;   // m^2/kg, mass extinction coefficient of the aerosol
+  float lifetime = 10.0f;       // s, of a particle; an emitter may set its own
+  float fade_in = 0.0f;         // s, the visible amount rises from 0 over this age
+  float fade_out = 0.0f;        // s, and falls to 0 over this time before the lifetime ends
 };
 
 // An emitter or collider shape. Which fields matter depends on the type:
@@ -114,8 +145,8 @@ struct EmitterDef {
   Vec3 velocity{0, 0, 0};       // m/s
   float velocity_jitter = 0.0f; // m/s, radius of a uniform random ball added to velocity
   float position_jitter = 0.0f; // fraction of the spacing, radius of a random ball
-  float temperature = 293.15f;  // K; a scene that omits it gets the ambient temperature
-  float lifetime = 10.0f;       // s
+  float temperature = 293.15f;  // K; a scene that omits it gets the composition's temperature
+  float lifetime = 10.0f;       // s; a scene that omits it gets the composition's lifetime
   double start = 0.0;           // s
   double stop = std::numeric_limits<double>::infinity();  // s (continuous)
   uint64_t seed = 1;            // a scene that omits it gets 1 + the emitter's index

@@ -2,6 +2,8 @@
 // particle order, so they are the same for any thread count.
 #include <algorithm>
 #include <limits>
+#include <span>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -16,19 +18,36 @@ FrameStats measure(const Particles& P, const SceneDef& scene) {
   const auto vx = P.f32(c.vx), vy = P.f32(c.vy), vz = P.f32(c.vz);
   const auto T = P.f32(c.temperature);
   const auto comp = P.u8(c.composition);
-  const double m = scene.solver.particle_mass();
   const std::size_t n = P.size();
+  // Particles made by a World carry their masses; a bare table has the solver's one.
+  std::vector<float> uniform;
+  std::span<const float> mass;
+  if (P.find("mass") < P.attributes().size()) {
+    mass = P.f32(P.find("mass"));
+  } else {
+    uniform.assign(n, scene.solver.particle_mass());
+    mass = uniform;
+  }
   s.particles = n;
   std::vector<std::size_t> counts(scene.compositions.size(), 0);
   double ke = 0, cx = 0, cy = 0, cz = 0, tsum = 0;
   double tmin = std::numeric_limits<double>::max(), tmax = std::numeric_limits<double>::lowest();
   for (std::size_t i = 0; i < n; ++i) {
-    ke += 0.5 * m * (double(vx[i]) * vx[i] + double(vy[i]) * vy[i] + double(vz[i]) * vz[i]);
+    ke += 0.5 * mass[i] * (double(vx[i]) * vx[i] + double(vy[i]) * vy[i] + double(vz[i]) * vz[i]);
     cx += x[i]; cy += y[i]; cz += z[i];
     tsum += T[i];
     tmin = std::min<double>(tmin, T[i]);
     tmax = std::max<double>(tmax, T[i]);
     if (comp[i] < counts.size()) ++counts[comp[i]];
+    s.mass += mass[i];
+  }
+  for (const CompositionDef& cd : scene.compositions) {
+    const AttrId a = P.find("aerosol_" + cd.name);
+    if (a >= P.attributes().size()) continue;
+    const auto f = P.f32(a);
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) sum += double(mass[i]) * f[i];
+    s.aerosol_mass.emplace_back(cd.name, sum);
   }
   s.kinetic_energy = ke;
   if (n > 0) {
@@ -55,6 +74,10 @@ std::string stats_json_line(const FrameStats& s) {
   nlohmann::ordered_json by = nlohmann::ordered_json::object();
   for (const auto& [name, count] : s.by_composition) by[name] = count;
   j["by_composition"] = by;
+  j["mass"] = s.mass;
+  nlohmann::ordered_json am = nlohmann::ordered_json::object();
+  for (const auto& [name, kg] : s.aerosol_mass) am[name] = kg;
+  j["aerosol_mass"] = am;
   j["wall_seconds"] = s.wall_seconds;
   if (s.dfsph_iterations >= 0) j["dfsph_iterations"] = s.dfsph_iterations;
   return j.dump();

@@ -1,18 +1,18 @@
 #pragma once
 // Buoyancy as the reduced gravity of an ideal-gas parcel in still air in
-// hydrostatic balance (docs/physics): a = g (1 - rho_a / rho_p). With the
-// molar mass of air, rho_a / rho_p = T / T_a, so a = g (1 - T / T_a): hot
-// parcels rise, cold ones sink, and there is no free parameter. Smoke feels
-// this instead of g itself. The compositions issue adds molar mass and aerosol
-// loading to rho_p.
+// hydrostatic balance (physics.md section 2): a = g (1 - rho_a / rho_p), with
+// rho_a / rho_p from gas.h. Hot parcels rise; cold or heavy ones (CO2, laden
+// with droplets) sink; a parcel of air at ambient temperature hovers. Smoke
+// feels this instead of g itself; `scale` (solver.buoyancy_scale, default 1)
+// is for art direction only.
 
+#include "physics/gas.h"
 #include "wisp/vec3.h"
 
 namespace wisp {
 
-inline Vec3 buoyancy_acceleration(Vec3 gravity, float temperature, float ambient_temperature,
-                                  float scale) {
-  return gravity * (scale * (1.0f - temperature / ambient_temperature));
+inline Vec3 buoyancy_acceleration(Vec3 gravity, float ambient_over_parcel, float scale) {
+  return gravity * (scale * (1.0f - ambient_over_parcel));
 }
 
 }  // namespace wisp

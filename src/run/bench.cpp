@@ -28,7 +28,9 @@ SceneDef block_scene(std::size_t particles, float smoothing_ratio, NeighbourMode
   scene.solver.turbulence.amplitude = 0;
   scene.solver.drag = 0;
   scene.solver.neighbours = mode;
-  scene.compositions = {CompositionDef{"smoke", {0.8f, 0.8f, 0.8f}}};
+  CompositionDef smoke;
+  smoke.name = "smoke";
+  scene.compositions = {smoke};
   EmitterDef e;
   e.mode = EmitMode::burst;
   e.shape.type = ShapeType::box;

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "physics/gas.h"
 #include "scene/json_reader.h"
 #include "sim/emitter_shapes.h"
 #include "wisp/presets.h"
@@ -103,6 +104,7 @@ AmbientDef read_ambient(ObjectReader& root) {
   if (!j) return a;
   ObjectReader r(*j, root.child_pointer("ambient"));
   a.temperature = r.real("temperature", a.temperature, Range::above(0));
+  a.pressure = r.real("pressure", a.pressure, Range::between(1000, 1e7));
   a.gravity = r.vec3("gravity", a.gravity);
   a.wind = r.vec3("wind", a.wind);
   r.finish();
@@ -141,6 +143,7 @@ SolverDef read_solver(ObjectReader& root) {
   s.viscosity = r.real("viscosity", s.viscosity, Range::at_least(0));
   s.thermal_diffusivity = r.real("thermal_diffusivity", s.thermal_diffusivity, Range::at_least(0));
   s.cooling_rate = r.real("cooling_rate", s.cooling_rate, Range::at_least(0));
+  s.mixing_diffusivity = r.real("mixing_diffusivity", s.mixing_diffusivity, Range::at_least(0));
   s.drag = r.real("drag", s.drag, Range::at_least(0));
   s.vorticity_confinement = r.real("vorticity_confinement", s.vorticity_confinement, Range::at_least(0));
   s.damping = r.real("damping", s.damping, Range::at_least(0));
@@ -172,12 +175,66 @@ SolverDef read_solver(ObjectReader& root) {
   return s;
 }
 
-std::vector<CompositionDef> read_compositions(ObjectReader& root) {
-  const Json* j = root.child("compositions");
-  if (!j) {
-    CompositionDef smoke = find_composition_preset("smoke")->def;
-    return {smoke};
+std::vector<std::string> species_names() {
+  std::vector<std::string> names;
+  for (const GasSpecies& g : gas_species()) names.emplace_back(g.name);
+  return names;
+}
+
+// "species": {"CO2": 0.5, "air": 0.5}, mass fractions summing to 1.
+std::vector<SpeciesFraction> read_species(const Json& j, const std::string& ptr) {
+  if (!j.is_object() || j.empty()) {
+    throw SceneError{ptr, fmt::format("expected an object of species mass fractions, e.g. {{\"CO2\": 0.5, \"air\": 0.5}}, got {}",
+                                      j.is_object() ? "an empty object" : json_kind(j))};
   }
+  const std::vector<std::string> known = species_names();
+  std::vector<SpeciesFraction> out;
+  double total = 0;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string p = pointer_join(ptr, it.key());
+    if (!find_gas_species(it.key())) {
+      std::string list;
+      for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+      const auto hint = closest_key(it.key(), known);
+      throw SceneError{p, fmt::format("unknown species \"{}\"{}; expected one of {} (or give \"molar_mass\" instead of "
+                                      "\"species\")", it.key(), hint ? fmt::format(" (did you mean \"{}\"?)", *hint) : "",
+                                      list)};
+    }
+    const float y = checked_float(it.value(), p, Range::between(0, 1));
+    total += y;
+    out.push_back({it.key(), y});
+  }
+  if (std::abs(total - 1.0) > 1e-3) {
+    throw SceneError{ptr, fmt::format("the mass fractions add up to {:g}; expected 1", total)};
+  }
+  // Within 1e-3 of 1: normalised, so that mixing conserves what it should.
+  // Fractions that already add to 1 at float precision (as scene_to_json()
+  // writes them) are kept, so that a resolved scene reads back as itself.
+  if (std::abs(total - 1.0) > 1e-6) {
+    for (auto& f : out) f.mass_fraction = static_cast<float>(f.mass_fraction / total);
+  }
+  return out;
+}
+
+AerosolDef read_aerosol(const Json& j, const std::string& ptr, AerosolDef a) {
+  ObjectReader r(j, ptr);
+  a.loading = r.real("loading", a.loading, Range::between(0, 10));
+  a.diameter = r.real("diameter", a.diameter, Range::between(1e-9, 1e-2));
+  a.density = r.real("density", a.density, Range::between(1, 30000));
+  a.evaporation_rate = r.real("evaporation_rate", a.evaporation_rate, Range::at_least(0));
+  a.evaporates_to = r.string("evaporates_to", a.evaporates_to, species_names());
+  r.finish();
+  return a;
+}
+
+std::vector<CompositionDef> read_compositions(ObjectReader& root, const AmbientDef& ambient, const SolverDef& solver) {
+  const Json* j = root.child("compositions");
+  auto resolve = [&](CompositionDef c) {
+    if (c.temperature <= 0) c.temperature = ambient.temperature;
+    if (c.cooling_rate < 0) c.cooling_rate = solver.cooling_rate;
+    return c;
+  };
+  if (!j) return {resolve(find_composition_preset("smoke")->def)};
   const std::string ptr = root.child_pointer("compositions");
   if (!j->is_object() || j->empty()) {
     throw SceneError{ptr, fmt::format("expected an object of named compositions, e.g. {{\"smoke\": {{}}}}, got {}",
@@ -195,15 +252,35 @@ std::vector<CompositionDef> read_compositions(ObjectReader& root) {
       c = find_composition_preset(name)->def;
     }
     c.name = it.key();
+    if (r.has("species") && r.has("molar_mass")) {
+      r.fail("molar_mass", "give the gas either as \"species\" (mass fractions) or as \"molar_mass\", not both");
+    }
+    if (const Json* sp = r.child("species")) {
+      c.species = read_species(*sp, r.child_pointer("species"));
+      c.molar_mass = 0;
+    }
+    if (r.has("molar_mass")) {
+      c.molar_mass = r.real("molar_mass", 0, Range::between(0.002, 1.0));
+      c.species = {{c.name + "_gas", 1.0f}};
+    }
+    c.temperature = r.real("temperature", c.temperature > 0 ? c.temperature : ambient.temperature, Range::above(0));
+    c.cooling_rate = r.real("cooling_rate", c.cooling_rate >= 0 ? c.cooling_rate : solver.cooling_rate, Range::at_least(0));
+    c.thermal_diffusivity = r.real("thermal_diffusivity", c.thermal_diffusivity, Range::at_least(0));
+    c.entrainment_rate = r.real("entrainment_rate", c.entrainment_rate, Range::at_least(0));
+    if (const Json* a = r.child("aerosol")) c.aerosol = read_aerosol(*a, r.child_pointer("aerosol"), c.aerosol);
     c.color = r.vec3("color", c.color, Range::between(0, 1));
+    c.albedo = r.real("albedo", c.albedo, Range::between(0, 1));
+    c.extinction = r.real("extinction", c.extinction, Range::at_least(0));
+    c.lifetime = r.real("lifetime", c.lifetime, Range::above(0));
+    c.fade_in = r.real("fade_in", c.fade_in, Range::at_least(0));
+    c.fade_out = r.real("fade_out", c.fade_out, Range::at_least(0));
     r.finish();
-    out.push_back(c);
+    out.push_back(resolve(c));
   }
   return out;
 }
 
-std::vector<EmitterDef> read_emitters(ObjectReader& root, const std::vector<CompositionDef>& comps,
-                                      const AmbientDef& ambient) {
+std::vector<EmitterDef> read_emitters(ObjectReader& root, const std::vector<CompositionDef>& comps) {
   std::vector<EmitterDef> out;
   const Json* j = root.child("emitters");
   if (!j) return out;
@@ -223,8 +300,9 @@ std::vector<EmitterDef> read_emitters(ObjectReader& root, const std::vector<Comp
     e.velocity = r.vec3("velocity", e.velocity);
     e.velocity_jitter = r.real("velocity_jitter", e.velocity_jitter, Range::at_least(0));
     e.position_jitter = r.real("position_jitter", e.position_jitter, Range::at_least(0));
-    e.temperature = r.real("temperature", ambient.temperature, Range::above(0));
-    e.lifetime = r.real("lifetime", e.lifetime, Range::above(0));
+    const CompositionDef& c = comps[static_cast<std::size_t>(e.composition)];
+    e.temperature = r.real("temperature", c.temperature, Range::above(0));
+    e.lifetime = r.real("lifetime", c.lifetime, Range::above(0));
     e.start = r.number("start", e.start, Range::at_least(0));
     if (const Json* stop = r.child("stop"); stop && !stop->is_null()) {
       e.stop = checked_number(*stop, r.child_pointer("stop"), Range::at_least(e.start));
@@ -299,8 +377,8 @@ SceneDef read_scene(const Json& j, std::string_view default_name) {
   s.domain = read_domain(root);
   s.ambient = read_ambient(root);
   s.solver = read_solver(root);
-  s.compositions = read_compositions(root);
-  s.emitters = read_emitters(root, s.compositions, s.ambient);
+  s.compositions = read_compositions(root, s.ambient, s.solver);
+  s.emitters = read_emitters(root, s.compositions);
   s.colliders = read_colliders(root);
   s.output = read_output(root);
   root.finish();

@@ -1,22 +1,227 @@
+// The built-in compositions and materials. Each value is set through a
+// helper that also records it, as a scene would write it, with its source,
+// so `wisp presets` and docs/scene-format.md list exactly what a scene gets.
+// Values marked "estimate" are reasoned from the cited physics, not measured.
 #include "wisp/presets.h"
 
+#include <fmt/format.h>
+
 namespace wisp {
+namespace {
+
+class CompositionBuilder {
+ public:
+  CompositionBuilder(std::string name, std::string description) {
+    p_.name = std::move(name);
+    p_.description = std::move(description);
+    p_.def.name = p_.name;
+  }
+  CompositionBuilder& species(std::vector<SpeciesFraction> fractions, std::string source) {
+    std::string text;
+    for (const auto& f : fractions) text += fmt::format("{}\"{}\": {:g}", text.empty() ? "{" : ", ", f.species, f.mass_fraction);
+    p_.def.species = std::move(fractions);
+    return record("species", text + "}", std::move(source));
+  }
+  CompositionBuilder& set(std::string key, float CompositionDef::*field, float v, std::string source) {
+    p_.def.*field = v;
+    return record(std::move(key), fmt::format("{:g}", v), std::move(source));
+  }
+  CompositionBuilder& aerosol(std::string key, float AerosolDef::*field, float v, std::string source) {
+    p_.def.aerosol.*field = v;
+    return record("aerosol." + key, fmt::format("{:g}", v), std::move(source));
+  }
+  CompositionBuilder& evaporates_to(std::string species, std::string source) {
+    p_.def.aerosol.evaporates_to = species;
+    return record("aerosol.evaporates_to", "\"" + species + "\"", std::move(source));
+  }
+  CompositionBuilder& color(Vec3 c, std::string source) {
+    p_.def.color = c;
+    return record("color", fmt::format("[{:g}, {:g}, {:g}]", c.x, c.y, c.z), std::move(source));
+  }
+  CompositionPreset done() { return std::move(p_); }
+
+ private:
+  CompositionBuilder& record(std::string key, std::string value, std::string source) {
+    p_.values.push_back({std::move(key), std::move(value), std::move(source)});
+    return *this;
+  }
+  CompositionPreset p_;
+};
+
+using C = CompositionDef;
+using A = AerosolDef;
+
+// Sources cited below:
+//   Hinds, Aerosol Technology, 2nd ed. (1999): particle sizes of common aerosols.
+//   Reid et al. (2005), Atmos. Chem. Phys. 5:799: biomass-smoke particle size, density, albedo, extinction.
+//   Mulholland (2002), SFPE Handbook 3rd ed., "Smoke production and properties": specific
+//     extinction 8.7 m2/g for flaming (soot) smoke, 4.4 m2/g for smouldering smoke.
+//   Bond & Bergstrom (2006), Aerosol Sci. Technol. 40:27: soot density 1.8 g/cm3, albedo 0.2-0.3.
+//   Bohren & Huffman (1983): droplets much larger than the wavelength extinguish
+//     Q_ext = 2 times their cross-section, so the mass extinction is 3 Q_ext / (2 rho_s d).
+//   Incropera & DeWitt, Fundamentals of Heat and Mass Transfer: thermal diffusivities at 300 K.
+//   McCaffrey (1979), NBSIR 79-1910: fire-plume temperatures.
+const char* kAirAlpha = "air at 300 K, 22.5e-6 m2/s (Incropera & DeWitt)";
+const char* kSmoulderExt = "smouldering smoke, 4.4 m2/g (Mulholland 2002)";
+const char* kFlamingExt = "flaming (soot) smoke, 8.7 m2/g (Mulholland 2002)";
+const char* kCooling = "the solver's default: entrainment and radiation at particle resolution";
+
+std::vector<CompositionPreset> make_composition_presets() {
+  std::vector<CompositionPreset> p;
+  p.push_back(CompositionBuilder("smoke", "generic grey smoke: air-like gas, buoyant by temperature alone")
+                  .species({{"air", 1}}, "air: buoyancy from temperature alone, a = g (1 - T / T_a)")
+                  .color({0.8f, 0.8f, 0.8f}, "light grey, the original prototype's look")
+                  .done());
+  p.push_back(CompositionBuilder("soot", "dark smoke of a sooty flame")
+                  .species({{"air", 1}}, "air-like gas")
+                  .aerosol("loading", &A::loading, 1e-4f, "estimate: a lightly sooting flame's plume")
+                  .aerosol("diameter", &A::diameter, 0.1e-6f, "soot agglomerates, 0.05-0.5 um (Hinds 1999)")
+                  .aerosol("density", &A::density, 1800, "soot material, 1.8 g/cm3 (Bond & Bergstrom 2006)")
+                  .color({0.15f, 0.14f, 0.13f}, "near-black: soot albedo is low (about 0.2)")
+                  .set("albedo", &C::albedo, 0.25f, "soot, 0.2-0.3 (Bond & Bergstrom 2006)")
+                  .set("extinction", &C::extinction, 8700, kFlamingExt)
+                  .done());
+  p.push_back(
+      CompositionBuilder("wood_smoke", "smoke of a wood fire: hot combustion products carrying organic and soot particles")
+          .species({{"air", 0.92f}, {"CO2", 0.06f}, {"H2O", 0.02f}},
+                   "burnt cellulose (C6H10O5: 1.63 kg CO2, 0.56 kg H2O per kg) diluted about 27-fold by entrained air")
+          .set("temperature", &C::temperature, 600, "intermittent-flame region of a fire plume, 300 K above ambient (McCaffrey 1979)")
+          .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
+          .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
+          .set("entrainment_rate", &C::entrainment_rate, 0.2f, "estimate: edge mixing of a turbulent plume")
+          .aerosol("loading", &A::loading, 5.5e-4f, "soot and tar yield 0.015 kg/kg wood (SFPE Handbook) in 27 kg of gas per kg wood")
+          .aerosol("diameter", &A::diameter, 0.25e-6f, "biomass smoke, volume median 0.25-0.3 um (Reid et al. 2005)")
+          .aerosol("density", &A::density, 1350, "biomass smoke particles, 1.2-1.5 g/cm3 (Reid et al. 2005)")
+          .color({0.55f, 0.55f, 0.58f}, "blue-grey: sub-micron particles scatter blue more")
+          .set("albedo", &C::albedo, 0.85f, "fresh biomass smoke, 0.8-0.9 at 550 nm (Reid et al. 2005)")
+          .set("extinction", &C::extinction, 4500, "biomass smoke, about 4-5 m2/g (Reid et al. 2005)")
+          .set("lifetime", &C::lifetime, 12, "long enough to leave a room-sized domain")
+          .set("fade_out", &C::fade_out, 3, "dilution below visibility, at particle resolution")
+          .done());
+  p.push_back(
+      CompositionBuilder("cigarette_smoke", "sidestream tobacco smoke: a thin warm stream of fine blue-grey droplets")
+          .species({{"air", 0.97f}, {"CO2", 0.02f}, {"H2O", 0.01f}}, "estimate: combustion products of the burning cone, much diluted")
+          .set("temperature", &C::temperature, 330, "estimate: a centimetre above the cone the stream is a few tens of K above ambient")
+          .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
+          .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
+          .set("entrainment_rate", &C::entrainment_rate, 0.1f, "estimate: a laminar stream entrains little")
+          .aerosol("loading", &A::loading, 1e-3f, "estimate: dense near the source, about 1 g/m3")
+          .aerosol("diameter", &A::diameter, 0.25e-6f, "tobacco smoke, 0.01-1 um (Hinds 1999)")
+          .aerosol("density", &A::density, 1100, "estimate: liquid tar droplets, near water's density")
+          .color({0.7f, 0.74f, 0.82f}, "sidestream smoke looks blue: particles smaller than the wavelength")
+          .set("albedo", &C::albedo, 0.95f, "liquid droplets absorb little")
+          .set("extinction", &C::extinction, 4400, kSmoulderExt)
+          .set("lifetime", &C::lifetime, 20, "the stream stays visible across a room")
+          .set("fade_out", &C::fade_out, 5, "dilution below visibility")
+          .done());
+  p.push_back(CompositionBuilder("candle_soot", "the thin dark soot stream of a candle flame")
+                  .species({{"air", 0.95f}, {"CO2", 0.035f}, {"H2O", 0.015f}},
+                           "burnt paraffin (C25H52: 3.1 kg CO2, 1.3 kg H2O per kg) diluted about 90-fold")
+                  .set("temperature", &C::temperature, 450, "estimate: a few centimetres above the flame tip")
+                  .set("cooling_rate", &C::cooling_rate, 0.5f, "estimate: a thin stream loses heat fast")
+                  .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
+                  .set("entrainment_rate", &C::entrainment_rate, 0.1f, "estimate: a laminar stream entrains little")
+                  .aerosol("loading", &A::loading, 5e-5f, "estimate: a flickering candle sheds little soot")
+                  .aerosol("diameter", &A::diameter, 0.1e-6f, "soot agglomerates, 0.05-0.5 um (Hinds 1999)")
+                  .aerosol("density", &A::density, 1800, "soot material, 1.8 g/cm3 (Bond & Bergstrom 2006)")
+                  .color({0.12f, 0.11f, 0.1f}, "black soot")
+                  .set("albedo", &C::albedo, 0.25f, "soot, 0.2-0.3 (Bond & Bergstrom 2006)")
+                  .set("extinction", &C::extinction, 8700, kFlamingExt)
+                  .set("lifetime", &C::lifetime, 10, "a candle's stream thins out within a metre")
+                  .set("fade_out", &C::fade_out, 3, "dilution below visibility")
+                  .done());
+  p.push_back(
+      CompositionBuilder("dry_ice_fog", "cold CO2 and air with water droplets: heavy, pours over rims and pools")
+          .species({{"CO2", 0.5f}, {"air", 0.5f}}, "estimate: sublimated CO2 mixed about 1:1 with the machine's air")
+          .set("temperature", &C::temperature, 260, "estimate: CO2 sublimating at 194.7 K (NIST) warmed by the machine's hot water")
+          .set("cooling_rate", &C::cooling_rate, 0.05f, "estimate: a cold layer on the floor warms over tens of seconds")
+          .set("thermal_diffusivity", &C::thermal_diffusivity, 1.1e-5f, "CO2 at 300 K, 10.9e-6 m2/s (Incropera & DeWitt)")
+          .set("entrainment_rate", &C::entrainment_rate, 0.3f, "estimate: the layer thins at its edge")
+          .aerosol("loading", &A::loading, 5e-3f, "estimate: stage fog, about 5 g of liquid water per m3")
+          .aerosol("diameter", &A::diameter, 10e-6f, "fog droplets, 5-20 um (Hinds 1999)")
+          .aerosol("density", &A::density, 1000, "water")
+          .aerosol("evaporation_rate", &A::evaporation_rate, 0.1f, "estimate: the droplets last about 10 s as the layer warms")
+          .evaporates_to("H2O", "water droplets become vapour")
+          .color({0.95f, 0.96f, 0.98f}, "white: droplets scatter all wavelengths alike")
+          .set("albedo", &C::albedo, 0.99f, "water absorbs almost no visible light (Bohren & Huffman 1983)")
+          .set("extinction", &C::extinction, 300, "3 Q_ext / (2 rho_s d), Q_ext = 2, d = 10 um (Bohren & Huffman 1983)")
+          .set("lifetime", &C::lifetime, 30, "a fog layer lingers")
+          .set("fade_out", &C::fade_out, 5, "the last droplets evaporate")
+          .done());
+  p.push_back(CompositionBuilder("steam", "water vapour from boiling water, condensing into droplets that evaporate again")
+                  .species({{"H2O", 0.6f}, {"air", 0.4f}}, "estimate: a few cm from a kettle spout, vapour mixed with entrained air")
+                  .set("temperature", &C::temperature, 373.15f, "water boils at 373.15 K at 101325 Pa")
+                  .set("cooling_rate", &C::cooling_rate, 1.0f, "estimate: a small jet mixes and cools within a second")
+                  .set("thermal_diffusivity", &C::thermal_diffusivity, 2.0e-5f, "water vapour at 380 K, 20.4e-6 m2/s (Incropera & DeWitt)")
+                  .set("entrainment_rate", &C::entrainment_rate, 1.0f, "estimate: a jet entrains strongly")
+                  .aerosol("loading", &A::loading, 0.02f, "estimate: a tenth of the vapour condensed")
+                  .aerosol("diameter", &A::diameter, 5e-6f, "estimate: fresh condensation droplets, a few um (Hinds 1999)")
+                  .aerosol("density", &A::density, 1000, "water")
+                  .aerosol("evaporation_rate", &A::evaporation_rate, 1.0f, "estimate: a steam plume vanishes within about a second")
+                  .evaporates_to("H2O", "water droplets become vapour")
+                  .color({1.0f, 1.0f, 1.0f}, "white")
+                  .set("albedo", &C::albedo, 0.99f, "water absorbs almost no visible light (Bohren & Huffman 1983)")
+                  .set("extinction", &C::extinction, 600, "3 Q_ext / (2 rho_s d), Q_ext = 2, d = 5 um (Bohren & Huffman 1983)")
+                  .set("lifetime", &C::lifetime, 4, "steam is gone within seconds")
+                  .set("fade_out", &C::fade_out, 1, "evaporation")
+                  .done());
+  p.push_back(
+      CompositionBuilder("glycol_fog", "theatrical fog: glycol-water droplets near room temperature, hovering")
+          .species({{"air", 0.99f}, {"propylene_glycol", 0.005f}, {"H2O", 0.005f}},
+                   "estimate: fog fluid vapour, mostly air by the time the fog leaves the nozzle")
+          .set("temperature", &C::temperature, 298, "estimate: the heated fluid cools to near room temperature within a metre")
+          .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
+          .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
+          .set("entrainment_rate", &C::entrainment_rate, 0.2f, "estimate: edge mixing")
+          .aerosol("loading", &A::loading, 2e-3f, "estimate: a dense stage effect")
+          .aerosol("diameter", &A::diameter, 1.5e-6f, "estimate: fog-fluid droplets, about 0.5-2 um")
+          .aerosol("density", &A::density, 1036, "propylene glycol, 1.036 g/cm3 (NIST)")
+          .aerosol("evaporation_rate", &A::evaporation_rate, 0.01f, "estimate: glycol droplets last minutes")
+          .evaporates_to("propylene_glycol", "the droplets are mostly glycol")
+          .color({0.92f, 0.93f, 0.95f}, "white")
+          .set("albedo", &C::albedo, 0.99f, "glycol absorbs almost no visible light")
+          .set("extinction", &C::extinction, 1930, "3 Q_ext / (2 rho_s d), Q_ext = 2, d = 1.5 um (Bohren & Huffman 1983)")
+          .set("lifetime", &C::lifetime, 60, "a fog effect lasts a minute or more")
+          .set("fade_out", &C::fade_out, 10, "slow evaporation")
+          .done());
+  p.push_back(CompositionBuilder("incense", "smouldering incense: a thin, wavering blue-grey stream")
+                  .species({{"air", 0.98f}, {"CO2", 0.015f}, {"H2O", 0.005f}}, "estimate: smouldering products, much diluted")
+                  .set("temperature", &C::temperature, 320, "estimate: the stream a centimetre above the glowing tip")
+                  .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
+                  .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
+                  .set("entrainment_rate", &C::entrainment_rate, 0.1f, "estimate: a laminar stream entrains little")
+                  .aerosol("loading", &A::loading, 5e-4f, "estimate")
+                  .aerosol("diameter", &A::diameter, 0.15e-6f, "smouldering smoke, 0.1-1 um (Hinds 1999)")
+                  .aerosol("density", &A::density, 1200, "estimate: organic droplets")
+                  .color({0.72f, 0.74f, 0.8f}, "blue-grey: particles smaller than the wavelength")
+                  .set("albedo", &C::albedo, 0.93f, "organic droplets absorb little")
+                  .set("extinction", &C::extinction, 4400, kSmoulderExt)
+                  .set("lifetime", &C::lifetime, 20, "the stream stays visible across a room")
+                  .set("fade_out", &C::fade_out, 5, "dilution below visibility")
+                  .done());
+  p.push_back(
+      CompositionBuilder("mushroom_burst", "a hot one-shot burst of combustion gas and dust: rises as a thermal and rolls into a vortex ring (use it with a burst emitter)")
+          .species({{"air", 0.8f}, {"CO2", 0.12f}, {"H2O", 0.08f}}, "estimate: hydrocarbon combustion products diluted about 1:4")
+          .set("temperature", &C::temperature, 1200, "estimate: a fireball's gas after its flame phase, 1000-1500 K")
+          .set("cooling_rate", &C::cooling_rate, 0.5f, "estimate: a hot fireball radiates strongly")
+          .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
+          .set("entrainment_rate", &C::entrainment_rate, 0.3f, "estimate: a thermal entrains at its edge")
+          .aerosol("loading", &A::loading, 5e-3f, "estimate: dust and soot lifted by the burst")
+          .aerosol("diameter", &A::diameter, 2e-6f, "estimate: fine dust and ash")
+          .aerosol("density", &A::density, 2000, "mineral dust and ash, about 2 g/cm3")
+          .color({0.45f, 0.38f, 0.32f}, "brown-grey dust")
+          .set("albedo", &C::albedo, 0.6f, "estimate: dust mixed with soot")
+          .set("extinction", &C::extinction, 750, "3 Q_ext / (2 rho_s d), Q_ext = 2, d = 2 um (Bohren & Huffman 1983)")
+          .set("lifetime", &C::lifetime, 20, "the cloud rises for tens of seconds")
+          .set("fade_out", &C::fade_out, 4, "dilution below visibility")
+          .done());
+  return p;
+}
+
+}  // namespace
 
 const std::vector<CompositionPreset>& composition_presets() {
-  static const std::vector<CompositionPreset> presets = [] {
-    std::vector<CompositionPreset> p;
-    CompositionDef smoke;
-    smoke.name = "smoke";
-    smoke.color = {0.8f, 0.8f, 0.8f};
-    p.push_back({"smoke", "generic grey smoke: air-like gas, buoyant by temperature alone", smoke,
-                 {{"color", "[0.8, 0.8, 0.8]", "light grey, the original prototype's look"}}});
-    CompositionDef soot = smoke;
-    soot.name = "soot";
-    soot.color = {0.15f, 0.14f, 0.13f};
-    p.push_back({"soot", "dark smoke of a sooty flame", soot,
-                 {{"color", "[0.15, 0.14, 0.13]", "near-black: soot albedo is low (about 0.2)"}}});
-    return p;
-  }();
+  static const std::vector<CompositionPreset> presets = make_composition_presets();
   return presets;
 }
 

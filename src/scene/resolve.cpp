@@ -32,6 +32,33 @@ Json shape_json(const ShapeDef& s) {
   return j;
 }
 
+Json composition_json(const CompositionDef& c) {
+  Json j;
+  if (c.molar_mass > 0) {
+    j["molar_mass"] = num(c.molar_mass);
+  } else {
+    Json sp = Json::object();
+    for (const auto& f : c.species) sp[f.species] = num(f.mass_fraction);
+    j["species"] = sp;
+  }
+  j["temperature"] = num(c.temperature);
+  j["cooling_rate"] = num(c.cooling_rate);
+  j["thermal_diffusivity"] = num(c.thermal_diffusivity);
+  j["entrainment_rate"] = num(c.entrainment_rate);
+  j["aerosol"] = {{"loading", num(c.aerosol.loading)},
+                  {"diameter", num(c.aerosol.diameter)},
+                  {"density", num(c.aerosol.density)},
+                  {"evaporation_rate", num(c.aerosol.evaporation_rate)},
+                  {"evaporates_to", c.aerosol.evaporates_to}};
+  j["color"] = vec(c.color);
+  j["albedo"] = num(c.albedo);
+  j["extinction"] = num(c.extinction);
+  j["lifetime"] = num(c.lifetime);
+  j["fade_in"] = num(c.fade_in);
+  j["fade_out"] = num(c.fade_out);
+  return j;
+}
+
 }  // namespace
 
 std::string scene_to_json(const SceneDef& s) {
@@ -43,6 +70,7 @@ std::string scene_to_json(const SceneDef& s) {
                  {"friction", num(s.domain.friction)},
                  {"restitution", num(s.domain.restitution)}};
   j["ambient"] = {{"temperature", num(s.ambient.temperature)},
+                  {"pressure", num(s.ambient.pressure)},
                   {"gravity", vec(s.ambient.gravity)},
                   {"wind", vec(s.ambient.wind)}};
   const SolverDef& v = s.solver;
@@ -56,6 +84,7 @@ std::string scene_to_json(const SceneDef& s) {
                  {"viscosity", num(v.viscosity)},
                  {"thermal_diffusivity", num(v.thermal_diffusivity)},
                  {"cooling_rate", num(v.cooling_rate)},
+                 {"mixing_diffusivity", num(v.mixing_diffusivity)},
                  {"drag", num(v.drag)},
                  {"vorticity_confinement", num(v.vorticity_confinement)},
                  {"damping", num(v.damping)},
@@ -72,7 +101,7 @@ std::string scene_to_json(const SceneDef& s) {
                             {"max_iterations", v.dfsph.max_iterations}}},
                  {"time_step", ts}};
   Json comps = Json::object();
-  for (const auto& c : s.compositions) comps[c.name] = {{"color", vec(c.color)}};
+  for (const auto& c : s.compositions) comps[c.name] = composition_json(c);
   j["compositions"] = comps;
   Json ems = Json::array();
   for (const auto& e : s.emitters) {

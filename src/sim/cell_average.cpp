@@ -34,8 +34,8 @@ void for_each_cell_mean(const Grid& g, const CellAverages& c, float xi, float yi
 }
 
 void resize_cells(CellAverages& c, std::size_t cells) {
-  for (auto* v : {&c.count, &c.x, &c.y, &c.z, &c.vx, &c.vy, &c.vz, &c.temperature, &c.density,
-                  &c.pressure, &c.omega_mag}) {
+  for (auto* v : {&c.count, &c.x, &c.y, &c.z, &c.vx, &c.vy, &c.vz, &c.temperature, &c.number_density,
+                  &c.pressure, &c.omega_mag, &c.mass, &c.alpha}) {
     v->assign(cells, 0.0f);
   }
 }
@@ -71,7 +71,7 @@ void cell_average_density(WorldState& w) {
 
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
-  const float m = w.mass;
+  const DensityConstants dc = density_constants(w);
   uint64_t nsum = 0;
   uint32_t nmax = 0;
 #pragma omp parallel for schedule(static) reduction(+ : nsum) reduction(max : nmax)
@@ -84,7 +84,7 @@ void cell_average_density(WorldState& w) {
                                  c.vy[cell] - P.vy[i], c.vz[cell] - P.vz[i]);
                          ++count;
                        });
-    finish_density(P, i, sum, m, K, sv);
+    finish_density(P, i, sum, K, sv, dc);
     nsum += count;
     nmax = std::max(nmax, count);
   }
@@ -101,32 +101,34 @@ void cell_average_forces(WorldState& w) {
   for (int64_t cell = 0; cell < cells; ++cell) {
     const uint32_t b = g.begin[cell], e = g.end[cell];
     if (b == e) continue;
-    float srho = 0, sp = 0, sw = 0;
+    float sd = 0, sp = 0, sw = 0, sm = 0, sa = 0;
     for (uint32_t n = b; n < e; ++n) {
-      srho += P.rho[n]; sp += P.p[n]; sw += P.wmag[n];
+      sd += 1.0f / P.inv_delta[n]; sp += P.p[n]; sw += P.wmag[n]; sm += P.m[n]; sa += P.alpha[n];
     }
     const float inv = 1.0f / static_cast<float>(e - b);
-    c.density[cell] = srho * inv;
+    c.number_density[cell] = sd * inv;
     c.pressure[cell] = sp * inv;
     c.omega_mag[cell] = sw * inv;
+    c.mass[cell] = sm * inv;
+    c.alpha[cell] = sa * inv;
   }
 
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
-  const float m = w.mass;
-  const PairConstants pc{sv.viscosity, sv.thermal_diffusivity, 0.01f * K.h * K.h};
+  const PairConstants pc{sv.viscosity, 0.01f * K.h * K.h};
   const bool eos = sv.pressure_solver == PressureSolver::wcsph;
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) {
-    const PairSide pi{P.inv_rho[i], P.p_rho2[i], P.vx[i], P.vy[i], P.vz[i], P.T[i], P.wmag[i]};
+    const PairSide pi{P.inv_delta[i], P.p_d2[i], P.m[i], P.vx[i], P.vy[i], P.vz[i], P.T[i], P.wmag[i], P.alpha[i]};
     ForceSums sum;
     for_each_cell_mean(g, c, P.x[i], P.y[i], P.z[i], K.support2,
                        [&](std::size_t cell, float dx, float dy, float dz, float r2) {
                          // With dfsph the pressure is the solves', not a force term.
-                         const float pr2 = eos ? pressure_factor(c.pressure[cell], c.density[cell]) : 0.0f;
-                         const PairSide pj{1.0f / c.density[cell], pr2,
-                                           c.vx[cell], c.vy[cell], c.vz[cell], c.temperature[cell], c.omega_mag[cell]};
-                         sum.add(pc, pi, pj, m * c.count[cell], dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)));
+                         const float delta = c.number_density[cell];
+                         const float pd2 = eos ? pressure_factor(c.pressure[cell], delta) : 0.0f;
+                         const PairSide pj{1.0f / delta, pd2, c.mass[cell], c.vx[cell], c.vy[cell], c.vz[cell],
+                                           c.temperature[cell], c.omega_mag[cell], c.alpha[cell]};
+                         sum.add(pc, pi, pj, c.count[cell], dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)));
                        });
     finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
   }

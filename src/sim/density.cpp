@@ -16,7 +16,7 @@ WISP_VECTOR_CLONES NeighbourCount density_range(WorldState& w, uint32_t lo, uint
   ParticleView P(w);
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
-  const float m = w.mass;
+  const DensityConstants dc = density_constants(w);
   return for_range_and_neighbours(
       w, P.x, P.y, P.z, lo, hi, nbr,
       [&](uint32_t i, const uint32_t* list, uint32_t count, uint32_t padded) __attribute__((always_inline)) {
@@ -35,7 +35,7 @@ WISP_VECTOR_CLONES NeighbourCount density_range(WorldState& w, uint32_t lo, uint
           }
         }
         const DensitySums sum{sum_lanes(rho), sum_lanes(ox), sum_lanes(oy), sum_lanes(oz)};
-        finish_density(P, i, sum, m, K, sv);
+        finish_density(P, i, sum, K, sv, dc);
       });
 }
 

@@ -18,6 +18,10 @@ void append(WorldState& w, const EmitterDef& e, EmitterState& st, const std::vec
   const std::size_t first = P.size();
   P.resize(first + where.size());
   ParticleView V(w);
+  const Mixture& mx = w.mixture;
+  const Mixture::Start& start = mx.start[static_cast<std::size_t>(e.composition)];
+  std::vector<float*> fraction;
+  for (std::size_t k = 0; k < mx.fraction_count(); ++k) fraction.push_back(P.f32(mx.fraction(k)).data());
   const float jitter_radius = e.position_jitter * w.scene.solver.particle_spacing;
   for (std::size_t k = 0; k < where.size(); ++k) {
     const std::size_t i = first + k;
@@ -25,13 +29,19 @@ void append(WorldState& w, const EmitterDef& e, EmitterState& st, const std::vec
     const Vec3 v = e.velocity + sample_ball(e.velocity_jitter, st.rng);
     V.x[i] = x.x; V.y[i] = x.y; V.z[i] = x.z;
     V.vx[i] = v.x; V.vy[i] = v.y; V.vz[i] = v.z;
-    V.rho[i] = w.scene.solver.rest_density;
+    V.m[i] = st.mass;
+    V.rho[i] = st.mass * w.rest_number_density;
     V.p[i] = 0;
     V.T[i] = e.temperature;
     V.age[i] = 0;
     V.lifetime[i] = e.lifetime;
     V.comp[i] = static_cast<uint8_t>(e.composition);
     V.id[i] = w.next_id++;
+    for (std::size_t f = 0; f < fraction.size(); ++f) fraction[f][i] = start.fractions[f];
+    V.molar_mass[i] = start.molar_mass;
+    V.loading[i] = start.loading;
+    V.settling[i] = start.settling_speed;
+    V.visibility[i] = visibility(0.0f, e.lifetime, start.fade_in, start.fade_out);
   }
 }
 

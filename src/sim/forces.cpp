@@ -25,10 +25,9 @@ WISP_VECTOR_CLONES NeighbourCount forces_range(WorldState& w, uint32_t lo, uint3
   ParticleView P(w);
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
-  const float m = w.mass;
-  const PairConstants pc{sv.viscosity, sv.thermal_diffusivity, 0.01f * K.h * K.h};
+  const PairConstants pc{sv.viscosity, 0.01f * K.h * K.h};
   auto side = [&P](uint32_t j) __attribute__((always_inline)) {
-    return PairSide{P.inv_rho[j], P.p_rho2[j], P.vx[j], P.vy[j], P.vz[j], P.T[j], P.wmag[j]};
+    return PairSide{P.inv_delta[j], P.p_d2[j], P.m[j], P.vx[j], P.vy[j], P.vz[j], P.T[j], P.wmag[j], P.alpha[j]};
   };
   return for_range_and_neighbours(
       w, P.x, P.y, P.z, lo, hi, nbr,
@@ -44,8 +43,8 @@ WISP_VECTOR_CLONES NeighbourCount forces_range(WorldState& w, uint32_t lo, uint3
             const uint32_t j = list[b + l];
             const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
             const float r2 = dx * dx + dy * dy + dz * dz;
-            add_force_pair(pc, pi, side(j), m, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)), ax[l], ay[l], az[l],
-                           dT[l], ex[l], ey[l], ez[l]);
+            add_force_pair(pc, pi, side(j), 1.0f, dx, dy, dz, r2, K.grad_factor(std::sqrt(r2)), ax[l], ay[l],
+                           az[l], dT[l], ex[l], ey[l], ez[l]);
           }
         }
         const ForceSums sum{sum_lanes(ax), sum_lanes(ay), sum_lanes(az), sum_lanes(dT),
@@ -58,10 +57,13 @@ void pair_forces_exact(WorldState& w) {
   on_threads(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return forces_range(w, lo, hi, nbr); });
 }
 
+// Buoyancy from each particle's ideal-gas density, drag, vorticity damping,
+// turbulence, and cooling at its composition's rate.
 void body_forces(WorldState& w) {
   ParticleView P(w);
   const SolverDef& sv = w.scene.solver;
   const AmbientDef& amb = w.scene.ambient;
+  const std::vector<Mixture::Start>& start = w.mixture.start;
   const double t = w.time;
   add_turbulence(sv.turbulence, t, P.n, P.x, P.y, P.z, P.ax, P.ay, P.az);
   float amax = 0;
@@ -69,11 +71,12 @@ void body_forces(WorldState& w) {
   for (uint32_t i = 0; i < P.n; ++i) {
     const Vec3 v{P.vx[i], P.vy[i], P.vz[i]};
     Vec3 a{P.ax[i], P.ay[i], P.az[i]};
-    a += buoyancy_acceleration(amb.gravity, P.T[i], amb.temperature, sv.buoyancy_scale);
+    const float ratio = ambient_over_parcel_density(P.molar_mass[i], P.T[i], P.loading[i], amb.temperature);
+    a += buoyancy_acceleration(amb.gravity, ratio, sv.buoyancy_scale);
     a += drag_acceleration(v, amb.wind, sv.drag);
     a += vorticity_damping(v, amb.wind, P.wmag[i], sv.damping);
     P.ax[i] = a.x; P.ay[i] = a.y; P.az[i] = a.z;
-    P.dT[i] += cooling_rate(P.T[i], amb.temperature, sv.cooling_rate);
+    P.dT[i] += cooling_rate(P.T[i], amb.temperature, start[P.comp[i]].cooling_rate);
     amax = std::max(amax, dot(a, a));
   }
   w.max_accel = std::sqrt(amax);
@@ -87,6 +90,7 @@ void compute_forces(WorldState& w) {
   } else {
     pair_forces_exact(w);
   }
+  composition_rates(w);
   body_forces(w);
 }
 

@@ -27,14 +27,23 @@ Status integrate_position(WorldState& w, double dt_d) {
   ParticleView P(w);
   const auto dt = static_cast<float>(dt_d);
   const float vmax2 = w.scene.solver.max_speed * w.scene.solver.max_speed;
+  // Particles stand for their aerosol, which slips through the gas at its
+  // settling speed along gravity (physics/settling.h).
+  const Vec3 g = w.scene.ambient.gravity;
+  const float gl = length(g);
+  const Vec3 down = gl > 0 ? g * (1.0f / gl) : Vec3{0, 0, 0};
+  const std::vector<Mixture::Start>& start = w.mixture.start;
   uint32_t bad = std::numeric_limits<uint32_t>::max();
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (uint32_t i = 0; i < P.n; ++i) {
-    P.x[i] += P.vx[i] * dt;
-    P.y[i] += P.vy[i] * dt;
-    P.z[i] += P.vz[i] * dt;
+    const float slip = P.settling[i];
+    P.x[i] += (P.vx[i] + slip * down.x) * dt;
+    P.y[i] += (P.vy[i] + slip * down.y) * dt;
+    P.z[i] += (P.vz[i] + slip * down.z) * dt;
     P.T[i] += P.dT[i] * dt;
     P.age[i] += dt;
+    const Mixture::Start& s = start[P.comp[i]];
+    P.visibility[i] = visibility(P.age[i], P.lifetime[i], s.fade_in, s.fade_out);
     const float v2 = P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i];
     // !(v2 <= vmax2) also catches NaN.
     if (!(v2 <= vmax2) || !std::isfinite(P.x[i] + P.y[i] + P.z[i] + P.T[i])) bad = std::min(bad, i);

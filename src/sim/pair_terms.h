@@ -15,10 +15,10 @@
 
 namespace wisp {
 
-// What one neighbour of n particle masses (1 for a particle, the count for a
-// cell) at x_i - x_j = (dx, dy, dz), |x_ij| = r, moving at dv = v_j - v_i,
-// adds to the density sum and the vorticity sum (physics/vorticity.h), in
-// units of the particle mass.
+// What one neighbour standing for n particles (1 for a particle, the count
+// for a cell) at x_i - x_j = (dx, dy, dz), |x_ij| = r, moving at dv = v_j -
+// v_i, adds to the number density sum delta = sum_j W_ij and the vorticity
+// sum (physics/vorticity.h).
 inline void add_density_pair(const CubicSpline& k, float n, float r, float dx, float dy, float dz, float dvx,
                              float dvy, float dvz, float& rho, float& ox, float& oy, float& oz) {
   rho += n * k.w(r);
@@ -58,64 +58,80 @@ inline T sum_lanes(const T (&lane)[kLanes]) {
   return s;
 }
 
-// Density, pressure, vorticity and |vorticity| of particle i from its sums,
-// and the per-particle factors every pair reads (1/rho, p/rho^2). A
-// particle always counts at least itself (in cell_average mode the mean of its
-// own cell can lie beyond the support).
-inline void finish_density(const ParticleView& P, uint32_t i, const DensitySums& sum, float m, const CubicSpline& k,
-                           const SolverDef& sv) {
-  const float rho = std::max(sum.rho * m, m * k.w(0.0f));
+// Density, pressure, vorticity and |vorticity| of particle i from its sums
+// (number-density SPH, physics/pressure.h: delta_i = sum_j W_ij, rho_i =
+// m_i delta_i), and the per-particle factors every pair reads: the volume
+// 1/delta, p/delta^2 and the conduction diffusivity. A particle always counts
+// at least itself (in cell_average mode the mean of its own cell can lie
+// beyond the support).
+struct DensityConstants {
+  float rest_number_density;  // delta_0 = 1 / spacing^3
+  const float* diffusivity;   // per composition: the solver's effective value plus the composition's
+};
+
+inline DensityConstants density_constants(const WorldState& w) {
+  return {w.rest_number_density, w.mixture.conduction.data()};
+}
+
+inline void finish_density(const ParticleView& P, uint32_t i, const DensitySums& sum, const CubicSpline& k,
+                           const SolverDef& sv, const DensityConstants& dc) {
+  const float delta = std::max(sum.rho, k.w(0.0f));
+  const float m = P.m[i];
+  const float rho = m * delta;
   P.rho[i] = rho;
-  P.p[i] = equation_of_state(rho, sv.rest_density, sv.stiffness, sv.clamp_pressure);
-  P.inv_rho[i] = 1.0f / rho;
+  P.p[i] = equation_of_state(rho, m * dc.rest_number_density, sv.stiffness, sv.clamp_pressure);
+  const float volume = 1.0f / delta;
+  P.inv_delta[i] = volume;
   // With dfsph the pressure is not a force term: its solves move the velocities.
-  P.p_rho2[i] = sv.pressure_solver == PressureSolver::dfsph ? 0.0f : pressure_factor(P.p[i], rho);
-  const float s = m / rho;
-  P.wx[i] = sum.ox * s; P.wy[i] = sum.oy * s; P.wz[i] = sum.oz * s;
+  P.p_d2[i] = sv.pressure_solver == PressureSolver::dfsph ? 0.0f : pressure_factor(P.p[i], delta);
+  P.alpha[i] = dc.diffusivity[P.comp[i]];
+  P.wx[i] = sum.ox * volume; P.wy[i] = sum.oy * volume; P.wz[i] = sum.oz * volume;
   P.wmag[i] = std::sqrt(P.wx[i] * P.wx[i] + P.wy[i] * P.wy[i] + P.wz[i] * P.wz[i]);
 }
 
 // One side of a pair as the force terms see it.
 struct PairSide {
-  float inv_rho;      // 1 / rho
-  float p_over_rho2;  // p / rho^2
+  float volume;       // 1 / delta
+  float p_d2;         // p / delta^2
+  float m;            // kg
   float vx, vy, vz;
   float T;            // K
   float omega_mag;    // |omega|
+  float alpha;        // m^2/s, thermal diffusivity
 };
 
 struct PairConstants {
   float nu;      // kinematic viscosity
-  float alpha;   // thermal diffusivity
   float eps_h2;  // 0.01 h^2, keeps F_ij finite at r -> 0
 };
 
-// What neighbour j of mass m at x_i - x_j = (dx, dy, dz), |x_ij|^2 = r2, with
-// the kernel's grad_factor gf at that distance, adds to particle i's
-// acceleration a, dT/dt and grad |omega| (e).
-inline void add_force_pair(const PairConstants& c, const PairSide& i, const PairSide& j, float m, float dx, float dy,
-                           float dz, float r2, float gf, float& ax, float& ay, float& az, float& dT, float& ex,
-                           float& ey, float& ez) {
+// What a neighbour j standing for n particles (1, or a cell's count) at
+// x_i - x_j = (dx, dy, dz), |x_ij|^2 = r2, with the kernel's grad_factor gf
+// at that distance, adds to particle i's m_i a (ma), m_i dT/dt (mdT) and
+// grad |omega| (e).
+inline void add_force_pair(const PairConstants& c, const PairSide& i, const PairSide& j, float n, float dx,
+                           float dy, float dz, float r2, float gf, float& max, float& may, float& maz, float& mdT,
+                           float& ex, float& ey, float& ez) {
   // Pressure, symmetric form.
-  const float sp = -m * (i.p_over_rho2 + j.p_over_rho2) * gf;
-  ax += sp * dx; ay += sp * dy; az += sp * dz;
+  const float sp = -n * (i.p_d2 + j.p_d2) * gf;
+  max += sp * dx; may += sp * dy; maz += sp * dz;
   // Viscosity and heat conduction.
-  const float F = morris_f(r2, gf, c.eps_h2);
-  const float s_v = viscosity_coefficient(m, c.nu, i.inv_rho, j.inv_rho) * F;
-  ax += s_v * (i.vx - j.vx); ay += s_v * (i.vy - j.vy); az += s_v * (i.vz - j.vz);
-  dT += conduction_coefficient(m, c.alpha, i.inv_rho, j.inv_rho) * F * (i.T - j.T);
+  const float F = n * morris_f(r2, gf, c.eps_h2);
+  const float s_v = viscosity_coefficient(c.nu, i.m, i.volume, j.m, j.volume) * F;
+  max += s_v * (i.vx - j.vx); may += s_v * (i.vy - j.vy); maz += s_v * (i.vz - j.vz);
+  mdT += conduction_coefficient(0.5f * (i.alpha + j.alpha), i.m, i.volume, j.m, j.volume) * F * (i.T - j.T);
   // grad |omega|, for vorticity confinement.
-  const float se = m * j.inv_rho * (j.omega_mag - i.omega_mag) * gf;
+  const float se = n * j.volume * (j.omega_mag - i.omega_mag) * gf;
   ex += se * dx; ey += se * dy; ez += se * dz;
 }
 
-// Accelerations, dT/dt and grad |omega| of one particle.
+// m_i a, m_i dT/dt and grad |omega| of one particle.
 struct ForceSums {
-  float ax = 0, ay = 0, az = 0, dT = 0, ex = 0, ey = 0, ez = 0;
+  float max = 0, may = 0, maz = 0, mdT = 0, ex = 0, ey = 0, ez = 0;
 
-  void add(const PairConstants& c, const PairSide& i, const PairSide& j, float m, float dx, float dy, float dz,
+  void add(const PairConstants& c, const PairSide& i, const PairSide& j, float n, float dx, float dy, float dz,
            float r2, float gf) {
-    add_force_pair(c, i, j, m, dx, dy, dz, r2, gf, ax, ay, az, dT, ex, ey, ez);
+    add_force_pair(c, i, j, n, dx, dy, dz, r2, gf, max, may, maz, mdT, ex, ey, ez);
   }
 };
 
@@ -123,10 +139,11 @@ struct ForceSums {
 // confinement from its grad |omega| sum (physics/vorticity.h).
 inline void finish_forces(const ParticleView& P, uint32_t i, const ForceSums& sum, float epsilon, float h) {
   const Vec3 a_vc = confinement_acceleration({sum.ex, sum.ey, sum.ez}, {P.wx[i], P.wy[i], P.wz[i]}, epsilon, h);
-  P.ax[i] = sum.ax + a_vc.x;
-  P.ay[i] = sum.ay + a_vc.y;
-  P.az[i] = sum.az + a_vc.z;
-  P.dT[i] = sum.dT;
+  const float inv_m = 1.0f / P.m[i];
+  P.ax[i] = sum.max * inv_m + a_vc.x;
+  P.ay[i] = sum.may * inv_m + a_vc.y;
+  P.az[i] = sum.maz * inv_m + a_vc.z;
+  P.dT[i] = sum.mdT * inv_m;
 }
 
 }  // namespace wisp

@@ -32,14 +32,14 @@ double deterministic_sum(const std::vector<float>& err) {
   return total;
 }
 
-// D rho / Dt of particles lo..hi-1, and from it kappa / rho and the error;
-// the first pass of a step also finds alpha.
-WISP_VECTOR_CLONES NeighbourCount source_range(WorldState& w, Solve solve, float dt, bool with_alpha, uint32_t lo,
+// D delta / Dt of particles lo..hi-1, and from it beta and the error; the
+// first pass of a step also finds the diagonal D (physics/dfsph.h).
+WISP_VECTOR_CLONES NeighbourCount source_range(WorldState& w, Solve solve, float dt, bool with_diagonal, uint32_t lo,
                                                uint32_t hi, std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
-  const float m = w.mass, rho0 = w.scene.solver.rest_density;
+  const float delta0 = w.rest_number_density;
   return for_range_and_neighbours(
       w, P.x, P.y, P.z, lo, hi, nbr,
       [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
@@ -51,64 +51,66 @@ WISP_VECTOR_CLONES NeighbourCount source_range(WorldState& w, Solve solve, float
           for (uint32_t l = 0; l < kLanes; ++l) {
             const uint32_t j = list[b + l];
             const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-            // grad_ij = m grad W_ij; zero for i itself and the padding.
-            const float s = m * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+            // grad W_ij; zero for i itself and the padding.
+            const float s = K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
             const float ax = s * dx, ay = s * dy, az = s * dz;
             div[l] += (vxi - P.vx[j]) * ax + (vyi - P.vy[j]) * ay + (vzi - P.vz[j]) * az;
             gx[l] += ax; gy[l] += ay; gz[l] += az;
-            g2[l] += ax * ax + ay * ay + az * az;
+            g2[l] += (ax * ax + ay * ay + az * az) / P.m[j];
           }
         }
-        const float rho = P.rho[i];
-        if (with_alpha) d.alpha[i] = dfsph_alpha(rho, sum_lanes(gx), sum_lanes(gy), sum_lanes(gz), sum_lanes(g2));
-        const float drho = sum_lanes(div);
+        const float delta = 1.0f / P.inv_delta[i];
+        if (with_diagonal) {
+          d.inv_d[i] = dfsph_inverse_diagonal(delta, P.m[i], sum_lanes(gx), sum_lanes(gy), sum_lanes(gz), sum_lanes(g2));
+        }
+        const float rate = sum_lanes(div);
         if (solve == Solve::divergence) {
-          d.kappa_rho[i] = divergence_kappa_over_rho(drho, d.alpha[i], rho, dt);
-          d.error[i] = std::max(drho, 0.0f) * dt / rho0;
+          d.beta[i] = divergence_beta(rate, d.inv_d[i], dt);
+          d.error[i] = std::max(rate, 0.0f) * dt / delta0;
         } else {
-          const float rho_star = rho + dt * drho;
-          d.kappa_rho[i] = density_kappa_over_rho(rho_star, rho0, d.alpha[i], rho, dt);
-          d.error[i] = std::max(rho_star - rho0, 0.0f) / rho0;
+          const float delta_star = delta + dt * rate;
+          d.beta[i] = density_beta(delta_star, delta0, d.inv_d[i], dt);
+          d.error[i] = std::max(delta_star - delta0, 0.0f) / delta0;
         }
       });
 }
 
 // Returns the mean error.
-double source_pass(WorldState& w, Solve solve, float dt, bool with_alpha) {
+double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
   on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-    return source_range(w, solve, dt, with_alpha, lo, hi, nbr);
+    return source_range(w, solve, dt, with_diagonal, lo, hi, nbr);
   });
   return deterministic_sum(w.scratch.dfsph.error) / static_cast<double>(std::max<std::size_t>(1, w.particles.size()));
 }
 
-// v_i -= dt sum_j (kappa_i / rho_i + kappa_j / rho_j) m grad W_ij. It reads
-// kappa and positions only, so velocities change in place. With
-// add_pressure, the pressure this correction applied, p = rho^2 kappa / rho,
-// is added to the output's pressure.
+// v_i -= (dt / m_i) sum_j (beta_i + beta_j) grad W_ij. It reads beta and
+// positions only, so velocities change in place. With add_pressure, the
+// pressure this correction applied, p = delta^2 beta, is added to the
+// output's pressure.
 WISP_VECTOR_CLONES NeighbourCount apply_range(WorldState& w, float dt, bool add_pressure, uint32_t lo, uint32_t hi,
                                               std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   const DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
-  const float m = w.mass;
   return for_range_and_neighbours(
       w, P.x, P.y, P.z, lo, hi, nbr,
       [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
-        const float xi = P.x[i], yi = P.y[i], zi = P.z[i], ki = d.kappa_rho[i];
+        const float xi = P.x[i], yi = P.y[i], zi = P.z[i], bi = d.beta[i];
         float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
         for (uint32_t b = 0; b < padded; b += kLanes) {
 #pragma omp simd
           for (uint32_t l = 0; l < kLanes; ++l) {
             const uint32_t j = list[b + l];
             const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-            const float s = m * (ki + d.kappa_rho[j]) * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+            const float s = (bi + d.beta[j]) * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
             ax[l] += s * dx; ay[l] += s * dy; az[l] += s * dz;
           }
         }
-        P.vx[i] -= dt * sum_lanes(ax);
-        P.vy[i] -= dt * sum_lanes(ay);
-        P.vz[i] -= dt * sum_lanes(az);
-        if (add_pressure) P.p[i] += P.rho[i] * P.rho[i] * ki;
+        const float k = dt / P.m[i];
+        P.vx[i] -= k * sum_lanes(ax);
+        P.vy[i] -= k * sum_lanes(ay);
+        P.vz[i] -= k * sum_lanes(az);
+        if (add_pressure) P.p[i] += bi / (P.inv_delta[i] * P.inv_delta[i]);
       });
 }
 
@@ -120,12 +122,12 @@ void apply_pass(WorldState& w, float dt, bool add_pressure) {
 
 // At least two corrections, as in the paper, then until the mean error is
 // below the bound or the iterations run out. Returns the corrections made.
-int solve(WorldState& w, Solve which, double dt_d, bool with_alpha, float max_error) {
+int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max_error) {
   const auto dt = static_cast<float>(dt_d);
   const int most = w.scene.solver.dfsph.max_iterations;
   int iterations = 0;
   for (;;) {
-    const double err = source_pass(w, which, dt, with_alpha && iterations == 0);
+    const double err = source_pass(w, which, dt, with_diagonal && iterations == 0);
     if ((iterations >= 2 && err <= max_error) || iterations >= most) break;
     // The density solve's corrections are the pressure the output shows.
     apply_pass(w, dt, which == Solve::density);

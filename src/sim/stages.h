@@ -21,6 +21,12 @@ void compute_density(WorldState& w);
 void record_neighbours(WorldState& w, uint64_t sum, uint32_t max);
 // Accelerations and dT/dt: pair terms from the neighbours, then body forces.
 void compute_forces(WorldState& w);
+// d(mass fraction)/dt of every particle: exchange with the neighbours
+// (mixing), evaporation and entrainment (part of compute_forces).
+void composition_rates(WorldState& w);
+// Mass fractions += their rates dt, then molar mass, loading and settling
+// speed from them (part of integrate_position).
+void integrate_composition(WorldState& w, double dt);
 // Symplectic Euler in two halves: v += a dt, then x += v dt (and T, age).
 // The second fails when a value is non-finite or a speed runs away.
 void integrate_velocity(WorldState& w, double dt);

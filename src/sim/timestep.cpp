@@ -20,6 +20,7 @@ double stable_dt_bound(const SolverDef& sv, double vmax, double amax) {
   if (amax > 0) dt = std::min(dt, 0.25 * std::sqrt(h / amax));
   if (sv.viscosity > 0) dt = std::min(dt, 0.125 * h * h / sv.viscosity);
   if (sv.thermal_diffusivity > 0) dt = std::min(dt, 0.125 * h * h / sv.thermal_diffusivity);
+  if (sv.mixing_diffusivity > 0) dt = std::min(dt, 0.125 * h * h / sv.mixing_diffusivity);
   return dt;
 }
 

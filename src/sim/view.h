@@ -10,10 +10,11 @@
 namespace wisp {
 
 struct ParticleView {
-  float *x, *y, *z, *vx, *vy, *vz, *rho, *p, *T, *age, *lifetime;
+  float *x, *y, *z, *vx, *vy, *vz, *rho, *p, *T, *age, *lifetime, *m, *molar_mass, *loading, *settling,
+      *visibility;
   uint8_t* comp;
   uint32_t* id;
-  float *ax, *ay, *az, *dT, *wx, *wy, *wz, *wmag, *inv_rho, *p_rho2;
+  float *ax, *ay, *az, *dT, *wx, *wy, *wz, *wmag, *inv_delta, *p_d2, *alpha;
   uint32_t n;
 
   explicit ParticleView(WorldState& w) {
@@ -26,10 +27,13 @@ struct ParticleView {
     T = P.f32(c.temperature).data(); age = P.f32(c.age).data();
     lifetime = P.f32(c.lifetime).data();
     comp = P.u8(c.composition).data(); id = P.u32(c.id).data();
+    const Mixture& mx = w.mixture;
+    m = P.f32(mx.mass).data(); molar_mass = P.f32(mx.molar_mass).data(); loading = P.f32(mx.loading).data();
+    settling = P.f32(mx.settling).data(); visibility = P.f32(mx.visibility).data();
     StepScratch& s = w.scratch;
     ax = s.ax.data(); ay = s.ay.data(); az = s.az.data(); dT = s.dtemp.data();
     wx = s.wx.data(); wy = s.wy.data(); wz = s.wz.data(); wmag = s.wmag.data();
-    inv_rho = s.inv_rho.data(); p_rho2 = s.p_rho2.data();
+    inv_delta = s.inv_delta.data(); p_d2 = s.p_d2.data(); alpha = s.alpha.data();
   }
 };
 

@@ -12,10 +12,18 @@ World::World(const SceneDef& scene) : s_(std::make_unique<WorldState>()) {
   WorldState& w = *s_;
   w.scene = scene;
   w.kernel = CubicSpline(scene.solver.h());
-  w.mass = scene.solver.particle_mass();
+  const float s = scene.solver.particle_spacing;
+  w.rest_number_density = 1.0f / (s * s * s);
+  w.mixture = make_mixture(scene, w.particles);
+  w.scratch.dfraction.resize(w.mixture.fractions_change ? w.mixture.fraction_count() : 0);
   for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
+    const EmitterDef& e = scene.emitters[k];
+    // A particle's mass is its gas's share of the reference: rest_density
+    // for ambient air, more for cold or heavy gas, less for hot gas.
+    const float ratio = parcel_density_ratio(w.mixture.start[static_cast<std::size_t>(e.composition)], e.temperature,
+                                             scene.ambient.temperature);
     // One independent stream per emitter: its seed, and its index as the stream.
-    w.emitters.push_back({Pcg32(scene.emitters[k].seed, k), 0.0, false});
+    w.emitters.push_back({Pcg32(e.seed, k), 0.0, false, scene.solver.particle_mass() * ratio});
   }
   for (const ColliderDef& c : scene.colliders) w.colliders.push_back({c.shape, c.friction, c.restitution});
   emit_initial(w);
@@ -43,7 +51,11 @@ Status World::step(double dt) {
   { StageTimer t(prof, Stage::integrate); integrate_velocity(w, dt); }
   if (dfsph) { StageTimer t(prof, Stage::pressure); solve_density(w, dt); }
   Status diverged;
-  { StageTimer t(prof, Stage::integrate); diverged = integrate_position(w, dt); }
+  {
+    StageTimer t(prof, Stage::integrate);
+    diverged = integrate_position(w, dt);
+    integrate_composition(w, dt);
+  }
   if (diverged) return diverged;
   { StageTimer t(prof, Stage::collide); collide(w); }
   { StageTimer t(prof, Stage::retire); retire(w); }
@@ -97,13 +109,15 @@ std::size_t World::memory_bytes() const {
   add(w.grid_scratch.keys); add(w.grid_scratch.keys_tmp);
   add(w.grid_scratch.order); add(w.grid_scratch.order_tmp); add(w.grid_scratch.permute);
   for (const auto* v : {&w.scratch.ax, &w.scratch.ay, &w.scratch.az, &w.scratch.dtemp, &w.scratch.wx,
-                        &w.scratch.wy, &w.scratch.wz, &w.scratch.wmag, &w.scratch.inv_rho, &w.scratch.p_rho2}) add(*v);
+                        &w.scratch.wy, &w.scratch.wz, &w.scratch.wmag, &w.scratch.inv_delta, &w.scratch.p_d2,
+                        &w.scratch.alpha}) add(*v);
+  for (const auto& v : w.scratch.dfraction) add(v);
   for (const auto& v : w.scratch.neighbours) add(v);
-  add(w.scratch.dfsph.alpha); add(w.scratch.dfsph.kappa_rho); add(w.scratch.dfsph.error);
+  add(w.scratch.dfsph.inv_d); add(w.scratch.dfsph.beta); add(w.scratch.dfsph.error);
   add(w.scratch.keep);
   for (const auto* v : {&w.cells.count, &w.cells.x, &w.cells.y, &w.cells.z, &w.cells.vx, &w.cells.vy,
-                        &w.cells.vz, &w.cells.temperature, &w.cells.density, &w.cells.pressure,
-                        &w.cells.omega_mag}) add(*v);
+                        &w.cells.vz, &w.cells.temperature, &w.cells.number_density, &w.cells.pressure,
+                        &w.cells.omega_mag, &w.cells.mass, &w.cells.alpha}) add(*v);
   return b;
 }
 

@@ -8,6 +8,7 @@
 #include "core/kernel.h"
 #include "core/rng.h"
 #include "sim/grid.h"
+#include "sim/mixture.h"
 #include "wisp/particles.h"
 #include "wisp/profile.h"
 #include "wisp/scene.h"
@@ -18,18 +19,19 @@ struct EmitterState {
   Pcg32 rng{1, 0};
   double carry = 0;      // fractional particles owed by a continuous emitter
   bool fired = false;    // a burst fires once
+  float mass = 0;        // kg per particle it emits (its gas's density at its temperature)
 };
 
 // Per-cell means for the cell_average neighbour mode.
 struct CellAverages {
-  std::vector<float> count, x, y, z, vx, vy, vz, temperature, density, pressure, omega_mag;
+  std::vector<float> count, x, y, z, vx, vy, vz, temperature, number_density, pressure, omega_mag, mass, alpha;
 };
 
 // Per-particle state of the dfsph solves, sized only when the scene uses them.
 struct DfsphScratch {
-  std::vector<float> alpha, kappa_rho, error;  // alpha factor, kappa / rho, each particle's error
+  std::vector<float> inv_d, beta, error;  // 1 / (the solve's diagonal), the pressure factor, each particle's error
   void resize(std::size_t n) {
-    for (auto* v : {&alpha, &kappa_rho, &error}) v->resize(n);
+    for (auto* v : {&inv_d, &beta, &error}) v->resize(n);
   }
 };
 
@@ -38,13 +40,17 @@ struct DfsphScratch {
 struct StepScratch {
   std::vector<float> ax, ay, az, dtemp;      // accelerations, dT/dt
   std::vector<float> wx, wy, wz, wmag;       // vorticity and its magnitude
-  std::vector<float> inv_rho, p_rho2;        // 1/rho and p/rho^2, read by every pair
+  // Read by every pair (number-density SPH, Solenthaler & Pajarola 2008):
+  // 1/delta (the particle's volume), p/delta^2, the conduction diffusivity.
+  std::vector<float> inv_delta, p_d2, alpha;
+  std::vector<std::vector<float>> dfraction;  // d(mass fraction)/dt, per fraction, when they change
   std::vector<uint8_t> keep;
   std::vector<std::vector<uint32_t>> neighbours;  // one query buffer per thread
   DfsphScratch dfsph;
-  static constexpr std::size_t bytes_per_particle = 10 * sizeof(float) + sizeof(uint8_t);
+  static constexpr std::size_t bytes_per_particle = 11 * sizeof(float) + sizeof(uint8_t);
   void resize(std::size_t n, int threads) {
-    for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag, &inv_rho, &p_rho2}) v->resize(n);
+    for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag, &inv_delta, &p_d2, &alpha}) v->resize(n);
+    for (auto& v : dfraction) v.resize(n);
     keep.resize(n);
     if (neighbours.size() < static_cast<std::size_t>(threads)) neighbours.resize(static_cast<std::size_t>(threads));
   }
@@ -53,8 +59,9 @@ struct StepScratch {
 struct WorldState {
   SceneDef scene;
   CubicSpline kernel;
-  float mass = 0;        // kg per particle
+  float rest_number_density = 0;  // 1/m^3, 1 / spacing^3: a particle's rest density is its mass times this
   Particles particles;
+  Mixture mixture;
   Grid grid;
   GridScratch grid_scratch;
   CellAverages cells;

@@ -1,0 +1,116 @@
+// Composition rates (part of the forces stage) and their integration (part
+// of the integrate stage): how the mass fractions of sim/mixture.h change.
+//   Mixing: the fractions diffuse between neighbours with
+//     solver.mixing_diffusivity D, in the antisymmetric form of heat
+//     conduction (physics/heat_conduction.h), m_i dX_i/dt = sum_j D (m_i V_j
+//     + m_j V_i) F_ij (X_i - X_j), so every species' and aerosol's total mass
+//     sum m X is conserved by the exchange.
+//   Evaporation: aerosol turns into its vapour species at its rate.
+//   Entrainment: where a particle's kernel support is partly empty, the
+//     ambient air is there; the particle relaxes toward air at its
+//     composition's entrainment_rate times the empty share, 1 - delta /
+//     delta_0. This dilutes (aerosol and species leave into the ambient,
+//     which is not simulated), so it is the one term that does not conserve.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "physics/heat_conduction.h"
+#include "physics/viscosity.h"
+#include "sim/pair_loop.h"
+#include "sim/stages.h"
+#include "sim/view.h"
+
+namespace wisp {
+namespace {
+
+struct Fractions {
+  std::vector<float*> x;    // X_k per particle
+  std::vector<float*> rate; // dX_k/dt per particle
+};
+
+Fractions fractions(WorldState& w) {
+  Fractions f;
+  for (std::size_t k = 0; k < w.mixture.fraction_count(); ++k) {
+    f.x.push_back(w.particles.f32(w.mixture.fraction(k)).data());
+    f.rate.push_back(w.scratch.dfraction[k].data());
+  }
+  return f;
+}
+
+NeighbourCount exchange_range(WorldState& w, const Fractions& f, uint32_t lo, uint32_t hi,
+                              std::vector<uint32_t>& nbr) {
+  ParticleView P(w);
+  const CubicSpline K = w.kernel;
+  const float D = w.scene.solver.mixing_diffusivity, eps_h2 = 0.01f * K.h * K.h;
+  const std::size_t nf = f.x.size();
+  std::vector<float> acc(nf);
+  return for_range_and_neighbours(w, P.x, P.y, P.z, lo, hi, nbr,
+                                  [&](uint32_t i, const uint32_t* list, uint32_t count, uint32_t) {
+                                    std::fill(acc.begin(), acc.end(), 0.0f);
+                                    const float mi = P.m[i], vi = P.inv_delta[i];
+                                    for (uint32_t n = 0; n < count; ++n) {
+                                      const uint32_t j = list[n];
+                                      if (j == i) continue;
+                                      const float dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j], dz = P.z[i] - P.z[j];
+                                      const float r2 = dx * dx + dy * dy + dz * dz;
+                                      const float F = morris_f(r2, K.grad_factor(std::sqrt(r2)), eps_h2);
+                                      const float c = conduction_coefficient(D, mi, vi, P.m[j], P.inv_delta[j]) * F;
+                                      for (std::size_t k = 0; k < nf; ++k) acc[k] += c * (f.x[k][i] - f.x[k][j]);
+                                    }
+                                    for (std::size_t k = 0; k < nf; ++k) f.rate[k][i] = acc[k] / mi;
+                                  });
+}
+
+}  // namespace
+
+void composition_rates(WorldState& w) {
+  const Mixture& mx = w.mixture;
+  if (!mx.fractions_change) return;
+  const Fractions f = fractions(w);
+  const std::size_t nf = f.x.size(), ns = mx.species.size();
+  const auto n = static_cast<uint32_t>(w.particles.size());
+  if (mx.mixes && w.scene.solver.mixing_diffusivity > 0) {
+    on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+      return exchange_range(w, f, lo, hi, nbr);
+    });
+  } else {
+    for (std::size_t k = 0; k < nf; ++k) std::fill(f.rate[k], f.rate[k] + n, 0.0f);
+  }
+
+  ParticleView P(w);
+  const float delta0 = w.rest_number_density;
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < n; ++i) {
+    for (std::size_t a = 0; a < mx.aerosols.size(); ++a) {
+      const Mixture::Aerosol& ae = mx.aerosols[a];
+      if (ae.evaporation_rate <= 0) continue;
+      const float r = ae.evaporation_rate * f.x[ns + a][i];
+      f.rate[ns + a][i] -= r;
+      f.rate[static_cast<std::size_t>(ae.evaporates_to)][i] += r;
+    }
+    const float empty = std::clamp(1.0f - 1.0f / (P.inv_delta[i] * delta0), 0.0f, 1.0f);
+    const float e = mx.start[P.comp[i]].entrainment_rate * empty;
+    if (e <= 0) continue;
+    for (std::size_t k = 0; k < nf; ++k) {
+      const float target = static_cast<int>(k) == mx.air ? 1.0f : 0.0f;
+      f.rate[k][i] -= e * (f.x[k][i] - target);
+    }
+  }
+}
+
+void integrate_composition(WorldState& w, double dt_d) {
+  if (!w.mixture.fractions_change) return;
+  const Fractions f = fractions(w);
+  const auto dt = static_cast<float>(dt_d);
+  const auto n = static_cast<uint32_t>(w.particles.size());
+  for (std::size_t k = 0; k < f.x.size(); ++k) {
+    float* x = f.x[k];
+    const float* r = f.rate[k];
+#pragma omp parallel for schedule(static)
+    for (uint32_t i = 0; i < n; ++i) x[i] += r[i] * dt;
+  }
+  update_mixture_state(w, 0, n);
+}
+
+}  // namespace wisp
