@@ -47,6 +47,7 @@ if(WISP_SANITIZE)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(validation)
 add_subdirectory(apps)
 
 if(WISP_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)

@@ -19,6 +19,7 @@ add_library(wisp
   sim/density.cpp
   sim/emit.cpp
   sim/emitter_shapes.cpp
+  sim/entrain.cpp
   sim/exchange.cpp
   sim/forces.cpp
   sim/grid.cpp

@@ -6,7 +6,7 @@ file(GLOB WISP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*
 foreach(src ${WISP_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE wisp wisp_internal wisp_warnings GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE wisp wisp_internal wisp_validation wisp_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WISP_CLI="$<TARGET_FILE:wisp_cli>")

@@ -71,18 +71,29 @@ inline SceneDef scene_from(const std::string& json) {
   return *s;
 }
 
-// |sum of m v| over the particles (kg m/s) for particle mass m, and in
-// abs_sum the sum of |m v|, the scale a momentum error is measured against.
-inline double total_momentum(const Particles& P, double m, double& abs_sum) {
+// |sum of m v| over the particles (kg m/s), with each particle's mass, and
+// in abs_sum the sum of |m v|, the scale a momentum error is measured against.
+inline double total_momentum(const Particles& P, double& abs_sum) {
   const auto& c = P.core();
+  const auto mass = P.f32(P.find("mass"));
   double px = 0, py = 0, pz = 0;
   abs_sum = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
+    const double m = mass[i];
     const double vx = P.f32(c.vx)[i], vy = P.f32(c.vy)[i], vz = P.f32(c.vz)[i];
     px += m * vx; py += m * vy; pz += m * vz;
     abs_sum += m * std::sqrt(vx * vx + vy * vy + vz * vz);
   }
   return std::sqrt(px * px + py * py + pz * pz);
+}
+
+// sum of m X over the particles for the f32 attribute `name` (kg of a species or aerosol).
+inline double total_of(const Particles& P, const std::string& name) {
+  const auto mass = P.f32(P.find("mass"));
+  const auto x = P.f32(P.find(name));
+  double s = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) s += double(mass[i]) * x[i];
+  return s;
 }
 
 }  // namespace wisp::test

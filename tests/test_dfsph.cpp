@@ -72,10 +72,10 @@ TEST(Dfsph, ConservesLinearMomentum) {
   })");
   World w(s);
   double abs0 = 0;
-  const double p0 = test::total_momentum(w.particles(), 1.0, abs0);
+  const double p0 = test::total_momentum(w.particles(), abs0);
   for (int k = 0; k < 100; ++k) ASSERT_FALSE(w.step(0.002));
   double abs1 = 0;
-  const double p1 = test::total_momentum(w.particles(), 1.0, abs1);
+  const double p1 = test::total_momentum(w.particles(), abs1);
   EXPECT_LT(std::abs(p1 - p0), 1e-5 * abs1) << "momentum before " << p0 << ", after " << p1;
   // The solves did work: they ran beyond their two-iteration minimum at least once.
   EXPECT_GT(w.pressure_iterations(), 4u * 100u);

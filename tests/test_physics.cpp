@@ -72,13 +72,12 @@ TEST(Momentum, PairForcesConserveLinearMomentum) {
   })");
   World w(s);
   const Particles& P = w.particles();
-  const double m = s.solver.particle_mass();
   double abs0 = 0;
-  const double p0 = test::total_momentum(P, m, abs0);
+  const double p0 = test::total_momentum(P, abs0);
   ASSERT_GT(P.size(), 1000u);
   for (int k = 0; k < 200; ++k) ASSERT_FALSE(w.step(0.001));
   double abs1 = 0;
-  const double p1 = test::total_momentum(P, m, abs1);
+  const double p1 = test::total_momentum(P, abs1);
   std::printf("momentum of %zu particles: |P| %.3g -> %.3g kg m/s; sum |m v| %.3g; drift / sum = %.2g\n", P.size(), p0,
               p1, abs1, std::abs(p1 - p0) / abs1);
   EXPECT_LT(std::abs(p1 - p0), 1e-5 * abs1) << "momentum before " << p0 << ", after " << p1;

@@ -56,6 +56,8 @@ class Particles {
   void permute(std::span<const uint32_t> order, std::vector<std::byte>& scratch);
   // Keeps the particles whose flag is nonzero, in order.
   void compact(std::span<const uint8_t> keep);
+  // Appends a copy of each listed particle, in list order.
+  void append_copies(std::span<const uint32_t> rows);
 
   // Bytes held by all attribute arrays (capacity, not size).
   std::size_t memory_bytes() const;

@@ -116,7 +116,8 @@ struct CompositionDef {
   float temperature = 0;        // K, at the source; 0 = the ambient temperature (resolved at load)
   float cooling_rate = -1;      // 1/s, toward ambient; < 0 = solver.cooling_rate (resolved at load)
   float thermal_diffusivity = 2.2e-5f;  // m^2/s, molecular, added to the solver's effective value
-  float entrainment_rate = 0.0f;  // 1/s, relaxation toward air where the smoke meets the ambient
+  float entrainment = 0.0f;     // entrainment coefficient alpha: ambient air joins the smoke's edge
+                                // at alpha times its speed through the air (Morton, Taylor & Turner 1956)
   AerosolDef aerosol;
   Vec3 color{0.8f, 0.8f, 0.8f};  // linear RGB, 0..1
   float albedo = 0.9f;          // single-scattering albedo, 0..1

@@ -266,7 +266,7 @@ std::vector<CompositionDef> read_compositions(ObjectReader& root, const AmbientD
     c.temperature = r.real("temperature", c.temperature > 0 ? c.temperature : ambient.temperature, Range::above(0));
     c.cooling_rate = r.real("cooling_rate", c.cooling_rate >= 0 ? c.cooling_rate : solver.cooling_rate, Range::at_least(0));
     c.thermal_diffusivity = r.real("thermal_diffusivity", c.thermal_diffusivity, Range::at_least(0));
-    c.entrainment_rate = r.real("entrainment_rate", c.entrainment_rate, Range::at_least(0));
+    c.entrainment = r.real("entrainment", c.entrainment, Range::between(0, 1));
     if (const Json* a = r.child("aerosol")) c.aerosol = read_aerosol(*a, r.child_pointer("aerosol"), c.aerosol);
     c.color = r.vec3("color", c.color, Range::between(0, 1));
     c.albedo = r.real("albedo", c.albedo, Range::between(0, 1));

@@ -61,9 +61,13 @@ using A = AerosolDef;
 //     Q_ext = 2 times their cross-section, so the mass extinction is 3 Q_ext / (2 rho_s d).
 //   Incropera & DeWitt, Fundamentals of Heat and Mass Transfer: thermal diffusivities at 300 K.
 //   McCaffrey (1979), NBSIR 79-1910: fire-plume temperatures.
+//   Entrainment coefficients: Morton, Taylor & Turner (1956) for plumes, Fischer
+//     et al., Mixing in Inland and Coastal Waters (1979) for jets, Turner (1973)
+//     for thermals, Ellison & Turner (1959) for dense currents.
 const char* kAirAlpha = "air at 300 K, 22.5e-6 m2/s (Incropera & DeWitt)";
 const char* kSmoulderExt = "smouldering smoke, 4.4 m2/g (Mulholland 2002)";
 const char* kFlamingExt = "flaming (soot) smoke, 8.7 m2/g (Mulholland 2002)";
+const char* kPlumeAlpha = "plumes, top-hat 0.08-0.12 (Morton, Taylor & Turner 1956; physics.md)";
 const char* kCooling = "the solver's default: entrainment and radiation at particle resolution";
 
 std::vector<CompositionPreset> make_composition_presets() {
@@ -88,7 +92,7 @@ std::vector<CompositionPreset> make_composition_presets() {
           .set("temperature", &C::temperature, 600, "intermittent-flame region of a fire plume, 300 K above ambient (McCaffrey 1979)")
           .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
           .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
-          .set("entrainment_rate", &C::entrainment_rate, 0.2f, "estimate: edge mixing of a turbulent plume")
+          .set("entrainment", &C::entrainment, 0.1f, kPlumeAlpha)
           .aerosol("loading", &A::loading, 5.5e-4f, "soot and tar yield 0.015 kg/kg wood (SFPE Handbook) in 27 kg of gas per kg wood")
           .aerosol("diameter", &A::diameter, 0.25e-6f, "biomass smoke, volume median 0.25-0.3 um (Reid et al. 2005)")
           .aerosol("density", &A::density, 1350, "biomass smoke particles, 1.2-1.5 g/cm3 (Reid et al. 2005)")
@@ -104,7 +108,7 @@ std::vector<CompositionPreset> make_composition_presets() {
           .set("temperature", &C::temperature, 330, "estimate: a centimetre above the cone the stream is a few tens of K above ambient")
           .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
           .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
-          .set("entrainment_rate", &C::entrainment_rate, 0.1f, "estimate: a laminar stream entrains little")
+          .set("entrainment", &C::entrainment, 0.1f, kPlumeAlpha)
           .aerosol("loading", &A::loading, 1e-3f, "estimate: dense near the source, about 1 g/m3")
           .aerosol("diameter", &A::diameter, 0.25e-6f, "tobacco smoke, 0.01-1 um (Hinds 1999)")
           .aerosol("density", &A::density, 1100, "estimate: liquid tar droplets, near water's density")
@@ -120,7 +124,7 @@ std::vector<CompositionPreset> make_composition_presets() {
                   .set("temperature", &C::temperature, 450, "estimate: a few centimetres above the flame tip")
                   .set("cooling_rate", &C::cooling_rate, 0.5f, "estimate: a thin stream loses heat fast")
                   .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
-                  .set("entrainment_rate", &C::entrainment_rate, 0.1f, "estimate: a laminar stream entrains little")
+                  .set("entrainment", &C::entrainment, 0.1f, kPlumeAlpha)
                   .aerosol("loading", &A::loading, 5e-5f, "estimate: a flickering candle sheds little soot")
                   .aerosol("diameter", &A::diameter, 0.1e-6f, "soot agglomerates, 0.05-0.5 um (Hinds 1999)")
                   .aerosol("density", &A::density, 1800, "soot material, 1.8 g/cm3 (Bond & Bergstrom 2006)")
@@ -136,7 +140,7 @@ std::vector<CompositionPreset> make_composition_presets() {
           .set("temperature", &C::temperature, 260, "estimate: CO2 sublimating at 194.7 K (NIST) warmed by the machine's hot water")
           .set("cooling_rate", &C::cooling_rate, 0.05f, "estimate: a cold layer on the floor warms over tens of seconds")
           .set("thermal_diffusivity", &C::thermal_diffusivity, 1.1e-5f, "CO2 at 300 K, 10.9e-6 m2/s (Incropera & DeWitt)")
-          .set("entrainment_rate", &C::entrainment_rate, 0.3f, "estimate: the layer thins at its edge")
+          .set("entrainment", &C::entrainment, 0.01f, "dense gravity currents entrain far less than plumes (Ellison & Turner 1959)")
           .aerosol("loading", &A::loading, 5e-3f, "estimate: stage fog, about 5 g of liquid water per m3")
           .aerosol("diameter", &A::diameter, 10e-6f, "fog droplets, 5-20 um (Hinds 1999)")
           .aerosol("density", &A::density, 1000, "water")
@@ -153,7 +157,7 @@ std::vector<CompositionPreset> make_composition_presets() {
                   .set("temperature", &C::temperature, 373.15f, "water boils at 373.15 K at 101325 Pa")
                   .set("cooling_rate", &C::cooling_rate, 1.0f, "estimate: a small jet mixes and cools within a second")
                   .set("thermal_diffusivity", &C::thermal_diffusivity, 2.0e-5f, "water vapour at 380 K, 20.4e-6 m2/s (Incropera & DeWitt)")
-                  .set("entrainment_rate", &C::entrainment_rate, 1.0f, "estimate: a jet entrains strongly")
+                  .set("entrainment", &C::entrainment, 0.08f, "round jets, top-hat 0.076 (Fischer et al. 1979)")
                   .aerosol("loading", &A::loading, 0.02f, "estimate: a tenth of the vapour condensed")
                   .aerosol("diameter", &A::diameter, 5e-6f, "estimate: fresh condensation droplets, a few um (Hinds 1999)")
                   .aerosol("density", &A::density, 1000, "water")
@@ -172,7 +176,7 @@ std::vector<CompositionPreset> make_composition_presets() {
           .set("temperature", &C::temperature, 298, "estimate: the heated fluid cools to near room temperature within a metre")
           .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
           .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
-          .set("entrainment_rate", &C::entrainment_rate, 0.2f, "estimate: edge mixing")
+          .set("entrainment", &C::entrainment, 0.05f, "estimate: a slow, weakly buoyant fog")
           .aerosol("loading", &A::loading, 2e-3f, "estimate: a dense stage effect")
           .aerosol("diameter", &A::diameter, 1.5e-6f, "estimate: fog-fluid droplets, about 0.5-2 um")
           .aerosol("density", &A::density, 1036, "propylene glycol, 1.036 g/cm3 (NIST)")
@@ -189,7 +193,7 @@ std::vector<CompositionPreset> make_composition_presets() {
                   .set("temperature", &C::temperature, 320, "estimate: the stream a centimetre above the glowing tip")
                   .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
                   .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
-                  .set("entrainment_rate", &C::entrainment_rate, 0.1f, "estimate: a laminar stream entrains little")
+                  .set("entrainment", &C::entrainment, 0.1f, kPlumeAlpha)
                   .aerosol("loading", &A::loading, 5e-4f, "estimate")
                   .aerosol("diameter", &A::diameter, 0.15e-6f, "smouldering smoke, 0.1-1 um (Hinds 1999)")
                   .aerosol("density", &A::density, 1200, "estimate: organic droplets")
@@ -205,7 +209,7 @@ std::vector<CompositionPreset> make_composition_presets() {
           .set("temperature", &C::temperature, 1200, "estimate: a fireball's gas after its flame phase, 1000-1500 K")
           .set("cooling_rate", &C::cooling_rate, 0.5f, "estimate: a hot fireball radiates strongly")
           .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
-          .set("entrainment_rate", &C::entrainment_rate, 0.3f, "estimate: a thermal entrains at its edge")
+          .set("entrainment", &C::entrainment, 0.25f, "thermals spread at about r = 0.25 z (Turner 1973, Buoyancy Effects in Fluids)")
           .aerosol("loading", &A::loading, 5e-3f, "estimate: dust and soot lifted by the burst")
           .aerosol("diameter", &A::diameter, 2e-6f, "estimate: fine dust and ash")
           .aerosol("density", &A::density, 2000, "mineral dust and ash, about 2 g/cm3")

@@ -44,7 +44,7 @@ Json composition_json(const CompositionDef& c) {
   j["temperature"] = num(c.temperature);
   j["cooling_rate"] = num(c.cooling_rate);
   j["thermal_diffusivity"] = num(c.thermal_diffusivity);
-  j["entrainment_rate"] = num(c.entrainment_rate);
+  j["entrainment"] = num(c.entrainment);
   j["aerosol"] = {{"loading", num(c.aerosol.loading)},
                   {"diameter", num(c.aerosol.diameter)},
                   {"density", num(c.aerosol.density)},

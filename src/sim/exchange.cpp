@@ -6,11 +6,7 @@
 //     + m_j V_i) F_ij (X_i - X_j), so every species' and aerosol's total mass
 //     sum m X is conserved by the exchange.
 //   Evaporation: aerosol turns into its vapour species at its rate.
-//   Entrainment: where a particle's kernel support is partly empty, the
-//     ambient air is there; the particle relaxes toward air at its
-//     composition's entrainment_rate times the empty share, 1 - delta /
-//     delta_0. This dilutes (aerosol and species leave into the ambient,
-//     which is not simulated), so it is the one term that does not conserve.
+//   Entrainment of ambient air is sim/entrain.cpp.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -78,8 +74,6 @@ void composition_rates(WorldState& w) {
     for (std::size_t k = 0; k < nf; ++k) std::fill(f.rate[k], f.rate[k] + n, 0.0f);
   }
 
-  ParticleView P(w);
-  const float delta0 = w.rest_number_density;
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < n; ++i) {
     for (std::size_t a = 0; a < mx.aerosols.size(); ++a) {
@@ -88,13 +82,6 @@ void composition_rates(WorldState& w) {
       const float r = ae.evaporation_rate * f.x[ns + a][i];
       f.rate[ns + a][i] -= r;
       f.rate[static_cast<std::size_t>(ae.evaporates_to)][i] += r;
-    }
-    const float empty = std::clamp(1.0f - 1.0f / (P.inv_delta[i] * delta0), 0.0f, 1.0f);
-    const float e = mx.start[P.comp[i]].entrainment_rate * empty;
-    if (e <= 0) continue;
-    for (std::size_t k = 0; k < nf; ++k) {
-      const float target = static_cast<int>(k) == mx.air ? 1.0f : 0.0f;
-      f.rate[k][i] -= e * (f.x[k][i] - target);
     }
   }
 }

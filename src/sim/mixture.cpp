@@ -47,7 +47,7 @@ Mixture make_mixture(const SceneDef& scene, Particles& P) {
       const std::string& to = c.aerosol.evaporates_to;
       add_species(m, to, static_cast<float>(find_gas_species(to)->molar_mass), P);
     }
-    entrains = entrains || c.entrainment_rate > 0;
+    entrains = entrains || c.entrainment > 0;
   }
   // Entrainment relaxes toward air, which must then be a species.
   if (entrains) add_species(m, "air", static_cast<float>(kMolarMassAir), P);
@@ -87,14 +87,15 @@ Mixture make_mixture(const SceneDef& scene, Particles& P) {
     // A scene built in code rather than loaded may leave the rate to the solver.
     s.cooling_rate = c.cooling_rate >= 0 ? c.cooling_rate : scene.solver.cooling_rate;
     s.thermal_diffusivity = c.thermal_diffusivity;
-    s.entrainment_rate = c.entrainment_rate;
+    s.entrainment = c.entrainment;
     s.fade_in = c.fade_in;
     s.fade_out = c.fade_out;
     m.start.push_back(std::move(s));
     m.conduction.push_back(scene.solver.thermal_diffusivity + c.thermal_diffusivity);
-    m.fractions_change = m.fractions_change || evaporates(c) || c.entrainment_rate > 0;
+    m.fractions_change = m.fractions_change || evaporates(c) || c.entrainment > 0;
   }
   m.mixes = scene.compositions.size() > 1;
+  m.entrains = entrains;
   m.fractions_change = m.fractions_change || m.mixes;
   return m;
 }

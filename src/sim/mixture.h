@@ -35,7 +35,7 @@ struct Mixture {
   struct Start {
     std::vector<float> fractions;  // species then aerosols, as in fraction()
     float molar_mass, loading, settling_speed;
-    float cooling_rate, thermal_diffusivity, entrainment_rate, fade_in, fade_out;
+    float cooling_rate, thermal_diffusivity, entrainment, fade_in, fade_out;
   };
 
   std::vector<Species> species;    // the union over the compositions, in order of appearance
@@ -48,6 +48,7 @@ struct Mixture {
   // or entrainment. When not, the derived values keep their starting values.
   bool fractions_change = false;
   bool mixes = false;              // more than one composition: the exchange pass runs
+  bool entrains = false;           // some composition entrains ambient air (sim/entrain.cpp)
 
   std::size_t fraction_count() const { return species.size() + aerosols.size(); }
   AttrId fraction(std::size_t k) const {

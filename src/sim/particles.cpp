@@ -84,6 +84,18 @@ void Particles::compact(std::span<const uint8_t> keep) {
   resize(kept);
 }
 
+void Particles::append_copies(std::span<const uint32_t> rows) {
+  const std::size_t first = size_;
+  resize(size_ + rows.size());
+  for (auto& c : cols_) {
+    std::visit(
+        [&](auto& v) {
+          for (std::size_t k = 0; k < rows.size(); ++k) v[first + k] = v[rows[k]];
+        },
+        c);
+  }
+}
+
 std::size_t Particles::memory_bytes() const {
   std::size_t bytes = 0;
   for (const auto& c : cols_) {

@@ -27,6 +27,11 @@ void composition_rates(WorldState& w);
 // Mass fractions += their rates dt, then molar mass, loading and settling
 // speed from them (part of integrate_position).
 void integrate_composition(WorldState& w, double dt);
+// Ambient air taken in at the smoke's edge (sim/entrain.cpp; part of the
+// integrate stage), and particles that took in their own volume split in two
+// (part of the emit stage).
+void entrain(WorldState& w, double dt);
+void split_grown(WorldState& w);
 // Symplectic Euler in two halves: v += a dt, then x += v dt (and T, age).
 // The second fails when a value is non-finite or a speed runs away.
 void integrate_velocity(WorldState& w, double dt);

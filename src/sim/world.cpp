@@ -42,7 +42,11 @@ void World::refresh() {
 Status World::step(double dt) {
   WorldState& w = *s_;
   Profile& prof = w.profile;
-  { StageTimer t(prof, Stage::emit); emit(w, dt); }
+  {
+    StageTimer t(prof, Stage::emit);
+    split_grown(w);
+    emit(w, dt);
+  }
   { StageTimer t(prof, Stage::grid); build_grid(w); }
   { StageTimer t(prof, Stage::density); compute_density(w); }
   const bool dfsph = w.scene.solver.pressure_solver == PressureSolver::dfsph;
@@ -55,6 +59,7 @@ Status World::step(double dt) {
     StageTimer t(prof, Stage::integrate);
     diverged = integrate_position(w, dt);
     integrate_composition(w, dt);
+    entrain(w, dt);
   }
   if (diverged) return diverged;
   { StageTimer t(prof, Stage::collide); collide(w); }

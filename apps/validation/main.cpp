@@ -1,0 +1,125 @@
+// wisp-validation: runs the validation experiments (validation/experiments.h)
+// on the scenes in scenes/validation/ and writes, into --out, one CSV per
+// plot and summary.json with the measured figures. scripts/validate.sh runs
+// it and draws the plots of docs/validation.md.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "physics/gas.h"
+#include "validation/experiments.h"
+#include "wisp/presets.h"
+#include "wisp/scene_load.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+wisp::SceneDef load(const fs::path& dir, const char* name) {
+  auto s = wisp::load_scene_file((dir / name).string());
+  if (!s) throw std::runtime_error(s.error().text());
+  return *s;
+}
+
+void write(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+// Stokes with the Cunningham correction and Schiller-Naumann beyond Re 1, from physics.md.
+double settling_theory(double d, double rho_s) {
+  const double mu = 1.81e-5, lambda = 68e-9, g = 9.81, rho_a = 101325 * 0.028965 / (8.314462618 * 293.15);
+  const double kn = 2 * lambda / d;
+  const double stokes = (rho_s - rho_a) * g * d * d * (1 + kn * (1.257 + 0.4 * std::exp(-1.1 / kn))) / (18 * mu);
+  if (rho_a * stokes * d / mu <= 1) return stokes;
+  double v = stokes;
+  for (int k = 0; k < 500; ++k) v = stokes / (1 + 0.15 * std::pow(rho_a * v * d / mu, 0.687));
+  return v;
+}
+
+int run(const fs::path& scenes, const fs::path& out, bool quick) {
+  fs::create_directories(out);
+  ordered_json summary;
+  const double scale = quick ? 0.4 : 1.0;
+
+  std::printf("settling...\n");
+  wisp::validation::Series settling{{"diameter_m", "measured_m_per_s", "theory_m_per_s"}, {}};
+  for (double d : {0.3e-6, 1e-6, 3e-6, 10e-6, 30e-6, 50e-6, 100e-6, 200e-6, 500e-6}) {
+    const double theory = settling_theory(d, 1000);
+    const double v = wisp::validation::cloud_fall_speed(d, 1000, std::min(1.0, 0.2 / theory));
+    settling.rows.push_back({d, v, theory});
+    summary["settling"].push_back({{"diameter_m", d}, {"measured", v}, {"theory", theory}});
+  }
+  write(out / "settling.csv", settling.csv());
+
+  std::printf("buoyancy of each preset...\n");
+  wisp::validation::Series buoyancy{{"preset_index", "temperature_K", "measured_m_per_s2", "theory_m_per_s2"}, {}};
+  int k = 0;
+  for (const auto& p : wisp::composition_presets()) {
+    const double T = p.def.temperature > 0 ? p.def.temperature : 293.15;
+    const double a = wisp::validation::parcel_acceleration(p.name, T);
+    double inv_m = 0;
+    for (const auto& f : p.def.species) inv_m += f.mass_fraction / wisp::find_gas_species(f.species)->molar_mass;
+    const double ratio = (1 / inv_m) * 293.15 * (1 + p.def.aerosol.loading) / (0.028965 * T);
+    const double theory = -9.81 * (1 - 1 / ratio);
+    buoyancy.rows.push_back({double(k++), T, a, theory});
+    summary["buoyancy"][p.name] = {{"temperature_K", T}, {"measured", a}, {"theory", theory}};
+  }
+  write(out / "buoyancy.csv", buoyancy.csv());
+
+  std::printf("gravity current...\n");
+  const auto gc = wisp::validation::gravity_current(load(scenes, "gravity_current.json"), 3.0 * scale + 0.6);
+  write(out / "gravity_current.csv", gc.front.csv());
+  summary["gravity_current"] = {{"reduced_gravity", gc.reduced_gravity}, {"lock_height", gc.lock_height},
+                                {"depth", gc.depth}, {"speed", gc.speed}, {"froude", gc.froude},
+                                {"froude_lock", gc.froude_lock}};
+
+  std::printf("two layers...\n");
+  const auto tl = wisp::validation::two_layer(load(scenes, "two_layer.json"), 5.0);
+  write(out / "two_layer.csv", tl.history.csv());
+  summary["two_layer"] = {{"interface", tl.interface}, {"largest_crossing", tl.largest_crossing},
+                          {"largest_move", tl.largest_move}};
+
+  std::printf("plume...\n");
+  const auto pl = wisp::validation::plume(load(scenes, "plume.json"), 10.0 * scale, 5.0 * scale);
+  write(out / "plume.csv", pl.profile.csv());
+  summary["plume"] = {{"spreading_rate", pl.spreading_rate}, {"virtual_origin", pl.origin}, {"alpha", pl.alpha}};
+
+  std::printf("thermal...\n");
+  const auto th = wisp::validation::thermal(load(scenes, "thermal.json"), 3.0 * scale);
+  write(out / "thermal.csv", th.path.csv());
+  summary["thermal"] = {{"radius_over_height", th.radius_over_height}, {"height_exponent", th.height_exponent}};
+
+  write(out / "summary.json", summary.dump(2) + "\n");
+  std::printf("%s\n", summary.dump(2).c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Runs wisp's validation experiments and writes their figures"};
+  std::string scenes = std::string(WISP_SOURCE_DIR) + "/scenes/validation", out = "validation-out";
+  bool quick = false;
+  app.add_option("--scenes", scenes, "Folder of the validation scenes")->check(CLI::ExistingDirectory);
+  app.add_option("--out", out, "Folder for the CSV files and summary.json");
+  app.add_flag("--quick", quick, "Shorter runs (for a quick look; the docs use the full ones)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(scenes, out, quick);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wisp-validation: %s\n", e.what());
+    return 1;
+  }
+}

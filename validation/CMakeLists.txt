@@ -1,0 +1,3 @@
+add_library(wisp_validation STATIC experiments.cpp)
+target_include_directories(wisp_validation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wisp_validation PUBLIC wisp PRIVATE wisp_warnings)

@@ -1,0 +1,268 @@
+#include "validation/experiments.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <span>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include <nlohmann/json.hpp>
+
+#include "wisp/scene_load.h"
+#include "wisp/world.h"
+
+namespace wisp::validation {
+namespace {
+
+constexpr double kMolarMassAir = 0.028965;  // kg/mol (physics.md)
+
+std::span<const float> column(const Particles& P, const char* name) {
+  const AttrId a = P.find(name);
+  if (a >= P.attributes().size()) throw std::runtime_error(std::string("no particle attribute ") + name);
+  return P.f32(a);
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+// Least-squares line y = a + b x.
+struct Line {
+  double a = 0, b = 0;
+};
+Line fit(const std::vector<double>& x, const std::vector<double>& y) {
+  const auto n = static_cast<double>(x.size());
+  if (x.size() < 2) return {};
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i]; sy += y[i]; sxx += x[i] * x[i]; sxy += x[i] * y[i];
+  }
+  const double b = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return {(sy - b * sx) / n, b};
+}
+
+void advance(World& w, double t) {
+  if (auto e = w.advance_to(t)) throw std::runtime_error(e->text());
+}
+
+SceneDef scene_from_json(const nlohmann::json& j) {
+  auto s = parse_scene(j.dump());
+  if (!s) throw std::runtime_error(s.error().text());
+  return *s;
+}
+
+}  // namespace
+
+double cloud_fall_speed(double diameter, double particle_density, double seconds) {
+  nlohmann::json j = nlohmann::json::parse(R"({
+    "name": "settling cloud",
+    "domain": {"min": [-10, -20, -10], "max": [10, 10, 10]},
+    "solver": {"particle_spacing": 0.02, "buoyancy_scale": 0, "turbulence": {"amplitude": 0}},
+    "compositions": {"aerosol": {"aerosol": {"loading": 0.001}}},
+    "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0, 0, 0], "size": [0.12, 0.12, 0.12]},
+                  "lifetime": 100}]
+  })");
+  j["compositions"]["aerosol"]["aerosol"]["diameter"] = diameter;
+  j["compositions"]["aerosol"]["aerosol"]["density"] = particle_density;
+  World w(scene_from_json(j));
+  auto centroid = [&w] {
+    const auto y = w.particles().f32(w.particles().core().y);
+    double sum = 0;
+    for (float v : y) sum += v;
+    return sum / static_cast<double>(y.size());
+  };
+  const double y0 = centroid();
+  advance(w, seconds);
+  return (y0 - centroid()) / seconds;
+}
+
+double parcel_acceleration(const std::string& preset, double temperature) {
+  nlohmann::json j = nlohmann::json::parse(R"({
+    "name": "lone parcel",
+    "domain": {"min": [-100, -100, -100], "max": [100, 100, 100]},
+    "ambient": {"temperature": 293.15},
+    "solver": {"particle_spacing": 0.02, "drag": 0, "turbulence": {"amplitude": 0}, "vorticity_confinement": 0},
+    "emitters": [{"mode": "burst", "composition": "c", "shape": {"type": "point", "center": [0, 0, 0]},
+                  "lifetime": 100}]
+  })");
+  j["compositions"]["c"] = {{"preset", preset}, {"cooling_rate", 0}, {"entrainment", 0}};
+  j["compositions"]["c"]["aerosol"] = {{"evaporation_rate", 0}};
+  j["emitters"][0]["temperature"] = temperature;
+  World w(scene_from_json(j));
+  const double t = 0.1;
+  advance(w, t);
+  return w.particles().f32(w.particles().core().vy)[0] / t;
+}
+
+std::string Series::csv() const {
+  std::ostringstream out;
+  for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
+  out << "\n";
+  out.precision(9);
+  for (const auto& r : rows) {
+    for (std::size_t c = 0; c < r.size(); ++c) out << (c ? "," : "") << r[c];
+    out << "\n";
+  }
+  return out.str();
+}
+
+GravityCurrent gravity_current(const SceneDef& scene, double seconds) {
+  World w(scene);
+  GravityCurrent g;
+  const EmitterDef& lock = scene.emitters.at(0);
+  g.lock_height = lock.shape.size.y;
+  {
+    // g' from the released fog's own state: rho_p / rho_a = M T_a (1 + phi) / (M_air T).
+    const Particles& P = w.particles();
+    const double M = column(P, "molar_mass")[0], phi = column(P, "loading")[0];
+    const double T = P.f32(P.core().temperature)[0];
+    const double ratio = M * scene.ambient.temperature * (1 + phi) / (kMolarMassAir * T);
+    g.reduced_gravity = length(scene.ambient.gravity) * (ratio - 1);
+  }
+  const double length_x = scene.domain.max.x - scene.domain.min.x;
+  const double run_from = scene.domain.min.x + 0.25 * length_x, run_to = scene.domain.min.x + 0.8 * length_x;
+  g.front.columns = {"time_s", "front_m", "depth_m"};
+  std::vector<double> ts, xs, depths;
+  for (double t = 0; t <= seconds + 1e-9; t += 0.05) {
+    advance(w, t);
+    const Particles& P = w.particles();
+    const auto x = P.f32(P.core().x), y = P.f32(P.core().y);
+    std::vector<double> xv(x.begin(), x.end());
+    const double front = percentile(xv, 0.995);
+    // The depth behind the head: the top of the fog between half and four fifths of the way to the front.
+    std::vector<double> ys;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (x[i] > 0.5 * front && x[i] < 0.8 * front) ys.push_back(y[i]);
+    }
+    const double depth = percentile(ys, 0.95) - scene.domain.min.y;
+    g.front.rows.push_back({t, front, depth});
+    if (front > run_from && front < run_to) {
+      ts.push_back(t); xs.push_back(front); depths.push_back(depth);
+    }
+  }
+  g.speed = fit(ts, xs).b;
+  for (double d : depths) g.depth += d / static_cast<double>(depths.size());
+  if (g.depth > 0) g.froude = g.speed / std::sqrt(g.reduced_gravity * g.depth);
+  g.froude_lock = g.speed / std::sqrt(g.reduced_gravity * g.lock_height);
+  return g;
+}
+
+Plume plume(const SceneDef& scene, double seconds, double average_from) {
+  World w(scene);
+  Plume p;
+  const double source = scene.emitters.at(0).shape.center.y, dz = 0.1;
+  const auto bins = static_cast<std::size_t>(std::ceil((scene.domain.max.y - source) / dz));
+  std::vector<double> count(bins, 0), r2(bins, 0);
+  for (double t = average_from; t <= seconds + 1e-9; t += 0.1) {
+    advance(w, t);
+    const Particles& P = w.particles();
+    const auto x = P.f32(P.core().x), y = P.f32(P.core().y), z = P.f32(P.core().z);
+    std::vector<double> n(bins, 0), sx(bins, 0), sz(bins, 0), sr(bins, 0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const double h = y[i] - source;
+      if (h < 0) continue;
+      const auto b = std::min(bins - 1, static_cast<std::size_t>(h / dz));
+      n[b] += 1; sx[b] += x[i]; sz[b] += z[i]; sr[b] += double(x[i]) * x[i] + double(z[i]) * z[i];
+    }
+    // <r^2> about this sample's own axis in each slab, weighted by its particles.
+    for (std::size_t b = 0; b < bins; ++b) {
+      if (n[b] < 2) continue;
+      const double mx = sx[b] / n[b], mz = sz[b] / n[b];
+      count[b] += n[b];
+      r2[b] += sr[b] - n[b] * (mx * mx + mz * mz);
+    }
+  }
+  p.profile.columns = {"height_m", "tophat_radius_m", "particles"};
+  const double peak = *std::max_element(count.begin(), count.end());
+  std::vector<double> zs, bs;
+  for (std::size_t b = 0; b < bins; ++b) {
+    if (count[b] <= 0) continue;
+    const double z = (static_cast<double>(b) + 0.5) * dz, radius = std::sqrt(2 * r2[b] / count[b]);
+    p.profile.rows.push_back({z, radius, count[b]});
+    // The fit leaves out the source's own slabs and the sparse cap.
+    if (z >= 0.3 && count[b] >= 0.2 * peak) {
+      zs.push_back(z);
+      bs.push_back(radius);
+    }
+  }
+  const Line l = fit(zs, bs);
+  p.spreading_rate = l.b;
+  p.origin = l.b != 0 ? -l.a / l.b : 0;
+  p.alpha = 5.0 / 6.0 * l.b;
+  return p;
+}
+
+Thermal thermal(const SceneDef& scene, double seconds) {
+  World w(scene);
+  Thermal th;
+  th.path.columns = {"time_s", "height_m", "radius_m"};
+  std::vector<double> zs, rs, logt, logz;
+  double z0 = 0;
+  for (double t = 0; t <= seconds + 1e-9; t += 0.05) {
+    advance(w, t);
+    const Particles& P = w.particles();
+    if (P.size() == 0) break;
+    const auto x = P.f32(P.core().x), y = P.f32(P.core().y), z = P.f32(P.core().z);
+    double mx = 0, my = 0, mz = 0;
+    const auto n = static_cast<double>(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) { mx += x[i]; my += y[i]; mz += z[i]; }
+    mx /= n; my /= n; mz /= n;
+    double s = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) s += (x[i] - mx) * (x[i] - mx) + (z[i] - mz) * (z[i] - mz);
+    // The radius of a uniform sphere with this horizontal spread: <x^2 + z^2> = 2 R^2 / 5.
+    const double radius = std::sqrt(2.5 * s / n);
+    th.path.rows.push_back({t, my, radius});
+    if (t == 0) z0 = my;
+    if (t >= 0.3 && my < scene.domain.max.y - 0.5) {
+      zs.push_back(my); rs.push_back(radius);
+      logt.push_back(std::log(t)); logz.push_back(std::log(my - z0));
+    }
+  }
+  th.radius_over_height = fit(zs, rs).b;
+  th.height_exponent = fit(logt, logz).b;
+  return th;
+}
+
+TwoLayer two_layer(const SceneDef& scene, double seconds) {
+  World w(scene);
+  TwoLayer tl;
+  // The interface is where the first (lower) emitter's box ends.
+  const ShapeDef& lower = scene.emitters.at(0).shape;
+  tl.interface = lower.center.y + 0.5 * lower.size.y;
+  std::unordered_map<uint32_t, std::array<float, 3>> start;
+  {
+    const Particles& P = w.particles();
+    const auto id = P.u32(P.core().id);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      start[id[i]] = {P.f32(P.core().x)[i], P.f32(P.core().y)[i], P.f32(P.core().z)[i]};
+    }
+  }
+  tl.history.columns = {"time_s", "largest_crossing_m", "largest_move_m"};
+  for (double t = 0; t <= seconds + 1e-9; t += 0.1) {
+    advance(w, t);
+    const Particles& P = w.particles();
+    const auto id = P.u32(P.core().id);
+    const auto comp = P.u8(P.core().composition);
+    const auto x = P.f32(P.core().x), y = P.f32(P.core().y), z = P.f32(P.core().z);
+    double crossing = 0, move = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const double past = comp[i] == 0 ? y[i] - tl.interface : tl.interface - y[i];
+      crossing = std::max(crossing, past);
+      const auto& s = start.at(id[i]);
+      const double dx = x[i] - s[0], dy = y[i] - s[1], dzz = z[i] - s[2];
+      move = std::max(move, std::sqrt(dx * dx + dy * dy + dzz * dzz));
+    }
+    tl.history.rows.push_back({t, crossing, move});
+    tl.largest_crossing = std::max(tl.largest_crossing, crossing);
+    tl.largest_move = std::max(tl.largest_move, move);
+  }
+  return tl;
+}
+
+}  // namespace wisp::validation
