@@ -175,17 +175,80 @@ TEST(Compositions, MixingConservesEverySpeciesAndAerosol) {
   EXPECT_GT(most, 0.05 * fog_start);
 }
 
-TEST(Compositions, EvaporationTurnsAerosolIntoVapourAndConservesTheirSum) {
+TEST(Compositions, GlycolDropletsEvaporateAtTheirRateAndConserveTheirSumWithTheVapour) {
+  json s = two_compositions_in_a_box(0);
+  s["compositions"]["fog"] = {{"preset", "glycol_fog"}, {"entrainment", 0}};
   const double rate = 0.5;
-  World w(scene_from(two_compositions_in_a_box(rate).dump()));
+  s["compositions"]["fog"]["aerosol"] = {{"evaporation_rate", rate}};
+  World w(scene_from(s.dump()));
   const Particles& P = w.particles();
-  const double a0 = test::total_of(P, "aerosol_fog"), v0 = test::total_of(P, "Y_H2O");
+  const double a0 = test::total_of(P, "aerosol_fog"), v0 = test::total_of(P, "Y_propylene_glycol");
   ASSERT_FALSE(w.advance_to(1.0));
-  const double a1 = test::total_of(P, "aerosol_fog"), v1 = test::total_of(P, "Y_H2O");
-  std::printf("fog aerosol %.6g -> %.6g kg (exp(-r t) predicts %.6g); vapour %.6g -> %.6g kg\n", a0, a1,
+  const double a1 = test::total_of(P, "aerosol_fog"), v1 = test::total_of(P, "Y_propylene_glycol");
+  std::printf("glycol droplets %.6g -> %.6g kg (exp(-r t) predicts %.6g); vapour %.6g -> %.6g kg\n", a0, a1,
               a0 * std::exp(-rate), v0, v1);
   EXPECT_NEAR(a1 / a0, std::exp(-rate), 0.005);
   EXPECT_LT(std::abs((a1 + v1) - (a0 + v0)), 1e-6 * (a0 + v0));
+}
+
+// The mass fraction of water vapour in air at saturation (Magnus form,
+// Alduchov & Eskridge 1996), written out here.
+double saturation_fraction(double T, double other_molar_mass) {
+  const double c = T - 273.15, x = 610.94 * std::exp(17.625 * c / (c + 243.04)) / kP, mv = 0.0180153;
+  return x * mv / (x * mv + (1 - x) * other_molar_mass);
+}
+
+// One composition at rest in a closed box, without gravity, turbulence or cooling.
+json water_box(const json& composition) {
+  json s = json::parse(R"({
+    "domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "closed"},
+    "ambient": {"gravity": [0, 0, 0]},
+    "solver": {"particle_spacing": 0.02, "turbulence": {"amplitude": 0}},
+    "emitters": [{"mode": "burst", "composition": "c", "lifetime": 100,
+                  "shape": {"type": "box", "center": [0.1, 0.1, 0.1], "size": [0.2, 0.2, 0.2]}}]
+  })");
+  s["compositions"]["c"] = composition;
+  return s;
+}
+
+TEST(Compositions, SupersaturatedVapourCondensesToSaturation) {
+  // Humid air at 290 K holding 5% water vapour, over three times what it can hold.
+  World w(scene_from(water_box({{"species", {{"air", 0.95}, {"H2O", 0.05}}}, {"temperature", 290},
+                                {"cooling_rate", 0},
+                                {"aerosol", {{"diameter", 5e-6}, {"evaporation_rate", 2}}}}).dump()));
+  const Particles& P = w.particles();
+  const double total0 = test::total_of(P, "Y_H2O") + test::total_of(P, "aerosol_c");
+  ASSERT_FALSE(w.advance_to(4.0));
+  const double vapour = test::total_of(P, "Y_H2O"), droplets = test::total_of(P, "aerosol_c");
+  double mass = 0;
+  for (float m : P.f32(P.find("mass"))) mass += m;
+  const double gas = 1 - droplets / mass;
+  const double expected = saturation_fraction(290, kMair) * gas;
+  std::printf("vapour %.5f of the mass (saturation %.5f), droplets %.5f\n", vapour / mass, expected, droplets / mass);
+  EXPECT_NEAR(vapour / mass / expected, 1.0, 0.02);
+  EXPECT_GT(droplets / mass, 0.03);
+  // Each step's transfer is rounded twice in float (once in each fraction),
+  // over 1000 steps: a few parts in a million.
+  EXPECT_LT(std::abs(vapour + droplets - total0), 1e-5 * total0);
+}
+
+TEST(Compositions, FogDropletsEvaporateUntilTheColdGasIsSaturated) {
+  World w(scene_from(water_box({{"preset", "dry_ice_fog"}, {"entrainment", 0}, {"cooling_rate", 0},
+                                {"aerosol", {{"evaporation_rate", 2}}}}).dump()));
+  const Particles& P = w.particles();
+  const double droplets0 = test::total_of(P, "aerosol_c");
+  ASSERT_FALSE(w.advance_to(4.0));
+  const double vapour = test::total_of(P, "Y_H2O"), droplets = test::total_of(P, "aerosol_c");
+  double mass = 0;
+  for (float m : P.f32(P.find("mass"))) mass += m;
+  // The gas other than water: CO2 and air half and half by mass.
+  const double other = 1 / (0.5 / 0.0440095 + 0.5 / kMair);
+  const double expected = saturation_fraction(260, other) * (1 - droplets / mass);
+  std::printf("vapour %.6f of the mass (saturation %.6f); droplets %.6f -> %.6f\n", vapour / mass, expected,
+              droplets0 / mass, droplets / mass);
+  EXPECT_NEAR(vapour / mass / expected, 1.0, 0.02);
+  EXPECT_GT(droplets, 0.5 * droplets0);  // cold gas holds little: most of the fog stays
+  EXPECT_LT(std::abs(vapour + droplets - droplets0), 1e-6 * droplets0);
 }
 
 TEST(Compositions, PairForcesConserveMomentumBetweenParticlesOfDifferentMass) {

@@ -6,6 +6,8 @@
 // and the ambient air rho_a = p M_air / (R T_a). The molar mass of a mixture
 // of mass fractions Y_k is 1 / M = sum_k Y_k / M_k.
 
+#include <algorithm>
+#include <cmath>
 #include <span>
 #include <string_view>
 
@@ -55,6 +57,22 @@ inline float ambient_over_parcel_density(float molar_mass, float temperature, fl
                                          float ambient_temperature) {
   return (static_cast<float>(kMolarMassAir) * temperature) /
          (molar_mass * ambient_temperature * (1.0f + loading));
+}
+
+// Saturation vapour pressure of water (Pa) at T (K), Magnus form of Alduchov
+// & Eskridge (1996): within 0.4% of the Goff-Gratch values from -40 to 50 C,
+// and 103 kPa at the boiling point.
+inline float water_saturation_pressure(float temperature) {
+  const float c = temperature - 273.15f;
+  return 610.94f * std::exp(17.625f * c / (c + 243.04f));
+}
+
+// The mass fraction of water vapour in a gas at saturation, at pressure p,
+// when the rest of the gas has molar mass other_molar_mass.
+inline float water_saturation_fraction(float temperature, float pressure, float other_molar_mass) {
+  const float x = std::min(1.0f, water_saturation_pressure(temperature) / pressure);  // mole fraction
+  const auto mv = static_cast<float>(0.0180153);
+  return x * mv / (x * mv + (1.0f - x) * other_molar_mass);
 }
 
 }  // namespace wisp

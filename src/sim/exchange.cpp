@@ -5,12 +5,16 @@
 //     conduction (physics/heat_conduction.h), m_i dX_i/dt = sum_j D (m_i V_j
 //     + m_j V_i) F_ij (X_i - X_j), so every species' and aerosol's total mass
 //     sum m X is conserved by the exchange.
-//   Evaporation: aerosol turns into its vapour species at its rate.
+//   Evaporation: aerosol turns into its vapour species at its rate; water
+//     droplets instead relax toward saturation at the particle's
+//     temperature, condensing from supersaturated vapour and evaporating
+//     into dry air, at their composition's evaporation_rate.
 //   Entrainment of ambient air is sim/entrain.cpp.
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "physics/gas.h"
 #include "physics/heat_conduction.h"
 #include "physics/viscosity.h"
 #include "sim/pair_loop.h"
@@ -74,14 +78,41 @@ void composition_rates(WorldState& w) {
     for (std::size_t k = 0; k < nf; ++k) std::fill(f.rate[k], f.rate[k] + n, 0.0f);
   }
 
+  ParticleView P(w);
+  const float pressure = w.scene.ambient.pressure;
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < n; ++i) {
+    // Water: the vapour beyond saturation at the particle's temperature
+    // condenses, and droplets evaporate while the gas is below it, each at
+    // its aerosol's rate. The fraction Y_v - Y_sat is of the particle's mass.
+    float excess = 0, water = 0;
+    if (mx.condenses_into[P.comp[i]] >= 0) {
+      float aerosol = 0;
+      for (std::size_t a = 0; a < mx.aerosols.size(); ++a) {
+        aerosol += f.x[ns + a][i];
+        if (mx.aerosols[a].saturates) water += std::max(f.x[ns + a][i], 0.0f);
+      }
+      const float gas = std::max(1.0f - aerosol, 1e-6f);
+      const float vapour = std::max(f.x[static_cast<std::size_t>(mx.water)][i], 0.0f);
+      const float y = std::min(vapour / gas, 0.999f);
+      const float mv = static_cast<float>(find_gas_species("H2O")->molar_mass);
+      const float other = (1.0f - y) / std::max(1.0f / P.molar_mass[i] - y / mv, 1e-6f);
+      excess = vapour - gas * water_saturation_fraction(P.T[i], pressure, other);
+    }
     for (std::size_t a = 0; a < mx.aerosols.size(); ++a) {
       const Mixture::Aerosol& ae = mx.aerosols[a];
       if (ae.evaporation_rate <= 0) continue;
-      const float r = ae.evaporation_rate * f.x[ns + a][i];
-      f.rate[ns + a][i] -= r;
-      f.rate[static_cast<std::size_t>(ae.evaporates_to)][i] += r;
+      const float own = f.x[ns + a][i];
+      float r;  // condensation rate, > 0 from vapour into this aerosol
+      if (ae.saturates) {
+        const bool into = mx.condenses_into[P.comp[i]] == static_cast<int>(a);
+        const float share = excess > 0 ? (into ? excess : 0.0f) : (water > 0 ? excess * own / water : 0.0f);
+        r = ae.evaporation_rate * std::max(share, -own);
+      } else {
+        r = -ae.evaporation_rate * own;
+      }
+      f.rate[ns + a][i] += r;
+      f.rate[static_cast<std::size_t>(ae.evaporates_to)][i] -= r;
     }
   }
 }

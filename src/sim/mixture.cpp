@@ -28,7 +28,10 @@ float species_molar_mass(const CompositionDef& c, const std::string& name) {
   return c.molar_mass;  // "<composition>_gas"
 }
 
-bool evaporates(const CompositionDef& c) { return c.aerosol.loading > 0 && c.aerosol.evaporation_rate > 0; }
+bool evaporates(const CompositionDef& c) { return c.aerosol.evaporation_rate > 0; }
+
+// A composition has aerosol if it starts with some, or can condense some.
+bool has_aerosol(const CompositionDef& c) { return c.aerosol.loading > 0 || evaporates(c); }
 
 }  // namespace
 
@@ -58,11 +61,12 @@ Mixture make_mixture(const SceneDef& scene, Particles& P) {
   const double g = length(scene.ambient.gravity);
   for (std::size_t k = 0; k < scene.compositions.size(); ++k) {
     const CompositionDef& c = scene.compositions[k];
-    if (c.aerosol.loading <= 0) continue;
+    if (!has_aerosol(c)) continue;
     const int to = evaporates(c) ? species_index(m, c.aerosol.evaporates_to) : -1;
     m.aerosols.push_back({static_cast<int>(k), P.add("aerosol_" + c.name, AttrType::f32, true),
                           static_cast<float>(settling_speed(c.aerosol.diameter, c.aerosol.density, g, air)),
-                          evaporates(c) ? c.aerosol.evaporation_rate : 0.0f, to});
+                          evaporates(c) ? c.aerosol.evaporation_rate : 0.0f, to,
+                          evaporates(c) && c.aerosol.evaporates_to == "H2O"});
   }
 
   for (std::size_t k = 0; k < scene.compositions.size(); ++k) {
@@ -93,6 +97,18 @@ Mixture make_mixture(const SceneDef& scene, Particles& P) {
     m.start.push_back(std::move(s));
     m.conduction.push_back(scene.solver.thermal_diffusivity + c.thermal_diffusivity);
     m.fractions_change = m.fractions_change || evaporates(c) || c.entrainment > 0;
+  }
+  m.water = species_index(m, "H2O");
+  int first_water = -1;
+  for (std::size_t a = 0; a < m.aerosols.size(); ++a) {
+    if (m.aerosols[a].saturates && first_water < 0) first_water = static_cast<int>(a);
+  }
+  for (std::size_t k = 0; k < scene.compositions.size(); ++k) {
+    int into = first_water;
+    for (std::size_t a = 0; a < m.aerosols.size(); ++a) {
+      if (m.aerosols[a].saturates && m.aerosols[a].composition == static_cast<int>(k)) into = static_cast<int>(a);
+    }
+    m.condenses_into.push_back(into);
   }
   m.mixes = scene.compositions.size() > 1;
   m.entrains = entrains;

@@ -30,6 +30,7 @@ struct Mixture {
     float settling_speed;    // m/s, along gravity (physics/settling.h)
     float evaporation_rate;  // 1/s
     int evaporates_to;       // index into species
+    bool saturates;          // water: evaporates and condenses toward saturation (physics/gas.h)
   };
   // Per composition, what its particles start with and the rates they follow.
   struct Start {
@@ -42,6 +43,10 @@ struct Mixture {
   std::vector<Aerosol> aerosols;   // one per composition that carries aerosol
   std::vector<Start> start;        // per composition
   std::vector<float> conduction;   // per composition: solver.thermal_diffusivity + its own, m^2/s
+  // Per composition: the water aerosol its supersaturated vapour condenses
+  // into (its own if it has one, else the first), or -1 when none saturates.
+  std::vector<int> condenses_into;
+  int water = -1;                  // index of "H2O" in species, -1 when absent
   int air = -1;                    // index of "air" in species, -1 when absent
   AttrId mass, molar_mass, loading, settling, visibility;
   // Whether fractions can change: mixing between compositions, evaporation
