@@ -583,7 +583,8 @@ TEST(SceneValidation, MinimalSceneGetsEveryDefault) {
   EXPECT_EQ(smoke["cooling_rate"], 0.3);
   EXPECT_EQ(smoke["aerosol"]["loading"], 0);
   EXPECT_EQ(smoke["color"], Json::parse("[0.8, 0.8, 0.8]"));
-  EXPECT_EQ(j["output"], Json::parse(R"({"fps": 30, "frames": 150, "preview_every": 10, "preview_size": [640, 480]})"));
+  EXPECT_EQ(j["output"], Json::parse(R"({"fps": 30, "frames": 150, "preview_every": 10, "preview_size": [640, 480],
+                                          "preview_color": "temperature"})"));
 }
 
 TEST(SceneValidation, NameDefaultsToTheFileStem) {

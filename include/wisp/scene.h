@@ -18,6 +18,7 @@ enum class NeighbourMode { exact, cell_average };
 enum class PressureSolver { wcsph, dfsph };
 enum class EmitMode { continuous, burst };
 enum class ShapeType { point, sphere, disc, box, plane };
+enum class PreviewColor { temperature, composition };
 
 // Where particles are simulated. Outside an "open" domain particles are removed;
 // a "closed" domain is a box of walls.
@@ -165,6 +166,7 @@ struct OutputDef {
   int preview_every = 10;       // a PNG every N frames (and the last); 0 = none
   int preview_width = 640;      // px
   int preview_height = 480;     // px
+  PreviewColor preview_color = PreviewColor::temperature;  // what colours the particles in previews
 };
 
 struct SceneDef {

@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <utility>
+#include <vector>
 
 #include "wisp/io.h"
 
@@ -155,14 +158,38 @@ std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRan
 
   const auto& c = P.core();
   const auto x = P.f32(c.x), y = P.f32(c.y), z = P.f32(c.z), T = P.f32(c.temperature);
+  const auto comp = P.u8(c.composition);
   const float spacing = s.solver.particle_spacing;
+  // By composition: each particle in the colour of the aerosol it carries
+  // (mixed by mass where compositions have mixed), or of its composition
+  // when it carries none, and as visible as its fade leaves it.
+  const bool by_composition = s.output.preview_color == PreviewColor::composition;
+  std::vector<std::pair<std::span<const float>, Vec3>> aerosols;
+  for (const auto& cd : s.compositions) {
+    const AttrId a = P.find("aerosol_" + cd.name);
+    if (a < P.attributes().size()) aerosols.emplace_back(P.f32(a), cd.color);
+  }
+  const AttrId vis_attr = P.find("visibility");
+  const bool has_vis = vis_attr < P.attributes().size();
+  auto color_of = [&](std::size_t i) {
+    if (!by_composition) return temperature_color(T[i], s.ambient.temperature, range);
+    Vec3 mix{0, 0, 0};
+    float total = 0;
+    for (const auto& [f, col] : aerosols) {
+      const float a = std::max(f[i], 0.0f);
+      mix += col * a;
+      total += a;
+    }
+    const Vec3 own = comp[i] < s.compositions.size() ? s.compositions[comp[i]].color : Vec3{0.8f, 0.8f, 0.8f};
+    return total > 0 ? mix * (1.0f / total) : own;
+  };
   for (std::size_t i = 0; i < P.size(); ++i) {
     float px, py, depth;
     if (!cam.project({x[i], y[i], z[i]}, px, py, depth)) continue;
     const float rad = std::clamp(cam.focal * spacing / depth, 0.75f, 12.0f);
-    const Vec3 col = temperature_color(T[i], s.ambient.temperature, range);
+    const Vec3 col = color_of(i);
     // Smaller discs are brighter per pixel so that total light tracks particle count.
-    const float alpha = std::min(0.35f, 0.6f / (rad * rad));
+    const float alpha = std::min(0.35f, 0.6f / (rad * rad)) * (by_composition && has_vis ? P.f32(vis_attr)[i] : 1.0f);
     const int r = static_cast<int>(std::ceil(rad));
     for (int dy = -r; dy <= r; ++dy) {
       for (int dx = -r; dx <= r; ++dx) {

@@ -365,6 +365,9 @@ OutputDef read_output(ObjectReader& root) {
     o.preview_width = pixels(0);
     o.preview_height = pixels(1);
   }
+  o.preview_color = r.string("preview_color", "temperature", {"temperature", "composition"}) == "composition"
+                        ? PreviewColor::composition
+                        : PreviewColor::temperature;
   r.finish();
   return o;
 }

@@ -127,7 +127,8 @@ std::string scene_to_json(const SceneDef& s) {
   j["output"] = {{"fps", num(s.output.fps)},
                  {"frames", s.output.frames},
                  {"preview_every", s.output.preview_every},
-                 {"preview_size", {s.output.preview_width, s.output.preview_height}}};
+                 {"preview_size", {s.output.preview_width, s.output.preview_height}},
+                 {"preview_color", s.output.preview_color == PreviewColor::composition ? "composition" : "temperature"}};
   return j.dump(2) + "\n";
 }
 
