@@ -171,6 +171,22 @@ std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRan
   }
   const AttrId vis_attr = P.find("visibility");
   const bool has_vis = vis_attr < P.attributes().size();
+  // How much aerosol a particle carries, against the most any particle of
+  // the frame carries: smoke diluted by entrained air or evaporated fades.
+  auto aerosol_of = [&](std::size_t i) {
+    float a = 0;
+    for (const auto& af : aerosols) a += std::max(af.first[i], 0.0f);
+    return a;
+  };
+  float most = 0;
+  if (by_composition) {
+    for (std::size_t i = 0; i < P.size(); ++i) most = std::max(most, aerosol_of(i));
+  }
+  auto opacity = [&](std::size_t i) {
+    if (!by_composition) return 1.0f;
+    const float fade = has_vis ? P.f32(vis_attr)[i] : 1.0f;
+    return most > 0 ? fade * aerosol_of(i) / most : fade;
+  };
   auto color_of = [&](std::size_t i) {
     if (!by_composition) return temperature_color(T[i], s.ambient.temperature, range);
     Vec3 mix{0, 0, 0};
@@ -189,7 +205,7 @@ std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRan
     const float rad = std::clamp(cam.focal * spacing / depth, 0.75f, 12.0f);
     const Vec3 col = color_of(i);
     // Smaller discs are brighter per pixel so that total light tracks particle count.
-    const float alpha = std::min(0.35f, 0.6f / (rad * rad)) * (by_composition && has_vis ? P.f32(vis_attr)[i] : 1.0f);
+    const float alpha = std::min(0.35f, 0.6f / (rad * rad)) * opacity(i);
     const int r = static_cast<int>(std::ceil(rad));
     for (int dy = -r; dy <= r; ++dy) {
       for (int dx = -r; dx <= r; ++dx) {
