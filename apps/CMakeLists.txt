@@ -8,7 +8,7 @@ add_executable(wisp_cli
   wisp/progress.cpp
 )
 set_target_properties(wisp_cli PROPERTIES OUTPUT_NAME wisp RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(wisp_cli PRIVATE wisp wisp_warnings CLI11::CLI11 fmt::fmt)
+target_link_libraries(wisp_cli PRIVATE wisp wisp_internal wisp_warnings CLI11::CLI11 fmt::fmt)
 
 add_executable(wisp_validation_cli validation/main.cpp)
 set_target_properties(wisp_validation_cli PROPERTIES OUTPUT_NAME wisp-validation RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support.h"
+#include "wisp/presets.h"
 #include "wisp/io.h"
 #include "wisp/run.h"
 
@@ -202,16 +203,25 @@ TEST(Cli, PresetsListsCompositionsAndMaterials) {
   ASSERT_NE(comps, std::string::npos) << r.out;
   ASSERT_NE(mats, std::string::npos) << r.out;
   EXPECT_LT(comps, mats);
-  for (const char* name : {"  smoke:", "  soot:"}) {
-    const auto at = r.out.find(name);
-    EXPECT_TRUE(at != std::string::npos && at > comps && at < mats) << name << " not a composition in:\n" << r.out;
+  for (const auto& p : composition_presets()) {
+    const auto at = r.out.find("  " + p.name + ":");
+    EXPECT_TRUE(at != std::string::npos && at > comps && at < mats) << p.name << " not a composition in:\n" << r.out;
+    // Each of its values is listed with its source.
+    for (const auto& v : p.values) {
+      const std::string line = v.key + std::string(25 - std::min<std::size_t>(25, v.key.size()), ' ') + " " + v.value;
+      EXPECT_NE(r.out.find(line, at), std::string::npos) << p.name << ": " << line;
+      EXPECT_NE(r.out.find("source: " + v.source, at), std::string::npos) << p.name << ": " << v.source;
+    }
   }
+  const auto species = r.out.find("Gas species");
+  ASSERT_NE(species, std::string::npos);
+  EXPECT_NE(r.out.find("CO2                  0.0440095 kg/mol", species), std::string::npos) << r.out;
   for (const char* name : {"  smooth:", "  default:", "  rough:"}) {
     const auto at = r.out.find(name);
     EXPECT_TRUE(at != std::string::npos && at > mats) << name << " not a material in:\n" << r.out;
   }
   // Every value comes with its source.
-  EXPECT_NE(r.out.find("friction       1.0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("friction                  1.0"), std::string::npos) << r.out;
 }
 
 // ---------------------------------------------------------------------------

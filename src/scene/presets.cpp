@@ -38,7 +38,32 @@ class CompositionBuilder {
     p_.def.color = c;
     return record("color", fmt::format("[{:g}, {:g}, {:g}]", c.x, c.y, c.z), std::move(source));
   }
-  CompositionPreset done() { return std::move(p_); }
+  // Every key the preset did not set, with the composition default it keeps.
+  CompositionPreset done() {
+    const CompositionDef& d = p_.def;
+    const char* dflt = "the composition default";
+    auto unset = [&](const std::string& key, const std::string& value) {
+      for (const auto& v : p_.values) {
+        if (v.key == key) return;
+      }
+      p_.values.push_back({key, value, dflt});
+    };
+    unset("temperature", d.temperature > 0 ? fmt::format("{:g}", d.temperature) : "ambient.temperature");
+    unset("cooling_rate", d.cooling_rate >= 0 ? fmt::format("{:g}", d.cooling_rate) : "solver.cooling_rate");
+    unset("thermal_diffusivity", fmt::format("{:g}", d.thermal_diffusivity));
+    unset("entrainment", fmt::format("{:g}", d.entrainment));
+    unset("aerosol.loading", fmt::format("{:g}", d.aerosol.loading));
+    unset("aerosol.diameter", fmt::format("{:g}", d.aerosol.diameter));
+    unset("aerosol.density", fmt::format("{:g}", d.aerosol.density));
+    unset("aerosol.evaporation_rate", fmt::format("{:g}", d.aerosol.evaporation_rate));
+    unset("aerosol.evaporates_to", "\"" + d.aerosol.evaporates_to + "\"");
+    unset("albedo", fmt::format("{:g}", d.albedo));
+    unset("extinction", fmt::format("{:g}", d.extinction));
+    unset("lifetime", fmt::format("{:g}", d.lifetime));
+    unset("fade_in", fmt::format("{:g}", d.fade_in));
+    unset("fade_out", fmt::format("{:g}", d.fade_out));
+    return std::move(p_);
+  }
 
  private:
   CompositionBuilder& record(std::string key, std::string value, std::string source) {

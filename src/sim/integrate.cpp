@@ -42,11 +42,16 @@ Status integrate_position(WorldState& w, double dt_d) {
     P.z[i] += (P.vz[i] + slip * down.z) * dt;
     P.T[i] += P.dT[i] * dt;
     P.age[i] += dt;
-    const Mixture::Start& s = start[P.comp[i]];
-    P.visibility[i] = visibility(P.age[i], P.lifetime[i], s.fade_in, s.fade_out);
     const float v2 = P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i];
     // !(v2 <= vmax2) also catches NaN.
     if (!(v2 <= vmax2) || !std::isfinite(P.x[i] + P.y[i] + P.z[i] + P.T[i])) bad = std::min(bad, i);
+  }
+  if (w.mixture.fades) {
+#pragma omp parallel for schedule(static)
+    for (uint32_t i = 0; i < P.n; ++i) {
+      const Mixture::Start& s = start[P.comp[i]];
+      P.visibility[i] = visibility(P.age[i], P.lifetime[i], s.fade_in, s.fade_out);
+    }
   }
   if (bad == std::numeric_limits<uint32_t>::max()) return std::nullopt;
 

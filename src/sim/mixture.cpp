@@ -112,6 +112,7 @@ Mixture make_mixture(const SceneDef& scene, Particles& P) {
   }
   m.mixes = scene.compositions.size() > 1;
   m.entrains = entrains;
+  for (const CompositionDef& c : scene.compositions) m.fades = m.fades || c.fade_in > 0 || c.fade_out > 0;
   m.fractions_change = m.fractions_change || m.mixes;
   return m;
 }

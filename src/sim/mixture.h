@@ -54,6 +54,7 @@ struct Mixture {
   bool fractions_change = false;
   bool mixes = false;              // more than one composition: the exchange pass runs
   bool entrains = false;           // some composition entrains ambient air (sim/entrain.cpp)
+  bool fades = false;              // some composition fades in or out (visibility changes with age)
 
   std::size_t fraction_count() const { return species.size() + aerosols.size(); }
   AttrId fraction(std::size_t k) const {
