@@ -125,8 +125,10 @@ GravityCurrent gravity_current(const SceneDef& scene, double seconds) {
     const double ratio = M * scene.ambient.temperature * (1 + phi) / (kMolarMassAir * T);
     g.reduced_gravity = length(scene.ambient.gravity) * (ratio - 1);
   }
-  const double length_x = scene.domain.max.x - scene.domain.min.x;
-  const double run_from = scene.domain.min.x + 0.25 * length_x, run_to = scene.domain.min.x + 0.8 * length_x;
+  // The current is measured while it runs clear of the lock and is still
+  // resolved: at least three particle layers deep.
+  const double run_from = lock.shape.center.x + 0.5 * lock.shape.size.x + 0.05;
+  const double run_to = scene.domain.max.x - 0.1, resolved = 3 * scene.solver.particle_spacing;
   g.front.columns = {"time_s", "front_m", "depth_m"};
   std::vector<double> ts, xs, depths;
   for (double t = 0; t <= seconds + 1e-9; t += 0.05) {
@@ -142,11 +144,13 @@ GravityCurrent gravity_current(const SceneDef& scene, double seconds) {
     }
     const double depth = percentile(ys, 0.95) - scene.domain.min.y;
     g.front.rows.push_back({t, front, depth});
-    if (front > run_from && front < run_to) {
+    if (front > run_from && front < run_to && depth >= resolved) {
       ts.push_back(t); xs.push_back(front); depths.push_back(depth);
     }
   }
-  g.speed = fit(ts, xs).b;
+  const Line l = fit(ts, xs);
+  g.speed = l.b;
+  g.intercept = l.a;
   for (double d : depths) g.depth += d / static_cast<double>(depths.size());
   if (g.depth > 0) g.froude = g.speed / std::sqrt(g.reduced_gravity * g.depth);
   g.froude_lock = g.speed / std::sqrt(g.reduced_gravity * g.lock_height);
@@ -180,21 +184,25 @@ Plume plume(const SceneDef& scene, double seconds, double average_from) {
   }
   p.profile.columns = {"height_m", "tophat_radius_m", "particles"};
   const double peak = *std::max_element(count.begin(), count.end());
-  std::vector<double> zs, bs;
+  std::vector<double> zs, bs, zu, bu;
   for (std::size_t b = 0; b < bins; ++b) {
     if (count[b] <= 0) continue;
     const double z = (static_cast<double>(b) + 0.5) * dz, radius = std::sqrt(2 * r2[b] / count[b]);
     p.profile.rows.push_back({z, radius, count[b]});
-    // The fit leaves out the source's own slabs and the sparse cap.
-    if (z >= 0.3 && count[b] >= 0.2 * peak) {
+    if (count[b] < 0.02 * peak) continue;  // too few particles to measure
+    if (z >= 0.2 && z <= 0.8) {
       zs.push_back(z);
       bs.push_back(radius);
+    } else if (z > 0.8) {
+      zu.push_back(z);
+      bu.push_back(radius);
     }
   }
   const Line l = fit(zs, bs);
   p.spreading_rate = l.b;
   p.origin = l.b != 0 ? -l.a / l.b : 0;
   p.alpha = 5.0 / 6.0 * l.b;
+  p.upper_spreading_rate = fit(zu, bu).b;
   return p;
 }
 

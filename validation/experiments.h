@@ -33,7 +33,9 @@ struct GravityCurrent {
   double reduced_gravity = 0;  // m/s^2, g' = g (rho_p - rho_a) / rho_a
   double lock_height = 0;      // m
   double depth = 0;            // m, mean depth of the current behind its head while it runs
+                               // (while at least three particle layers deep)
   double speed = 0;            // m/s, of the front, fitted while it runs
+  double intercept = 0;        // m, the fitted front position at t = 0
   double froude = 0;           // speed / sqrt(g' depth)
   double froude_lock = 0;      // speed / sqrt(g' lock_height)
   Series front;                // time, front position, depth
@@ -42,11 +44,15 @@ GravityCurrent gravity_current(const SceneDef& scene, double seconds);
 
 // A continuous hot source (Morton, Taylor & Turner 1956).
 struct Plume {
+  // Fitted from 0.2 to 0.8 m above the source, where the plume is established
+  // and rises steadily.
   double spreading_rate = 0;   // db/dz of the top-hat radius b = sqrt(2 <r^2>)
   double origin = 0;           // m, the height where the fitted b is zero (virtual origin)
   double alpha = 0;            // entrainment coefficient, 5/6 db/dz
+  double upper_spreading_rate = 0;  // db/dz fitted from 0.8 m to the top of the domain
   Series profile;              // height, top-hat radius, particles sampled
 };
+// Averages over [average_from, seconds].
 Plume plume(const SceneDef& scene, double seconds, double average_from);
 
 // A single hot burst rising as a thermal.

@@ -2,6 +2,7 @@
 // on the scenes in scenes/validation/ and writes, into --out, one CSV per
 // plot and summary.json with the measured figures. scripts/validate.sh runs
 // it and draws the plots of docs/validation.md.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -81,6 +82,13 @@ int run(const fs::path& scenes, const fs::path& out, bool quick) {
   std::printf("gravity current...\n");
   const auto gc = wisp::validation::gravity_current(load(scenes, "gravity_current.json"), 3.0 * scale + 0.6);
   write(out / "gravity_current.csv", gc.front.csv());
+  {
+    // Fr = 1 on the measured depth, through the fitted line's origin.
+    wisp::validation::Series theory{{"time_s", "front_m"}, {}};
+    const double u = std::sqrt(gc.reduced_gravity * gc.depth);
+    for (const auto& row : gc.front.rows) theory.rows.push_back({row[0], gc.intercept + u * row[0]});
+    write(out / "gravity_current_theory.csv", theory.csv());
+  }
   summary["gravity_current"] = {{"reduced_gravity", gc.reduced_gravity}, {"lock_height", gc.lock_height},
                                 {"depth", gc.depth}, {"speed", gc.speed}, {"froude", gc.froude},
                                 {"froude_lock", gc.froude_lock}};
@@ -94,11 +102,26 @@ int run(const fs::path& scenes, const fs::path& out, bool quick) {
   std::printf("plume...\n");
   const auto pl = wisp::validation::plume(load(scenes, "plume.json"), 10.0 * scale, 5.0 * scale);
   write(out / "plume.csv", pl.profile.csv());
-  summary["plume"] = {{"spreading_rate", pl.spreading_rate}, {"virtual_origin", pl.origin}, {"alpha", pl.alpha}};
+  {
+    // Morton, Taylor & Turner with alpha = 0.1, from the measured radius at the source.
+    wisp::validation::Series theory{{"height_m", "tophat_radius_m"}, {}};
+    const double b0 = pl.profile.rows.front()[1], z0 = pl.profile.rows.front()[0];
+    for (const auto& row : pl.profile.rows) theory.rows.push_back({row[0], b0 + 1.2 * 0.1 * (row[0] - z0)});
+    write(out / "plume_theory.csv", theory.csv());
+  }
+  summary["plume"] = {{"spreading_rate", pl.spreading_rate}, {"virtual_origin", pl.origin}, {"alpha", pl.alpha},
+                      {"upper_spreading_rate", pl.upper_spreading_rate}};
 
   std::printf("thermal...\n");
   const auto th = wisp::validation::thermal(load(scenes, "thermal.json"), 3.0 * scale);
   write(out / "thermal.csv", th.path.csv());
+  {
+    // r = 0.25 z from the burst's own height and radius (Turner 1973).
+    wisp::validation::Series theory{{"height_m", "radius_m"}, {}};
+    const double z0 = th.path.rows.front()[1], r0 = th.path.rows.front()[2];
+    for (const auto& row : th.path.rows) theory.rows.push_back({row[1], r0 + 0.25 * (row[1] - z0)});
+    write(out / "thermal_theory.csv", theory.csv());
+  }
   summary["thermal"] = {{"radius_over_height", th.radius_over_height}, {"height_exponent", th.height_exponent}};
 
   write(out / "summary.json", summary.dump(2) + "\n");

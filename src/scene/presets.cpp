@@ -93,7 +93,7 @@ const char* kAirAlpha = "air at 300 K, 22.5e-6 m2/s (Incropera & DeWitt)";
 const char* kSmoulderExt = "smouldering smoke, 4.4 m2/g (Mulholland 2002)";
 const char* kFlamingExt = "flaming (soot) smoke, 8.7 m2/g (Mulholland 2002)";
 const char* kPlumeAlpha = "plumes, top-hat 0.08-0.12 (Morton, Taylor & Turner 1956; physics.md)";
-const char* kCooling = "the solver's default: entrainment and radiation at particle resolution";
+const char* kRadiation = "estimate: radiation only; mixing with the air is the entrainment";
 
 std::vector<CompositionPreset> make_composition_presets() {
   std::vector<CompositionPreset> p;
@@ -115,7 +115,7 @@ std::vector<CompositionPreset> make_composition_presets() {
           .species({{"air", 0.92f}, {"CO2", 0.06f}, {"H2O", 0.02f}},
                    "burnt cellulose (C6H10O5: 1.63 kg CO2, 0.56 kg H2O per kg) diluted about 27-fold by entrained air")
           .set("temperature", &C::temperature, 600, "intermittent-flame region of a fire plume, 300 K above ambient (McCaffrey 1979)")
-          .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
+          .set("cooling_rate", &C::cooling_rate, 0.02f, kRadiation)
           .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
           .set("entrainment", &C::entrainment, 0.1f, kPlumeAlpha)
           .aerosol("loading", &A::loading, 5.5e-4f, "soot and tar yield 0.015 kg/kg wood (SFPE Handbook) in 27 kg of gas per kg wood")
@@ -131,7 +131,7 @@ std::vector<CompositionPreset> make_composition_presets() {
       CompositionBuilder("cigarette_smoke", "sidestream tobacco smoke: a thin warm stream of fine blue-grey droplets")
           .species({{"air", 0.97f}, {"CO2", 0.02f}, {"H2O", 0.01f}}, "estimate: combustion products of the burning cone, much diluted")
           .set("temperature", &C::temperature, 330, "estimate: a centimetre above the cone the stream is a few tens of K above ambient")
-          .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
+          .set("cooling_rate", &C::cooling_rate, 0.02f, kRadiation)
           .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
           .set("entrainment", &C::entrainment, 0.1f, kPlumeAlpha)
           .aerosol("loading", &A::loading, 1e-3f, "estimate: dense near the source, about 1 g/m3")
@@ -147,7 +147,7 @@ std::vector<CompositionPreset> make_composition_presets() {
                   .species({{"air", 0.95f}, {"CO2", 0.035f}, {"H2O", 0.015f}},
                            "burnt paraffin (C25H52: 3.1 kg CO2, 1.3 kg H2O per kg) diluted about 90-fold")
                   .set("temperature", &C::temperature, 450, "estimate: a few centimetres above the flame tip")
-                  .set("cooling_rate", &C::cooling_rate, 0.5f, "estimate: a thin stream loses heat fast")
+                  .set("cooling_rate", &C::cooling_rate, 0.05f, "estimate: radiation of a sooty stream; mixing with the air is the entrainment")
                   .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
                   .set("entrainment", &C::entrainment, 0.1f, kPlumeAlpha)
                   .aerosol("loading", &A::loading, 5e-5f, "estimate: a flickering candle sheds little soot")
@@ -180,7 +180,7 @@ std::vector<CompositionPreset> make_composition_presets() {
   p.push_back(CompositionBuilder("steam", "water vapour from boiling water: invisible at the spout, condensing into a white plume as it meets cool air, then evaporating")
                   .species({{"H2O", 0.6f}, {"air", 0.4f}}, "estimate: at the spout, vapour mixed with some entrained air")
                   .set("temperature", &C::temperature, 373.15f, "water boils at 373.15 K at 101325 Pa")
-                  .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
+                  .set("cooling_rate", &C::cooling_rate, 0.02f, kRadiation)
                   .set("thermal_diffusivity", &C::thermal_diffusivity, 2.0e-5f, "water vapour at 380 K, 20.4e-6 m2/s (Incropera & DeWitt)")
                   .set("entrainment", &C::entrainment, 0.08f, "round jets, top-hat 0.076 (Fischer et al. 1979)")
                   .aerosol("loading", &A::loading, 0.0f, "none at the spout: the vapour is unsaturated at 373 K")
@@ -199,7 +199,7 @@ std::vector<CompositionPreset> make_composition_presets() {
           .species({{"air", 0.99f}, {"propylene_glycol", 0.005f}, {"H2O", 0.005f}},
                    "estimate: fog fluid vapour, mostly air by the time the fog leaves the nozzle")
           .set("temperature", &C::temperature, 298, "estimate: the heated fluid cools to near room temperature within a metre")
-          .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
+          .set("cooling_rate", &C::cooling_rate, 0.02f, kRadiation)
           .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
           .set("entrainment", &C::entrainment, 0.05f, "estimate: a slow, weakly buoyant fog")
           .aerosol("loading", &A::loading, 2e-3f, "estimate: a dense stage effect")
@@ -216,7 +216,7 @@ std::vector<CompositionPreset> make_composition_presets() {
   p.push_back(CompositionBuilder("incense", "smouldering incense: a thin, wavering blue-grey stream")
                   .species({{"air", 0.98f}, {"CO2", 0.015f}, {"H2O", 0.005f}}, "estimate: smouldering products, much diluted")
                   .set("temperature", &C::temperature, 320, "estimate: the stream a centimetre above the glowing tip")
-                  .set("cooling_rate", &C::cooling_rate, 0.3f, kCooling)
+                  .set("cooling_rate", &C::cooling_rate, 0.02f, kRadiation)
                   .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
                   .set("entrainment", &C::entrainment, 0.1f, kPlumeAlpha)
                   .aerosol("loading", &A::loading, 5e-4f, "estimate")
@@ -232,7 +232,7 @@ std::vector<CompositionPreset> make_composition_presets() {
       CompositionBuilder("mushroom_burst", "a hot one-shot burst of combustion gas and dust: rises as a thermal and rolls into a vortex ring (use it with a burst emitter)")
           .species({{"air", 0.8f}, {"CO2", 0.12f}, {"H2O", 0.08f}}, "estimate: hydrocarbon combustion products diluted about 1:4")
           .set("temperature", &C::temperature, 1200, "estimate: a fireball's gas after its flame phase, 1000-1500 K")
-          .set("cooling_rate", &C::cooling_rate, 0.5f, "estimate: a hot fireball radiates strongly")
+          .set("cooling_rate", &C::cooling_rate, 0.1f, "estimate: a hot sooty fireball radiates; mixing with the air is the entrainment")
           .set("thermal_diffusivity", &C::thermal_diffusivity, 2.2e-5f, kAirAlpha)
           .set("entrainment", &C::entrainment, 0.25f, "thermals spread at about r = 0.25 z (Turner 1973, Buoyancy Effects in Fluids)")
           .aerosol("loading", &A::loading, 5e-3f, "estimate: dust and soot lifted by the burst")

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Runs the validation experiments (scenes/validation/) and draws the plots of
+# docs/validation.md: builds wisp-validation, writes its CSV files and
+# summary.json to docs/data/validation/, and the plots to
+# docs/images/validation_*.png (gnuplot: scripts/install-deps.sh --bench).
+# About 3 minutes on 2 cores. Pass --quick for shorter runs (not for the docs).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${WISP_BUILD_DIR:-build}"
+out=docs/data/validation
+command -v gnuplot >/dev/null || { echo "wisp: gnuplot is needed for the plots: scripts/install-deps.sh --bench" >&2; exit 1; }
+bash scripts/build.sh >/dev/null
+mkdir -p "$out" docs/images
+"$build/wisp-validation" --out "$out" "$@"
+
+gnuplot <<GNUPLOT
+set terminal pngcairo size 800,500 font "Sans,11"
+set datafile separator ","
+set grid
+set key top left
+
+set output "docs/images/validation_settling.png"
+set title "Settling speed of an aerosol cloud in still air (droplets of 1000 kg/m^3)"
+set logscale xy
+set xlabel "particle diameter (um)"
+set ylabel "settling speed (m/s)"
+plot "$out/settling.csv" using (\$1*1e6):3 with lines lw 2 title "Stokes-Cunningham, Schiller-Naumann beyond Re 1", \
+     "" using (\$1*1e6):2 with points pt 7 ps 1.3 title "wisp: cloud centroid"
+unset logscale
+
+set output "docs/images/validation_buoyancy.png"
+set title "A lone parcel of each preset at its source temperature"
+set xlabel "theory g (1 - rho_a / rho_p) (m/s^2)"
+set ylabel "wisp (m/s^2)"
+plot x with lines lw 1 lc "grey" title "equal", \
+     "$out/buoyancy.csv" using 4:3 with points pt 7 ps 1.3 title "presets"
+
+set output "docs/images/validation_gravity_current.png"
+set title "Dry-ice fog released from a lock: front position"
+set xlabel "time (s)"
+set ylabel "front (m)"
+set key top left
+plot "$out/gravity_current.csv" using 1:2 with linespoints pt 7 ps 0.6 title "wisp", \
+     "$out/gravity_current_theory.csv" using 1:2 with lines lw 2 dt 2 title "Fr = 1 on the measured depth"
+
+set output "docs/images/validation_two_layer.png"
+set title "Heavy fog under warm smoke at rest"
+set xlabel "time (s)"
+set ylabel "m"
+set yrange [0:*]
+plot "$out/two_layer.csv" using 1:2 with lines lw 2 title "furthest any particle crossed the interface", \
+     "" using 1:3 with lines lw 2 title "largest displacement of any particle", \
+     0.04 with lines dt 2 lc "grey" title "2 spacings"
+set autoscale y
+
+set output "docs/images/validation_plume.png"
+set title "Plume from a hot source: top-hat radius against height"
+set xlabel "height above the source (m)"
+set ylabel "radius b (m)"
+plot "$out/plume.csv" using 1:2 with linespoints pt 7 title "wisp", \
+     "$out/plume_theory.csv" using 1:2 with lines lw 2 dt 2 title "MTT, alpha = 0.1: db/dz = 0.12"
+
+set output "docs/images/validation_thermal.png"
+set title "Thermal (mushroom_burst): radius against height"
+set xlabel "height of the centroid (m)"
+set ylabel "radius (m)"
+plot "$out/thermal.csv" using 2:3 with linespoints pt 7 ps 0.6 title "wisp", \
+     "$out/thermal_theory.csv" using 1:2 with lines lw 2 dt 2 title "r = 0.25 (z - z0)"
+GNUPLOT
+echo "wisp: wrote $out/ and docs/images/validation_*.png" >&2
