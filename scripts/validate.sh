@@ -14,7 +14,7 @@ mkdir -p "$out" docs/images
 "$build/wisp-validation" --out "$out" "$@"
 
 gnuplot <<GNUPLOT
-set terminal pngcairo size 800,500 font "Sans,11"
+set terminal pngcairo size 800,500 font "Sans,11" noenhanced
 set datafile separator ","
 set grid
 set key top left

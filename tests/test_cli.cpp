@@ -149,6 +149,17 @@ TEST(Cli, ValidatePrintsTheSummary) {
   EXPECT_NE(r.out.find("151 frames at 30 fps"), std::string::npos) << r.out;
 }
 
+TEST(Cli, ValidateSaysWhatEachCompositionWeighsAndWhichWayItGoes) {
+  const auto r = run_cli("validate " + test::source_path("scenes/smoke_through_fog.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto fog = r.out.find("composition fog: "), smoke = r.out.find("composition smoke: ");
+  ASSERT_NE(fog, std::string::npos) << r.out;
+  ASSERT_NE(smoke, std::string::npos) << r.out;
+  // Cold CO2 fog sinks; hot wood smoke rises.
+  EXPECT_NE(r.out.substr(fog, smoke - fog).find("buoyancy -"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.substr(smoke).find("buoyancy +"), std::string::npos) << r.out;
+}
+
 TEST(Cli, ValidateOfAFixedStepSceneSaysFixed) {
   const auto dir = test::temp_dir("cli-validate-fixed");
   test::write_text(dir / "fixed.json", R"({"solver": {"particle_spacing": 0.05, "time_step": {"fixed": 0.0025}}})");

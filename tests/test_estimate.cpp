@@ -50,7 +50,7 @@ TEST(Estimate, PeakOfOverlappingEmittersMatchesASimulation) {
     most = std::max(most, w.particles().size());
   }
   EXPECT_NEAR(static_cast<double>(most), 1500.0, 3.0);
-  EXPECT_GT(e.memory_bytes, most * bytes_per_particle());
+  EXPECT_GT(e.memory_bytes, most * bytes_per_particle(s));
 }
 
 TEST(Estimate, AdaptiveStepFollowsTheSoundSpeedAndEmitterSpeed) {

@@ -1,10 +1,13 @@
 // wisp validate SCENE: checks a scene and estimates what it will cost.
 #include <cstdio>
+#include <cmath>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "physics/gas.h"
+#include "physics/settling.h"
 #include "wisp/estimate.h"
 #include "wisp/scene_load.h"
 
@@ -23,8 +26,10 @@ int validate(const std::string& path) {
   const SceneEstimate e = estimate(*scene);
   const SolverDef& s = scene->solver;
   std::printf("%s: valid scene \"%s\"\n", path.c_str(), scene->name.c_str());
-  std::printf("  particles at peak: %zu (at t = %.2f s; an upper bound where borders are open)\n",
-              e.peak_particles, e.peak_time);
+  bool entrains = false;
+  for (const CompositionDef& c : scene->compositions) entrains = entrains || c.entrainment > 0;
+  std::printf("  particles at peak: %zu (at t = %.2f s; an upper bound where borders are open%s)\n", e.peak_particles,
+              e.peak_time, entrains ? ", not counting those that entrained air makes" : "");
   std::printf("  memory estimate:   %s\n", bytes_text(static_cast<double>(e.memory_bytes)).c_str());
   if (s.time_step.adaptive) {
     std::printf("  time step:         %.3g ms (adaptive, at most %.3g ms, CFL %.2g), at least %zu steps for %.2f s\n",
@@ -32,8 +37,27 @@ int validate(const std::string& path) {
   } else {
     std::printf("  time step:         %.3g ms (fixed), %zu steps for %.2f s\n", e.dt * 1e3, e.steps, e.duration);
   }
-  std::printf("  kernel:            h = %.4g m, support %.4g m, particle mass %.3g kg, sound speed %.3g m/s\n",
+  std::printf("  kernel:            h = %.4g m, support %.4g m, air particle mass %.3g kg, sound speed %.3g m/s\n",
               s.h(), s.support(), s.particle_mass(), std::sqrt(static_cast<double>(s.stiffness)));
+  for (const CompositionDef& c : scene->compositions) {
+    // What the composition's gas weighs at its source, and what that makes it do.
+    double inv_m = 0;
+    for (const auto& f : c.species) {
+      const GasSpecies* g = find_gas_species(f.species);
+      inv_m += f.mass_fraction / (g ? g->molar_mass : static_cast<double>(c.molar_mass));
+    }
+    const double pa = scene->ambient.pressure, ta = scene->ambient.temperature;
+    const double rho_p = ideal_gas_density(pa, 1.0 / inv_m, c.temperature, c.aerosol.loading);
+    const double rho_a = ideal_gas_density(pa, kMolarMassAir, ta, 0.0);
+    const double g = length(scene->ambient.gravity);
+    AirProperties air;
+    air.density = rho_a;
+    std::printf("  composition %s: %.4g kg/m^3 at %.5g K (air %.4g), buoyancy %+.3g m/s^2 up, settling %.3g m/s\n",
+                c.name.c_str(), rho_p, static_cast<double>(c.temperature), rho_a, -g * (1 - rho_a / rho_p),
+                c.aerosol.loading > 0 || c.aerosol.evaporation_rate > 0
+                    ? settling_speed(c.aerosol.diameter, c.aerosol.density, g, air)
+                    : 0.0);
+  }
   std::printf("  output:            %d frames at %g fps, up to %s of frame files\n", scene->output.frames + 1,
               scene->output.fps, bytes_text(static_cast<double>(e.output_bytes)).c_str());
   for (const auto& w : e.warnings) std::fprintf(stderr, "wisp: warning: %s: %s\n", path.c_str(), w.c_str());

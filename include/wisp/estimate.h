@@ -25,8 +25,8 @@ struct SceneEstimate {
 
 SceneEstimate estimate(const SceneDef& scene);
 
-// Bytes of simulation arrays per particle (attributes, step scratch, sort
+// Bytes of simulation arrays per particle of the scene (attributes, step scratch, sort
 // scratch), before growth slack; the benchmark reports the measured figure.
-std::size_t bytes_per_particle();
+std::size_t bytes_per_particle(const SceneDef& scene);
 
 }  // namespace wisp

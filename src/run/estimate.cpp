@@ -54,12 +54,15 @@ std::vector<std::string> scene_warnings(const SceneDef& s, double duration) {
 
 }  // namespace
 
-std::size_t bytes_per_particle() {
-  // Attributes from the registry, plus the step scratch and the sort buffers.
+std::size_t bytes_per_particle(const SceneDef& scene) {
+  // Attributes from the registry, with the scene's mixture, plus the step
+  // scratch (and the mixture's rates) and the sort buffers.
   Particles probe;
+  const Mixture m = make_mixture(scene, probe);
   std::size_t attrs = 0;
   for (const auto& a : probe.attributes()) attrs += a.type == AttrType::u8 ? 1 : 4;
-  return attrs + StepScratch::bytes_per_particle + GridScratch::bytes_per_particle;
+  const std::size_t rates = m.fractions_change ? 4 * m.fraction_count() : 0;
+  return attrs + rates + StepScratch::bytes_per_particle + GridScratch::bytes_per_particle;
 }
 
 SceneEstimate estimate(const SceneDef& s) {
@@ -101,9 +104,10 @@ SceneEstimate estimate(const SceneDef& s) {
   // most max(2^20, 8 n) cells.
   const std::size_t n = est.peak_particles;
   const std::size_t cell_bytes = s.solver.neighbours == NeighbourMode::cell_average ? 8 + 11 * 4 : 8;
-  est.memory_bytes = 2 * n * bytes_per_particle() + cell_bytes * std::max<std::size_t>(1u << 20, 8 * n);
+  est.memory_bytes = 2 * n * bytes_per_particle(s) + cell_bytes * std::max<std::size_t>(1u << 20, 8 * n);
   std::size_t row = 0;
   Particles probe;
+  make_mixture(s, probe);
   for (const auto& a : probe.attributes()) {
     if (a.exported) row += a.type == AttrType::u8 ? 1 : 4;
   }
