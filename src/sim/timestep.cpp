@@ -38,7 +38,14 @@ double stable_dt(const WorldState& w) {
   for (const EmitterDef& e : w.scene.emitters) {
     vmax = std::max(vmax, static_cast<double>(length(e.velocity) + e.velocity_jitter));
   }
-  return stable_dt_bound(w.scene.solver, vmax, w.max_accel);
+  double dt = stable_dt_bound(w.scene.solver, vmax, w.max_accel);
+  // A pair conducts with the solver's diffusivity plus its compositions' own.
+  if (w.scene.solver.time_step.adaptive && !w.mixture.conduction.empty()) {
+    const double h = w.scene.solver.h();
+    const double most = *std::max_element(w.mixture.conduction.begin(), w.mixture.conduction.end());
+    if (most > 0) dt = std::min(dt, 0.125 * h * h / most);
+  }
+  return dt;
 }
 
 }  // namespace wisp
