@@ -148,7 +148,7 @@ TEST(Scenes, CigaretteSmokeRisesAsAThinStreamThatWidens) {
   const double near_source = median_radius(f, 0.12, 0.2, near_n), high = median_radius(f, 0.35, 0.8, high_n);
   std::printf("cigarette: median radius %.4f m just above the tip (%d), %.4f m higher up (%d)\n", near_source, near_n,
               high, high_n);
-  ASSERT_GT(near_n, 50);
+  ASSERT_GT(near_n, 20);  // a stream a few particles across
   ASSERT_GT(high_n, 50);
   EXPECT_LT(near_source, 0.015);  // a thin stream, a couple of source radii
   EXPECT_GT(high, 2 * near_source);

@@ -10,7 +10,10 @@
 // aerosol are conserved by the mixing; only mass is added. A particle whose
 // mass has grown to twice what its gas would weigh at the particle spacing
 // stands for two particles' volume and splits in two: the smoke's volume
-// grows with what it entrains, and a plume widens with height.
+// grows with what it entrains, and a plume widens with height. A particle
+// diluted a hundredfold, both in what it carries that is not air and in its
+// buoyancy, is ambient air to within the model and takes in no more: that
+// keeps a turbulent edge from splitting without end into particles of air.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -32,6 +35,8 @@ float nominal_mass(const WorldState& w, const ParticleView& P, uint32_t i) {
   return w.scene.solver.rest_density * s * s * s / ratio;
 }
 
+constexpr float kDiluted = 0.01f;  // a hundredfold
+
 }  // namespace
 
 void entrain(WorldState& w, double dt_d) {
@@ -48,8 +53,12 @@ void entrain(WorldState& w, double dt_d) {
   const auto air = static_cast<std::size_t>(mx.air);
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) {
-    const float alpha = mx.start[P.comp[i]].entrainment;
+    const Mixture::Start& st = mx.start[P.comp[i]];
+    const float alpha = st.entrainment;
     if (alpha <= 0) continue;
+    const float not_air = 1.0f - X[air][i];
+    const float anomaly = std::abs(1.0f - ambient_over_parcel_density(P.molar_mass[i], P.T[i], P.loading[i], Ta));
+    if (not_air <= kDiluted * st.not_air && anomaly <= kDiluted * st.anomaly) continue;
     const float empty = std::clamp(1.0f - 1.0f / (P.inv_delta[i] * delta0), 0.0f, 1.0f);
     const Vec3 rel{P.vx[i] - wind.x, P.vy[i] - wind.y, P.vz[i] - wind.z};
     const float dm = air_mass_rate * alpha * empty * length(rel) * dt;

@@ -94,6 +94,13 @@ Mixture make_mixture(const SceneDef& scene, Particles& P) {
     s.entrainment = c.entrainment;
     s.fade_in = c.fade_in;
     s.fade_out = c.fade_out;
+    s.not_air = 1.0f;
+    for (const SpeciesFraction& f : c.species) {
+      if (f.species == "air") s.not_air -= f.mass_fraction * gas;
+    }
+    const float ta = scene.ambient.temperature;
+    s.anomaly = std::abs(1.0f - ambient_over_parcel_density(s.molar_mass, c.temperature > 0 ? c.temperature : ta,
+                                                            phi, ta));
     m.start.push_back(std::move(s));
     m.conduction.push_back(scene.solver.thermal_diffusivity + c.thermal_diffusivity);
     m.fractions_change = m.fractions_change || evaporates(c) || c.entrainment > 0;

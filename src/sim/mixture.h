@@ -37,6 +37,9 @@ struct Mixture {
     std::vector<float> fractions;  // species then aerosols, as in fraction()
     float molar_mass, loading, settling_speed;
     float cooling_rate, thermal_diffusivity, entrainment, fade_in, fade_out;
+    // How far from ambient air it starts: the mass fraction that is not air,
+    // and |1 - rho_a / rho_p| at the composition's temperature.
+    float not_air, anomaly;
   };
 
   std::vector<Species> species;    // the union over the compositions, in order of appearance
