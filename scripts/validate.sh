@@ -12,6 +12,7 @@ command -v gnuplot >/dev/null || { echo "wisp: gnuplot is needed for the plots: 
 bash scripts/build.sh >/dev/null
 mkdir -p "$out" docs/images
 "$build/wisp-validation" --out "$out" "$@"
+build_names() { "$build/wisp" presets | sed -n 's/^  \([a-z_]*\): .*/\1/p' | head -10 | tr '\n' ' '; }
 
 gnuplot <<GNUPLOT
 set terminal pngcairo size 800,500 font "Sans,11" noenhanced
@@ -27,6 +28,37 @@ set ylabel "settling speed (m/s)"
 plot "$out/settling.csv" using (\$1*1e6):3 with lines lw 2 title "Stokes-Cunningham, Schiller-Naumann beyond Re 1", \
      "" using (\$1*1e6):2 with points pt 7 ps 1.3 title "wisp: cloud centroid"
 unset logscale
+
+set output "docs/images/validation_density.png"
+set title "Density of each preset's parcel at emission: p M / (R T) (1 + loading)"
+set xlabel "temperature (K)"
+set ylabel "density (kg/m^3)"
+set key top right
+names = "$(build_names)"
+plot for [i=0:9] "$out/density.csv" index i using 1:3 with lines lw 1 lc i+1 notitle, \
+     for [i=0:9] "$out/density.csv" index i using 1:2 with points pt 7 ps 0.8 lc i+1 title word(names, i+1)
+
+set output "docs/images/validation_mixing.png"
+set title "Fog and wood smoke stirred in a closed box"
+set xlabel "time (s)"
+set ylabel "relative drift of the total mass"
+set logscale y
+set yrange [1e-12:1e-5]
+set y2label "fog droplets in smoke particles / in fog at the start"
+set y2range [0:1]
+set y2tics
+set key top left
+plot "$out/mixing.csv" using 1:(\$2 > 0 ? \$2 : 1e-12) with lines title "CO2", \
+     "" using 1:(\$3 > 0 ? \$3 : 1e-12) with lines title "air", \
+     "" using 1:(\$4 > 0 ? \$4 : 1e-12) with lines title "H2O", \
+     "" using 1:(\$5 > 0 ? \$5 : 1e-12) with lines title "fog droplets", \
+     "" using 1:(\$6 > 0 ? \$6 : 1e-12) with lines title "smoke particles", \
+     "" using 1:7 axes x1y2 with lines lw 2 dt 2 lc "black" title "mixed share (right axis)"
+unset logscale y
+unset y2tics
+unset y2label
+set autoscale y
+set key top left
 
 set output "docs/images/validation_buoyancy.png"
 set title "A lone parcel of each preset at its source temperature"

@@ -100,6 +100,71 @@ double parcel_acceleration(const std::string& preset, double temperature) {
   return w.particles().f32(w.particles().core().vy)[0] / t;
 }
 
+double parcel_density(const std::string& preset, double temperature) {
+  nlohmann::json j = nlohmann::json::parse(R"({
+    "name": "parcel density",
+    "domain": {"min": [-1, -1, -1], "max": [1, 1, 1]},
+    "ambient": {"temperature": 293.15, "pressure": 101325},
+    "solver": {"particle_spacing": 0.02},
+    "emitters": [{"mode": "burst", "composition": "c", "shape": {"type": "point", "center": [0, 0, 0]}}]
+  })");
+  j["solver"]["rest_density"] = 101325 * kMolarMassAir / (8.314462618 * 293.15);
+  j["compositions"]["c"] = {{"preset", preset}};
+  j["emitters"][0]["temperature"] = temperature;
+  World w(scene_from_json(j));
+  return column(w.particles(), "mass")[0] / std::pow(0.02, 3.0);
+}
+
+Mixing mixing(const SceneDef& scene, double seconds) {
+  World w(scene);
+  Mixing mx;
+  std::vector<std::string> names;
+  for (const auto& a : w.particles().attributes()) {
+    if (a.name.rfind("Y_", 0) == 0 || a.name.rfind("aerosol_", 0) == 0) names.push_back(a.name);
+  }
+  auto total = [&w](const std::string& name) {
+    const Particles& P = w.particles();
+    const auto m = column(P, "mass"), x = column(P, name.c_str());
+    double s = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) s += double(m[i]) * x[i];
+    return s;
+  };
+  std::vector<double> start;
+  for (const auto& n : names) start.push_back(total(n));
+  // The mixed share: the first aerosol's mean fraction in particles of the
+  // second composition, over its mean in the first's at the start.
+  const std::string first = names.back().rfind("aerosol_", 0) == 0 ? "aerosol_" + scene.compositions.at(0).name : "";
+  double first_start = 0;
+  if (!first.empty()) first_start = column(w.particles(), first.c_str())[0];
+  mx.history.columns = {"time_s"};
+  for (const auto& n : names) mx.history.columns.push_back(n + "_drift");
+  mx.history.columns.push_back("mixed_share");
+  for (double t = 0; t <= seconds + 1e-9; t += 0.05) {
+    advance(w, t);
+    std::vector<double> row{t};
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const double d = start[k] > 0 ? std::abs(total(names[k]) / start[k] - 1) : 0.0;
+      mx.largest_drift = std::max(mx.largest_drift, d);
+      row.push_back(d);
+    }
+    double share = 0;
+    if (!first.empty() && first_start > 0) {
+      const Particles& P = w.particles();
+      const auto comp = P.u8(P.core().composition);
+      const auto f = column(P, first.c_str());
+      double sum = 0;
+      int n = 0;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        if (comp[i] == 1) { sum += f[i]; ++n; }
+      }
+      share = n ? sum / n / first_start : 0.0;
+    }
+    row.push_back(share);
+    mx.history.rows.push_back(row);
+  }
+  return mx;
+}
+
 std::string Series::csv() const {
   std::ostringstream out;
   for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];

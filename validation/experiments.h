@@ -28,6 +28,20 @@ double cloud_fall_speed(double diameter, double particle_density, double seconds
 // evaporation, drag and turbulence off.
 double parcel_acceleration(const std::string& preset, double temperature);
 
+// The density (kg/m^3) at emission of one particle of a preset at
+// `temperature` (K): its mass over the spacing cubed, with rest_density the
+// ambient air's (293.15 K, 101325 Pa).
+double parcel_density(const std::string& preset, double temperature);
+
+// Two compositions stirred together in a closed box: the relative drift of
+// the total mass of every species and aerosol (every Y_ and aerosol_
+// attribute), and how far they have mixed.
+struct Mixing {
+  double largest_drift = 0;  // over every fraction and every sample
+  Series history;            // time, then the drift of each fraction, then the mixed share
+};
+Mixing mixing(const SceneDef& scene, double seconds);
+
 // Heavy fog released from a lock on a floor (Benjamin 1968; Huppert & Simpson 1980).
 struct GravityCurrent {
   double reduced_gravity = 0;  // m/s^2, g' = g (rho_p - rho_a) / rho_a

@@ -79,6 +79,29 @@ int run(const fs::path& scenes, const fs::path& out, bool quick) {
   }
   write(out / "buoyancy.csv", buoyancy.csv());
 
+  std::printf("density of each preset...\n");
+  {
+    // One block per preset (gnuplot's "index"), blank lines between.
+    std::string text = "# temperature_K,measured_kg_per_m3,theory_kg_per_m3, one block per preset in wisp presets order\n";
+    for (const auto& p : wisp::composition_presets()) {
+      double inv_m = 0;
+      for (const auto& f : p.def.species) inv_m += f.mass_fraction / wisp::find_gas_species(f.species)->molar_mass;
+      for (double T : {200.0, 260.0, 293.15, 373.15, 450.0, 600.0, 800.0, 1000.0, 1200.0}) {
+        const double theory = 101325 / inv_m / (wisp::kGasConstant * T) * (1 + p.def.aerosol.loading);
+        const double measured = wisp::validation::parcel_density(p.name, T);
+        text += fmt::format("{},{:.9g},{:.9g}\n", T, measured, theory);
+        summary["density"][p.name].push_back({{"temperature_K", T}, {"measured", measured}, {"theory", theory}});
+      }
+      text += "\n\n";
+    }
+    write(out / "density.csv", text);
+  }
+
+  std::printf("mixing...\n");
+  const auto mx = wisp::validation::mixing(load(scenes, "mixing.json"), 3.0 * scale);
+  write(out / "mixing.csv", mx.history.csv());
+  summary["mixing"] = {{"largest_drift", mx.largest_drift}, {"mixed_share", mx.history.rows.back().back()}};
+
   std::printf("gravity current...\n");
   const auto gc = wisp::validation::gravity_current(load(scenes, "gravity_current.json"), 3.0 * scale + 0.6);
   write(out / "gravity_current.csv", gc.front.csv());
