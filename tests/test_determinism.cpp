@@ -58,6 +58,12 @@ TEST(Determinism, DefaultSceneDfsphIsByteIdenticalAcrossThreads) {
   expect_identical_runs("scenes/default.json", 10, "det-dfsph-cell", NeighbourMode::cell_average, PressureSolver::dfsph);
 }
 
+TEST(Determinism, MixingEntrainingAndCondensingCompositionsAreByteIdenticalAcrossThreads) {
+  // Fog and smoke mixing, smoke entraining air and splitting, steam condensing.
+  expect_identical_runs("scenes/smoke_through_fog.json", 12, "det-fog", NeighbourMode::exact);
+  expect_identical_runs("scenes/kettle_steam.json", 12, "det-steam", NeighbourMode::exact);
+}
+
 TEST(Determinism, ClosedBoxWithCollisionsIsByteIdenticalAcrossThreads) {
   expect_identical_runs("scenes/lattice_at_rest.json", 5, "det-lattice", NeighbourMode::exact);
 }
