@@ -449,6 +449,26 @@ const char* const kDivergingScene = R"({
   "output": {"fps": 30, "frames": 10, "preview_every": 0}
 })";
 
+TEST(Cli, ReachingTheParticleLimitWarnsOnceAndTheRunFinishes) {
+  const auto dir = test::temp_dir("cli-run-limit");
+  test::write_text(dir / "busy.json", R"({
+    "solver": {"particle_spacing": 0.05, "max_particles": 100},
+    "emitters": [{"rate": 3000, "shape": {"type": "sphere", "center": [0, 0.5, 0], "radius": 0.3}}],
+    "output": {"fps": 30, "frames": 6, "preview_every": 0}
+  })");
+  const fs::path out = dir / "out";
+  const auto r = run_cli("run " + shell_word(dir / "busy.json") + " --out " + shell_word(out) + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = lines_of(r.err);
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_TRUE(starts_with(lines[0], "wisp: warning: " + (dir / "busy.json").string() + ": emission stopped at t = "))
+      << lines[0];
+  EXPECT_NE(lines[0].find("solver.max_particles (100)"), std::string::npos) << lines[0];
+  const auto stats = lines_of(test::read_text(out / "stats.jsonl"));
+  ASSERT_EQ(stats.size(), 7u);  // every frame written
+  EXPECT_EQ(nlohmann::json::parse(stats.back())["particles"], 100);
+}
+
 TEST(Cli, DivergenceExitsThreeNamesTheTimeAndKeepsEarlierFrames) {
   const auto dir = test::temp_dir("cli-run-diverge");
   test::write_text(dir / "blowup.json", kDivergingScene);

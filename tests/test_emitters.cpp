@@ -149,3 +149,42 @@ TEST(Emitters, LatticeCountAgreesWithTheLatticeItself) {
 
 }  // namespace
 }  // namespace wisp
+
+namespace wisp {
+namespace {
+
+TEST(ParticleLimit, EmissionStopsAtTheLimitWithOneWarningAndTheRunGoesOn) {
+  World w(test::scene_from(R"({
+    "domain": {"min": [-5, -5, -5], "max": [5, 5, 5]},
+    "solver": {"particle_spacing": 0.05, "max_particles": 300, "turbulence": {"amplitude": 0}},
+    "emitters": [{"rate": 1000, "lifetime": 100, "shape": {"type": "sphere", "center": [0, 0, 0], "radius": 1}}]
+  })"));
+  ASSERT_FALSE(w.advance_to(0.2));
+  EXPECT_EQ(w.particles().size(), 200u);
+  EXPECT_TRUE(w.take_warnings().empty());
+  ASSERT_FALSE(w.advance_to(1.0));
+  EXPECT_EQ(w.particles().size(), 300u);
+  const auto warned = w.take_warnings();
+  ASSERT_EQ(warned.size(), 1u);
+  EXPECT_NE(warned[0].find("solver.max_particles (300)"), std::string::npos) << warned[0];
+  ASSERT_FALSE(w.advance_to(2.0));
+  EXPECT_EQ(w.particles().size(), 300u);
+  EXPECT_TRUE(w.take_warnings().empty());  // once
+}
+
+TEST(ParticleLimit, ParticlesThatEntrainAirStopSplittingAtTheLimit) {
+  auto scene = load_scene_file(test::source_path("scenes/validation/plume.json"));
+  ASSERT_TRUE(scene) << scene.error().text();
+  scene->solver.max_particles = 1500;
+  World w(*scene);
+  std::size_t most = 0;
+  for (int k = 1; k <= 40; ++k) {
+    ASSERT_FALSE(w.advance_to(0.1 * k));
+    most = std::max(most, w.particles().size());
+  }
+  EXPECT_EQ(most, 1500u);
+  EXPECT_EQ(w.take_warnings().size(), 1u);
+}
+
+}  // namespace
+}  // namespace wisp

@@ -35,6 +35,10 @@ int run(const RunArgs& a) {
   opt.threads = a.threads;
   ProgressReporter progress(a.quiet, ::isatty(STDERR_FILENO) != 0);
   opt.on_frame = [&](const RunProgress& p) { progress.update(p); };
+  opt.on_warning = [&](const std::string& w) {
+    progress.finish();  // ends a progress bar's line first
+    std::fprintf(stderr, "wisp: warning: %s: %s\n", a.scene.c_str(), w.c_str());
+  };
   auto result = run_scene(*scene, opt);
   progress.finish();
   if (!result) {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "wisp/error.h"
 #include "wisp/profile.h"
@@ -28,6 +29,7 @@ struct RunOptions {
   std::optional<int> frames;           // overrides output.frames
   int threads = 0;                     // 0 = every core
   std::function<void(const RunProgress&)> on_frame;  // after each frame is written
+  std::function<void(const std::string&)> on_warning;  // what the simulation warns of, as it happens
 };
 
 struct RunSummary {
@@ -35,6 +37,7 @@ struct RunSummary {
   uint64_t steps = 0;
   double wall_seconds = 0;
   Profile profile;
+  std::vector<std::string> warnings;  // everything on_warning was given
 };
 
 // Fails with Error::Kind::io when an output cannot be written and with

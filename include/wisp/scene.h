@@ -79,6 +79,7 @@ struct SolverDef {
   float damping = 0.0f;         // dimensionless, a = -damping |omega| (v - wind)
   float buoyancy_scale = 1.0f;  // multiplier on the ideal-gas buoyancy, for art direction
   float max_speed = 100.0f;     // m/s, a particle faster than this means the run diverged
+  uint32_t max_particles = 10000000;  // at most this many alive: emission and splitting stop there
   TurbulenceDef turbulence;
   NeighbourMode neighbours = NeighbourMode::exact;
   PressureSolver pressure_solver = PressureSolver::wcsph;  // wcsph: p from stiffness; dfsph: iterative

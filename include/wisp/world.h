@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "wisp/error.h"
 #include "wisp/particles.h"
@@ -49,6 +51,9 @@ class World {
   uint64_t pressure_iterations() const;
   // Bytes held by the world: particle attributes, grid and step scratch.
   std::size_t memory_bytes() const;
+  // What the world has warned of since the last call (reaching
+  // solver.max_particles), oldest first; the list is then empty.
+  std::vector<std::string> take_warnings();
 
  private:
   // Sorts into the grid and computes density and pressure for the current state.

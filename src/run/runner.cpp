@@ -87,6 +87,10 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     }
     if (Status e = append_line(stats_path, stats_json_line(st))) return e;
     ++summary.frames_written;
+    for (std::string& w : world.take_warnings()) {
+      if (opt.on_warning) opt.on_warning(w);
+      summary.warnings.push_back(std::move(w));
+    }
     if (opt.on_frame) {
       opt.on_frame({f, last, world.time(), last / static_cast<double>(scene.output.fps), P.size(),
                     world.step_count(), st.wall_seconds});

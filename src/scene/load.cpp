@@ -149,6 +149,7 @@ SolverDef read_solver(ObjectReader& root) {
   s.damping = r.real("damping", s.damping, Range::at_least(0));
   s.buoyancy_scale = r.real("buoyancy_scale", s.buoyancy_scale);
   s.max_speed = r.real("max_speed", s.max_speed, Range::above(0));
+  s.max_particles = static_cast<uint32_t>(r.integer("max_particles", s.max_particles, Range::between(1, 4000000000.0)));
   if (const Json* t = r.child("turbulence")) {
     ObjectReader tr(*t, r.child_pointer("turbulence"));
     s.turbulence.amplitude = tr.real("amplitude", s.turbulence.amplitude, Range::at_least(0));

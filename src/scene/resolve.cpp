@@ -90,6 +90,7 @@ std::string scene_to_json(const SceneDef& s) {
                  {"damping", num(v.damping)},
                  {"buoyancy_scale", num(v.buoyancy_scale)},
                  {"max_speed", num(v.max_speed)},
+                 {"max_particles", v.max_particles},
                  {"turbulence", {{"amplitude", num(v.turbulence.amplitude)},
                                  {"scale", num(v.turbulence.scale)},
                                  {"frequency", num(v.turbulence.frequency)},

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "sim/emitter_shapes.h"
 #include "sim/stages.h"
 #include "sim/view.h"
@@ -12,7 +14,8 @@
 namespace wisp {
 namespace {
 
-void append(WorldState& w, const EmitterDef& e, EmitterState& st, const std::vector<Vec3>& where) {
+void append(WorldState& w, const EmitterDef& e, EmitterState& st, std::vector<Vec3>& where) {
+  where.resize(room_for(w, where.size(), "emission"));
   if (where.empty()) return;
   Particles& P = w.particles;
   const std::size_t first = P.size();
@@ -52,6 +55,19 @@ void fire_burst(WorldState& w, const EmitterDef& e, EmitterState& st, std::vecto
 }
 
 }  // namespace
+
+std::size_t room_for(WorldState& w, std::size_t wanted, const char* what) {
+  const std::size_t limit = w.scene.solver.max_particles, alive = w.particles.size();
+  const std::size_t room = alive >= limit ? 0 : std::min(wanted, limit - alive);
+  if (room < wanted && !w.particle_limit_reached) {
+    w.particle_limit_reached = true;
+    w.warnings.push_back(fmt::format(
+        "{} stopped at t = {:.4g} s: {} particles alive reach solver.max_particles ({}); the run goes on with "
+        "no new particles while it stays there (raise solver.max_particles, or coarsen solver.particle_spacing)",
+        what, w.time, alive, limit));
+  }
+  return room;
+}
 
 void emit_initial(WorldState& w) {
   std::vector<Vec3>& where = w.emit_points;

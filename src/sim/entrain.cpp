@@ -83,6 +83,7 @@ void split_grown(WorldState& w) {
       if (P.m[i] >= 2.0f * nominal_mass(w, P, i)) grown.push_back(i);
     }
   }
+  grown.resize(room_for(w, grown.size(), "splitting of particles that entrained air"));
   if (grown.empty()) return;
   const auto first = static_cast<uint32_t>(w.particles.size());
   w.particles.append_copies(grown);

@@ -9,6 +9,9 @@ namespace wisp {
 
 struct WorldState;
 
+// How many more particles fit under solver.max_particles, of `wanted`; the
+// first time fewer fit, a warning is kept for World::take_warnings.
+std::size_t room_for(WorldState& w, std::size_t wanted, const char* what);
 // Creates the particles that emitters owe for [time, time + dt).
 void emit(WorldState& w, double dt);
 // Fires the bursts due at t = 0, before the first step.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "sim/stages.h"
 #include "sim/world_state.h"
@@ -105,6 +106,8 @@ uint32_t World::max_neighbours() const { return s_->neighbour_max; }
 uint64_t World::pressure_iterations() const {
   return s_->dfsph_divergence_iterations + s_->dfsph_density_iterations;
 }
+
+std::vector<std::string> World::take_warnings() { return std::exchange(s_->warnings, {}); }
 
 std::size_t World::memory_bytes() const {
   const WorldState& w = *s_;

@@ -78,6 +78,8 @@ struct WorldState {
   uint64_t neighbour_sum = 0;  // over particles, from the last density pass
   uint32_t neighbour_max = 0;
   std::size_t neighbour_particles = 0;
+  bool particle_limit_reached = false;  // warned once, when emission or splitting first hit the limit
+  std::vector<std::string> warnings;    // not yet taken by World::take_warnings
   uint64_t dfsph_divergence_iterations = 0;  // corrections made, over all steps
   uint64_t dfsph_density_iterations = 0;
   Profile profile;
