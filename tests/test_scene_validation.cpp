@@ -4,6 +4,8 @@
 // "did you mean"; a valid scene survives scene_to_json() and back unchanged.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -585,6 +587,37 @@ TEST(SceneValidation, MinimalSceneGetsEveryDefault) {
   EXPECT_EQ(smoke["color"], Json::parse("[0.8, 0.8, 0.8]"));
   EXPECT_EQ(j["output"], Json::parse(R"({"fps": 30, "frames": 150, "preview_every": 10, "preview_size": [640, 480],
                                           "preview_color": "temperature"})"));
+}
+
+TEST(SceneValidation, DeeplyNestedJsonIsRefusedWithItsPointer) {
+  std::string deep = "1";
+  for (int k = 0; k < 40; ++k) deep = "[" + deep + "]";
+  auto s = parse_scene(R"({"solver": {"particle_spacing": 0.05}, "name": )" + deep + "}");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("nested more than 32 levels deep"), std::string::npos) << s.error().text();
+  EXPECT_NE(s.error().where.find(": /name/0/0/0"), std::string::npos) << s.error().where;
+}
+
+TEST(SceneValidation, AHugeArrayIsRefusedAtTheEntryPastTheLimit) {
+  std::string many;
+  for (int k = 0; k <= 10000; ++k) many += k ? ",{}" : "{}";
+  auto s = parse_scene(R"({"solver": {"particle_spacing": 0.05}, "emitters": [)" + many + "]}");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("an array of more than 10000 entries"), std::string::npos) << s.error().text();
+  EXPECT_NE(s.error().where.find(": /emitters/10000"), std::string::npos) << s.error().where;
+}
+
+TEST(SceneValidation, AnOversizedSceneFileIsRefusedBeforeItIsRead) {
+  const auto dir = test::temp_dir("scene-validation-big");
+  const auto path = (dir / "big.json").string();
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << R"({"solver": {"particle_spacing": 0.05}, "name": ")" << std::string(17u << 20, 'x') << "\"}";
+  }
+  auto s = load_scene_file(path);
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().where, path);
+  EXPECT_NE(s.error().message.find("is 17.0 MB; a scene file is at most 16 MB"), std::string::npos) << s.error().text();
 }
 
 TEST(SceneValidation, NameDefaultsToTheFileStem) {

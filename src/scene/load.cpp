@@ -431,13 +431,24 @@ std::string stem_of(std::string_view origin) {
 // The JSON pointer of the value being parsed, followed through the parser's
 // callbacks: a number too large for a double (1e400) stops the parser with an
 // out_of_range error that carries no position, and it must still be named.
+// Hostile or broken files are refused before they cost memory: a scene is a
+// few levels deep and its arrays hold tens of entries.
+constexpr std::size_t kMaxSceneBytes = 16u << 20;
+constexpr std::size_t kMaxDepth = 32;
+constexpr std::size_t kMaxArrayEntries = 10000;
+
 class ParsePointer {
  public:
   bool on(Json::parse_event_t event, const Json& parsed) {
     using E = Json::parse_event_t;
     switch (event) {
-      case E::object_start: levels_.push_back({false, 0, {}, {}}); break;
-      case E::array_start: levels_.push_back({true, 0, {}, {}}); break;
+      case E::object_start:
+      case E::array_start:
+        if (levels_.size() >= kMaxDepth) {
+          throw SceneError{pointer(), fmt::format("nested more than {} levels deep; a scene is a few levels deep", kMaxDepth)};
+        }
+        levels_.push_back({event == E::array_start, 0, {}, {}});
+        break;
       case E::key: {
         // The parser keeps the last of two equal keys; a scene must not say two things.
         Level& l = levels_.back();
@@ -468,7 +479,11 @@ class ParsePointer {
     std::vector<std::string> seen;  // keys of this object so far
   };
   void next() {
-    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+    if (levels_.empty() || !levels_.back().array) return;
+    if (++levels_.back().index > kMaxArrayEntries) {
+      levels_.back().index = kMaxArrayEntries;
+      throw SceneError{pointer(), fmt::format("an array of more than {} entries", kMaxArrayEntries)};
+    }
   }
   std::vector<Level> levels_;
 };
@@ -480,6 +495,11 @@ Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin) {
     return Error{Error::Kind::invalid_input, fmt::format("{}: {}", origin, e.pointer.empty() ? "/" : e.pointer),
                  e.message};
   };
+  if (text.size() > kMaxSceneBytes) {
+    return Error{Error::Kind::invalid_input, std::string(origin),
+                 fmt::format("is {:.1f} MB; a scene file is at most {} MB", static_cast<double>(text.size()) / 1048576.0,
+                             kMaxSceneBytes >> 20)};
+  }
   Json j;
   ParsePointer at_value;
   try {
@@ -517,6 +537,11 @@ Expected<SceneDef> load_scene_file(const std::string& path) {
   }
   if (std::filesystem::is_directory(path, ec)) {
     return Error{Error::Kind::invalid_input, path, "is a folder, expected a scene file (.json)"};
+  }
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxSceneBytes) {
+    return Error{Error::Kind::invalid_input, path,
+                 fmt::format("is {:.1f} MB; a scene file is at most {} MB", static_cast<double>(size) / 1048576.0,
+                             kMaxSceneBytes >> 20)};
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{Error::Kind::invalid_input, path, "cannot be read (permissions?)"};
