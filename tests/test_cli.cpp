@@ -449,6 +449,50 @@ const char* const kDivergingScene = R"({
   "output": {"fps": 30, "frames": 10, "preview_every": 0}
 })";
 
+TEST(Cli, ASceneThatWouldNotFitInMemoryIsRefusedUnlessForced) {
+  const auto dir = test::temp_dir("cli-run-memory");
+  // 1e9 particles/s for 1000 s: far beyond any machine.
+  test::write_text(dir / "huge.json", R"({
+    "domain": {"min": [-100, 0, -100], "max": [100, 100, 100]},
+    "solver": {"particle_spacing": 0.05},
+    "emitters": [{"rate": 1e9, "lifetime": 1000, "shape": {"type": "sphere", "center": [0, 50, 0], "radius": 10}}],
+    "output": {"fps": 1, "frames": 1000}
+  })");
+  const fs::path out = dir / "out";
+  const auto r = run_cli("run " + shell_word(dir / "huge.json") + " --out " + shell_word(out) + " --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const auto lines = lines_of(r.err);
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_TRUE(starts_with(lines[0], "wisp: error: " + (dir / "huge.json").string() + ": the run would need about "))
+      << lines[0];
+  EXPECT_NE(lines[0].find("available"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("--force"), std::string::npos) << lines[0];
+  EXPECT_FALSE(fs::exists(out));  // refused before anything was written
+  // With --force the guard lets it through; an output folder that cannot be
+  // made then stops it, so the test does not try to fill the memory.
+  const auto forced = run_cli("run " + shell_word(dir / "huge.json") + " --out /proc/wisp-cannot --quiet --force");
+  EXPECT_EQ(forced.exit_code, 4) << forced.err;
+}
+
+TEST(Cli, FrameFilesThatWouldNotFitOnTheDiskAreRefused) {
+  const auto dir = test::temp_dir("cli-run-disk");
+  // A million particles for ten million frames: petabytes.
+  test::write_text(dir / "long.json", R"({
+    "domain": {"min": [-2, 0, -2], "max": [2, 4, 2]},
+    "solver": {"particle_spacing": 0.02},
+    "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0, 1, 0], "size": [2, 2, 2]}}],
+    "output": {"fps": 30, "frames": 10000000}
+  })");
+  const fs::path out = dir / "out";
+  const auto r = run_cli("run " + shell_word(dir / "long.json") + " --out " + shell_word(out) + " --quiet");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  const auto lines = lines_of(r.err);
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_TRUE(starts_with(lines[0], "wisp: error: " + out.string() + ": the run writes up to ")) << lines[0];
+  EXPECT_NE(lines[0].find("free"), std::string::npos) << lines[0];
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, ReachingTheParticleLimitWarnsOnceAndTheRunFinishes) {
   const auto dir = test::temp_dir("cli-run-limit");
   test::write_text(dir / "busy.json", R"({

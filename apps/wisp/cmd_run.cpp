@@ -1,4 +1,4 @@
-// wisp run SCENE [--out DIR] [--frames N] [--threads T] [--quiet]
+// wisp run SCENE [--out DIR] [--frames N] [--threads T] [--quiet] [--force]
 #include <unistd.h>
 
 #include <cstdio>
@@ -21,6 +21,7 @@ struct RunArgs {
   int frames = -1;
   int threads = 0;
   bool quiet = false;
+  bool force = false;
 };
 
 int run(const RunArgs& a) {
@@ -32,6 +33,10 @@ int run(const RunArgs& a) {
   }
   RunOptions opt;
   opt.out_dir = a.out.empty() ? "out/" + slug(scene->name) : a.out;
+  // Refused before anything is written, unless the user knows better.
+  if (!a.force) {
+    if (Status e = check_resources(a.scene, estimate(*scene), opt.out_dir)) return report(*e);
+  }
   opt.threads = a.threads;
   ProgressReporter progress(a.quiet, ::isatty(STDERR_FILENO) != 0);
   opt.on_frame = [&](const RunProgress& p) { progress.update(p); };
@@ -72,6 +77,7 @@ void add_run(CLI::App& app, int& exit_code) {
   // Not CLI::PositiveNumber: its message reads "Value 0 not in range 0.000000 to 1.79e308".
   cmd->add_option("--threads", args->threads, "Threads to use (default: every core)")->check(CLI::Range(1, 4096));
   cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->add_flag("--force", args->force, "Run even if the estimated memory or frame files exceed what the machine has");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }
 

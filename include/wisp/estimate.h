@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "wisp/error.h"
 #include "wisp/scene.h"
 
 namespace wisp {
@@ -28,5 +29,20 @@ SceneEstimate estimate(const SceneDef& scene);
 // Bytes of simulation arrays per particle of the scene (attributes, step scratch, sort
 // scratch), before growth slack; the benchmark reports the measured figure.
 std::size_t bytes_per_particle(const SceneDef& scene);
+
+// Memory this machine has available now (MemAvailable in /proc/meminfo), in
+// bytes; 0 when it cannot be told.
+std::size_t available_memory_bytes();
+
+// Free bytes for an unprivileged user on the file system that would hold
+// `path` (its nearest existing parent folder); 0 when it cannot be told.
+std::size_t free_disk_bytes(const std::string& path);
+
+// Whether the machine can take the run: an invalid_input error naming
+// scene_path when the estimated peak memory exceeds the memory available
+// (with the estimate and what to change), an io error naming out_dir when the
+// estimated frame files exceed its free disk space. Checks what can be told,
+// passes the rest.
+Status check_resources(const std::string& scene_path, const SceneEstimate& estimate, const std::string& out_dir);
 
 }  // namespace wisp

@@ -4,6 +4,12 @@
 #include <cmath>
 #include <vector>
 
+#include <sys/statvfs.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include <fmt/format.h>
 
 #include "sim/emitter_shapes.h"
@@ -114,6 +120,63 @@ SceneEstimate estimate(const SceneDef& s) {
   est.output_bytes = (static_cast<std::size_t>(s.output.frames) + 1) * (n * row + 512);
   est.warnings = scene_warnings(s, est.duration);
   return est;
+}
+
+}  // namespace wisp
+
+namespace wisp {
+
+std::size_t available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("MemAvailable:", 0) != 0) continue;
+    std::istringstream fields(line.substr(13));
+    std::size_t kib = 0;
+    fields >> kib;
+    return kib * 1024;
+  }
+  return 0;
+}
+
+std::size_t free_disk_bytes(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::absolute(path, ec);
+  while (!p.empty() && !std::filesystem::exists(p, ec)) {
+    if (p == p.parent_path()) break;
+    p = p.parent_path();
+  }
+  struct statvfs fs {};
+  if (p.empty() || ::statvfs(p.c_str(), &fs) != 0) return 0;
+  return static_cast<std::size_t>(fs.f_bavail) * fs.f_frsize;
+}
+
+namespace {
+
+std::string size_text(double bytes) {
+  const char* unit[] = {"B", "KB", "MB", "GB", "TB", "PB"};
+  int k = 0;
+  while (bytes >= 1000 && k < 5) { bytes /= 1000; ++k; }
+  return fmt::format("{:.3g} {}", bytes, unit[k]);
+}
+
+}  // namespace
+
+Status check_resources(const std::string& scene_path, const SceneEstimate& e, const std::string& out_dir) {
+  if (const std::size_t avail = available_memory_bytes(); avail > 0 && e.memory_bytes > avail) {
+    return Error{Error::Kind::invalid_input, scene_path,
+                 fmt::format("the run would need about {} of memory at its peak ({} particles at t = {:.3g} s), "
+                             "and this machine has {} available; use a coarser solver.particle_spacing, a lower "
+                             "emitter rate or a shorter lifetime, or run with --force",
+                             size_text(double(e.memory_bytes)), e.peak_particles, e.peak_time, size_text(double(avail)))};
+  }
+  if (const std::size_t free = free_disk_bytes(out_dir); free > 0 && e.output_bytes > free) {
+    return Error{Error::Kind::io, out_dir,
+                 fmt::format("the run writes up to {} of frame files, and the disk holding this folder has {} free; "
+                             "free some space, write elsewhere with --out, run fewer output.frames, or run with --force",
+                             size_text(double(e.output_bytes)), size_text(double(free)))};
+  }
+  return std::nullopt;
 }
 
 }  // namespace wisp
