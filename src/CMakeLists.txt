@@ -1,6 +1,7 @@
 add_library(wisp
   colliders/collider.cpp
   io/atomic_file.cpp
+  io/checkpoint.cpp
   io/ply.cpp
   io/preview.cpp
   io/stats.cpp
@@ -30,6 +31,7 @@ add_library(wisp
   sim/mixture.cpp
   sim/particles.cpp
   sim/retire.cpp
+  sim/state.cpp
   sim/timestep.cpp
   sim/world.cpp
 )

@@ -493,6 +493,29 @@ TEST(Cli, FrameFilesThatWouldNotFitOnTheDiskAreRefused) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Cli, ResumeContinuesARunFromItsCheckpointAndSaysSo) {
+  const auto dir = test::temp_dir("cli-run-resume");
+  test::write_text(dir / "cp.json", R"({
+    "solver": {"particle_spacing": 0.05},
+    "emitters": [{"rate": 300, "shape": {"type": "disc", "center": [0, 0.1, 0], "radius": 0.1}, "temperature": 500}],
+    "output": {"fps": 30, "frames": 6, "preview_every": 0, "checkpoint_every": 2}
+  })");
+  const std::string scene = shell_word(dir / "cp.json");
+  const fs::path out = dir / "out";
+  auto r = run_cli("run " + scene + " --out " + shell_word(out) + " --frames 3 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "checkpoints" / checkpoint_file_name(2)));
+  r = run_cli("run " + scene + " --resume " + shell_word(out) + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("resumed from the checkpoint of frame 2"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "frames" / frame_file_name(6)));
+  EXPECT_EQ(lines_of(test::read_text(out / "stats.jsonl")).size(), 7u);
+  // --resume names its own folder; another --out beside it is an error.
+  r = run_cli("run " + scene + " --resume " + shell_word(out) + " --out " + shell_word(dir / "elsewhere") + " --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  expect_one_error_line(r, "--resume: continues the run in its own folder");
+}
+
 TEST(Cli, ReachingTheParticleLimitWarnsOnceAndTheRunFinishes) {
   const auto dir = test::temp_dir("cli-run-limit");
   test::write_text(dir / "busy.json", R"({

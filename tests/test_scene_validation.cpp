@@ -586,7 +586,7 @@ TEST(SceneValidation, MinimalSceneGetsEveryDefault) {
   EXPECT_EQ(smoke["aerosol"]["loading"], 0);
   EXPECT_EQ(smoke["color"], Json::parse("[0.8, 0.8, 0.8]"));
   EXPECT_EQ(j["output"], Json::parse(R"({"fps": 30, "frames": 150, "preview_every": 10, "preview_size": [640, 480],
-                                          "preview_color": "temperature"})"));
+                                          "preview_color": "temperature", "checkpoint_every": 0})"));
 }
 
 TEST(SceneValidation, DeeplyNestedJsonIsRefusedWithItsPointer) {

@@ -1,4 +1,4 @@
-// wisp run SCENE [--out DIR] [--frames N] [--threads T] [--quiet] [--force]
+// wisp run SCENE [--out DIR | --resume DIR] [--frames N] [--threads T] [--quiet] [--force]
 #include <unistd.h>
 
 #include <cstdio>
@@ -22,6 +22,7 @@ struct RunArgs {
   int threads = 0;
   bool quiet = false;
   bool force = false;
+  std::string resume;
 };
 
 int run(const RunArgs& a) {
@@ -33,8 +34,16 @@ int run(const RunArgs& a) {
   }
   RunOptions opt;
   opt.out_dir = a.out.empty() ? "out/" + slug(scene->name) : a.out;
+  if (!a.resume.empty()) {
+    if (!a.out.empty() && a.out != a.resume) {
+      return report(Error{Error::Kind::invalid_input, "--resume",
+                          "continues the run in its own folder; give --resume DIR without a different --out"});
+    }
+    opt.out_dir = a.resume;
+    opt.resume = true;
+  }
   // Refused before anything is written, unless the user knows better.
-  if (!a.force) {
+  if (!a.force && !opt.resume) {
     if (Status e = check_resources(a.scene, estimate(*scene), opt.out_dir)) return report(*e);
   }
   opt.threads = a.threads;
@@ -52,6 +61,9 @@ int run(const RunArgs& a) {
       std::fprintf(stderr, "wisp: the frames written before it in %s/frames are complete\n", opt.out_dir.c_str());
     }
     return code;
+  }
+  if (result->resumed_from >= 0) {
+    std::printf("wisp: resumed from the checkpoint of frame %d\n", result->resumed_from);
   }
   const int frames = result->frames_written;
   std::printf(
@@ -77,6 +89,8 @@ void add_run(CLI::App& app, int& exit_code) {
   // Not CLI::PositiveNumber: its message reads "Value 0 not in range 0.000000 to 1.79e308".
   cmd->add_option("--threads", args->threads, "Threads to use (default: every core)")->check(CLI::Range(1, 4096));
   cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->add_option("--resume", args->resume, "Continue the run in DIR from its last good checkpoint")
+      ->check(CLI::ExistingDirectory);
   cmd->add_flag("--force", args->force, "Run even if the estimated memory or frame files exceed what the machine has");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

@@ -36,6 +36,19 @@ struct PlyTable {
 };
 Expected<PlyTable> read_ply(const std::string& path);
 
+// Checkpoints (src/io/checkpoint.cpp has the layout). A checkpoint holds a
+// World's save_state() at a frame, the fingerprint of the scene that wrote it,
+// and a checksum. decode fails with an io error for a file that is damaged or
+// cut short, and with invalid_input for one of another version or scene.
+constexpr uint32_t kCheckpointVersion = 1;
+struct Checkpoint {
+  int frame = 0;
+  std::string state;
+};
+uint64_t scene_fingerprint(const SceneDef& scene);
+std::string encode_checkpoint(int frame, uint64_t scene_fingerprint, std::string_view state);
+Expected<Checkpoint> decode_checkpoint(std::string_view bytes, uint64_t scene_fingerprint, const std::string& path);
+
 // One stats.jsonl record.
 struct FrameStats {
   int frame = 0;

@@ -30,10 +30,15 @@ struct RunOptions {
   int threads = 0;                     // 0 = every core
   std::function<void(const RunProgress&)> on_frame;  // after each frame is written
   std::function<void(const std::string&)> on_warning;  // what the simulation warns of, as it happens
+  // Continue the run in out_dir from its last good checkpoint instead of
+  // starting afresh: the frames after it come out byte-identical to an
+  // uninterrupted run's.
+  bool resume = false;
 };
 
 struct RunSummary {
-  int frames_written = 0;  // frame files, frame 0 included
+  int frames_written = 0;  // frame files written by this call, frame 0 included
+  int resumed_from = -1;   // the checkpoint's frame when resuming
   uint64_t steps = 0;
   double wall_seconds = 0;
   Profile profile;
@@ -48,6 +53,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene, const RunOptions& options)
 // The file names of frame k.
 std::string frame_file_name(int frame);    // frame_00012.ply
 std::string preview_file_name(int frame);  // frame_00012.png
+std::string checkpoint_file_name(int frame);  // checkpoint_00012.wisp
 
 // Sets the number of threads the simulation uses (0 = every core).
 void set_threads(int threads);

@@ -168,6 +168,7 @@ struct OutputDef {
   int preview_width = 640;      // px
   int preview_height = 480;     // px
   PreviewColor preview_color = PreviewColor::temperature;  // what colours the particles in previews
+  int checkpoint_every = 0;     // a checkpoint every N frames (and at frame 0); 0 = none
 };
 
 struct SceneDef {

@@ -55,6 +55,15 @@ class World {
   // solver.max_particles), oldest first; the list is then empty.
   std::vector<std::string> take_warnings();
 
+  // The complete state a later run continues from exactly: every particle
+  // attribute in its order, the emitters' random streams and counters, the
+  // time, the step count and what the next time step depends on. Raw bytes;
+  // io.h frames them as a checkpoint file.
+  std::string save_state() const;
+  // Replaces this world's state with one save_state() made for the same
+  // scene; fails (invalid_input) when the bytes do not fit the scene.
+  Status load_state(std::string_view bytes);
+
  private:
   // Sorts into the grid and computes density and pressure for the current state.
   void refresh();

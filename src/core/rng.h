@@ -27,6 +27,13 @@ class Pcg32 {
   // Uniform in [lo, hi).
   float uniform(float lo, float hi) { return lo + (hi - lo) * uniform(); }
 
+  // The whole generator, for checkpoints.
+  struct State {
+    uint64_t state, inc;
+  };
+  State save() const { return {state_, inc_}; }
+  void load(State s) { state_ = s.state; inc_ = s.inc; }
+
  private:
   uint64_t state_ = 0;
   uint64_t inc_;

@@ -1,8 +1,12 @@
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <regex>
+#include <sstream>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -17,6 +21,7 @@ namespace fs = std::filesystem;
 
 std::string frame_file_name(int frame) { return fmt::format("frame_{:05d}.ply", frame); }
 std::string preview_file_name(int frame) { return fmt::format("frame_{:05d}.png", frame); }
+std::string checkpoint_file_name(int frame) { return fmt::format("checkpoint_{:05d}.wisp", frame); }
 
 void set_threads(int threads) { omp_set_num_threads(threads > 0 ? threads : omp_get_num_procs()); }
 
@@ -29,18 +34,68 @@ Status make_dir(const fs::path& p) {
   return std::nullopt;
 }
 
-// Frame and preview files other than frame 0's: an earlier run into the same
-// folder must not leave any of them behind to mix with this run's.
-void remove_earlier_frames(const fs::path& dir) {
-  static const std::regex name(R"(frame_(\d{5,9})\.(ply|png))");
+// The frame, preview or checkpoint files in dir, by frame number.
+std::vector<std::pair<int, fs::path>> numbered_files(const fs::path& dir) {
+  static const std::regex name(R"((frame|checkpoint)_(\d{5,9})\.(ply|png|wisp))");
   std::error_code ec;
-  std::vector<fs::path> stale;
+  std::vector<std::pair<int, fs::path>> found;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     std::smatch m;
     const std::string f = entry.path().filename().string();
-    if (std::regex_match(f, m, name) && std::stoi(m[1]) != 0) stale.push_back(entry.path());
+    if (std::regex_match(f, m, name)) found.emplace_back(std::stoi(m[2]), entry.path());
   }
-  for (const auto& p : stale) fs::remove(p, ec);
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// Files of frames after `after`: an earlier run into the same folder must not
+// leave any of them behind to mix with this run's.
+void remove_frames_after(const fs::path& dir, int after) {
+  std::error_code ec;
+  for (const auto& [f, p] : numbered_files(dir)) {
+    if (f > after) fs::remove(p, ec);
+  }
+}
+
+Expected<std::string> read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return Error{Error::Kind::io, p.string(), "cannot be read"};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The newest checkpoint in dir that reads whole, loaded into world; damaged
+// ones are passed over with a warning, ones of another scene or version refused.
+Expected<int> resume_from(const fs::path& dir, const SceneDef& scene, World& world,
+                          const std::function<void(const std::string&)>& warn) {
+  const auto found = numbered_files(dir);
+  for (auto it = found.rbegin(); it != found.rend(); ++it) {
+    auto bytes = read_file(it->second);
+    auto cp = bytes ? decode_checkpoint(*bytes, scene_fingerprint(scene), it->second.string())
+                    : Expected<Checkpoint>(bytes.error());
+    if (!cp && cp.error().kind == Error::Kind::io) {
+      warn(cp.error().text() + "; trying the checkpoint before it");
+      continue;
+    }
+    if (!cp) return cp.error();
+    if (Status e = world.load_state(cp->state)) return Error{e->kind, it->second.string(), e->message};
+    return cp->frame;
+  }
+  return Error{Error::Kind::invalid_input, dir.parent_path().string(),
+               "holds no whole checkpoint to resume from (a run writes them with output.checkpoint_every)"};
+}
+
+// Keeps the first `lines` lines of a text file, rewritten whole.
+Status keep_lines(const std::string& path, int lines) {
+  auto text = read_file(path);
+  if (!text) return text.error();
+  std::size_t at = 0;
+  for (int k = 0; k < lines && at < text->size(); ++k) {
+    const auto nl = text->find('\n', at);
+    at = nl == std::string::npos ? text->size() : nl + 1;
+  }
+  return write_file_atomic(path, std::string_view(*text).substr(0, at));
 }
 
 }  // namespace
@@ -53,7 +108,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   set_threads(opt.threads);
 
   const fs::path dir(opt.out_dir);
-  const fs::path frames_dir = dir / "frames", previews_dir = dir / "previews";
+  const fs::path frames_dir = dir / "frames", previews_dir = dir / "previews", checkpoints_dir = dir / "checkpoints";
   for (const auto& p : {dir, frames_dir, previews_dir}) {
     if (Status e = make_dir(p)) return *e;
   }
@@ -87,6 +142,16 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     }
     if (Status e = append_line(stats_path, stats_json_line(st))) return e;
     ++summary.frames_written;
+    if (scene.output.checkpoint_every > 0 && f % scene.output.checkpoint_every == 0) {
+      if (Status e = make_dir(checkpoints_dir)) return e;
+      const std::string cp = encode_checkpoint(f, scene_fingerprint(scene), world.save_state());
+      if (Status e = write_file_atomic((checkpoints_dir / checkpoint_file_name(f)).string(), cp)) return e;
+      // The one before stays, for when this one is found damaged.
+      std::error_code ec;
+      for (const auto& [g, p] : numbered_files(checkpoints_dir)) {
+        if (g < f - scene.output.checkpoint_every) fs::remove(p, ec);
+      }
+    }
     for (std::string& w : world.take_warnings()) {
       if (opt.on_warning) opt.on_warning(w);
       summary.warnings.push_back(std::move(w));
@@ -98,20 +163,41 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     return std::nullopt;
   };
 
-  // An earlier run in this folder stays whole until this run has its frame 0;
-  // then all of it is replaced.
-  if (Status e = write_files(0)) return *e;
-  remove_earlier_frames(frames_dir);
-  remove_earlier_frames(previews_dir);
-  if (every == 0) {
-    std::error_code ec;
-    fs::remove(previews_dir / preview_file_name(0), ec);
+  int first = 1;
+  if (opt.resume) {
+    // The frames up to the checkpoint stay; what came after it is made again.
+    auto from = resume_from(checkpoints_dir, scene, world, [&](const std::string& w) {
+      if (opt.on_warning) opt.on_warning(w);
+      summary.warnings.push_back(w);
+    });
+    if (!from) return from.error();
+    summary.resumed_from = *from;
+    first = *from + 1;
+    remove_frames_after(frames_dir, *from);
+    remove_frames_after(previews_dir, *from);
+    remove_frames_after(checkpoints_dir, *from);
+    if (Status e = keep_lines(stats_path, *from + 1)) return *e;
+    if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
+  } else {
+    // An earlier run in this folder stays whole until this run has its frame
+    // 0; then all of it is replaced.
+    if (Status e = write_files(0)) return *e;
+    remove_frames_after(frames_dir, 0);
+    remove_frames_after(previews_dir, 0);
+    if (every == 0) {
+      std::error_code ec;
+      fs::remove(previews_dir / preview_file_name(0), ec);
+    }
+    {
+      std::error_code ec;
+      fs::remove_all(checkpoints_dir, ec);
+    }
+    if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
+    if (Status e = write_file_atomic(stats_path, "")) return *e;
+    if (Status e = write_stats(0)) return *e;
   }
-  if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
-  if (Status e = write_file_atomic(stats_path, "")) return *e;
-  if (Status e = write_stats(0)) return *e;
 
-  for (int f = 1; f <= last; ++f) {
+  for (int f = first; f <= last; ++f) {
     // Frame times from the frame number, not by adding 1/fps, so they are exact.
     if (Status e = world.advance_to(f / static_cast<double>(scene.output.fps))) return *e;
     if (Status e = write_files(f)) return *e;

@@ -366,6 +366,7 @@ OutputDef read_output(ObjectReader& root) {
     o.preview_width = pixels(0);
     o.preview_height = pixels(1);
   }
+  o.checkpoint_every = static_cast<int>(r.integer("checkpoint_every", o.checkpoint_every, Range::between(0, 1e7)));
   o.preview_color = r.string("preview_color", "temperature", {"temperature", "composition"}) == "composition"
                         ? PreviewColor::composition
                         : PreviewColor::temperature;

@@ -129,7 +129,8 @@ std::string scene_to_json(const SceneDef& s) {
                  {"frames", s.output.frames},
                  {"preview_every", s.output.preview_every},
                  {"preview_size", {s.output.preview_width, s.output.preview_height}},
-                 {"preview_color", s.output.preview_color == PreviewColor::composition ? "composition" : "temperature"}};
+                 {"preview_color", s.output.preview_color == PreviewColor::composition ? "composition" : "temperature"},
+                 {"checkpoint_every", s.output.checkpoint_every}};
   return j.dump(2) + "\n";
 }
 

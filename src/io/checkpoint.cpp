@@ -1,0 +1,94 @@
+// Checkpoint files: a header, then World::save_state()'s bytes.
+//   "WISPCKPT"   8 bytes
+//   version      uint32, kCheckpointVersion
+//   frame        uint32, the frame the state is at
+//   scene        uint64, scene_fingerprint() of the scene that wrote it
+//   size         uint64, bytes of state that follow
+//   checksum     uint64, FNV-1a of those bytes
+//   state        size bytes
+// All little-endian. A file that is short or fails its checksum is damaged
+// (an io error: the run falls back to an earlier checkpoint); one of another
+// version or scene is refused (invalid_input).
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "wisp/io.h"
+#include "wisp/scene_load.h"
+
+namespace wisp {
+namespace {
+
+constexpr char kMagic[8] = {'W', 'I', 'S', 'P', 'C', 'K', 'P', 'T'};
+constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8 + 8;
+
+uint64_t fnv1a(std::string_view bytes) {
+  uint64_t h = 14695981039346656037ULL;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+template <class T>
+void put(std::string& out, T v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+template <class T>
+T get(std::string_view in, std::size_t at) {
+  T v;
+  std::memcpy(&v, in.data() + at, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+uint64_t scene_fingerprint(const SceneDef& scene) {
+  // How many frames a run writes does not change its state: a run may be
+  // resumed to go further.
+  SceneDef s = scene;
+  s.output.frames = 0;
+  return fnv1a(scene_to_json(s));
+}
+
+std::string encode_checkpoint(int frame, uint64_t scene, std::string_view state) {
+  std::string out(kMagic, sizeof kMagic);
+  put(out, kCheckpointVersion);
+  put(out, static_cast<uint32_t>(frame));
+  put(out, scene);
+  put(out, static_cast<uint64_t>(state.size()));
+  put(out, fnv1a(state));
+  out.append(state);
+  return out;
+}
+
+Expected<Checkpoint> decode_checkpoint(std::string_view bytes, uint64_t scene, const std::string& path) {
+  if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+    return Error{Error::Kind::io, path, "is not a whole wisp checkpoint (too short, or no header)"};
+  }
+  const auto version = get<uint32_t>(bytes, 8);
+  if (version != kCheckpointVersion) {
+    return Error{Error::Kind::invalid_input, path,
+                 fmt::format("is a checkpoint of format version {}; this wisp reads version {}", version,
+                             kCheckpointVersion)};
+  }
+  if (get<uint64_t>(bytes, 16) != scene) {
+    return Error{Error::Kind::invalid_input, path,
+                 "was written by a different scene (or other settings); resume with the scene that wrote it"};
+  }
+  const auto size = get<uint64_t>(bytes, 24);
+  if (bytes.size() - kHeaderBytes != size) {
+    return Error{Error::Kind::io, path,
+                 fmt::format("is damaged: it holds {} bytes of state, its header says {}", bytes.size() - kHeaderBytes,
+                             size)};
+  }
+  const std::string_view state = bytes.substr(kHeaderBytes);
+  if (fnv1a(state) != get<uint64_t>(bytes, 32)) {
+    return Error{Error::Kind::io, path, "is damaged: its checksum does not match"};
+  }
+  return Checkpoint{static_cast<int>(get<uint32_t>(bytes, 12)), std::string(state)};
+}
+
+}  // namespace wisp

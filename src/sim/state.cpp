@@ -1,0 +1,147 @@
+// World::save_state and load_state: the state a run continues from, byte for
+// byte. The particles keep their order (the grid's sort is stable, so the
+// order decides the next steps' rounding), and everything the next step reads
+// from the last one is kept: the emitters' random streams and fractional
+// counts, the time, and the largest acceleration, which bounds the next step.
+#include <cstring>
+#include <string>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "sim/world_state.h"
+#include "wisp/world.h"
+
+namespace wisp {
+namespace {
+
+class Writer {
+ public:
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void bytes(const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
+  void text(const std::string& s) {
+    put(static_cast<uint32_t>(s.size()));
+    out += s;
+  }
+  std::string out;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string_view in) : in_(in) {}
+  template <class T>
+  T get() {
+    T v{};
+    take(&v, sizeof v);
+    return v;
+  }
+  void take(void* p, std::size_t n) {
+    if (n > in_.size() - at_) throw std::string("it ends early");
+    std::memcpy(p, in_.data() + at_, n);
+    at_ += n;
+  }
+  std::string text() {
+    const auto n = get<uint32_t>();
+    if (n > in_.size() - at_) throw std::string("it ends early");
+    std::string s(in_.substr(at_, n));
+    at_ += n;
+    return s;
+  }
+  bool done() const { return at_ == in_.size(); }
+
+ private:
+  std::string_view in_;
+  std::size_t at_ = 0;
+};
+
+std::size_t attr_size(AttrType t) { return t == AttrType::u8 ? 1 : 4; }
+
+const void* column_data(const Particles& P, AttrId a) {
+  switch (P.attributes()[a].type) {
+    case AttrType::f32: return P.f32(a).data();
+    case AttrType::u32: return P.u32(a).data();
+    case AttrType::u8: return P.u8(a).data();
+  }
+  return nullptr;
+}
+
+void* column_data(Particles& P, AttrId a) { return const_cast<void*>(column_data(std::as_const(P), a)); }
+
+}  // namespace
+
+std::string World::save_state() const {
+  const WorldState& w = *s_;
+  Writer o;
+  o.put(w.time); o.put(w.steps); o.put(w.last_dt); o.put(w.next_id); o.put(w.max_accel);
+  o.put(w.neighbour_sum); o.put(w.neighbour_max); o.put(static_cast<uint64_t>(w.neighbour_particles));
+  o.put(w.dfsph_divergence_iterations); o.put(w.dfsph_density_iterations);
+  o.put(static_cast<uint8_t>(w.particle_limit_reached));
+  o.put(static_cast<uint32_t>(w.emitters.size()));
+  for (const EmitterState& e : w.emitters) {
+    o.put(e.rng.save()); o.put(e.carry); o.put(static_cast<uint8_t>(e.fired)); o.put(e.mass);
+  }
+  const Particles& P = w.particles;
+  const auto n = static_cast<uint64_t>(P.size());
+  o.put(n);
+  o.put(static_cast<uint32_t>(P.attributes().size()));
+  for (AttrId a = 0; a < P.attributes().size(); ++a) {
+    const AttrInfo& info = P.attributes()[a];
+    o.text(info.name);
+    o.put(static_cast<uint8_t>(info.type));
+    if (n > 0) o.bytes(column_data(P, a), n * attr_size(info.type));
+  }
+  return std::move(o.out);
+}
+
+Status World::load_state(std::string_view bytes) {
+  WorldState& w = *s_;
+  auto refuse = [](const std::string& why) {
+    return Error{Error::Kind::invalid_input, "checkpoint", "does not fit this scene: " + why};
+  };
+  try {
+    Reader in(bytes);
+    WorldState next;  // the scalars, applied only once everything has read
+    next.time = in.get<double>(); next.steps = in.get<uint64_t>(); next.last_dt = in.get<double>();
+    next.next_id = in.get<uint32_t>(); next.max_accel = in.get<float>();
+    next.neighbour_sum = in.get<uint64_t>(); next.neighbour_max = in.get<uint32_t>();
+    next.neighbour_particles = static_cast<std::size_t>(in.get<uint64_t>());
+    next.dfsph_divergence_iterations = in.get<uint64_t>(); next.dfsph_density_iterations = in.get<uint64_t>();
+    next.particle_limit_reached = in.get<uint8_t>() != 0;
+    if (in.get<uint32_t>() != w.emitters.size()) return refuse("a different number of emitters");
+    std::vector<EmitterState> emitters = w.emitters;
+    for (EmitterState& e : emitters) {
+      e.rng.load(in.get<Pcg32::State>());
+      e.carry = in.get<double>(); e.fired = in.get<uint8_t>() != 0; e.mass = in.get<float>();
+    }
+    const auto n = in.get<uint64_t>();
+    Particles& P = w.particles;
+    if (in.get<uint32_t>() != P.attributes().size()) return refuse("a different set of particle attributes");
+    Particles loaded = P;
+    loaded.resize(static_cast<std::size_t>(n));
+    for (AttrId a = 0; a < loaded.attributes().size(); ++a) {
+      const AttrInfo& info = loaded.attributes()[a];
+      if (in.text() != info.name || in.get<uint8_t>() != static_cast<uint8_t>(info.type)) {
+        return refuse(fmt::format("particle attribute {} is not \"{}\"", a, info.name));
+      }
+      if (n > 0) in.take(column_data(loaded, a), n * attr_size(info.type));
+    }
+    if (!in.done()) return refuse("it has bytes beyond its particles");
+    w.time = next.time; w.steps = next.steps; w.last_dt = next.last_dt; w.next_id = next.next_id;
+    w.max_accel = next.max_accel; w.neighbour_sum = next.neighbour_sum; w.neighbour_max = next.neighbour_max;
+    w.neighbour_particles = next.neighbour_particles;
+    w.dfsph_divergence_iterations = next.dfsph_divergence_iterations;
+    w.dfsph_density_iterations = next.dfsph_density_iterations;
+    w.particle_limit_reached = next.particle_limit_reached;
+    w.emitters = std::move(emitters);
+    w.particles = std::move(loaded);
+  } catch (const std::string& why) {
+    return refuse(why);
+  }
+  return std::nullopt;
+}
+
+}  // namespace wisp

@@ -1,0 +1,139 @@
+// Checkpoints and resume: a run continued from a checkpoint writes the same
+// bytes as one that was never interrupted, at any point and any thread
+// count; damaged checkpoints are passed over, foreign ones refused.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support.h"
+#include "wisp/io.h"
+#include "wisp/run.h"
+
+namespace wisp {
+namespace {
+
+namespace fs = std::filesystem;
+
+SceneDef scene_with_checkpoints(const std::string& path, int every) {
+  auto s = load_scene_file(test::source_path(path));
+  EXPECT_TRUE(s) << s.error().text();
+  SceneDef scene = s ? *s : SceneDef{};
+  scene.output.checkpoint_every = every;
+  scene.output.preview_every = 0;
+  return scene;
+}
+
+Expected<RunSummary> run(const SceneDef& scene, const fs::path& dir, int frames, int threads, bool resume = false) {
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.frames = frames;
+  opt.threads = threads;
+  opt.resume = resume;
+  return run_scene(scene, opt);
+}
+
+void expect_same_frames(const fs::path& a, const fs::path& b, int frames) {
+  for (int f = 0; f <= frames; ++f) {
+    const std::string x = test::read_text(a / "frames" / frame_file_name(f));
+    ASSERT_FALSE(x.empty()) << "frame " << f;
+    EXPECT_EQ(x, test::read_text(b / "frames" / frame_file_name(f))) << "frame " << f << " differs";
+  }
+}
+
+// Runs `frames` frames whole, then the same run cut short at each of `stops`
+// and resumed on another thread count: every frame matches.
+void expect_resume_matches(const std::string& path, int frames, int every, std::initializer_list<int> stops,
+                           const std::string& tag) {
+  const SceneDef scene = scene_with_checkpoints(path, every);
+  const fs::path whole = test::temp_dir(tag + "-whole");
+  ASSERT_TRUE(run(scene, whole, frames, 1));
+  for (int stop : stops) {
+    for (int threads : {1, 2}) {
+      const fs::path cut = test::temp_dir(tag + "-cut" + std::to_string(stop) + "-t" + std::to_string(threads));
+      ASSERT_TRUE(run(scene, cut, stop, threads));
+      auto r = run(scene, cut, frames, 3 - threads, true);
+      ASSERT_TRUE(r) << r.error().text();
+      EXPECT_EQ(r->resumed_from, stop / every * every);
+      expect_same_frames(whole, cut, frames);
+      // stats.jsonl has one line per frame, in order, after the resume too.
+      const std::string stats = test::read_text(cut / "stats.jsonl");
+      EXPECT_EQ(std::count(stats.begin(), stats.end(), '\n'), frames + 1);
+    }
+  }
+}
+
+TEST(Checkpoint, ResumedRunsWriteTheFramesOfAnUninterruptedOne) {
+  expect_resume_matches("scenes/default.json", 14, 3, {4, 7, 12}, "cp-default");
+}
+
+TEST(Checkpoint, ResumeKeepsTheMixtureEntrainmentAndCondensation) {
+  expect_resume_matches("scenes/kettle_steam.json", 10, 4, {5, 9}, "cp-steam");
+}
+
+TEST(Checkpoint, ADamagedCheckpointIsPassedOverForTheOneBefore) {
+  const SceneDef scene = scene_with_checkpoints("scenes/default.json", 3);
+  const fs::path whole = test::temp_dir("cp-damaged-whole"), cut = test::temp_dir("cp-damaged-cut");
+  ASSERT_TRUE(run(scene, whole, 12, 2));
+  ASSERT_TRUE(run(scene, cut, 7, 2));  // checkpoints at 3 and 6
+  const fs::path newest = cut / "checkpoints" / checkpoint_file_name(6);
+  {
+    std::fstream f(newest, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    f.put('\x5a');  // one byte of the state changed: the checksum catches it
+  }
+  auto r = run(scene, cut, 12, 2, true);
+  ASSERT_TRUE(r) << r.error().text();
+  EXPECT_EQ(r->resumed_from, 3);
+  ASSERT_EQ(r->warnings.size(), 1u);
+  EXPECT_NE(r->warnings[0].find("checksum"), std::string::npos) << r->warnings[0];
+  EXPECT_NE(r->warnings[0].find(newest.string()), std::string::npos) << r->warnings[0];
+  expect_same_frames(whole, cut, 12);
+
+  // Cut short, as a kill while writing would leave it without the rename.
+  ASSERT_TRUE(run(scene, cut, 7, 2));
+  fs::resize_file(newest, fs::file_size(newest) / 2);
+  r = run(scene, cut, 12, 2, true);
+  ASSERT_TRUE(r) << r.error().text();
+  EXPECT_EQ(r->resumed_from, 3);
+  expect_same_frames(whole, cut, 12);
+}
+
+TEST(Checkpoint, ACheckpointOfAnotherSceneOrVersionIsRefused) {
+  SceneDef scene = scene_with_checkpoints("scenes/default.json", 2);
+  const fs::path dir = test::temp_dir("cp-foreign");
+  ASSERT_TRUE(run(scene, dir, 4, 2));
+  SceneDef other = scene;
+  other.solver.viscosity *= 2;
+  auto r = run(other, dir, 6, 2, true);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, Error::Kind::invalid_input);
+  EXPECT_NE(r.error().where.find(checkpoint_file_name(4)), std::string::npos) << r.error().text();
+  EXPECT_NE(r.error().message.find("different scene"), std::string::npos) << r.error().text();
+
+  // More frames are the same scene: a run may go further than it first meant to.
+  ASSERT_TRUE(run(scene, dir, 8, 2, true));
+
+  const fs::path newest = dir / "checkpoints" / checkpoint_file_name(8);
+  {
+    std::fstream f(newest, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(8);
+    f.put('\x07');  // format version 7
+  }
+  r = run(scene, dir, 10, 2, true);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("format version 7"), std::string::npos) << r.error().text();
+}
+
+TEST(Checkpoint, AFolderWithoutCheckpointsCannotBeResumed) {
+  const SceneDef scene = scene_with_checkpoints("scenes/default.json", 0);
+  const fs::path dir = test::temp_dir("cp-none");
+  ASSERT_TRUE(run(scene, dir, 2, 2));
+  EXPECT_FALSE(fs::exists(dir / "checkpoints"));
+  auto r = run(scene, dir, 4, 2, true);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("no whole checkpoint"), std::string::npos) << r.error().text();
+}
+
+}  // namespace
+}  // namespace wisp
