@@ -2,6 +2,8 @@
 // and what a run leaves on disk.
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +13,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "support.h"
@@ -514,6 +517,97 @@ TEST(Cli, ResumeContinuesARunFromItsCheckpointAndSaysSo) {
   r = run_cli("run " + scene + " --resume " + shell_word(out) + " --out " + shell_word(dir / "elsewhere") + " --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   expect_one_error_line(r, "--resume: continues the run in its own folder");
+}
+
+std::vector<fs::path> numbered_checkpoints(const fs::path& out) {
+  std::vector<fs::path> found;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out / "checkpoints", ec)) found.push_back(e.path());
+  return found;
+}
+
+// Starts `wisp ARGS` (stderr to err_file) and returns its pid.
+pid_t start_cli(const std::string& args, const fs::path& err_file) {
+  const std::string cmd = "exec " + std::string(WISP_CLI) + " " + args + " >/dev/null 2>" + shell_word(err_file);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_exit_code(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Waits until the run in `out` has written at least `frames` stats lines.
+void wait_for_frames(const fs::path& out, std::size_t frames) {
+  for (int k = 0; k < 600; ++k) {
+    if (lines_of(test::read_text(out / "stats.jsonl")).size() >= frames) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  FAIL() << "the run never reached frame " << frames;
+}
+
+class CliSignal : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::temp_dir("cli-signal-" + std::to_string(::getpid()));
+    test::write_text(dir_ / "long.json", R"({
+      "solver": {"particle_spacing": 0.02},
+      "emitters": [{"rate": 3000, "velocity": [0, 0.5, 0], "temperature": 600, "lifetime": 6,
+                    "shape": {"type": "disc", "center": [0, 0.05, 0], "radius": 0.1}}],
+      "output": {"fps": 30, "frames": 120, "preview_every": 0}
+    })");
+    scene_ = shell_word(dir_ / "long.json");
+  }
+  fs::path dir_;
+  std::string scene_;
+};
+
+TEST_F(CliSignal, SigintStopsAfterTheStepWithACheckpointAndTheResumedRunMatches) {
+  const fs::path whole = dir_ / "whole", cut = dir_ / "cut";
+  ASSERT_EQ(run_cli("run " + scene_ + " --out " + shell_word(whole) + " --frames 40 --quiet").exit_code, 0);
+  const pid_t pid = start_cli("run " + scene_ + " --out " + shell_word(cut) + " --frames 40 --quiet", dir_ / "err");
+  wait_for_frames(cut, 10);
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit_code(pid), 130);
+  const std::string err = test::read_text(dir_ / "err");
+  EXPECT_NE(err.find("wisp: stopped by SIGINT at t = "), std::string::npos) << err;
+  EXPECT_NE(err.find("--resume " + cut.string()), std::string::npos) << err;
+  const auto r = run_cli("run " + scene_ + " --resume " + shell_word(cut) + " --frames 40 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int f = 0; f <= 40; ++f) {
+    EXPECT_EQ(test::read_text(whole / "frames" / frame_file_name(f)), test::read_text(cut / "frames" / frame_file_name(f)))
+        << "frame " << f;
+  }
+}
+
+TEST_F(CliSignal, SigtermExitsWith143) {
+  const fs::path out = dir_ / "term";
+  const pid_t pid = start_cli("run " + scene_ + " --out " + shell_word(out) + " --quiet", dir_ / "err");
+  wait_for_frames(out, 5);
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(wait_exit_code(pid), 143);
+  EXPECT_NE(test::read_text(dir_ / "err").find("stopped by SIGTERM"), std::string::npos);
+  EXPECT_FALSE(numbered_checkpoints(out).empty());
+}
+
+TEST_F(CliSignal, ASecondSigintStopsAtOnceAndLeavesOnlyWholeFiles) {
+  const fs::path out = dir_ / "twice";
+  const pid_t pid = start_cli("run " + scene_ + " --out " + shell_word(out) + " --quiet", dir_ / "err");
+  wait_for_frames(out, 5);
+  ::kill(pid, SIGINT);
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit_code(pid), 130);
+  // Every frame file there is whole, and no temporary file is left beside them.
+  for (const auto& e : fs::directory_iterator(out / "frames")) {
+    ASSERT_EQ(e.path().extension(), ".ply") << e.path();
+    EXPECT_TRUE(read_ply(e.path().string())) << e.path();
+  }
 }
 
 TEST(Cli, ReachingTheParticleLimitWarnsOnceAndTheRunFinishes) {

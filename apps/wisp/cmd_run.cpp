@@ -1,5 +1,8 @@
 // wisp run SCENE [--out DIR | --resume DIR] [--frames N] [--threads T] [--quiet] [--force]
+#include <signal.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <cstdio>
 #include <memory>
@@ -9,11 +12,33 @@
 #include "commands.h"
 #include "progress.h"
 #include "wisp/estimate.h"
+#include "wisp/io.h"
 #include "wisp/run.h"
 #include "wisp/scene_load.h"
 
 namespace wisp::cli {
 namespace {
+
+// SIGINT or SIGTERM asks the run to stop after its current step, with a
+// checkpoint; a second SIGINT stops at once. Every file wisp writes is
+// renamed into place whole, so even then none is left half-written.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) {
+  if (sig == SIGINT && g_stop_signal == SIGINT) {
+    remove_unfinished_file();  // the files already renamed into place are whole
+    ::_exit(128 + SIGINT);
+  }
+  g_stop_signal = sig;
+}
+
+void catch_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 struct RunArgs {
   std::string scene;
@@ -48,6 +73,8 @@ int run(const RunArgs& a) {
   }
   opt.threads = a.threads;
   ProgressReporter progress(a.quiet, ::isatty(STDERR_FILENO) != 0);
+  catch_stop_signals();
+  opt.stop_requested = [] { return static_cast<int>(g_stop_signal); };
   opt.on_frame = [&](const RunProgress& p) { progress.update(p); };
   opt.on_warning = [&](const std::string& w) {
     progress.finish();  // ends a progress bar's line first
@@ -61,6 +88,14 @@ int run(const RunArgs& a) {
       std::fprintf(stderr, "wisp: the frames written before it in %s/frames are complete\n", opt.out_dir.c_str());
     }
     return code;
+  }
+  if (result->stopped_by != 0) {
+    std::fprintf(stderr,
+                 "wisp: stopped by %s at t = %.4f s, with a checkpoint in %s/checkpoints; continue with:\n"
+                 "  wisp run %s --resume %s\n",
+                 result->stopped_by == SIGINT ? "SIGINT" : "SIGTERM", result->stopped_at, opt.out_dir.c_str(),
+                 a.scene.c_str(), opt.out_dir.c_str());
+    return 128 + result->stopped_by;
   }
   if (result->resumed_from >= 0) {
     std::printf("wisp: resumed from the checkpoint of frame %d\n", result->resumed_from);

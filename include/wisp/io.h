@@ -17,6 +17,9 @@ namespace wisp {
 
 // Writes bytes to path atomically (temporary file, flush, rename).
 Status write_file_atomic(const std::string& path, std::string_view bytes);
+// Removes the temporary file write_file_atomic() is writing, if any: for a
+// run stopped at once by a signal. Safe to call from a signal handler.
+void remove_unfinished_file();
 // Appends one line (a newline is added) and flushes it; a failed append is cut
 // back so the file still ends with a whole line.
 Status append_line(const std::string& path, std::string_view line);

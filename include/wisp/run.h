@@ -34,11 +34,16 @@ struct RunOptions {
   // starting afresh: the frames after it come out byte-identical to an
   // uninterrupted run's.
   bool resume = false;
+  // Asked after every step: when it returns a signal number, the run writes a
+  // checkpoint of where it is (mid-frame) and returns with stopped_by set.
+  std::function<int()> stop_requested;
 };
 
 struct RunSummary {
   int frames_written = 0;  // frame files written by this call, frame 0 included
   int resumed_from = -1;   // the checkpoint's frame when resuming
+  int stopped_by = 0;      // the signal number stop_requested gave, 0 = ran to the end
+  double stopped_at = 0;   // s, simulated time of the checkpoint it then wrote
   uint64_t steps = 0;
   double wall_seconds = 0;
   Profile profile;

@@ -3,6 +3,7 @@
 // the time step that advances them.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,7 +30,9 @@ class World {
   // collide, retire. Fails only when the simulation diverged.
   Status step(double dt);
   // Steps until time() == t_end exactly, each step within the time-step limit.
-  Status advance_to(double t_end);
+  // With should_stop, asks it after each step and returns early (time() <
+  // t_end) when it says so; continuing later gives the same steps.
+  Status advance_to(double t_end, const std::function<bool()>& should_stop = {});
   // The largest stable time step for the current state (s).
   double stable_dt() const;
 

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 
@@ -31,10 +32,27 @@ Status write_all(int fd, std::string_view bytes, const std::string& path) {
   return std::nullopt;
 }
 
+// The temporary file being written, for remove_unfinished_file(), which a
+// signal handler may call: it reads the name only while it is whole.
+char g_pending[4096];
+volatile std::sig_atomic_t g_pending_whole = 0;
+
+void set_pending(const std::string& tmp) {
+  g_pending_whole = 0;
+  if (tmp.size() >= sizeof g_pending) return;
+  std::memcpy(g_pending, tmp.c_str(), tmp.size() + 1);
+  g_pending_whole = 1;
+}
+
 }  // namespace
+
+void remove_unfinished_file() {
+  if (g_pending_whole) ::unlink(g_pending);
+}
 
 Status write_file_atomic(const std::string& path, std::string_view bytes) {
   const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
+  set_pending(tmp);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return io_error(path, fmt::format("cannot create: {}", std::strerror(errno)));
   Status st = write_all(fd, bytes, path);
@@ -44,6 +62,7 @@ Status write_file_atomic(const std::string& path, std::string_view bytes) {
     st = io_error(path, fmt::format("cannot rename into place: {}", std::strerror(errno)));
   }
   if (st) ::unlink(tmp.c_str());
+  g_pending_whole = 0;
   return st;
 }
 

@@ -120,6 +120,13 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   const int every = scene.output.preview_every;
   RunSummary summary;
 
+  // A checkpoint is named by the last frame written before its state: one
+  // written when a run is stopped holds a state between that frame and the next.
+  auto write_checkpoint = [&](int f) -> Status {
+    if (Status e = make_dir(checkpoints_dir)) return e;
+    const std::string cp = encode_checkpoint(f, scene_fingerprint(scene), world.save_state());
+    return write_file_atomic((checkpoints_dir / checkpoint_file_name(f)).string(), cp);
+  };
   auto write_files = [&](int f) -> Status {
     const Particles& P = world.particles();
     if (Status e = write_ply((frames_dir / frame_file_name(f)).string(), P)) return e;
@@ -143,9 +150,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     if (Status e = append_line(stats_path, stats_json_line(st))) return e;
     ++summary.frames_written;
     if (scene.output.checkpoint_every > 0 && f % scene.output.checkpoint_every == 0) {
-      if (Status e = make_dir(checkpoints_dir)) return e;
-      const std::string cp = encode_checkpoint(f, scene_fingerprint(scene), world.save_state());
-      if (Status e = write_file_atomic((checkpoints_dir / checkpoint_file_name(f)).string(), cp)) return e;
+      if (Status e = write_checkpoint(f)) return e;
       // The one before stays, for when this one is found damaged.
       std::error_code ec;
       for (const auto& [g, p] : numbered_files(checkpoints_dir)) {
@@ -197,9 +202,21 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     if (Status e = write_stats(0)) return *e;
   }
 
+  int signal = 0;
+  const std::function<bool()> should_stop = [&] {
+    signal = opt.stop_requested ? opt.stop_requested() : 0;
+    return signal != 0;
+  };
   for (int f = first; f <= last; ++f) {
     // Frame times from the frame number, not by adding 1/fps, so they are exact.
-    if (Status e = world.advance_to(f / static_cast<double>(scene.output.fps))) return *e;
+    const double t = f / static_cast<double>(scene.output.fps);
+    if (Status e = world.advance_to(t, opt.stop_requested ? should_stop : std::function<bool()>{})) return *e;
+    if (world.time() < t) {
+      if (Status e = write_checkpoint(f - 1)) return *e;
+      summary.stopped_by = signal;
+      summary.stopped_at = world.time();
+      break;
+    }
     if (Status e = write_files(f)) return *e;
     if (Status e = write_stats(f)) return *e;
   }

@@ -72,7 +72,7 @@ Status World::step(double dt) {
   return std::nullopt;
 }
 
-Status World::advance_to(double t_end) {
+Status World::advance_to(double t_end, const std::function<bool()>& should_stop) {
   WorldState& w = *s_;
   while (w.time < t_end) {
     // Split what is left into equal steps no longer than the stable one, so
@@ -83,6 +83,7 @@ Status World::advance_to(double t_end) {
     const double dt = steps <= 1.0 ? remaining : remaining / steps;
     if (Status e = step(dt)) return e;
     if (steps <= 1.0) w.time = t_end;  // no round-off drift across frames
+    if (should_stop && w.time < t_end && should_stop()) return std::nullopt;
   }
   return std::nullopt;
 }
