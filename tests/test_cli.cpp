@@ -610,6 +610,22 @@ TEST_F(CliSignal, ASecondSigintStopsAtOnceAndLeavesOnlyWholeFiles) {
   }
 }
 
+TEST(Cli, ANewRunIntoAnEarlierRunsFolderSaysItReplacesIt) {
+  const auto dir = test::temp_dir("cli-run-replace");
+  test::write_text(dir / "s.json", R"({"solver": {"particle_spacing": 0.05}, "emitters": [{"rate": 100}],
+                                      "output": {"frames": 2, "preview_every": 0}})");
+  const std::string args = "run " + shell_word(dir / "s.json") + " --out " + shell_word(dir / "out") + " --quiet";
+  auto r = run_cli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  r = run_cli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = lines_of(r.err);
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_NE(lines[0].find((dir / "out").string() + " held an earlier run; this run replaces it"), std::string::npos)
+      << lines[0];
+}
+
 TEST(Cli, ReachingTheParticleLimitWarnsOnceAndTheRunFinishes) {
   const auto dir = test::temp_dir("cli-run-limit");
   test::write_text(dir / "busy.json", R"({

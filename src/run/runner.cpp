@@ -186,7 +186,14 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   } else {
     // An earlier run in this folder stays whole until this run has its frame
     // 0; then all of it is replaced.
+    const bool earlier = fs::exists(stats_path);
     if (Status e = write_files(0)) return *e;
+    if (earlier) {
+      const std::string note = fmt::format("{} held an earlier run; this run replaces it (use --resume to continue "
+                                           "a run instead)", dir.string());
+      if (opt.on_warning) opt.on_warning(note);
+      summary.warnings.push_back(note);
+    }
     remove_frames_after(frames_dir, 0);
     remove_frames_after(previews_dir, 0);
     if (every == 0) {
