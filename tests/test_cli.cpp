@@ -610,6 +610,22 @@ TEST_F(CliSignal, ASecondSigintStopsAtOnceAndLeavesOnlyWholeFiles) {
   }
 }
 
+TEST(Cli, ADensityRunawayExitsThreeInTheStepItHappens) {
+  const auto dir = test::temp_dir("cli-run-pileup");
+  // A million particles a second out of one point, with nowhere to go.
+  test::write_text(dir / "pileup.json", R"({"solver": {"particle_spacing": 0.05},
+    "emitters": [{"rate": 1e6, "shape": {"type": "point", "center": [0, 1, 0]}}],
+    "output": {"frames": 3, "preview_every": 0}})");
+  const auto r = run_cli("run " + shell_word(dir / "pileup.json") + " --out " + shell_word(dir / "out") + " --quiet");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const auto lines = lines_of(r.err);
+  ASSERT_GE(lines.size(), 1u);
+  EXPECT_NE(lines[0].find("times its rest density"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("lower its rate"), std::string::npos) << lines[0];
+  // Frame 0, before any step, is written and whole.
+  EXPECT_TRUE(read_ply((dir / "out" / "frames" / frame_file_name(0)).string()));
+}
+
 TEST(Cli, ANewRunIntoAnEarlierRunsFolderSaysItReplacesIt) {
   const auto dir = test::temp_dir("cli-run-replace");
   test::write_text(dir / "s.json", R"({"solver": {"particle_spacing": 0.05}, "emitters": [{"rate": 100}],

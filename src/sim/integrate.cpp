@@ -1,6 +1,6 @@
 // Stage: symplectic (semi-implicit) Euler, v += a dt then x += v dt, and the
-// divergence check: a non-finite value or a speed beyond solver.max_speed
-// stops the run within the step it happens. The halves are apart so that the
+// divergence check: a non-finite value, a speed beyond solver.max_speed or a
+// density runaway stops the run within the step it happens. The halves are apart so that the
 // dfsph density solve can correct the velocities between them.
 #include <cmath>
 #include <limits>
@@ -11,6 +11,13 @@
 #include "sim/view.h"
 
 namespace wisp {
+namespace {
+
+// Density beyond this many times the rest density is no weakly compressible
+// flow any more: particles have piled up, and the next steps would explode.
+constexpr float kMaxCompression = 50.0f;
+
+}  // namespace
 
 void integrate_velocity(WorldState& w, double dt_d) {
   ParticleView P(w);
@@ -33,6 +40,7 @@ Status integrate_position(WorldState& w, double dt_d) {
   const float gl = length(g);
   const Vec3 down = gl > 0 ? g * (1.0f / gl) : Vec3{0, 0, 0};
   const std::vector<Mixture::Start>& start = w.mixture.start;
+  const float delta0 = w.rest_number_density;
   uint32_t bad = std::numeric_limits<uint32_t>::max();
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (uint32_t i = 0; i < P.n; ++i) {
@@ -44,7 +52,10 @@ Status integrate_position(WorldState& w, double dt_d) {
     P.age[i] += dt;
     const float v2 = P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i];
     // !(v2 <= vmax2) also catches NaN.
-    if (!(v2 <= vmax2) || !std::isfinite(P.x[i] + P.y[i] + P.z[i] + P.T[i])) bad = std::min(bad, i);
+    if (!(v2 <= vmax2) || !std::isfinite(P.x[i] + P.y[i] + P.z[i] + P.T[i]) ||
+        !(P.rho[i] <= kMaxCompression * P.m[i] * delta0)) {
+      bad = std::min(bad, i);
+    }
   }
   if (w.mixture.fades) {
 #pragma omp parallel for schedule(static)
@@ -60,6 +71,16 @@ Status integrate_position(WorldState& w, double dt_d) {
   Error e;
   e.kind = Error::Kind::diverged;
   e.where = fmt::format("t = {:.6f} s", w.time + dt_d);
+  const float compression = P.rho[i] / (P.m[i] * delta0);
+  if (!(compression <= kMaxCompression)) {
+    e.message = fmt::format(
+        "the simulation diverged: particle {} at ({:.4g}, {:.4g}, {:.4g}) m is compressed to {:.3g} times its rest "
+        "density (limit {:g}): particles are piling onto one place; an emitter may be making far more particles "
+        "than its shape and velocity carry away at solver.particle_spacing (lower its rate), or the time step is "
+        "too long for solver.stiffness (lower solver.time_step)",
+        P.id[i], P.x[i], P.y[i], P.z[i], compression, kMaxCompression);
+    return e;
+  }
   e.message = fmt::format(
       "the simulation diverged: particle {} at ({:.4g}, {:.4g}, {:.4g}) m has speed {:.4g} m/s "
       "and temperature {:.4g} K (limit solver.max_speed = {:g} m/s, step dt = {:.3g} s); "
