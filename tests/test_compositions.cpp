@@ -96,22 +96,9 @@ TEST(Compositions, ALoneParcelAcceleratesAtTheReducedGravityOfItsDensity) {
   EXPECT_GT(validation::parcel_acceleration("wood_smoke", 600), 1.0);
 }
 
-// Settling speed from physics.md: Stokes with the Cunningham correction, and
-// Schiller-Naumann solved by fixed-point iteration beyond Re 1.
-double expected_settling(double d, double rho_s) {
-  const double mu = 1.81e-5, lambda = 68e-9, g = 9.81, rho_a = air_density(293.15);
-  const double kn = 2 * lambda / d;
-  const double cc = 1 + kn * (1.257 + 0.4 * std::exp(-1.1 / kn));
-  const double stokes = (rho_s - rho_a) * g * d * d * cc / (18 * mu);
-  if (rho_a * stokes * d / mu <= 1) return stokes;
-  double v = stokes;
-  for (int k = 0; k < 500; ++k) v = stokes / (1 + 0.15 * std::pow(rho_a * v * d / mu, 0.687));
-  return v;
-}
-
 TEST(Compositions, AnAerosolCloudSettlesAtTheStokesCunninghamSpeed) {
   for (double d : {1e-6, 10e-6, 50e-6}) {
-    const double v = validation::cloud_fall_speed(d, 1000, 1.0), expected = expected_settling(d, 1000);
+    const double v = validation::cloud_fall_speed(d, 1000, 1.0), expected = validation::settling_theory(d, 1000);
     std::printf("d = %4.0f um: cloud falls at %.4g m/s, Stokes-Cunningham %.4g m/s (%+.2f%%)\n", d * 1e6, v, expected,
                 100 * (v / expected - 1));
     EXPECT_NEAR(v / expected, 1.0, 0.02) << "d = " << d;
@@ -121,7 +108,7 @@ TEST(Compositions, AnAerosolCloudSettlesAtTheStokesCunninghamSpeed) {
 TEST(Compositions, CoarseAshSettlesAtTheSchillerNaumannSpeed) {
   const double d = 200e-6, rho_s = 2000;
   const double stokes = (rho_s - air_density(293.15)) * 9.81 * d * d / (18 * 1.81e-5);
-  const double expected = expected_settling(d, rho_s);
+  const double expected = validation::settling_theory(d, rho_s);
   ASSERT_LT(expected, 0.5 * stokes);  // well past Re 1: the drag law matters
   const double v = validation::cloud_fall_speed(d, rho_s, 0.25);
   std::printf("d = 200 um ash: cloud falls at %.4g m/s, Schiller-Naumann %.4g m/s, Stokes %.4g m/s\n", v, expected,

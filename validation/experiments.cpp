@@ -59,6 +59,16 @@ SceneDef scene_from_json(const nlohmann::json& j) {
 
 }  // namespace
 
+double settling_theory(double d, double rho_s) {
+  const double mu = 1.81e-5, lambda = 68e-9, g = 9.81, rho_a = 101325 * kMolarMassAir / (8.314462618 * 293.15);
+  const double kn = 2 * lambda / d;
+  const double stokes = (rho_s - rho_a) * g * d * d * (1 + kn * (1.257 + 0.4 * std::exp(-1.1 / kn))) / (18 * mu);
+  if (rho_a * stokes * d / mu <= 1) return stokes;
+  double v = stokes;  // v (1 + 0.15 Re^0.687) = stokes, by fixed-point iteration
+  for (int k = 0; k < 500; ++k) v = stokes / (1 + 0.15 * std::pow(rho_a * v * d / mu, 0.687));
+  return v;
+}
+
 double cloud_fall_speed(double diameter, double particle_density, double seconds) {
   nlohmann::json j = nlohmann::json::parse(R"({
     "name": "settling cloud",

@@ -18,6 +18,12 @@ struct Series {
   std::string csv() const;
 };
 
+// The settling speed (m/s) theory gives a droplet of `diameter` (m) and
+// material density (kg/m^3) in air at 293.15 K and 101325 Pa, written out
+// from physics.md apart from the engine's: Stokes with the Cunningham
+// correction while Re <= 1, Schiller-Naumann beyond.
+double settling_theory(double diameter, double particle_density);
+
 // The centroid fall speed (m/s) over `seconds` of a lattice cloud carrying
 // aerosol of `diameter` (m) and material density (kg/m^3), with the cloud's
 // own buoyancy off so that only the aerosol's slip moves it.

@@ -38,17 +38,6 @@ void write(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-// Stokes with the Cunningham correction and Schiller-Naumann beyond Re 1, from physics.md.
-double settling_theory(double d, double rho_s) {
-  const double mu = 1.81e-5, lambda = 68e-9, g = 9.81, rho_a = 101325 * 0.028965 / (8.314462618 * 293.15);
-  const double kn = 2 * lambda / d;
-  const double stokes = (rho_s - rho_a) * g * d * d * (1 + kn * (1.257 + 0.4 * std::exp(-1.1 / kn))) / (18 * mu);
-  if (rho_a * stokes * d / mu <= 1) return stokes;
-  double v = stokes;
-  for (int k = 0; k < 500; ++k) v = stokes / (1 + 0.15 * std::pow(rho_a * v * d / mu, 0.687));
-  return v;
-}
-
 int run(const fs::path& scenes, const fs::path& out, bool quick) {
   fs::create_directories(out);
   ordered_json summary;
@@ -57,7 +46,7 @@ int run(const fs::path& scenes, const fs::path& out, bool quick) {
   std::printf("settling...\n");
   wisp::validation::Series settling{{"diameter_m", "measured_m_per_s", "theory_m_per_s"}, {}};
   for (double d : {0.3e-6, 1e-6, 3e-6, 10e-6, 30e-6, 50e-6, 100e-6, 200e-6, 500e-6}) {
-    const double theory = settling_theory(d, 1000);
+    const double theory = wisp::validation::settling_theory(d, 1000);
     const double v = wisp::validation::cloud_fall_speed(d, 1000, std::min(1.0, 0.2 / theory));
     settling.rows.push_back({d, v, theory});
     summary["settling"].push_back({{"diameter_m", d}, {"measured", v}, {"theory", theory}});
