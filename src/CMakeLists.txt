@@ -2,6 +2,9 @@ add_library(wisp
   colliders/collider.cpp
   io/atomic_file.cpp
   io/checkpoint.cpp
+  io/mesh_file.cpp
+  io/mesh_obj.cpp
+  io/mesh_stl.cpp
   io/ply.cpp
   io/preview.cpp
   io/stats.cpp
