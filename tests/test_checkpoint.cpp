@@ -9,6 +9,7 @@
 #include "support.h"
 #include "wisp/io.h"
 #include "wisp/run.h"
+#include "wisp/world.h"
 
 namespace wisp {
 namespace {
@@ -133,6 +134,62 @@ TEST(Checkpoint, AFolderWithoutCheckpointsCannotBeResumed) {
   auto r = run(scene, dir, 4, 2, true);
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("no whole checkpoint"), std::string::npos) << r.error().text();
+}
+
+// A checkpoint with a correct checksum may still hold what no run wrote (made
+// by hand, or by a tool). Each such state is refused before any step trusts it.
+TEST(Checkpoint, AStateNoRunCouldHaveWrittenIsRefused) {
+  const SceneDef scene = scene_with_checkpoints("scenes/smoke_through_fog.json", 1);
+  World world(scene);
+  ASSERT_FALSE(world.step(world.stable_dt()));
+  const std::string good = world.save_state();
+  const Particles& P = world.particles();
+  ASSERT_GT(P.size(), 10u);
+  // Each column follows its name (a 4-byte length, the name) and a type byte.
+  auto column = [&](const std::string& name) {
+    const uint32_t len = static_cast<uint32_t>(name.size());
+    std::string tag(reinterpret_cast<const char*>(&len), 4);
+    tag += name;
+    const auto at = good.find(tag);
+    EXPECT_NE(at, std::string::npos) << name;
+    return at + tag.size() + 1;
+  };
+  const auto at_x = column("x"), at_vy = column("vy");
+
+  auto refused = [&](std::string bytes, const char* says) {
+    World w(scene);
+    Status s = w.load_state(bytes);
+    ASSERT_TRUE(s) << says;
+    EXPECT_NE(s->message.find(says), std::string::npos) << s->message;
+  };
+  std::string outside = good;
+  const float far = 1e6f;
+  outside.replace(at_x, 4, reinterpret_cast<const char*>(&far), 4);
+  refused(outside, "outside the domain");
+
+  std::string nan = good;
+  const float q = std::numeric_limits<float>::quiet_NaN();
+  nan.replace(at_x, 4, reinterpret_cast<const char*>(&q), 4);
+  refused(nan, "outside the domain");
+  std::string nan_v = good;
+  nan_v.replace(at_vy, 4, reinterpret_cast<const char*>(&q), 4);
+  refused(nan_v, "vy is not finite");
+
+  // The particle count sits just before the attribute count; a huge one must
+  // not be allocated.
+  const auto n = static_cast<uint64_t>(P.size());
+  const auto attrs = static_cast<uint32_t>(P.attributes().size());
+  const auto at_n = good.find(std::string(reinterpret_cast<const char*>(&n), 8) +
+                              std::string(reinterpret_cast<const char*>(&attrs), 4));
+  ASSERT_NE(at_n, std::string::npos);
+  std::string huge = good;
+  const uint64_t many = uint64_t{1} << 60;
+  huge.replace(at_n, 8, reinterpret_cast<const char*>(&many), 8);
+  refused(huge, "ends early");
+
+  World fine(scene);
+  EXPECT_FALSE(fine.load_state(good));
+  EXPECT_EQ(fine.particles().size(), P.size());
 }
 
 }  // namespace

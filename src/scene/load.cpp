@@ -19,8 +19,6 @@
 namespace wisp {
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
-
 std::vector<std::string> shape_names(bool collider) {
   return collider ? std::vector<std::string>{"plane", "box", "sphere"}
                   : std::vector<std::string>{"point", "sphere", "disc", "box"};

@@ -3,7 +3,9 @@
 // order decides the next steps' rounding), and everything the next step reads
 // from the last one is kept: the emitters' random streams and fractional
 // counts, the time, and the largest acceleration, which bounds the next step.
+#include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -52,6 +54,7 @@ class Reader {
     return s;
   }
   bool done() const { return at_ == in_.size(); }
+  std::size_t left() const { return in_.size() - at_; }
 
  private:
   std::string_view in_;
@@ -70,6 +73,32 @@ const void* column_data(const Particles& P, AttrId a) {
 }
 
 void* column_data(Particles& P, AttrId a) { return const_cast<void*>(column_data(std::as_const(P), a)); }
+
+// What no step can have produced: the checksum guards against damage, this
+// against a checkpoint made by hand, which the next step would trust.
+std::optional<std::string> implausible(const Particles& P, const SceneDef& scene) {
+  const Particles::Core& c = P.core();
+  const auto x = P.f32(c.x), y = P.f32(c.y), z = P.f32(c.z);
+  const Vec3 lo = scene.domain.min, hi = scene.domain.max;
+  const float slack = scene.solver.particle_spacing;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!(x[i] >= lo.x - slack && x[i] <= hi.x + slack && y[i] >= lo.y - slack && y[i] <= hi.y + slack &&
+          z[i] >= lo.z - slack && z[i] <= hi.z + slack)) {
+      return fmt::format("particle {} lies outside the domain", i);
+    }
+  }
+  const auto comp = P.u8(c.composition);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (comp[i] >= scene.compositions.size()) return fmt::format("particle {} has no composition {}", i, comp[i]);
+  }
+  for (AttrId a = 0; a < P.attributes().size(); ++a) {
+    if (P.attributes()[a].type != AttrType::f32) continue;
+    for (float v : P.f32(a)) {
+      if (!std::isfinite(v)) return fmt::format("a particle's {} is not finite", P.attributes()[a].name);
+    }
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -117,9 +146,20 @@ Status World::load_state(std::string_view bytes) {
       e.rng.load(in.get<Pcg32::State>());
       e.carry = in.get<double>(); e.fired = in.get<uint8_t>() != 0; e.mass = in.get<float>();
     }
+    for (const EmitterState& e : emitters) {
+      if (!std::isfinite(e.carry) || !std::isfinite(e.mass) || e.mass <= 0) return refuse("an emitter's state is not finite");
+    }
+    if (!std::isfinite(next.time) || next.time < 0 || !std::isfinite(next.last_dt) || next.last_dt < 0 ||
+        !std::isfinite(next.max_accel) || next.max_accel < 0) {
+      return refuse("its time, time step or acceleration is not a finite, positive number");
+    }
     const auto n = in.get<uint64_t>();
     Particles& P = w.particles;
     if (in.get<uint32_t>() != P.attributes().size()) return refuse("a different set of particle attributes");
+    // Bounds the allocation by what the bytes can hold, before making it.
+    std::size_t row_bytes = 0;
+    for (const AttrInfo& info : P.attributes()) row_bytes += attr_size(info.type);
+    if (n > in.left() / row_bytes) throw std::string("it ends early");
     Particles loaded = P;
     loaded.resize(static_cast<std::size_t>(n));
     for (AttrId a = 0; a < loaded.attributes().size(); ++a) {
@@ -130,6 +170,7 @@ Status World::load_state(std::string_view bytes) {
       if (n > 0) in.take(column_data(loaded, a), n * attr_size(info.type));
     }
     if (!in.done()) return refuse("it has bytes beyond its particles");
+    if (auto why = implausible(loaded, w.scene)) return refuse(*why);
     w.time = next.time; w.steps = next.steps; w.last_dt = next.last_dt; w.next_id = next.next_id;
     w.max_accel = next.max_accel; w.neighbour_sum = next.neighbour_sum; w.neighbour_max = next.neighbour_max;
     w.neighbour_particles = next.neighbour_particles;

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Fuzzes what wisp reads from outside: scene files, OBJ and STL meshes, and
+# checkpoints. Builds build-fuzz (clang, libFuzzer, AddressSanitizer and
+# UndefinedBehaviorSanitizer) and runs each target for a while, two at a time.
+#
+#   bash scripts/fuzz.sh [SECONDS] [TARGET...]   SECONDS per target (default 60);
+#                                               TARGETs among: scene mesh checkpoint
+#
+# The corpus grows in build-fuzz/corpus/<target>/ from one run to the next, so
+# longer runs (an hour: bash scripts/fuzz.sh 3600) start where earlier ones
+# stopped. An input that crashes, hangs, leaks or fails a target's check is
+# kept in build-fuzz/artifacts/<target>/; once the bug is fixed, copy it into
+# fuzz/regressions/<target>/, where ctest replays it on every build.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && targets=(scene mesh checkpoint)
+
+if ! command -v clang++ >/dev/null; then
+  echo "wisp: fuzzing needs clang (bash scripts/install-deps.sh --check)" >&2
+  exit 1
+fi
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWISP_SANITIZE=ON \
+  -DWISP_FUZZ=ON -DWISP_BUILD_TESTS=OFF -DWISP_BUILD_BENCH=OFF >/dev/null
+echo "wisp: building the fuzz targets in build-fuzz/" >&2
+if ! cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" replay_checkpoint >build-fuzz/build.log 2>&1; then
+  tail -n 40 build-fuzz/build.log >&2
+  exit 1
+fi
+# Checkpoints come from a simulation, so that target makes its own seeds.
+build-fuzz/fuzz/replay_checkpoint --write-seeds build-fuzz/seeds/checkpoint >/dev/null
+
+seeds() {
+  case $1 in
+    scene) echo scenes tests/scenes ;;
+    mesh) echo fuzz/seeds/mesh ;;
+    checkpoint) echo build-fuzz/seeds/checkpoint ;;
+  esac
+}
+options() {
+  case $1 in
+    scene) echo -dict=fuzz/scene.dict -max_len=65536 ;;
+    mesh) echo -max_len=65536 ;;
+    checkpoint) echo -max_len=262144 ;;
+  esac
+}
+
+run_target() {
+  local t=$1
+  mkdir -p "build-fuzz/corpus/$t" "build-fuzz/artifacts/$t"
+  local inputs=("build-fuzz/corpus/$t")
+  for d in $(seeds "$t") "fuzz/regressions/$t"; do [ -d "$d" ] && inputs+=("$d"); done
+  # shellcheck disable=SC2046
+  "build-fuzz/fuzz/fuzz_$t" "${inputs[@]}" $(options "$t") -max_total_time="$seconds" -timeout=10 \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$t/" \
+    >"build-fuzz/fuzz_$t.log" 2>&1
+}
+
+summary() {
+  local t=$1 log=build-fuzz/fuzz_$1.log
+  local runs cov corpus
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
+  corpus=$(find "build-fuzz/corpus/$t" -type f | wc -l)
+  echo "wisp: fuzz_$t: $runs inputs in ${seconds} s, $cov coverage points, corpus $corpus inputs"
+}
+
+echo "wisp: fuzzing ${targets[*]} for ${seconds} s each, $(nproc) at a time" >&2
+failed=()
+pids=()
+names=()
+for t in "${targets[@]}"; do
+  run_target "$t" &
+  pids+=($!)
+  names+=("$t")
+  if [ ${#pids[@]} -ge "$(nproc)" ]; then
+    wait "${pids[0]}" || failed+=("${names[0]}")
+    pids=("${pids[@]:1}")
+    names=("${names[@]:1}")
+  fi
+done
+for i in "${!pids[@]}"; do
+  wait "${pids[$i]}" || failed+=("${names[$i]}")
+done
+for t in "${targets[@]}"; do summary "$t"; done
+if [ ${#failed[@]} -gt 0 ]; then
+  for t in "${failed[@]}"; do
+    echo "wisp: fuzz_$t FAILED; the input is in build-fuzz/artifacts/$t/:" >&2
+    ls "build-fuzz/artifacts/$t/" >&2
+    grep -A 25 -m1 -E 'ERROR|SUMMARY|deadly signal|timeout' "build-fuzz/fuzz_$t.log" >&2 || tail -n 30 "build-fuzz/fuzz_$t.log" >&2
+  done
+  exit 1
+fi
