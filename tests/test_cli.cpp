@@ -458,7 +458,8 @@ TEST(Cli, ASceneThatWouldNotFitInMemoryIsRefusedUnlessForced) {
   test::write_text(dir / "huge.json", R"({
     "domain": {"min": [-100, 0, -100], "max": [100, 100, 100]},
     "solver": {"particle_spacing": 0.05},
-    "emitters": [{"rate": 1e9, "lifetime": 1000, "shape": {"type": "sphere", "center": [0, 50, 0], "radius": 10}}],
+    "emitters": [{"rate": 1e9, "lifetime": 1000, "velocity": [0, 500, 0],
+                  "shape": {"type": "sphere", "center": [0, 50, 0], "radius": 10}}],
     "output": {"fps": 1, "frames": 1000}
   })");
   const fs::path out = dir / "out";
@@ -619,9 +620,12 @@ TEST(Cli, ADensityRunawayExitsThreeInTheStepItHappens) {
   const auto r = run_cli("run " + shell_word(dir / "pileup.json") + " --out " + shell_word(dir / "out") + " --quiet");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   const auto lines = lines_of(r.err);
-  ASSERT_GE(lines.size(), 1u);
-  EXPECT_NE(lines[0].find("times its rest density"), std::string::npos) << lines[0];
-  EXPECT_NE(lines[0].find("lower its rate"), std::string::npos) << lines[0];
+  ASSERT_GE(lines.size(), 2u) << r.err;
+  // Warned of before the run, as the likely cause, then stopped.
+  EXPECT_NE(lines[0].find("/emitters/0/rate: 1e+06 particles/s"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("tighter than the particle spacing allows"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("times its rest density"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find("lower its rate"), std::string::npos) << lines[1];
   // Frame 0, before any step, is written and whole.
   EXPECT_TRUE(read_ply((dir / "out" / "frames" / frame_file_name(0)).string()));
 }

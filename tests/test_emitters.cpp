@@ -5,6 +5,8 @@
 #include <cmath>
 #include <set>
 
+#include <fmt/format.h>
+
 #include "sim/emitter_shapes.h"
 #include "support.h"
 #include "wisp/world.h"
@@ -184,6 +186,33 @@ TEST(ParticleLimit, ParticlesThatEntrainAirStopSplittingAtTheLimit) {
   }
   EXPECT_EQ(most, 1500u);
   EXPECT_EQ(w.take_warnings().size(), 1u);
+}
+
+// Smoke that would start inside a solid is left out, with a warning that says
+// how much: pushing a whole burst out at once would pile it on the surface and
+// blow it apart.
+TEST(EmitInsideSolids, ParticlesThatWouldStartInsideAColliderAreLeftOutWithAWarning) {
+  const std::string burst = R"({
+    "domain": {"min": [-1, -1, -1], "max": [1, 1, 1]},
+    "solver": {"particle_spacing": 0.05, "turbulence": {"amplitude": 0}},
+    "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0, 0, 0], "size": [0.5, 0.5, 0.5]}}])";
+  World alone(test::scene_from(burst + "}"));
+  World w(test::scene_from(burst + R"(, "colliders": [{"shape": {"type": "sphere", "center": [0.25, 0, 0], "radius": 0.2}}]})"));
+  const std::size_t all = alone.particles().size(), kept = w.particles().size();
+  ASSERT_GT(all, kept);
+  // The half of the sphere inside the box, (2/3) pi 0.2^3, at (0.05 m)^3 a particle: about 134.
+  EXPECT_NEAR(static_cast<double>(all - kept), 2.0 / 3.0 * 3.14159265 * 0.008 / 1.25e-4, 15.0);
+  const auto warned = w.take_warnings();
+  ASSERT_EQ(warned.size(), 1u);
+  EXPECT_NE(warned[0].find(fmt::format("/emitters/0: {} of the {} particles it fills its shape with lie inside "
+                                       "collider 0 (/colliders/0) and were left out", all - kept, all)),
+            std::string::npos)
+      << warned[0];
+  const Particles& P = w.particles();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Vec3 p{P.f32(P.core().x)[i], P.f32(P.core().y)[i], P.f32(P.core().z)[i]};
+    ASSERT_GE(length(p - Vec3{0.25f, 0, 0}), 0.2f);
+  }
 }
 
 }  // namespace

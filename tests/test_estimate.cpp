@@ -68,10 +68,10 @@ TEST(Estimate, WarnsAboutScenesThatDoNothingUseful) {
     "domain": {"min": [0, 0, 0], "max": [1, 1, 1], "boundary": "open"},
     "solver": {"particle_spacing": 0.02},
     "emitters": [
-      {"shape": {"type": "point", "center": [2, 0.5, 0.5]}},
+      {"shape": {"type": "point", "center": [2, 0.5, 0.5]}, "rate": 10},
       {"shape": {"type": "point", "center": [0.5, 0.5, 0.5]}, "start": 99},
       {"shape": {"type": "point", "center": [0.5, 0.5, 0.5]}, "rate": 0},
-      {"shape": {"type": "disc", "center": [0.5, 0.5, 0.5], "radius": 0.005}}
+      {"shape": {"type": "disc", "center": [0.5, 0.5, 0.5], "radius": 0.005}, "rate": 10}
     ],
     "output": {"fps": 10, "frames": 10}
   })"));
@@ -92,6 +92,33 @@ TEST(Estimate, WarningsReachTheCommandLineWithoutFailingIt) {
   const auto r = test::run_cli("run " + (dir / "s.json").string() + " --quiet --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.err.find("wisp: warning:"), std::string::npos) << r.err;
+}
+
+// A source that emits far more particles than its flow can carry off at the
+// spacing piles them up, and the pressure then throws them apart (the random
+// scenes that blew up all did this): the estimate says so, with the rate that would fit.
+TEST(Estimate, WarnsOfAnEmitterThatPacksItsParticlesTooTightly) {
+  auto with = [](const char* emitter) {
+    return estimate(scene_from(std::string(R"({"domain": {"min": [0, 0, 0], "max": [1, 1, 1]},
+      "solver": {"particle_spacing": 0.05}, "output": {"fps": 10, "frames": 10}, "emitters": [)") + emitter + "]}"));
+  };
+  // A point at 1.4 m/s carries off 1.4 / 0.05 = 28 spacings a second through one
+  // spacing squared: 28 particles/s fit, 2800 are 100 times too many.
+  const SceneEstimate crowded = with(R"({"shape": {"type": "point", "center": [0.5, 0.5, 0.5]}, "rate": 2800,
+                                         "velocity": [0, 1.4, 0]})");
+  ASSERT_TRUE(has_warning(crowded, "/emitters/0/rate: 2800 particles/s leaving at 1.4 m/s")) << crowded.warnings.size();
+  EXPECT_TRUE(has_warning(crowded, "packs them 100 times tighter"));
+  EXPECT_TRUE(has_warning(crowded, "lower the rate to about 28"));
+  // A disc of radius 0.1 m at 1 m/s carries 0.0314 m^3/s, 251 particles of
+  // (0.05 m)^3: sixteen times that is too many, and more than half a particle
+  // per spacing squared in a 4 ms step.
+  EXPECT_TRUE(with(R"({"shape": {"type": "disc", "center": [0.5, 0.5, 0.5], "radius": 0.1}, "rate": 3900,
+                       "velocity": [0, 1, 0]})").warnings.empty());
+  EXPECT_FALSE(with(R"({"shape": {"type": "disc", "center": [0.5, 0.5, 0.5], "radius": 0.1}, "rate": 4100,
+                        "velocity": [0, 1, 0]})").warnings.empty());
+  // A point at rest at 100 particles/s: the flow carries off too little, but
+  // under half a particle arrives a step, so the pressure spreads them in time.
+  EXPECT_TRUE(with(R"({"shape": {"type": "point", "center": [0.5, 0.5, 0.5]}, "rate": 100})").warnings.empty());
 }
 
 }  // namespace

@@ -20,7 +20,9 @@ Field field_at(const TurbulenceDef& def, double t) {
   const double phase = t * def.frequency;
   const double whole = std::floor(phase);
   const auto s = static_cast<float>(phase - whole);
-  const uint32_t base = def.seed * 7919u + static_cast<uint32_t>(static_cast<int64_t>(whole));
+  // The slice number wraps at 2^32 (fmod is exact), so that any time maps to one.
+  const double wrapped = std::fmod(whole, 4294967296.0);
+  const uint32_t base = def.seed * 7919u + static_cast<uint32_t>(wrapped < 0 ? wrapped + 4294967296.0 : wrapped);
   Field f;
   f.a = slice(base);
   f.b = slice(base + 1u);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <sys/statvfs.h>
@@ -50,6 +51,28 @@ std::vector<std::string> scene_warnings(const SceneDef& s, double duration) {
       out.push_back(fmt::format("{}: emits nothing ({})", at, e.rate == 0 ? "rate is 0" : "stop is not after start"));
     }
     const bool round = e.shape.type == ShapeType::sphere || e.shape.type == ShapeType::disc;
+    if (e.mode == EmitMode::continuous && e.rate > 0 && e.start < duration) {
+      // The volume its particles stand for, against the volume its flow carries
+      // away (at 0.1 m/s at least, about how fast smoke drifts off a source at
+      // rest): packed much tighter than the spacing, the pressure throws them apart.
+      const double sp = s.solver.particle_spacing;
+      const double area = round ? std::max(std::numbers::pi * e.shape.radius * e.shape.radius, sp * sp)
+                          : e.shape.type == ShapeType::box ? std::max(double{e.shape.size.x} * e.shape.size.z, sp * sp)
+                                                           : sp * sp;
+      const double speed = length(e.velocity) + e.velocity_jitter;
+      const double packing = e.rate * sp * sp * sp / (std::max(speed, 0.1) * area);
+      // Fewer than one particle per spacing squared a step spreads out before
+      // the next arrive, however slowly it drifts.
+      const TimeStepDef& ts = s.solver.time_step;
+      const double per_step = e.rate * (ts.adaptive ? ts.max : ts.fixed) * sp * sp / area;
+      if (packing > 16.0 && per_step > 0.5) {
+        out.push_back(fmt::format(
+            "{}/rate: {:g} particles/s leaving at {:.3g} m/s through about {:.3g} m^2 packs them {:.0f} times "
+            "tighter than the particle spacing allows, and the pressure will throw them apart; lower the rate to "
+            "about {:.3g}, or raise the velocity, or enlarge the shape",
+            at, e.rate, std::max(speed, 0.1), area, packing, e.rate / packing));
+      }
+    }
     if (round && e.shape.radius < 0.5f * s.solver.particle_spacing) {
       out.push_back(fmt::format("{}/shape/radius: {:g} m is under half the particle spacing ({:g} m); the shape is "
                                 "about a point", at, e.shape.radius, s.solver.particle_spacing));

@@ -1,7 +1,7 @@
 // Stage: collisions. Particles are pushed out of colliders and the walls of a
 // closed domain to a margin of half a spacing (the particle stands for a cube
-// of that edge centred on it), with friction and
-// restitution on the velocity (colliders/collider.h).
+// of that edge centred on it), with friction and restitution on the velocity
+// (colliders/collider.h).
 #include <algorithm>
 
 #include "sim/stages.h"
@@ -10,15 +10,50 @@
 namespace wisp {
 namespace {
 
-// One pair of walls on one axis.
-inline void wall(float& x, float& vn, float& vt1, float& vt2, float lo, float hi, float friction,
+// One pair of walls on one axis; true where the particle was outside them.
+inline bool wall(float& x, float& vn, float& vt1, float& vt2, float lo, float hi, float friction,
                  float restitution) {
   const auto hit = [&](float sign) {
     Vec3 v = contact_velocity({vn, vt1, vt2}, {sign, 0, 0}, friction, restitution);
     vn = v.x; vt1 = v.y; vt2 = v.z;
   };
-  if (x < lo) { x = lo; hit(1.0f); }
-  if (x > hi) { x = hi; hit(-1.0f); }
+  if (x < lo) { x = lo; hit(1.0f); return true; }
+  if (x > hi) { x = hi; hit(-1.0f); return true; }
+  return false;
+}
+
+// Pushing a particle out of one solid can push it into another, or through a
+// closed wall, where solids meet or overlap. Repeated passes settle it where
+// the fluid region is (alternating projections converge on a convex corner);
+// the last passes ask only that it be outside every solid, for gaps narrower
+// than the margin.
+constexpr int kMarginPasses = 6;
+constexpr int kOutsidePasses = 6;
+
+// Returns true where the particle was in contact with anything.
+bool place_outside(const std::vector<Collider>& colliders, const DomainDef& d, bool closed, float margin, Vec3& x,
+                   Vec3& v) {
+  bool touched = false;
+  for (int pass = 0; pass < kMarginPasses + kOutsidePasses; ++pass) {
+    const float m = pass < kMarginPasses ? margin : 0.0f;
+    bool moved = false;
+    for (const Collider& c : colliders) moved |= resolve_contact(c, m, x, v);
+    if (closed) {
+      moved |= wall(x.x, v.x, v.y, v.z, d.min.x + margin, d.max.x - margin, d.friction, d.restitution);
+      moved |= wall(x.y, v.y, v.z, v.x, d.min.y + margin, d.max.y - margin, d.friction, d.restitution);
+      moved |= wall(x.z, v.z, v.x, v.y, d.min.z + margin, d.max.z - margin, d.friction, d.restitution);
+    }
+    touched |= moved;
+    if (!moved) {
+      // Settled: outside everything by the margin, or (in the later passes)
+      // outside everything at all.
+      if (pass < kMarginPasses) break;
+      bool inside = false;
+      for (const Collider& c : colliders) inside |= signed_distance(c.shape, x) < 0.0f;
+      if (!inside) break;
+    }
+  }
+  return touched;
 }
 
 }  // namespace
@@ -34,12 +69,7 @@ void collide(WorldState& w) {
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) {
     Vec3 x{P.x[i], P.y[i], P.z[i]}, v{P.vx[i], P.vy[i], P.vz[i]};
-    for (const Collider& c : colliders) resolve_contact(c, margin, x, v);
-    if (closed) {
-      wall(x.x, v.x, v.y, v.z, d.min.x + margin, d.max.x - margin, d.friction, d.restitution);
-      wall(x.y, v.y, v.z, v.x, d.min.y + margin, d.max.y - margin, d.friction, d.restitution);
-      wall(x.z, v.z, v.x, v.y, d.min.z + margin, d.max.z - margin, d.friction, d.restitution);
-    }
+    place_outside(colliders, d, closed, margin, x, v);
     P.x[i] = x.x; P.y[i] = x.y; P.z[i] = x.z;
     P.vx[i] = v.x; P.vy[i] = v.y; P.vz[i] = v.z;
   }

@@ -14,7 +14,30 @@
 namespace wisp {
 namespace {
 
-void append(WorldState& w, const EmitterDef& e, EmitterState& st, std::vector<Vec3>& where) {
+// The collider p lies inside, or -1.
+int inside_collider(const WorldState& w, Vec3 p) {
+  for (std::size_t c = 0; c < w.colliders.size(); ++c) {
+    if (signed_distance(w.colliders[c].shape, p) < 0.0f) return static_cast<int>(c);
+  }
+  return -1;
+}
+
+// Particles that would start inside a solid are left out: pushed out, a
+// whole burst's worth would pile up on the surface at once and blow apart.
+void warn_inside(WorldState& w, std::size_t emitter, EmitterState& st, std::size_t left_out, std::size_t of,
+                 int collider) {
+  if (left_out == 0 || st.warned_inside) return;
+  st.warned_inside = true;
+  const EmitterDef& e = w.scene.emitters[emitter];
+  w.warnings.push_back(fmt::format(
+      "/emitters/{}: {} of the {} particles it {} lie inside collider {} (/colliders/{}) and were left out{}",
+      emitter, left_out, of, e.mode == EmitMode::burst ? "fills its shape with" : "placed at t = " + fmt::format("{:.4g} s", w.time),
+      collider, collider,
+      e.mode == EmitMode::burst ? "" : "; it leaves out every particle it places inside a collider from now on"));
+}
+
+void append(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Vec3>& where) {
+  const EmitterDef& e = w.scene.emitters[emitter];
   where.resize(room_for(w, where.size(), "emission"));
   if (where.empty()) return;
   Particles& P = w.particles;
@@ -26,10 +49,17 @@ void append(WorldState& w, const EmitterDef& e, EmitterState& st, std::vector<Ve
   std::vector<float*> fraction;
   for (std::size_t k = 0; k < mx.fraction_count(); ++k) fraction.push_back(P.f32(mx.fraction(k)).data());
   const float jitter_radius = e.position_jitter * w.scene.solver.particle_spacing;
+  std::size_t i = first;
+  std::size_t left_out = 0;
+  int collider = -1;
   for (std::size_t k = 0; k < where.size(); ++k) {
-    const std::size_t i = first + k;
     const Vec3 x = where[k] + sample_ball(jitter_radius, st.rng);
     const Vec3 v = e.velocity + sample_ball(e.velocity_jitter, st.rng);
+    if (const int c = inside_collider(w, x); c >= 0) {
+      ++left_out;
+      if (collider < 0) collider = c;
+      continue;
+    }
     V.x[i] = x.x; V.y[i] = x.y; V.z[i] = x.z;
     V.vx[i] = v.x; V.vy[i] = v.y; V.vz[i] = v.z;
     V.m[i] = st.mass;
@@ -45,12 +75,15 @@ void append(WorldState& w, const EmitterDef& e, EmitterState& st, std::vector<Ve
     V.loading[i] = start.loading;
     V.settling[i] = start.settling_speed;
     V.visibility[i] = visibility(0.0f, e.lifetime, start.fade_in, start.fade_out);
+    ++i;
   }
+  P.resize(i);
+  warn_inside(w, emitter, st, left_out, where.size(), collider);
 }
 
-void fire_burst(WorldState& w, const EmitterDef& e, EmitterState& st, std::vector<Vec3>& where) {
-  lattice_points(e.shape, w.scene.solver.particle_spacing, where);
-  append(w, e, st, where);
+void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Vec3>& where) {
+  lattice_points(w.scene.emitters[emitter].shape, w.scene.solver.particle_spacing, where);
+  append(w, emitter, st, where);
   st.fired = true;
 }
 
@@ -73,7 +106,7 @@ void emit_initial(WorldState& w) {
   std::vector<Vec3>& where = w.emit_points;
   for (std::size_t k = 0; k < w.scene.emitters.size(); ++k) {
     const EmitterDef& e = w.scene.emitters[k];
-    if (e.mode == EmitMode::burst && e.start <= 0.0) fire_burst(w, e, w.emitters[k], where);
+    if (e.mode == EmitMode::burst && e.start <= 0.0) fire_burst(w, k, w.emitters[k], where);
   }
 }
 
@@ -84,7 +117,7 @@ void emit(WorldState& w, double dt) {
     const EmitterDef& e = w.scene.emitters[k];
     EmitterState& st = w.emitters[k];
     if (e.mode == EmitMode::burst) {
-      if (!st.fired && e.start < t1) fire_burst(w, e, st, where);
+      if (!st.fired && e.start < t1) fire_burst(w, k, st, where);
       continue;
     }
     const double overlap = std::min(t1, e.stop) - std::max(t0, e.start);
@@ -94,7 +127,7 @@ void emit(WorldState& w, double dt) {
     st.carry -= whole;
     where.resize(static_cast<std::size_t>(whole));
     for (auto& p : where) p = sample_shape(e.shape, st.rng);
-    append(w, e, st, where);
+    append(w, k, st, where);
   }
 }
 

@@ -20,6 +20,7 @@ struct EmitterState {
   double carry = 0;      // fractional particles owed by a continuous emitter
   bool fired = false;    // a burst fires once
   float mass = 0;        // kg per particle it emits (its gas's density at its temperature)
+  bool warned_inside = false;  // has said that it places particles inside a collider (not checkpointed)
 };
 
 // Per-cell means for the cell_average neighbour mode.
