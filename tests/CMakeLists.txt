@@ -11,5 +11,7 @@ foreach(src ${WISP_TEST_SOURCES})
     WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WISP_CLI="$<TARGET_FILE:wisp_cli>")
   add_dependencies(${name} wisp_cli)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Listed when ctest runs rather than after linking, so that a build whose
+  # programs cannot start here (a sanitizer runtime) still links.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

@@ -17,6 +17,18 @@
 namespace wisp::validation {
 namespace {
 
+// The times an experiment samples at: from, from + every, ... up to `to`,
+// summed step by step as the experiments' figures were first made.
+std::vector<double> sample_times(double from, double to, double every) {
+  std::vector<double> out;
+  const auto n = static_cast<std::size_t>((to - from) / every) + 2;
+  double t = from;
+  for (std::size_t k = 0; k < n; ++k, t += every) {
+    if (t <= to + 1e-9) out.push_back(t);
+  }
+  return out;
+}
+
 constexpr double kMolarMassAir = 0.028965;  // kg/mol (physics.md)
 
 std::span<const float> column(const Particles& P, const char* name) {
@@ -140,6 +152,7 @@ Mixing mixing(const SceneDef& scene, double seconds) {
     return s;
   };
   std::vector<double> start;
+  start.reserve(names.size());
   for (const auto& n : names) start.push_back(total(n));
   // The mixed share: the first aerosol's mean fraction in particles of the
   // second composition, over its mean in the first's at the start.
@@ -149,7 +162,7 @@ Mixing mixing(const SceneDef& scene, double seconds) {
   mx.history.columns = {"time_s"};
   for (const auto& n : names) mx.history.columns.push_back(n + "_drift");
   mx.history.columns.push_back("mixed_share");
-  for (double t = 0; t <= seconds + 1e-9; t += 0.05) {
+  for (double t : sample_times(0, seconds, 0.05)) {
     advance(w, t);
     std::vector<double> row{t};
     for (std::size_t k = 0; k < names.size(); ++k) {
@@ -206,7 +219,7 @@ GravityCurrent gravity_current(const SceneDef& scene, double seconds) {
   const double run_to = scene.domain.max.x - 0.1, resolved = 3 * scene.solver.particle_spacing;
   g.front.columns = {"time_s", "front_m", "depth_m"};
   std::vector<double> ts, xs, depths;
-  for (double t = 0; t <= seconds + 1e-9; t += 0.05) {
+  for (double t : sample_times(0, seconds, 0.05)) {
     advance(w, t);
     const Particles& P = w.particles();
     const auto x = P.f32(P.core().x), y = P.f32(P.core().y);
@@ -238,7 +251,7 @@ Plume plume(const SceneDef& scene, double seconds, double average_from) {
   const double source = scene.emitters.at(0).shape.center.y, dz = 0.1;
   const auto bins = static_cast<std::size_t>(std::ceil((scene.domain.max.y - source) / dz));
   std::vector<double> count(bins, 0), r2(bins, 0);
-  for (double t = average_from; t <= seconds + 1e-9; t += 0.1) {
+  for (double t : sample_times(average_from, seconds, 0.1)) {
     advance(w, t);
     const Particles& P = w.particles();
     const auto x = P.f32(P.core().x), y = P.f32(P.core().y), z = P.f32(P.core().z);
@@ -287,7 +300,7 @@ Thermal thermal(const SceneDef& scene, double seconds) {
   th.path.columns = {"time_s", "height_m", "radius_m"};
   std::vector<double> zs, rs, logt, logz;
   double z0 = 0;
-  for (double t = 0; t <= seconds + 1e-9; t += 0.05) {
+  for (double t : sample_times(0, seconds, 0.05)) {
     advance(w, t);
     const Particles& P = w.particles();
     if (P.size() == 0) break;
@@ -327,7 +340,7 @@ TwoLayer two_layer(const SceneDef& scene, double seconds) {
     }
   }
   tl.history.columns = {"time_s", "largest_crossing_m", "largest_move_m"};
-  for (double t = 0; t <= seconds + 1e-9; t += 0.1) {
+  for (double t : sample_times(0, seconds, 0.1)) {
     advance(w, t);
     const Particles& P = w.particles();
     const auto id = P.u32(P.core().id);

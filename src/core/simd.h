@@ -5,7 +5,15 @@
 // alike (no fused multiply-add, -ffp-contract=off; sums in fixed lanes), so
 // results do not depend on the choice. Inline callees get the clone's target
 // only when inlined into it: mark them [[gnu::always_inline]].
-#if defined(__x86_64__) && !defined(WISP_NATIVE_BUILD)
+//
+// Not under ThreadSanitizer: the run-time choice happens while the program is
+// loaded, before the sanitizer's runtime is ready for instrumented code.
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define WISP_NO_VECTOR_CLONES 1
+#endif
+#endif
+#if defined(__x86_64__) && !defined(WISP_NATIVE_BUILD) && !defined(WISP_NO_VECTOR_CLONES)
 #define WISP_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define WISP_VECTOR_CLONES

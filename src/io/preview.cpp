@@ -234,7 +234,7 @@ std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRan
       // Soft tone map so dense smoke saturates gracefully.
       const float v = img.rgb[static_cast<std::size_t>(yy) * w * 3 + k];
       const float mapped = 1.0f - std::exp(-1.6f * v);
-      row[k] = static_cast<png_byte>(std::clamp(mapped, 0.0f, 1.0f) * 255.0f + 0.5f);
+      row[k] = static_cast<png_byte>(std::lround(std::clamp(mapped, 0.0f, 1.0f) * 255.0f));
     }
     png_write_row(png, row.data());
   }

@@ -80,7 +80,7 @@ std::optional<std::string> closest_key(std::string_view key, const std::vector<s
   return best;
 }
 
-double checked_number(const Json& j, const std::string& pointer, Range r) {
+double checked_number(const Json& j, const std::string& pointer, const Range& r) {
   if (!j.is_number()) throw SceneError{pointer, fmt::format("expected {}, got {}", r.describe(), json_kind(j))};
   const double v = j.get<double>();
   if (!std::isfinite(v) || !r.contains(v)) {
@@ -89,7 +89,7 @@ double checked_number(const Json& j, const std::string& pointer, Range r) {
   return v;
 }
 
-float checked_float(const Json& j, const std::string& pointer, Range r) {
+float checked_float(const Json& j, const std::string& pointer, const Range& r) {
   const double v = checked_number(j, pointer, r);
   if (std::abs(v) > static_cast<double>(std::numeric_limits<float>::max())) {
     throw SceneError{pointer, fmt::format("expected {} within single precision (magnitude below 3.4e38), got {}",
@@ -116,17 +116,17 @@ void ObjectReader::fail(std::string_view key, std::string message) const {
   throw SceneError{pointer_join(ptr_, key), std::move(message)};
 }
 
-double ObjectReader::number(std::string_view key, double def, Range r) {
+double ObjectReader::number(std::string_view key, double def, const Range& r) {
   const Json* v = child(key);
   return v ? checked_number(*v, pointer_join(ptr_, key), r) : def;
 }
 
-float ObjectReader::real(std::string_view key, float def, Range r) {
+float ObjectReader::real(std::string_view key, float def, const Range& r) {
   const Json* v = child(key);
   return v ? checked_float(*v, pointer_join(ptr_, key), r) : def;
 }
 
-int64_t ObjectReader::integer(std::string_view key, int64_t def, Range r) {
+int64_t ObjectReader::integer(std::string_view key, int64_t def, const Range& r) {
   const Json* v = child(key);
   if (!v) return def;
   const std::string p = pointer_join(ptr_, key);
@@ -166,7 +166,7 @@ std::string ObjectReader::string(std::string_view key, std::string def,
   return s;
 }
 
-Vec3 ObjectReader::vec3(std::string_view key, Vec3 def, Range r) {
+Vec3 ObjectReader::vec3(std::string_view key, Vec3 def, const Range& r) {
   const Json* v = child(key);
   if (!v) return def;
   const std::string p = pointer_join(ptr_, key);

@@ -45,14 +45,14 @@ class ObjectReader {
   ObjectReader(const Json& j, std::string pointer);
 
   bool has(std::string_view key);
-  double number(std::string_view key, double def, Range r = Range::any());
+  double number(std::string_view key, double def, const Range& r = Range::any());
   // A number stored as a float: also rejects values beyond float range (1e39).
-  float real(std::string_view key, float def, Range r = Range::any());
-  int64_t integer(std::string_view key, int64_t def, Range r = Range::any());
+  float real(std::string_view key, float def, const Range& r = Range::any());
+  int64_t integer(std::string_view key, int64_t def, const Range& r = Range::any());
   bool boolean(std::string_view key, bool def);
   std::string string(std::string_view key, std::string def,
                      const std::vector<std::string>& allowed = {});
-  Vec3 vec3(std::string_view key, Vec3 def, Range r = Range::any());
+  Vec3 vec3(std::string_view key, Vec3 def, const Range& r = Range::any());
   // The nested value, or nullptr when absent (the key still counts as known).
   const Json* child(std::string_view key);
   std::string child_pointer(std::string_view key) const { return pointer_join(ptr_, key); }
@@ -68,8 +68,8 @@ class ObjectReader {
 };
 
 // Checks one JSON number against a range; throws with the pointer.
-double checked_number(const Json& j, const std::string& pointer, Range r);
+double checked_number(const Json& j, const std::string& pointer, const Range& r);
 // The same, for a value the engine stores as a float.
-float checked_float(const Json& j, const std::string& pointer, Range r);
+float checked_float(const Json& j, const std::string& pointer, const Range& r);
 
 }  // namespace wisp

@@ -286,6 +286,7 @@ std::vector<EmitterDef> read_emitters(ObjectReader& root, const std::vector<Comp
   const std::string ptr = root.child_pointer("emitters");
   if (!j->is_array()) throw SceneError{ptr, fmt::format("expected an array of emitters, got {}", json_kind(*j))};
   std::vector<std::string> names;
+  names.reserve(comps.size());
   for (const auto& c : comps) names.push_back(c.name);
   for (std::size_t k = 0; k < j->size(); ++k) {
     ObjectReader r((*j)[k], fmt::format("{}/{}", ptr, k));

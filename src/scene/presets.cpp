@@ -26,11 +26,11 @@ class CompositionBuilder {
     p_.def.*field = v;
     return record(std::move(key), fmt::format("{:g}", v), std::move(source));
   }
-  CompositionBuilder& aerosol(std::string key, float AerosolDef::*field, float v, std::string source) {
+  CompositionBuilder& aerosol(const std::string& key, float AerosolDef::*field, float v, std::string source) {
     p_.def.aerosol.*field = v;
     return record("aerosol." + key, fmt::format("{:g}", v), std::move(source));
   }
-  CompositionBuilder& evaporates_to(std::string species, std::string source) {
+  CompositionBuilder& evaporates_to(const std::string& species, std::string source) {
     p_.def.aerosol.evaporates_to = species;
     return record("aerosol.evaporates_to", "\"" + species + "\"", std::move(source));
   }

@@ -57,7 +57,7 @@ class NeighbourQuery {
   const float *x_, *y_, *z_;
   float r2max_;
   GatherPath path_;
-  NeighbourSpans spans_;
+  NeighbourSpans spans_{};
   uint32_t key_ = 0;
   bool have_ = false;
 };

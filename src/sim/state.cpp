@@ -159,7 +159,7 @@ Status World::load_state(std::string_view bytes) {
     // Bounds the allocation by what the bytes can hold, before making it.
     std::size_t row_bytes = 0;
     for (const AttrInfo& info : P.attributes()) row_bytes += attr_size(info.type);
-    if (n > in.left() / row_bytes) throw std::string("it ends early");
+    if (row_bytes == 0 || n > in.left() / row_bytes) throw std::string("it ends early");
     Particles loaded = P;
     loaded.resize(static_cast<std::size_t>(n));
     for (AttrId a = 0; a < loaded.attributes().size(); ++a) {
