@@ -192,5 +192,38 @@ TEST(Checkpoint, AStateNoRunCouldHaveWrittenIsRefused) {
   EXPECT_EQ(fine.particles().size(), P.size());
 }
 
+// A disk that fills during a run: the run stops before the frame that would
+// not fit, with every file whole and a checkpoint to continue from, and
+// continues byte-identically once there is room again.
+TEST(Checkpoint, ARunStopsBeforeTheDiskIsFullAndResumesWhenThereIsRoom) {
+  const SceneDef scene = scene_with_checkpoints("scenes/default.json", 2);
+  const fs::path whole = test::temp_dir("disk-whole"), cut = test::temp_dir("disk-cut");
+  ASSERT_TRUE(run(scene, whole, 8, 2));
+
+  RunOptions opt;
+  opt.out_dir = cut.string();
+  opt.frames = 8;
+  int asked = 0;
+  // Plenty of room for frames 1 to 4, then a few hundred bytes.
+  opt.free_disk = [&](const std::string& path) -> std::size_t {
+    EXPECT_EQ(path, cut.string());
+    return ++asked <= 4 ? std::size_t{1} << 40 : 300;
+  };
+  auto r = run_scene(scene, opt);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, Error::Kind::io);
+  EXPECT_EQ(r.error().where, cut.string());
+  EXPECT_NE(r.error().message.find("the disk is nearly full: 0.0 MB free, and frame 5 needs about"), std::string::npos)
+      << r.error().message;
+  EXPECT_NE(r.error().message.find("continue with --resume"), std::string::npos);
+  EXPECT_FALSE(fs::exists(cut / "frames" / frame_file_name(5)));
+  for (int f = 0; f <= 4; ++f) EXPECT_TRUE(read_ply((cut / "frames" / frame_file_name(f)).string())) << f;
+
+  auto resumed = run(scene, cut, 8, 1, true);
+  ASSERT_TRUE(resumed) << resumed.error().text();
+  EXPECT_EQ(resumed->resumed_from, 4);
+  expect_same_frames(whole, cut, 8);
+}
+
 }  // namespace
 }  // namespace wisp

@@ -520,6 +520,33 @@ TEST(Cli, ResumeContinuesARunFromItsCheckpointAndSaysSo) {
   expect_one_error_line(r, "--resume: continues the run in its own folder");
 }
 
+// --checkpoint-every sets output.checkpoint_every for one run, and a resumed
+// run may checkpoint at another interval; what a killed run left half-written
+// is cleared away.
+TEST(Cli, CheckpointEveryIsAFlagTooAndResumeClearsHalfWrittenFiles) {
+  const auto dir = test::temp_dir("cli-run-checkpoint-every");
+  test::write_text(dir / "cp.json", R"({
+    "solver": {"particle_spacing": 0.05},
+    "emitters": [{"rate": 300, "velocity": [0, 0.5, 0], "shape": {"type": "disc", "center": [0, 0.1, 0], "radius": 0.1}}],
+    "output": {"fps": 30, "frames": 6, "preview_every": 0}
+  })");
+  const std::string scene = shell_word(dir / "cp.json");
+  const fs::path out = dir / "out";
+  auto r = run_cli("run " + scene + " --out " + shell_word(out) + " --frames 3 --checkpoint-every 3 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "checkpoints" / checkpoint_file_name(3)));
+  EXPECT_FALSE(fs::exists(out / "checkpoints" / checkpoint_file_name(2)));
+  const fs::path half = out / "frames" / (frame_file_name(4) + ".tmp-99999");
+  test::write_text(half, "ply\nformat binary_little_endian 1.0\n");
+  r = run_cli("run " + scene + " --resume " + shell_word(out) + " --checkpoint-every 2 --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("resumed from the checkpoint of frame 3"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(half));
+  EXPECT_TRUE(fs::exists(out / "checkpoints" / checkpoint_file_name(6)));
+  r = run_cli("run " + scene + " --checkpoint-every -1 --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
 std::vector<fs::path> numbered_checkpoints(const fs::path& out) {
   std::vector<fs::path> found;
   std::error_code ec;

@@ -1,4 +1,4 @@
-// wisp run SCENE [--out DIR | --resume DIR] [--frames N] [--threads T] [--quiet] [--force]
+// wisp run SCENE [--out DIR | --resume DIR] [--frames N] [--checkpoint-every N] [--threads T] [--quiet] [--force]
 #include <signal.h>
 #include <unistd.h>
 
@@ -44,6 +44,7 @@ struct RunArgs {
   std::string scene;
   std::string out;
   int frames = -1;
+  int checkpoint_every = -1;
   int threads = 0;
   bool quiet = false;
   bool force = false;
@@ -54,6 +55,7 @@ int run(const RunArgs& a) {
   auto scene = load_scene_file(a.scene);
   if (!scene) return report(scene.error());
   if (a.frames >= 0) scene->output.frames = a.frames;
+  if (a.checkpoint_every >= 0) scene->output.checkpoint_every = a.checkpoint_every;
   for (const auto& w : estimate(*scene).warnings) {
     std::fprintf(stderr, "wisp: warning: %s: %s\n", a.scene.c_str(), w.c_str());
   }
@@ -122,6 +124,9 @@ void add_run(CLI::App& app, int& exit_code) {
   cmd->add_option("--frames", args->frames, "Number of frames after frame 0 (overrides output.frames)")
       ->check(CLI::Range(0, 10000000));  // the bounds of output.frames
   // Not CLI::PositiveNumber: its message reads "Value 0 not in range 0.000000 to 1.79e308".
+  cmd->add_option("--checkpoint-every", args->checkpoint_every,
+                  "Write a checkpoint every N frames (overrides output.checkpoint_every; 0 = none)")
+      ->check(CLI::Range(0, 10000000));
   cmd->add_option("--threads", args->threads, "Threads to use (default: every core)")->check(CLI::Range(1, 4096));
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   cmd->add_option("--resume", args->resume, "Continue the run in DIR from its last good checkpoint")

@@ -37,6 +37,11 @@ struct RunOptions {
   // Asked after every step: when it returns a signal number, the run writes a
   // checkpoint of where it is (mid-frame) and returns with stopped_by set.
   std::function<int()> stop_requested;
+  // Free bytes on the disk that holds a path; free_disk_bytes() unless set
+  // (tests stand in for a filling disk). Asked before each frame: a run stops
+  // (an io error) while there is still room for a checkpoint, rather than
+  // when a write fails.
+  std::function<std::size_t(const std::string&)> free_disk;
 };
 
 struct RunSummary {

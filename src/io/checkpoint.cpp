@@ -46,10 +46,13 @@ T get(std::string_view in, std::size_t at) {
 }  // namespace
 
 uint64_t scene_fingerprint(const SceneDef& scene) {
-  // How many frames a run writes does not change its state: a run may be
-  // resumed to go further.
+  // How many frames a run writes, and how often it writes previews and
+  // checkpoints, do not change its state: a run may be resumed to go further,
+  // or with other such settings.
   SceneDef s = scene;
   s.output.frames = 0;
+  s.output.checkpoint_every = 0;
+  s.output.preview_every = 0;
   return fnv1a(scene_to_json(s));
 }
 

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "wisp/estimate.h"
 #include "wisp/io.h"
 #include "wisp/run.h"
 #include "wisp/scene_load.h"
@@ -57,6 +58,15 @@ void remove_frames_after(const fs::path& dir, int after) {
   }
 }
 
+// Temporary files a killed run left behind (write_file_atomic names them
+// "<file>.tmp-<pid>"): never whole, so never worth keeping.
+void remove_unfinished(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.is_regular_file(ec) && e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(e.path(), ec);
+  }
+}
+
 Expected<std::string> read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   if (!in) return Error{Error::Kind::io, p.string(), "cannot be read"};
@@ -98,6 +108,15 @@ Status keep_lines(const std::string& path, int lines) {
   return write_file_atomic(path, std::string_view(*text).substr(0, at));
 }
 
+// Bytes of one particle in a frame file.
+std::size_t ply_row_bytes(const Particles& P) {
+  std::size_t n = 0;
+  for (const AttrInfo& a : P.attributes()) {
+    if (a.exported) n += a.type == AttrType::u8 ? 1 : 4;
+  }
+  return n;
+}
+
 }  // namespace
 
 Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) {
@@ -112,6 +131,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   for (const auto& p : {dir, frames_dir, previews_dir}) {
     if (Status e = make_dir(p)) return *e;
   }
+  for (const auto& p : {dir, frames_dir, previews_dir, checkpoints_dir}) remove_unfinished(p);
   const std::string stats_path = (dir / "stats.jsonl").string();
 
   World world(scene);
@@ -120,15 +140,36 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   const int every = scene.output.preview_every;
   RunSummary summary;
 
+  // Bytes the last frame's files and checkpoint took, to judge whether the
+  // next ones fit.
+  std::size_t frame_bytes = 0, checkpoint_bytes = 0;
   // A checkpoint is named by the last frame written before its state: one
   // written when a run is stopped holds a state between that frame and the next.
   auto write_checkpoint = [&](int f) -> Status {
     if (Status e = make_dir(checkpoints_dir)) return e;
     const std::string cp = encode_checkpoint(f, scene_fingerprint(scene), world.save_state());
+    checkpoint_bytes = cp.size();
     return write_file_atomic((checkpoints_dir / checkpoint_file_name(f)).string(), cp);
+  };
+  const auto free_disk = opt.free_disk ? opt.free_disk : [](const std::string& p) { return free_disk_bytes(p); };
+  auto check_disk = [&](int f) -> Status {
+    const std::size_t free = free_disk(dir.string());
+    if (free == 0) return std::nullopt;  // cannot be told
+    const bool checkpoint_due = scene.output.checkpoint_every > 0 && f % scene.output.checkpoint_every == 0;
+    // Twice the last frame (it grows), the checkpoint due, and a stopping checkpoint's room.
+    const std::size_t need = 2 * frame_bytes + (checkpoint_due ? checkpoint_bytes : 0) + checkpoint_bytes + (1u << 20);
+    if (free >= need) return std::nullopt;
+    return Error{Error::Kind::io, dir.string(),
+                 fmt::format("the disk is nearly full: {:.1f} MB free, and frame {} needs about {:.1f} MB; the run "
+                             "stopped before it with every file whole{}",
+                             static_cast<double>(free) / 1e6, f, static_cast<double>(need) / 1e6,
+                             scene.output.checkpoint_every > 0
+                                 ? "; free some space and continue with --resume"
+                                 : "")};
   };
   auto write_files = [&](int f) -> Status {
     const Particles& P = world.particles();
+    frame_bytes = P.size() * ply_row_bytes(P) + 4096;
     if (Status e = write_ply((frames_dir / frame_file_name(f)).string(), P)) return e;
     if (every > 0 && (f % every == 0 || f == last)) {
       if (Status e = write_preview((previews_dir / preview_file_name(f)).string(), P, scene, range)) return e;
@@ -223,6 +264,11 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
       summary.stopped_by = signal;
       summary.stopped_at = world.time();
       break;
+    }
+    if (Status e = check_disk(f)) {
+      // A checkpoint of this moment, when there is one to continue from.
+      if (scene.output.checkpoint_every > 0) (void)write_checkpoint(f - 1);
+      return *e;
     }
     if (Status e = write_files(f)) return *e;
     if (Status e = write_stats(f)) return *e;
