@@ -151,7 +151,8 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     checkpoint_bytes = cp.size();
     return write_file_atomic((checkpoints_dir / checkpoint_file_name(f)).string(), cp);
   };
-  const auto free_disk = opt.free_disk ? opt.free_disk : [](const std::string& p) { return free_disk_bytes(p); };
+  const std::function<std::size_t(const std::string&)> free_disk =
+      opt.free_disk ? opt.free_disk : [](const std::string& p) { return free_disk_bytes(p); };
   auto check_disk = [&](int f) -> Status {
     const std::size_t free = free_disk(dir.string());
     if (free == 0) return std::nullopt;  // cannot be told
