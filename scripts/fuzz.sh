@@ -19,11 +19,12 @@ targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(scene mesh checkpoint)
 
 if ! command -v clang++ >/dev/null; then
-  echo "wisp: fuzzing needs clang (bash scripts/install-deps.sh --check)" >&2
+  echo "wisp: fuzzing needs clang (bash scripts/install-deps.sh --checks)" >&2
   exit 1
 fi
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWISP_SANITIZE=ON \
-  -DWISP_FUZZ=ON -DWISP_BUILD_TESTS=OFF -DWISP_BUILD_BENCH=OFF >/dev/null
+bash scripts/install-deps.sh --checks
+# The "fuzz" preset: the same folder serves the sanitizer run of the tests.
+[ -f build-fuzz/CMakeCache.txt ] || cmake --preset fuzz >/dev/null
 echo "wisp: building the fuzz targets in build-fuzz/" >&2
 if ! cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" replay_checkpoint >build-fuzz/build.log 2>&1; then
   tail -n 40 build-fuzz/build.log >&2

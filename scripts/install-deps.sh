@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages that wisp's build, tests and benchmarks need,
 # and only those that are missing. Quiet when everything is already there.
-# With --bench, also what scripts/bench.sh needs to draw its plots.
+# With --bench, also what scripts/bench.sh needs to draw its plots; with
+# --checks, what the sanitizer, fuzzing and static checks need
+# (scripts/ci-checks.sh, scripts/fuzz.sh, scripts/lint.sh).
 set -euo pipefail
 
 packages=(
@@ -14,9 +16,17 @@ packages=(
   libbenchmark-dev               # benchmarks
   bsdutils                       # script(1): the progress-bar test runs wisp on a terminal
 )
-if [ "${1:-}" = "--bench" ]; then
-  packages+=(gnuplot-nox)        # the benchmark plots in docs/images/
-fi
+for arg in "$@"; do
+  case $arg in
+    --bench) packages+=(gnuplot-nox) ;;  # the benchmark plots in docs/images/
+    --checks) packages+=(
+      clang libomp-dev             # sanitizer and fuzzing builds; OpenMP runtime ThreadSanitizer understands
+      llvm                         # llvm-symbolizer: sanitizer reports with file and line
+      clang-tidy cppcheck          # static checks
+    ) ;;
+    *) echo "install-deps: unknown option $arg (--bench, --checks)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

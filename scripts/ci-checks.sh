@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# The checks CI runs after the test suite (.ci/run), each a job of its own:
+#   asan  the tests under AddressSanitizer and UndefinedBehaviorSanitizer (clang,
+#         the "fuzz" preset, build-fuzz/), without the long scene and validation runs
+#   fuzz  each libFuzzer target for WISP_FUZZ_SECONDS (default 30) in the same build
+#   tsan  the threaded tests under ThreadSanitizer (the "tsan" preset, build-tsan/)
+#   lint  clang-tidy and cppcheck (scripts/lint.sh), on build/'s compile commands
+#
+#   bash scripts/ci-checks.sh [asan] [fuzz] [tsan] [lint]    (default: all, in that order)
+#
+# docs/reliability.md says what each covers and why the lists are what they are.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=("$@")
+[ ${#jobs[@]} -eq 0 ] && jobs=(asan fuzz tsan lint)
+bash scripts/install-deps.sh --checks
+
+# Scene and validation runs take minutes each under a sanitizer; the fast tests
+# of the same modules cover their code.
+readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal)\.|^Checkpoint\.(Resume|ADamaged)'
+# The tests that run the step on two threads and compare, and the random scenes.
+readonly TSAN_TESTS='^Determinism\.(ClosedBoxWithCollisions|DefaultSceneDfsph)|^Checkpoint\.ResumedRuns|^RandomScenes\.'
+
+build() {  # preset, targets...
+  local preset=$1; shift
+  local dir=build-$preset
+  [ -f "$dir/CMakeCache.txt" ] || cmake --preset "$preset" >"$dir.configure.log" 2>&1 ||
+    { cat "$dir.configure.log" >&2; exit 1; }
+  echo "wisp: building $dir/ ($*)" >&2
+  if ! cmake --build "$dir" -j"$(nproc)" --target "$@" >"$dir/build.log" 2>&1; then
+    tail -n 40 "$dir/build.log" >&2
+    exit 1
+  fi
+}
+
+for job in "${jobs[@]}"; do
+  start=$SECONDS
+  case $job in
+    asan)
+      build fuzz all
+      echo "wisp: tests under AddressSanitizer and UndefinedBehaviorSanitizer" >&2
+      (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure --timeout 900 -E "$ASAN_SKIP")
+      ;;
+    fuzz)
+      bash scripts/fuzz.sh "${WISP_FUZZ_SECONDS:-30}"
+      ;;
+    tsan)
+      build tsan test_determinism test_checkpoint test_random_scenes wisp_cli
+      echo "wisp: threaded tests under ThreadSanitizer" >&2
+      (cd build-tsan && OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so \
+        TSAN_OPTIONS="ignore_noninstrumented_modules=1 halt_on_error=1" \
+        ctest --output-on-failure --timeout 900 -R "$TSAN_TESTS")
+      ;;
+    lint)
+      bash scripts/lint.sh
+      ;;
+    *) echo "ci-checks: unknown job $job (asan, fuzz, tsan, lint)" >&2; exit 2 ;;
+  esac
+  echo "wisp: $job passed in $((SECONDS - start)) s" >&2
+done
