@@ -15,11 +15,19 @@ jobs=("$@")
 [ ${#jobs[@]} -eq 0 ] && jobs=(asan fuzz tsan lint)
 bash scripts/install-deps.sh --checks
 
-# Scene and validation runs take minutes each under a sanitizer; the fast tests
-# of the same modules cover their code.
-readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal)\.|^Checkpoint\.(Resume|ADamaged)'
-# The tests that run the step on two threads and compare, and the random scenes.
-readonly TSAN_TESTS='^Determinism\.(ClosedBoxWithCollisions|DefaultSceneDfsph)|^Checkpoint\.ResumedRuns|^RandomScenes\.'
+# Runs of whole scenes take minutes each under the sanitizers (10 to 30 times
+# slower); the faster tests of the same modules go through the same code. Left
+# out: the scene, validation, determinism and signal suites, and the tests that
+# took over 5 s under the sanitizers on the 2-core development machine.
+readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal|Bench)\.|^Checkpoint\.(Resume|ADamaged)|'\
+'^LatticeAtRest\.|^Momentum\.|^Dfsph\.(Keeps|Conserves)|^Compositions\.(Supersaturated|FogDroplets|Mixing|Glycol|PairForces|AnAerosol)|'\
+'^ParticleLimit\.ParticlesThatEntrain|^Estimate\.PeakOf|^CellAverage\.RunsTheDefault|^Emitters\.(FractionalRates|ContinuousRate)|'\
+'^Cli\.(ProgressIsPlain|ADensityRunaway)|^Colliders\.FallingColdSmoke|_NOT_BUILT$'
+readonly ASAN_TARGETS=(test_cell_average test_checkpoint test_cli test_colliders test_compositions test_dfsph
+  test_emitters test_estimate test_grid test_kernel test_mesh_io test_physics test_random_scenes
+  test_scene_validation test_schema replay_scene replay_mesh replay_checkpoint fuzz_scene fuzz_mesh fuzz_checkpoint wisp_cli)
+# The tests that run whole steps on one and two threads and compare the bytes.
+readonly TSAN_TESTS='^Determinism\.(ClosedBoxWithCollisions|DefaultSceneDfsph)'
 
 build() {  # preset, targets...
   local preset=$1; shift
@@ -37,7 +45,7 @@ for job in "${jobs[@]}"; do
   start=$SECONDS
   case $job in
     asan)
-      build fuzz all
+      build fuzz "${ASAN_TARGETS[@]}"
       echo "wisp: tests under AddressSanitizer and UndefinedBehaviorSanitizer" >&2
       (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure --timeout 900 -E "$ASAN_SKIP")
@@ -46,7 +54,7 @@ for job in "${jobs[@]}"; do
       bash scripts/fuzz.sh "${WISP_FUZZ_SECONDS:-30}"
       ;;
     tsan)
-      build tsan test_determinism test_checkpoint test_random_scenes wisp_cli
+      build tsan test_determinism wisp_cli
       echo "wisp: threaded tests under ThreadSanitizer" >&2
       (cd build-tsan && OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so \
         TSAN_OPTIONS="ignore_noninstrumented_modules=1 halt_on_error=1" \

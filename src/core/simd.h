@@ -7,7 +7,9 @@
 // only when inlined into it: mark them [[gnu::always_inline]].
 //
 // Not under ThreadSanitizer: the run-time choice happens while the program is
-// loaded, before the sanitizer's runtime is ready for instrumented code.
+// loaded, before the sanitizer's runtime is ready for instrumented code. The
+// sanitizer builds define WISP_NO_VECTOR_CLONES too, to build in a third of
+// the time: the clones are one source, so the baseline checks them all.
 #if defined(__has_feature)
 #if __has_feature(thread_sanitizer)
 #define WISP_NO_VECTOR_CLONES 1
