@@ -2,6 +2,7 @@ add_library(wisp
   colliders/collider.cpp
   io/atomic_file.cpp
   io/checkpoint.cpp
+  io/input_file.cpp
   io/mesh_file.cpp
   io/mesh_obj.cpp
   io/mesh_stl.cpp

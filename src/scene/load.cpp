@@ -4,12 +4,11 @@
 // the spacing fits the domain).
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include <fmt/format.h>
 
+#include "io/input_file.h"
 #include "physics/gas.h"
 #include "scene/json_reader.h"
 #include "sim/emitter_shapes.h"
@@ -531,23 +530,9 @@ Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin) {
 }
 
 Expected<SceneDef> load_scene_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    return Error{Error::Kind::invalid_input, path, "no such scene file"};
-  }
-  if (std::filesystem::is_directory(path, ec)) {
-    return Error{Error::Kind::invalid_input, path, "is a folder, expected a scene file (.json)"};
-  }
-  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxSceneBytes) {
-    return Error{Error::Kind::invalid_input, path,
-                 fmt::format("is {:.1f} MB; a scene file is at most {} MB", static_cast<double>(size) / 1048576.0,
-                             kMaxSceneBytes >> 20)};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{Error::Kind::invalid_input, path, "cannot be read (permissions?)"};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_scene(ss.str(), path);
+  auto text = read_input_file(path, "scene file", "a scene file (.json)", kMaxSceneBytes);
+  if (!text) return text.error();
+  return parse_scene(*text, path);
 }
 
 std::string slug(std::string_view name) {
