@@ -63,9 +63,9 @@ Vec3 contact_velocity(Vec3 v, Vec3 n, float friction, float restitution) {
   return vt - n * (restitution * vn);
 }
 
-bool resolve_contact(const Collider& c, float margin, Vec3& p, Vec3& v) {
+bool resolve_contact(const Collider& c, float margin, float within, Vec3& p, Vec3& v) {
   const float d = signed_distance(c.shape, p);
-  if (d >= margin) return false;
+  if (d >= within) return false;
   const Vec3 n = outward_normal(c.shape, p);
   p += n * (margin - d);
   v = contact_velocity(v, n, c.friction, c.restitution);

@@ -20,11 +20,11 @@ float signed_distance(const ShapeDef& shape, Vec3 p);
 // Unit normal pointing out of the solid, at the surface point nearest p.
 Vec3 outward_normal(const ShapeDef& shape, Vec3 p);
 
-// Resolves a contact: moves p to `margin` outside the surface and splits the
-// velocity into a normal part (reflected with restitution) and a tangential
-// part (slowed by Coulomb friction against the normal impulse).
-// Returns true where the particle was in contact.
-bool resolve_contact(const Collider& c, float margin, Vec3& p, Vec3& v);
+// Resolves a contact: a particle nearer the surface than `within` is moved to
+// `margin` outside it, and its velocity split into a normal part (reflected
+// with restitution) and a tangential part (slowed by Coulomb friction against
+// the normal impulse). Returns true where the particle was in contact.
+bool resolve_contact(const Collider& c, float margin, float within, Vec3& p, Vec3& v);
 
 // The velocity response alone, for a contact with unit normal n (pointing into
 // the fluid); shared by colliders and the domain walls.

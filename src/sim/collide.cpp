@@ -26,18 +26,24 @@ inline bool wall(float& x, float& vn, float& vt1, float& vt2, float lo, float hi
 // closed wall, where solids meet or overlap. Repeated passes settle it where
 // the fluid region is (alternating projections converge on a convex corner);
 // the last passes ask only that it be outside every solid, for gaps narrower
-// than the margin.
+// than the margin. After the first pass a particle counts as in contact only
+// when it is 1% of the margin nearer than that, so that one just placed at the
+// margin (give or take rounding) is not placed again.
 constexpr int kMarginPasses = 6;
 constexpr int kOutsidePasses = 6;
+constexpr float kSettled = 0.99f;
+constexpr float kOutside = 0.01f;  // of the margin: where the last passes place a particle
 
 // Returns true where the particle was in contact with anything.
 bool place_outside(const std::vector<Collider>& colliders, const DomainDef& d, bool closed, float margin, Vec3& x,
                    Vec3& v) {
   bool touched = false;
   for (int pass = 0; pass < kMarginPasses + kOutsidePasses; ++pass) {
-    const float m = pass < kMarginPasses ? margin : 0.0f;
+    const bool to_margin = pass < kMarginPasses;
+    const float target = to_margin ? margin : kOutside * margin;
+    const float within = to_margin ? (pass == 0 ? margin : kSettled * margin) : 0.0f;
     bool moved = false;
-    for (const Collider& c : colliders) moved |= resolve_contact(c, m, x, v);
+    for (const Collider& c : colliders) moved |= resolve_contact(c, target, within, x, v);
     if (closed) {
       moved |= wall(x.x, v.x, v.y, v.z, d.min.x + margin, d.max.x - margin, d.friction, d.restitution);
       moved |= wall(x.y, v.y, v.z, v.x, d.min.y + margin, d.max.y - margin, d.friction, d.restitution);
@@ -47,7 +53,7 @@ bool place_outside(const std::vector<Collider>& colliders, const DomainDef& d, b
     if (!moved) {
       // Settled: outside everything by the margin, or (in the later passes)
       // outside everything at all.
-      if (pass < kMarginPasses) break;
+      if (to_margin) break;
       bool inside = false;
       for (const Collider& c : colliders) inside |= signed_distance(c.shape, x) < 0.0f;
       if (!inside) break;
