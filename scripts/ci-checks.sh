@@ -2,7 +2,7 @@
 # The checks CI runs after the test suite (.ci/run), each a job of its own:
 #   asan  the tests under AddressSanitizer and UndefinedBehaviorSanitizer (clang,
 #         the "fuzz" preset, build-fuzz/), without the long scene and validation runs
-#   fuzz  each libFuzzer target for WISP_FUZZ_SECONDS (default 30) in the same build
+#   fuzz  each libFuzzer target on a fixed seed and number of inputs (fuzz.sh --ci)
 #   tsan  the threaded tests under ThreadSanitizer (the "tsan" preset, build-tsan/)
 #   lint  clang-tidy and cppcheck (scripts/lint.sh), on build/'s compile commands
 #
@@ -51,7 +51,7 @@ for job in "${jobs[@]}"; do
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure --timeout 900 -E "$ASAN_SKIP")
       ;;
     fuzz)
-      bash scripts/fuzz.sh "${WISP_FUZZ_SECONDS:-30}"
+      bash scripts/fuzz.sh --ci
       ;;
     tsan)
       build tsan test_determinism wisp_cli

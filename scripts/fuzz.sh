@@ -5,6 +5,9 @@
 #
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]   SECONDS per target (default 60);
 #                                               TARGETs among: scene mesh checkpoint
+#   bash scripts/fuzz.sh --ci                    what CI runs: a fixed seed and a fixed number
+#                                               of inputs per target (about 30 s each here),
+#                                               so that CI tries the same inputs every time
 #
 # The corpus grows in build-fuzz/corpus/<target>/ from one run to the next, so
 # longer runs (an hour: bash scripts/fuzz.sh 3600) start where earlier ones
@@ -13,6 +16,8 @@
 # fuzz/regressions/<target>/, where ctest replays it on every build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+ci=0
+if [ "${1:-}" = "--ci" ]; then ci=1; shift; fi
 seconds=${1:-60}
 shift || true
 targets=("$@")
@@ -48,13 +53,25 @@ options() {
   esac
 }
 
+# Inputs per target in --ci mode.
+ci_runs() {
+  case $1 in
+    scene) echo 250000 ;;
+    mesh) echo 1000000 ;;
+    checkpoint) echo 5000 ;;
+  esac
+}
+
 run_target() {
   local t=$1
   mkdir -p "build-fuzz/corpus/$t" "build-fuzz/artifacts/$t"
   local inputs=("build-fuzz/corpus/$t")
   for d in $(seeds "$t") "fuzz/regressions/$t"; do [ -d "$d" ] && inputs+=("$d"); done
   # shellcheck disable=SC2046
-  "build-fuzz/fuzz/fuzz_$t" "${inputs[@]}" $(options "$t") -max_total_time="$seconds" -timeout=10 \
+  local limit=(-max_total_time="$seconds")
+  # A fresh corpus each time too, so that the inputs do not depend on earlier runs.
+  if [ "$ci" = 1 ]; then limit=(-seed=1 -runs="$(ci_runs "$t")"); rm -rf "build-fuzz/corpus/$t"/*; fi
+  "build-fuzz/fuzz/fuzz_$t" "${inputs[@]}" $(options "$t") "${limit[@]}" -timeout=10 \
     -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$t/" \
     >"build-fuzz/fuzz_$t.log" 2>&1
 }
@@ -65,10 +82,14 @@ summary() {
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
   corpus=$(find "build-fuzz/corpus/$t" -type f | wc -l)
-  echo "wisp: fuzz_$t: $runs inputs in ${seconds} s, $cov coverage points, corpus $corpus inputs"
+  echo "wisp: fuzz_$t: $runs inputs, $cov coverage points, corpus $corpus inputs"
 }
 
-echo "wisp: fuzzing ${targets[*]} for ${seconds} s each, $(nproc) at a time" >&2
+if [ "$ci" = 1 ]; then
+  echo "wisp: fuzzing ${targets[*]} with seed 1, a fixed number of inputs each, $(nproc) at a time" >&2
+else
+  echo "wisp: fuzzing ${targets[*]} for ${seconds} s each, $(nproc) at a time" >&2
+fi
 failed=()
 pids=()
 names=()

@@ -95,7 +95,15 @@ float checked_float(const Json& j, const std::string& pointer, const Range& r) {
     throw SceneError{pointer, fmt::format("expected {} within single precision (magnitude below 3.4e38), got {}",
                                           r.describe(), j.dump())};
   }
-  return static_cast<float>(v);
+  // A number too small for single precision is stored as 0, which the range
+  // may exclude (1e-300 > 0, but as a float it is 0). Rounding to the nearest
+  // float otherwise moves a value by far less than any range means.
+  const auto f = static_cast<float>(v);
+  if (f == 0.0f && v != 0.0 && !r.contains(0.0)) {
+    throw SceneError{pointer, fmt::format("expected {}, got {}, which single precision holds as {:g}", r.describe(),
+                                          j.dump(), f)};
+  }
+  return f;
 }
 
 ObjectReader::ObjectReader(const Json& j, std::string pointer) : j_(j), ptr_(std::move(pointer)) {
