@@ -28,12 +28,12 @@ void warn_inside(WorldState& w, std::size_t emitter, EmitterState& st, std::size
                  int collider) {
   if (left_out == 0 || st.warned_inside) return;
   st.warned_inside = true;
-  const EmitterDef& e = w.scene.emitters[emitter];
+  const bool burst = w.scene.emitters[emitter].mode == EmitMode::burst;
+  const std::string what = burst ? "fills its shape with" : fmt::format("placed at t = {:.4g} s", w.time);
   w.warnings.push_back(fmt::format(
-      "/emitters/{}: {} of the {} particles it {} lie inside collider {} (/colliders/{}) and were left out{}",
-      emitter, left_out, of, e.mode == EmitMode::burst ? "fills its shape with" : "placed at t = " + fmt::format("{:.4g} s", w.time),
-      collider, collider,
-      e.mode == EmitMode::burst ? "" : "; it leaves out every particle it places inside a collider from now on"));
+      "/emitters/{}: {} of the {} particles it {} lie inside collider {} (/colliders/{}) and were left out{}", emitter,
+      left_out, of, what, collider, collider,
+      burst ? "" : "; it leaves out every particle it places inside a collider from now on"));
 }
 
 void append(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Vec3>& where) {
