@@ -1,5 +1,10 @@
 add_library(wisp
   colliders/collider.cpp
+  colliders/motion.cpp
+  colliders/outline.cpp
+  colliders/mesh_sdf.cpp
+  colliders/quat.cpp
+  colliders/solid.cpp
   io/atomic_file.cpp
   io/checkpoint.cpp
   io/input_file.cpp
@@ -17,10 +22,14 @@ add_library(wisp
   run/runner.cpp
   scene/json_reader.cpp
   scene/load.cpp
+  scene/load_colliders.cpp
   scene/presets.cpp
   scene/resolve.cpp
   sim/cell_average.cpp
   sim/collide.cpp
+  sim/collider_cells.cpp
+  sim/boundary.cpp
+  sim/deposits.cpp
   sim/density.cpp
   sim/emit.cpp
   sim/emitter_shapes.cpp

@@ -230,12 +230,13 @@ TEST(Cli, PresetsListsCompositionsAndMaterials) {
   const auto species = r.out.find("Gas species");
   ASSERT_NE(species, std::string::npos);
   EXPECT_NE(r.out.find("CO2                  0.0440095 kg/mol", species), std::string::npos) << r.out;
-  for (const char* name : {"  smooth:", "  default:", "  rough:"}) {
+  for (const char* name : {"  smooth:", "  default:", "  rough:", "  glass:", "  polished_steel:", "  wood:", "  concrete:",
+                           "  fabric_mesh:", "  ice:", "  hot_plate:", "  charcoal_filter:"}) {
     const auto at = r.out.find(name);
     EXPECT_TRUE(at != std::string::npos && at > mats) << name << " not a material in:\n" << r.out;
   }
   // Every value comes with its source.
-  EXPECT_NE(r.out.find("friction                  1.0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("friction                  1\n"), std::string::npos) << r.out;
 }
 
 // ---------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "colliders/collider.h"
+#include "colliders/solid.h"
 #include "support.h"
 #include "wisp/world.h"
 
@@ -15,6 +16,9 @@ ShapeDef box(Vec3 c, Vec3 size) {
   s.size = size;
   return s;
 }
+
+float signed_distance(const ShapeDef& s, Vec3 p) { return Solid::build_analytic(s).distance(p); }
+Vec3 outward_normal(const ShapeDef& s, Vec3 p) { return Solid::build_analytic(s).normal(p, 1e-4f); }
 
 TEST(Colliders, SignedDistances) {
   const ShapeDef b = box({0, 0, 0}, {2, 2, 2});

@@ -140,7 +140,8 @@ std::string broken_invariant(const World& world) {
   for (std::size_t i = 0; i < P.size(); ++i) {
     const Vec3 p{x[i], y[i], z[i]};
     for (std::size_t c = 0; c < s.colliders.size(); ++c) {
-      const float d = signed_distance(s.colliders[c].shape, p);
+      if (s.colliders[c].material.porosity > 0) continue;  // particles may be inside a porous wall
+      const float d = world.collider_distance(c, p);
       if (d < 0) return fmt::format("particle {} is {} m inside collider {}", i, -d, c);
     }
     if (s.domain.boundary == Boundary::closed) {

@@ -264,13 +264,13 @@ const BadValue kBadValues[] = {
     {"ColliderShapeMissing", "/colliders/2", R"({"friction": 0.1})", "/colliders/2/shape",
      R"(missing; expected a shape such as {"type": "box")"},
     {"ColliderShapeDiscIsForEmitters", "/colliders/0/shape/type", R"("disc")", "/colliders/0/shape/type",
-     R"(expected one of "plane", "box", "sphere", got "disc")"},
+     R"(expected one of "plane", "box", "sphere", "cylinder", "capsule", "cone", "torus", "mesh", "union", "intersection", "difference", "shell", got "disc")"},
     {"ColliderShapeTypeMisspelt", "/colliders/0/shape/type", R"("plnae")", "/colliders/0/shape/type",
      R"((did you mean "plane"?))"},
     {"ColliderPlaneZeroNormal", "/colliders/0/shape/normal", "[0, 0, 0]", "/colliders/0/shape/normal",
      "expected a non-zero direction [x, y, z]"},
     {"ColliderPlaneHasPointNotCenter", "/colliders/0/shape/center", "[0, 0, 0]", "/colliders/0/shape/center",
-     R"(unknown key "center"; known keys here: type, point, normal)"},
+     R"(unknown key "center"; known keys here: type, point, rotation, scale, normal)"},
     {"ColliderSphereRadiusNegative", "/colliders/2/shape/radius", "-1", "/colliders/2/shape/radius",
      "expected a number > 0, got -1"},
     {"ColliderBoxSizeWrongType", "/colliders/1/shape/size", "0.5", "/colliders/1/shape/size",
@@ -278,9 +278,9 @@ const BadValue kBadValues[] = {
     {"ColliderShapeUnknownKey", "/colliders/2/shape/raduis", "0.1", "/colliders/2/shape/raduis",
      R"(unknown key "raduis" (did you mean "radius"?))"},
     {"ColliderMaterialMisspelt", "/colliders/0/material", R"("rogh")", "/colliders/0/material",
-     R"(expected one of "smooth", "default", "rough", got "rogh" (did you mean "rough"?))"},
+     R"(expected one of "smooth", "default", "rough", "glass", "polished_steel", "wood", "concrete", "fabric_mesh", "ice", "hot_plate", "charcoal_filter", got "rogh" (did you mean "rough"?))"},
     {"ColliderMaterialWrongType", "/colliders/0/material", "true", "/colliders/0/material",
-     R"(expected one of "smooth", "default", "rough", got true)"},
+     R"(expected one of "smooth", "default", "rough", "glass", "polished_steel", "wood", "concrete", "fabric_mesh", "ice", "hot_plate", "charcoal_filter", got true)"},
     {"ColliderFrictionNegative", "/colliders/1/friction", "-1", "/colliders/1/friction",
      "expected a number >= 0, got -1"},
     {"ColliderRestitutionAboveOne", "/colliders/1/restitution", "2", "/colliders/1/restitution",
@@ -543,10 +543,10 @@ TEST(SceneValidation, EveryKeyIsRead) {
   ASSERT_EQ(s.colliders.size(), 3u);
   EXPECT_EQ(s.colliders[0].shape.type, ShapeType::plane);
   EXPECT_FLOAT_EQ(s.colliders[0].shape.center.y, 0.01f);  // "point" of a plane
-  EXPECT_FLOAT_EQ(s.colliders[0].friction, 1.0f);         // rough
-  EXPECT_FLOAT_EQ(s.colliders[1].friction, 0.1f);         // smooth, overridden
-  EXPECT_FLOAT_EQ(s.colliders[1].restitution, 0.2f);
-  EXPECT_FLOAT_EQ(s.colliders[2].friction, ColliderDef{}.friction);
+  EXPECT_FLOAT_EQ(s.colliders[0].material.friction, 1.0f);         // rough
+  EXPECT_FLOAT_EQ(s.colliders[1].material.friction, 0.1f);         // smooth, overridden
+  EXPECT_FLOAT_EQ(s.colliders[1].material.restitution, 0.2f);
+  EXPECT_FLOAT_EQ(s.colliders[2].material.friction, ColliderDef{}.material.friction);
 
   EXPECT_FLOAT_EQ(s.output.fps, 24.0f);
   EXPECT_EQ(s.output.preview_width, 320);

@@ -426,8 +426,8 @@ TEST(Schema, DefaultsAreTheLoadersDefaults) {
   const MaterialPreset* m = find_material_preset("default");
   ASSERT_NE(m, nullptr);
   const json& collider = schema().at("/$defs/collider/properties");
-  EXPECT_FLOAT_EQ(collider["friction"]["default"].get<float>(), m->friction);
-  EXPECT_FLOAT_EQ(collider["restitution"]["default"].get<float>(), m->restitution);
+  EXPECT_FLOAT_EQ(collider["friction"]["default"].get<float>(), m->material.friction);
+  EXPECT_FLOAT_EQ(collider["restitution"]["default"].get<float>(), m->material.restitution);
 }
 
 // Leaving out a key is an error exactly where the schema says so, and the

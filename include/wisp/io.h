@@ -12,6 +12,7 @@
 #include "wisp/error.h"
 #include "wisp/particles.h"
 #include "wisp/scene.h"
+#include "wisp/world.h"
 
 namespace wisp {
 
@@ -28,6 +29,10 @@ Status append_line(const std::string& path, std::string_view line);
 std::string encode_ply(const Particles& particles);
 Status write_ply(const std::string& path, const Particles& particles);
 
+// The colliders' deposition maps as one PLY point set: x y z (m), mass (kg)
+// and the collider's index, per bin.
+std::string encode_deposits_ply(const std::vector<std::vector<DepositPoint>>& per_collider);
+
 // Reads a PLY written by encode_ply() back: attribute names and values as
 // doubles, row-major. For tests and tools; not a general PLY reader.
 struct PlyTable {
@@ -43,7 +48,7 @@ Expected<PlyTable> read_ply(const std::string& path);
 // World's save_state() at a frame, the fingerprint of the scene that wrote it,
 // and a checksum. decode fails with an io error for a file that is damaged or
 // cut short, and with invalid_input for one of another version or scene.
-constexpr uint32_t kCheckpointVersion = 1;
+constexpr uint32_t kCheckpointVersion = 2;
 struct Checkpoint {
   int frame = 0;
   std::string state;
@@ -66,6 +71,11 @@ struct FrameStats {
   double mass = 0;                  // kg, of all particles
   // kg of airborne aerosol per composition that carries one, wherever it has mixed to.
   std::vector<std::pair<std::string, double>> aerosol_mass;
+  // Scenes with colliders: what each took, where the emitted aerosol is, and
+  // the collision tests the culling made against what testing all would have.
+  std::vector<ColliderTake> colliders;
+  AerosolBalance aerosol;
+  CullingCount culling;
   double wall_seconds = 0;
   double dfsph_iterations = -1;     // mean corrections per step so far; < 0: not a dfsph scene (omitted)
 };
@@ -78,8 +88,11 @@ struct PreviewRange {
   float t_lo, t_hi;
 };
 PreviewRange preview_range(const SceneDef& scene);
-std::string encode_preview_png(const Particles& particles, const SceneDef& scene, PreviewRange range);
+// `surfaces`: per collider, points on its surface as it is now
+// (World::collider_surface); a collider without them is drawn from the scene.
+std::string encode_preview_png(const Particles& particles, const SceneDef& scene, PreviewRange range,
+                               const std::vector<std::vector<Vec3>>& surfaces = {});
 Status write_preview(const std::string& path, const Particles& particles, const SceneDef& scene,
-                     PreviewRange range);
+                     PreviewRange range, const std::vector<std::vector<Vec3>>& surfaces = {});
 
 }  // namespace wisp

@@ -26,8 +26,7 @@ struct CompositionPreset {
 struct MaterialPreset {
   std::string name;
   std::string description;
-  float friction;
-  float restitution;
+  MaterialDef material;
   std::vector<PresetValue> values;
 };
 

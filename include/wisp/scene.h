@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "wisp/quat.h"
 #include "wisp/vec3.h"
 
 namespace wisp {
@@ -17,7 +18,14 @@ enum class Boundary { open, closed };
 enum class NeighbourMode { exact, cell_average };
 enum class PressureSolver { wcsph, dfsph };
 enum class EmitMode { continuous, burst };
-enum class ShapeType { point, sphere, disc, box, plane };
+// Emitters use point, sphere, disc and box; colliders every type but point
+// and disc. The last four combine the shapes in `children`.
+enum class ShapeType {
+  point, sphere, disc, box, plane, cylinder, capsule, cone, torus, mesh,
+  csg_union, csg_intersection, csg_difference, shell
+};
+enum class ColliderRole { obstacle, container };
+enum class Interpolation { linear, smooth };
 enum class PreviewColor { temperature, composition };
 
 // Where particles are simulated. Outside an "open" domain particles are removed;
@@ -132,12 +140,70 @@ struct CompositionDef {
 // An emitter or collider shape. Which fields matter depends on the type:
 // point: center; sphere: center, radius; disc: center, radius, normal;
 // box: center, size; plane: center (a point on it), normal (pointing into the fluid).
+// Collider shapes also have, in their own frame (axis y, centred on `center`):
+// cylinder: radius, height, capped (false: an open tube whose wall is
+// `thickness` thick inside the radius); capsule: radius, height (between the
+// centres of its end caps); cone: radius (base, at -height/2), top_radius
+// (0 = a point), height; torus: radius (of the ring), tube_radius (in the xz
+// plane); mesh: file, voxel, thickness (of an open mesh's shell).
+// csg_union / csg_intersection: of children; csg_difference: the first child
+// less the others; shell: a wall `thickness` thick inside the surface of its
+// one child, without the side `open` ("+y", "-x", ...; "" = closed).
+// Every collider shape is rotated by `rotation` and scaled by `scale` about
+// `center`, then placed there; children are placed in their parent's frame.
 struct ShapeDef {
   ShapeType type = ShapeType::point;
   Vec3 center{0, 0, 0};         // m
   float radius = 0.1f;          // m
   Vec3 normal{0, 1, 0};         // unit
   Vec3 size{0.1f, 0.1f, 0.1f};  // m, full edge lengths
+  Quat rotation;                // of the shape about its center
+  float scale = 1.0f;           // uniform, about its center
+  float height = 0.2f;          // m: cylinder, capsule, cone
+  float top_radius = 0.0f;      // m: cone
+  float tube_radius = 0.02f;    // m: torus
+  bool capped = true;           // cylinder
+  float thickness = 0.0f;       // m: shell, open cylinder, open mesh; 0 = one particle spacing (resolved at load)
+  std::string open;             // shell: the open side, "" or one of +x -x +y -y +z -z
+  std::string file;             // mesh: .obj or .stl, relative to the scene file's folder
+  float voxel = 0.0f;           // m: mesh distance-field cell; 0 = half the particle spacing (resolved at load)
+  std::vector<ShapeDef> children;  // csg and shell
+};
+
+// A surface's physical behaviour (wisp presets lists the built-in ones).
+struct MaterialDef {
+  std::string name;             // the preset it started from, or "" (informative)
+  float friction = 0.3f;        // Coulomb coefficient on impact, 0 = slip
+  float roughness = 0.0f;       // wall skin friction in the contact layer: 0 = slip, 1 = the
+                                // tangential speed halves while the smoke moves one spacing
+  float restitution = 0.0f;     // 0..1, of the normal speed on impact
+  float temperature = 0.0f;     // K, of the wall; 0 = the ambient temperature (resolved at load)
+  float heat_transfer = 0.0f;   // W/(m^2 K), convective coefficient; 0 = insulated
+  float deposition = 0.0f;      // 0..1, the fraction of the aerosol reaching the wall that sticks
+  float porosity = 0.0f;        // 0..1, the fraction of particles that pass through
+  float pressure_loss = 0.0f;   // 0..1, the fraction of its speed a particle loses passing through
+  float filtering = 0.0f;       // 0..1, the fraction of its aerosol a passing particle leaves behind
+};
+
+struct Keyframe {
+  double time = 0;              // s
+  Vec3 position{0, 0, 0};       // m, offset from the rest pose
+  Quat rotation;                // about the pivot, from the rest pose
+};
+
+// Kinematic motion: constant velocities, or keyframes (which then replace
+// them). The collider turns about `pivot` (world, at rest), which defaults to
+// the shape's center.
+struct MotionDef {
+  Vec3 velocity{0, 0, 0};           // m/s
+  Vec3 angular_velocity{0, 0, 0};   // rad/s, about the pivot
+  Vec3 pivot{0, 0, 0};
+  bool pivot_set = false;           // false: the shape's center (resolved at load)
+  std::vector<Keyframe> keyframes;  // sorted by time; held before the first and after the last
+  Interpolation interpolation = Interpolation::linear;
+  bool moves() const {
+    return !keyframes.empty() || velocity != Vec3{} || angular_velocity != Vec3{};
+  }
 };
 
 struct EmitterDef {
@@ -156,9 +222,10 @@ struct EmitterDef {
 };
 
 struct ColliderDef {
-  ShapeDef shape;               // plane, box or sphere; the fluid is outside
-  float friction = 0.3f;        // Coulomb coefficient, 0 = slip
-  float restitution = 0.0f;     // 0..1
+  ShapeDef shape;               // any collider shape
+  ColliderRole role = ColliderRole::obstacle;  // obstacle: the fluid is outside; container: inside
+  MaterialDef material;
+  MotionDef motion;
 };
 
 struct OutputDef {

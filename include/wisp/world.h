@@ -17,6 +17,32 @@ namespace wisp {
 
 struct WorldState;
 
+// What one collider has taken, since the start.
+struct ColliderTake {
+  double deposited = 0;  // kg of aerosol stuck to its surface
+  double filtered = 0;   // kg of aerosol left in it by particles passing through
+};
+
+// One bin of a collider's deposition map: a cell one particle spacing wide of
+// its surface (in its rest frame, so the map moves with it).
+struct DepositPoint {
+  Vec3 position;  // m, world, the mass-weighted mean of where the aerosol landed, as the collider is now
+  double mass;    // kg
+};
+
+// Where the emitted aerosol is (kg). airborne + deposited + filtered + retired
+// = emitted, less what evaporated into gas.
+struct AerosolBalance {
+  double emitted = 0, airborne = 0, deposited = 0, filtered = 0, retired = 0;
+};
+
+// Collision culling (sim/collider_cells.h): distance queries made since the
+// start, and how many testing every particle against every collider would
+// have made.
+struct CullingCount {
+  uint64_t tests = 0, unculled = 0;
+};
+
 class World {
  public:
   // Fires the bursts that start at t = 0 and computes density and pressure, so
@@ -57,6 +83,19 @@ class World {
   // What the world has warned of since the last call (reaching
   // solver.max_particles), oldest first; the list is then empty.
   std::vector<std::string> take_warnings();
+
+  // Colliders at the current time: signed distance from p to collider c's
+  // fluid region (negative where no particle may be), and what each has taken.
+  float collider_distance(std::size_t c, Vec3 p) const;
+  std::vector<ColliderTake> collider_takes() const;
+  // Collider c's deposition map, bins in a fixed order.
+  std::vector<DepositPoint> deposits(std::size_t c) const;
+  AerosolBalance aerosol_balance() const;
+  // Points on collider c's surface as it is now, within the domain: a grid
+  // of about `resolution` nodes along the longest side, each near-surface
+  // node moved onto the surface (for pictures).
+  std::vector<Vec3> collider_surface(std::size_t c, int resolution) const;
+  CullingCount culling() const;
 
   // The complete state a later run continues from exactly: every particle
   // attribute in its order, the emitters' random streams and counters, the

@@ -6,49 +6,59 @@
 namespace wisp {
 namespace {
 
-float box_distance(const ShapeDef& b, Vec3 p) {
-  const Vec3 half = b.size * 0.5f;
-  const Vec3 d{std::abs(p.x - b.center.x) - half.x, std::abs(p.y - b.center.y) - half.y,
-               std::abs(p.z - b.center.z) - half.z};
-  const Vec3 outside = cwise_max(d, Vec3{});
-  const float inside = std::min(std::max(d.x, std::max(d.y, d.z)), 0.0f);
-  return length(outside) + inside;
+bool bounded(const Aabb& b) {
+  constexpr float far = 1e37f;
+  return !b.empty() && b.lo.x > -far && b.lo.y > -far && b.lo.z > -far && b.hi.x < far && b.hi.y < far && b.hi.z < far;
+}
+
+Vec3 corner(const Aabb& b, int k) {
+  return {k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z};
+}
+
+// Where the collider's solid can be. A container's solid is everything
+// outside it, and a plane's is unbounded.
+Aabb posed_bounds(const Collider& c) {
+  const Aabb rest = c.solid.bounds();
+  if (c.sign < 0 || !bounded(rest)) return Aabb::everything();
+  Aabb b;
+  for (int k = 0; k < 8; ++k) b.add(c.to_world(corner(rest, k)));
+  return b;
 }
 
 }  // namespace
 
-float signed_distance(const ShapeDef& s, Vec3 p) {
-  switch (s.type) {
-    case ShapeType::plane: return dot(p - s.center, s.normal);
-    case ShapeType::sphere: return length(p - s.center) - s.radius;
-    case ShapeType::box: return box_distance(s, p);
-    case ShapeType::point:
-    case ShapeType::disc: return length(p - s.center);  // not solids; never colliders
-  }
-  return 0.0f;
+Collider make_collider(const ColliderDef& def, Solid solid) {
+  Collider c;
+  c.solid = std::move(solid);
+  c.material = def.material;
+  c.motion = def.motion;
+  c.pivot = def.motion.pivot;
+  c.sign = def.role == ColliderRole::container ? -1.0f : 1.0f;
+  c.moves = def.motion.moves();
+  move_collider(c, 0.0);
+  c.before = c.now;
+  return c;
 }
 
-Vec3 outward_normal(const ShapeDef& s, Vec3 p) {
-  switch (s.type) {
-    case ShapeType::plane: return s.normal;
-    case ShapeType::sphere: {
-      const Vec3 n = normalized(p - s.center);
-      return n == Vec3{} ? Vec3{0, 1, 0} : n;
-    }
-    case ShapeType::box: {
-      // Central differences of the distance: exact on faces, a smooth blend at
-      // edges and corners.
-      const float e = 1e-4f * std::max(std::max(s.size.x, s.size.y), std::max(s.size.z, 1e-3f));
-      const Vec3 g{box_distance(s, p + Vec3{e, 0, 0}) - box_distance(s, p - Vec3{e, 0, 0}),
-                   box_distance(s, p + Vec3{0, e, 0}) - box_distance(s, p - Vec3{0, e, 0}),
-                   box_distance(s, p + Vec3{0, 0, e}) - box_distance(s, p - Vec3{0, 0, e})};
-      const Vec3 n = normalized(g);
-      return n == Vec3{} ? Vec3{0, 1, 0} : n;
-    }
-    case ShapeType::point:
-    case ShapeType::disc: return normalized(p - s.center);
+void move_collider(Collider& c, double t) {
+  c.before = c.now;
+  if (c.moves) c.now = motion_at(c.motion, t);
+  c.bounds = posed_bounds(c);
+}
+
+float Collider::max_surface_speed(const MotionState& s) const {
+  if (!moves) return 0;
+  const Aabb rest = solid.bounds();
+  // The farthest a surface point can be from the pivot: a corner of the rest bounds.
+  float reach = 0;
+  if (bounded(rest)) {
+    for (int k = 0; k < 8; ++k) reach = std::max(reach, length(corner(rest, k) - pivot));
   }
-  return {0, 1, 0};
+  return length(s.velocity) + length(s.angular_velocity) * reach;
+}
+
+float collision_band(const SolverDef& solver) {
+  return 0.5f * solver.particle_spacing + solver.support() + solver.h();
 }
 
 Vec3 contact_velocity(Vec3 v, Vec3 n, float friction, float restitution) {
@@ -61,15 +71,6 @@ Vec3 contact_velocity(Vec3 v, Vec3 n, float friction, float restitution) {
   const float vt_len = length(vt);
   if (vt_len > 0.0f) vt *= std::max(0.0f, 1.0f - friction * dvn / vt_len);
   return vt - n * (restitution * vn);
-}
-
-bool resolve_contact(const Collider& c, float margin, float within, Vec3& p, Vec3& v) {
-  const float d = signed_distance(c.shape, p);
-  if (d >= within) return false;
-  const Vec3 n = outward_normal(c.shape, p);
-  p += n * (margin - d);
-  v = contact_velocity(v, n, c.friction, c.restitution);
-  return true;
 }
 
 }  // namespace wisp

@@ -1,33 +1,56 @@
 #pragma once
-// Colliders as signed distance fields over a closed set of shape types,
-// dispatched by a switch rather than virtual calls (the collide stage calls
-// this per particle). The containers issue extends the set (meshes, CSG,
-// shells, motion) behind the same two functions.
+// A collider at run time: its compiled solid, material and motion, and where
+// it is now. Queries take world points; the solid is evaluated in its rest
+// frame, so a moving collider costs one pose transform per query. Everything
+// here is a plain struct and free functions (the collide stage calls them per
+// particle): no virtual calls.
 
+#include "colliders/motion.h"
+#include "colliders/solid.h"
 #include "wisp/scene.h"
-#include "wisp/vec3.h"
 
 namespace wisp {
 
 struct Collider {
-  ShapeDef shape;
-  float friction = 0.3f;
-  float restitution = 0.0f;
+  Solid solid;
+  MaterialDef material;
+  MotionDef motion;
+  Vec3 pivot{0, 0, 0};
+  float sign = 1;        // +1 obstacle (fluid outside), -1 container (fluid inside)
+  bool moves = false;
+  MotionState now;       // pose at the current time
+  MotionState before;    // pose at the start of the step being resolved
+  Aabb bounds;           // of the solid, world, at the current pose (Aabb::everything() when unbounded)
+
+  Vec3 to_rest(Vec3 x) const { return to_rest(now, x); }
+  Vec3 to_rest(const MotionState& s, Vec3 x) const {
+    return pivot + rotate(conjugate(s.rotation), x - pivot - s.translation);
+  }
+  Vec3 to_world(Vec3 rest) const { return pivot + now.translation + rotate(now.rotation, rest - pivot); }
+  // Signed distance to the fluid region's edge: negative where the fluid may not be.
+  float distance(Vec3 x) const { return sign * solid.distance(to_rest(x)); }
+  // Unit normal pointing into the fluid.
+  Vec3 normal(Vec3 x, float eps) const { return rotate(now.rotation, solid.normal(to_rest(x), eps) * sign); }
+  Vec3 surface_velocity(Vec3 x) const {
+    return now.velocity + cross(now.angular_velocity, x - pivot - now.translation);
+  }
+  // The fastest any point of the collider's surface moves at pose s, m/s (for the time step).
+  float max_surface_speed(const MotionState& s) const;
 };
 
-// Distance from p to the surface, negative inside the solid.
-float signed_distance(const ShapeDef& shape, Vec3 p);
-// Unit normal pointing out of the solid, at the surface point nearest p.
-Vec3 outward_normal(const ShapeDef& shape, Vec3 p);
+Collider make_collider(const ColliderDef& def, Solid solid);
+// Moves the collider to time t; the pose it had becomes `before`.
+void move_collider(Collider& c, double t);
 
-// Resolves a contact: a particle nearer the surface than `within` is moved to
-// `margin` outside it, and its velocity split into a normal part (reflected
-// with restitution) and a tangential part (slowed by Coulomb friction against
-// the normal impulse). Returns true where the particle was in contact.
-bool resolve_contact(const Collider& c, float margin, float within, Vec3& p, Vec3& v);
+// How far from a collider's surface particles are tested against it (m): the
+// contact margin, the kernel support (for the boundary density) and what a
+// particle can move in a step, with room to spare.
+float collision_band(const SolverDef& solver);
 
-// The velocity response alone, for a contact with unit normal n (pointing into
-// the fluid); shared by colliders and the domain walls.
+// The velocity response to a contact with unit normal n (pointing into the
+// fluid), for velocity v relative to the surface: the normal part reflected
+// with restitution, the tangential part slowed by Coulomb friction against the
+// normal impulse (never reversed). Shared by colliders and the domain walls.
 Vec3 contact_velocity(Vec3 v, Vec3 n, float friction, float restitution);
 
 }  // namespace wisp

@@ -61,6 +61,23 @@ Status write_ply(const std::string& path, const Particles& particles) {
   return write_file_atomic(path, encode_ply(particles));
 }
 
+std::string encode_deposits_ply(const std::vector<std::vector<DepositPoint>>& per_collider) {
+  std::size_t n = 0;
+  for (const auto& c : per_collider) n += c.size();
+  std::string out = fmt::format(
+      "ply\nformat binary_little_endian 1.0\ncomment written by wisp: aerosol deposited on colliders, kg\n"
+      "element vertex {}\nproperty float x\nproperty float y\nproperty float z\nproperty float mass\n"
+      "property uchar collider\nend_header\n", n);
+  for (std::size_t c = 0; c < per_collider.size(); ++c) {
+    for (const DepositPoint& d : per_collider[c]) {
+      const float row[4] = {d.position.x, d.position.y, d.position.z, static_cast<float>(d.mass)};
+      out.append(reinterpret_cast<const char*>(row), sizeof row);
+      out.push_back(static_cast<char>(c));
+    }
+  }
+  return out;
+}
+
 double PlyTable::at(std::size_t row, std::string_view name) const {
   for (std::size_t c = 0; c < names.size(); ++c) {
     if (names[c] == name) return values[row * names.size() + c];

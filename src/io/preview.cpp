@@ -145,7 +145,14 @@ PreviewRange preview_range(const SceneDef& s) {
   return r;
 }
 
-std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRange range) {
+// A collider as dots on its surface, where it is now.
+void draw_surface(Image& img, const Camera& cam, const std::vector<Vec3>& points) {
+  const Vec3 grey{0.55f, 0.6f, 0.65f};
+  for (const Vec3& p : points) draw_line(img, cam, p, p, grey * 0.6f);
+}
+
+std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRange range,
+                               const std::vector<std::vector<Vec3>>& surfaces) {
   const int w = s.output.preview_width, h = s.output.preview_height;
   const Camera cam = make_camera(s, w, h);
   Image img{w, h, std::vector<float>(static_cast<std::size_t>(w) * h * 3)};
@@ -154,7 +161,14 @@ std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRan
     for (int x = 0; x < w; ++x) img.add(x, y, {g, g, g * 1.3f}, 1.0f);
   }
   draw_box(img, cam, s.domain.min, s.domain.max, {0.35f, 0.35f, 0.4f});
-  for (const auto& c : s.colliders) draw_collider(img, cam, c, s);
+  for (std::size_t k = 0; k < s.colliders.size(); ++k) {
+    const bool plane = s.colliders[k].shape.type == ShapeType::plane;
+    if (k < surfaces.size() && !plane) {
+      draw_surface(img, cam, surfaces[k]);
+    } else {
+      draw_collider(img, cam, s.colliders[k], s);
+    }
+  }
 
   const auto& c = P.core();
   const auto x = P.f32(c.x), y = P.f32(c.y), z = P.f32(c.z), T = P.f32(c.temperature);
@@ -244,8 +258,8 @@ std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRan
 }
 
 Status write_preview(const std::string& path, const Particles& particles, const SceneDef& scene,
-                     PreviewRange range) {
-  const std::string png = encode_preview_png(particles, scene, range);
+                     PreviewRange range, const std::vector<std::vector<Vec3>>& surfaces) {
+  const std::string png = encode_preview_png(particles, scene, range, surfaces);
   if (png.empty()) return Error{Error::Kind::io, path, "PNG encoding failed"};
   return write_file_atomic(path, png);
 }

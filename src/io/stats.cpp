@@ -78,6 +78,15 @@ std::string stats_json_line(const FrameStats& s) {
   nlohmann::ordered_json am = nlohmann::ordered_json::object();
   for (const auto& [name, kg] : s.aerosol_mass) am[name] = kg;
   j["aerosol_mass"] = am;
+  j["aerosol"] = {{"emitted", s.aerosol.emitted}, {"airborne", s.aerosol.airborne},
+                  {"deposited", s.aerosol.deposited}, {"filtered", s.aerosol.filtered},
+                  {"retired", s.aerosol.retired}};
+  if (!s.colliders.empty()) {
+    nlohmann::ordered_json cols = nlohmann::ordered_json::array();
+    for (const ColliderTake& c : s.colliders) cols.push_back({{"deposited", c.deposited}, {"filtered", c.filtered}});
+    j["colliders"] = cols;
+    j["collision_tests"] = {{"made", s.culling.tests}, {"unculled", s.culling.unculled}};
+  }
   j["wall_seconds"] = s.wall_seconds;
   if (s.dfsph_iterations >= 0) j["dfsph_iterations"] = s.dfsph_iterations;
   return j.dump();

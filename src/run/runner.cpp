@@ -128,10 +128,18 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
 
   const fs::path dir(opt.out_dir);
   const fs::path frames_dir = dir / "frames", previews_dir = dir / "previews", checkpoints_dir = dir / "checkpoints";
+  // The colliders' deposition maps, one point set a frame, when any takes aerosol.
+  const fs::path deposits_dir = dir / "deposits";
+  const bool deposits = std::any_of(scene.colliders.begin(), scene.colliders.end(), [](const ColliderDef& c) {
+    return c.material.deposition > 0 || (c.material.porosity > 0 && c.material.filtering > 0);
+  });
   for (const auto& p : {dir, frames_dir, previews_dir}) {
     if (Status e = make_dir(p)) return *e;
   }
-  for (const auto& p : {dir, frames_dir, previews_dir, checkpoints_dir}) remove_unfinished(p);
+  if (deposits) {
+    if (Status e = make_dir(deposits_dir)) return *e;
+  }
+  for (const auto& p : {dir, frames_dir, previews_dir, checkpoints_dir, deposits_dir}) remove_unfinished(p);
   const std::string stats_path = (dir / "stats.jsonl").string();
 
   World world(scene);
@@ -172,8 +180,17 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     const Particles& P = world.particles();
     frame_bytes = P.size() * ply_row_bytes(P) + 4096;
     if (Status e = write_ply((frames_dir / frame_file_name(f)).string(), P)) return e;
+    if (deposits) {
+      std::vector<std::vector<DepositPoint>> maps;
+      for (std::size_t c = 0; c < scene.colliders.size(); ++c) maps.push_back(world.deposits(c));
+      if (Status e = write_file_atomic((deposits_dir / frame_file_name(f)).string(), encode_deposits_ply(maps))) return e;
+    }
     if (every > 0 && (f % every == 0 || f == last)) {
-      if (Status e = write_preview((previews_dir / preview_file_name(f)).string(), P, scene, range)) return e;
+      std::vector<std::vector<Vec3>> surfaces;
+      for (std::size_t c = 0; c < scene.colliders.size(); ++c) surfaces.push_back(world.collider_surface(c, 64));
+      if (Status e = write_preview((previews_dir / preview_file_name(f)).string(), P, scene, range, surfaces)) {
+        return e;
+      }
     }
     return std::nullopt;
   };
@@ -185,6 +202,11 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     st.steps = world.step_count();
     st.dt = world.last_dt();
     st.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    if (!scene.colliders.empty()) {
+      st.colliders = world.collider_takes();
+      st.culling = world.culling();
+    }
+    st.aerosol = world.aerosol_balance();
     if (scene.solver.pressure_solver == PressureSolver::dfsph && world.step_count() > 0) {
       st.dfsph_iterations =
           static_cast<double>(world.pressure_iterations()) / static_cast<double>(world.step_count());
@@ -222,6 +244,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     first = *from + 1;
     remove_frames_after(frames_dir, *from);
     remove_frames_after(previews_dir, *from);
+    remove_frames_after(deposits_dir, *from);
     remove_frames_after(checkpoints_dir, *from);
     if (Status e = keep_lines(stats_path, *from + 1)) return *e;
     if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
@@ -238,6 +261,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     }
     remove_frames_after(frames_dir, 0);
     remove_frames_after(previews_dir, 0);
+    remove_frames_after(deposits_dir, 0);
     if (every == 0) {
       std::error_code ec;
       fs::remove(previews_dir / preview_file_name(0), ec);
@@ -245,6 +269,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     {
       std::error_code ec;
       fs::remove_all(checkpoints_dir, ec);
+      if (!deposits) fs::remove_all(deposits_dir, ec);
     }
     if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
     if (Status e = write_file_atomic(stats_path, "")) return *e;

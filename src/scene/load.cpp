@@ -11,6 +11,7 @@
 #include "io/input_file.h"
 #include "physics/gas.h"
 #include "scene/json_reader.h"
+#include "scene/load_colliders.h"
 #include "sim/emitter_shapes.h"
 #include "wisp/presets.h"
 #include "wisp/scene_load.h"
@@ -18,17 +19,16 @@
 namespace wisp {
 namespace {
 
-std::vector<std::string> shape_names(bool collider) {
-  return collider ? std::vector<std::string>{"plane", "box", "sphere"}
-                  : std::vector<std::string>{"point", "sphere", "disc", "box"};
+const std::vector<std::string>& emitter_shape_names() {
+  static const std::vector<std::string> names = {"point", "sphere", "disc", "box"};
+  return names;
 }
 
-ShapeType shape_type(const std::string& s) {
+ShapeType emitter_shape_type(const std::string& s) {
   if (s == "point") return ShapeType::point;
   if (s == "sphere") return ShapeType::sphere;
   if (s == "disc") return ShapeType::disc;
-  if (s == "box") return ShapeType::box;
-  return ShapeType::plane;
+  return ShapeType::box;
 }
 
 Vec3 unit_normal(ObjectReader& r, std::string_view key, Vec3 def) {
@@ -41,35 +41,25 @@ Vec3 unit_normal(ObjectReader& r, std::string_view key, Vec3 def) {
   return std::abs(l - 1.0f) <= 1e-6f ? n : normalized(n);
 }
 
-ShapeDef read_shape(const Json& j, const std::string& ptr, bool collider) {
+// An emitter's shape (colliders have their own: load_colliders.cpp).
+ShapeDef read_emitter_shape(const Json& j, const std::string& ptr) {
   ObjectReader r(j, ptr);
   ShapeDef s;
   if (!r.has("type")) {
     std::string names;
-    for (const auto& n : shape_names(collider)) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+    for (const auto& n : emitter_shape_names()) names += (names.empty() ? "\"" : ", \"") + n + "\"";
     r.fail("type", "missing; expected one of " + names);
   }
-  const std::string type = r.string("type", "", shape_names(collider));
-  s.type = shape_type(type);
+  s.type = emitter_shape_type(r.string("type", "", emitter_shape_names()));
+  s.center = r.vec3("center", s.center);
   switch (s.type) {
-    case ShapeType::point: s.center = r.vec3("center", s.center); break;
-    case ShapeType::sphere:
-      s.center = r.vec3("center", s.center);
-      s.radius = r.real("radius", s.radius, Range::above(0));
-      break;
+    case ShapeType::sphere: s.radius = r.real("radius", s.radius, Range::above(0)); break;
     case ShapeType::disc:
-      s.center = r.vec3("center", s.center);
       s.radius = r.real("radius", s.radius, Range::above(0));
       s.normal = unit_normal(r, "normal", s.normal);
       break;
-    case ShapeType::box:
-      s.center = r.vec3("center", s.center);
-      s.size = r.vec3("size", s.size, Range::above(0));
-      break;
-    case ShapeType::plane:
-      s.center = r.vec3("point", s.center);
-      s.normal = unit_normal(r, "normal", s.normal);
-      break;
+    case ShapeType::box: s.size = r.vec3("size", s.size, Range::above(0)); break;
+    default: break;  // a point has its center alone
   }
   r.finish();
   return s;
@@ -294,7 +284,7 @@ std::vector<EmitterDef> read_emitters(ObjectReader& root, const std::vector<Comp
     e.composition = static_cast<int>(std::find(names.begin(), names.end(), comp) - names.begin());
     e.mode = r.string("mode", "continuous", {"continuous", "burst"}) == "burst" ? EmitMode::burst
                                                                                 : EmitMode::continuous;
-    if (const Json* s = r.child("shape")) e.shape = read_shape(*s, r.child_pointer("shape"), false);
+    if (const Json* s = r.child("shape")) e.shape = read_emitter_shape(*s, r.child_pointer("shape"));
     e.rate = r.real("rate", e.rate, Range::between(0, 1e9));
     e.velocity = r.vec3("velocity", e.velocity);
     e.velocity_jitter = r.real("velocity_jitter", e.velocity_jitter, Range::at_least(0));
@@ -309,33 +299,6 @@ std::vector<EmitterDef> read_emitters(ObjectReader& root, const std::vector<Comp
     e.seed = static_cast<uint64_t>(r.integer("seed", static_cast<int64_t>(k) + 1, Range::between(0, 9.0e15)));
     r.finish();
     out.push_back(e);
-  }
-  return out;
-}
-
-std::vector<ColliderDef> read_colliders(ObjectReader& root) {
-  std::vector<ColliderDef> out;
-  const Json* j = root.child("colliders");
-  if (!j) return out;
-  const std::string ptr = root.child_pointer("colliders");
-  if (!j->is_array()) throw SceneError{ptr, fmt::format("expected an array of colliders, got {}", json_kind(*j))};
-  std::vector<std::string> materials;
-  for (const auto& m : material_presets()) materials.push_back(m.name);
-  for (std::size_t k = 0; k < j->size(); ++k) {
-    ObjectReader r((*j)[k], fmt::format("{}/{}", ptr, k));
-    ColliderDef c;
-    const Json* s = r.child("shape");
-    if (!s) r.fail("shape", "missing; expected a shape such as {\"type\": \"box\", \"center\": [...], \"size\": [...]}");
-    c.shape = read_shape(*s, r.child_pointer("shape"), true);
-    if (r.has("material")) {
-      const MaterialPreset* m = find_material_preset(r.string("material", "", materials));
-      c.friction = m->friction;
-      c.restitution = m->restitution;
-    }
-    c.friction = r.real("friction", c.friction, Range::at_least(0));
-    c.restitution = r.real("restitution", c.restitution, Range::between(0, 1));
-    r.finish();
-    out.push_back(c);
   }
   return out;
 }
@@ -372,17 +335,22 @@ OutputDef read_output(ObjectReader& root) {
   return o;
 }
 
-SceneDef read_scene(const Json& j, std::string_view default_name) {
+std::string stem_of(std::string_view origin) {
+  const std::string stem = std::filesystem::path(std::string(origin)).stem().string();
+  return stem.empty() || origin == "<string>" ? "scene" : stem;
+}
+
+SceneDef read_scene(const Json& j, std::string_view origin) {
   ObjectReader root(j, "");
   SceneDef s;
-  s.name = root.string("name", std::string(default_name));
+  s.name = root.string("name", stem_of(origin));
   if (s.name.empty()) root.fail("name", "expected a non-empty name");
   s.domain = read_domain(root);
   s.ambient = read_ambient(root);
   s.solver = read_solver(root);
   s.compositions = read_compositions(root, s.ambient, s.solver);
   s.emitters = read_emitters(root, s.compositions);
-  s.colliders = read_colliders(root);
+  s.colliders = read_colliders(root, s.solver, s.ambient, origin);
   s.output = read_output(root);
   root.finish();
 
@@ -422,10 +390,6 @@ std::string line_col(std::string_view text, std::size_t byte) {
   return fmt::format("{}:{}", line, col);
 }
 
-std::string stem_of(std::string_view origin) {
-  const std::string stem = std::filesystem::path(std::string(origin)).stem().string();
-  return stem.empty() || origin == "<string>" ? "scene" : stem;
-}
 
 // The JSON pointer of the value being parsed, followed through the parser's
 // callbacks: a number too large for a double (1e400) stops the parser with an
@@ -523,7 +487,7 @@ Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin) {
     return located(e);  // a duplicate key
   }
   try {
-    return read_scene(j, stem_of(origin));
+    return read_scene(j, origin);
   } catch (const SceneError& e) {
     return located(e);
   }

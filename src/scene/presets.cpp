@@ -254,15 +254,88 @@ const std::vector<CompositionPreset>& composition_presets() {
   return presets;
 }
 
+namespace {
+
+// Builds a material preset the way compositions are built: each value set
+// with where it comes from, so `wisp presets` can show both.
+class MaterialBuilder {
+ public:
+  MaterialBuilder(std::string name, std::string description) {
+    p_.name = std::move(name);
+    p_.description = std::move(description);
+    p_.material = MaterialDef{};
+    p_.material.name = p_.name;
+    p_.material.friction = 0;
+  }
+  MaterialBuilder& set(const char* key, float MaterialDef::*field, float value, const char* source) {
+    p_.material.*field = value;
+    p_.values.push_back({key, fmt::format("{:g}", value), source});
+    return *this;
+  }
+  MaterialPreset done() { return std::move(p_); }
+
+ private:
+  MaterialPreset p_;
+};
+
+using M = MaterialDef;
+// Natural-convection coefficients in still air are 2-25 W/(m^2 K)
+// (Incropera & DeWitt, Fundamentals of Heat and Mass Transfer, table 1.1).
+constexpr const char* kConvection = "natural convection in air, 2-25 W/(m2 K) (Incropera & DeWitt, table 1.1)";
+constexpr const char* kSlip = "gas slides on a smooth surface";
+constexpr const char* kNoBounce = "gas does not bounce";
+
+std::vector<MaterialPreset> make_material_presets() {
+  std::vector<MaterialPreset> v;
+  v.push_back(MaterialBuilder("smooth", "any smooth surface: smoke slides along it")
+                  .set("friction", &M::friction, 0, kSlip).set("restitution", &M::restitution, 0, kNoBounce).done());
+  v.push_back(MaterialBuilder("default", "painted or plastic surface")
+                  .set("friction", &M::friction, 0.3f, "partial slip").set("restitution", &M::restitution, 0, kNoBounce)
+                  .done());
+  v.push_back(MaterialBuilder("rough", "rough concrete or brick: smoke is held back")
+                  .set("friction", &M::friction, 1.0f, "near no-slip on impact")
+                  .set("roughness", &M::roughness, 1.0f, "no-slip in the contact layer")
+                  .set("restitution", &M::restitution, 0, kNoBounce).done());
+  v.push_back(MaterialBuilder("glass", "smooth glass at room temperature")
+                  .set("friction", &M::friction, 0.0f, kSlip).set("roughness", &M::roughness, 0.0f, kSlip)
+                  .set("heat_transfer", &M::heat_transfer, 5.0f, kConvection).done());
+  v.push_back(MaterialBuilder("polished_steel", "polished stainless steel: slippery, conducts heat")
+                  .set("friction", &M::friction, 0.05f, "near slip").set("roughness", &M::roughness, 0.05f, "Ra < 0.1 um")
+                  .set("heat_transfer", &M::heat_transfer, 10.0f, kConvection).done());
+  v.push_back(MaterialBuilder("wood", "planed wood: slightly rough, insulating")
+                  .set("friction", &M::friction, 0.4f, "partial slip").set("roughness", &M::roughness, 0.4f, "grain")
+                  .set("heat_transfer", &M::heat_transfer, 2.0f, "low end of natural convection: wood insulates")
+                  .set("deposition", &M::deposition, 0.05f, "porous surface keeps some soot").done());
+  v.push_back(MaterialBuilder("concrete", "rough concrete: no-slip")
+                  .set("friction", &M::friction, 1.0f, "no-slip on impact").set("roughness", &M::roughness, 1.0f, "no-slip")
+                  .set("heat_transfer", &M::heat_transfer, 5.0f, kConvection)
+                  .set("deposition", &M::deposition, 0.1f, "rough, porous surface keeps soot").done());
+  v.push_back(MaterialBuilder("fabric_mesh", "a woven screen: half the smoke passes, slowed")
+                  .set("friction", &M::friction, 0.5f, "fibres").set("roughness", &M::roughness, 0.6f, "fibres")
+                  .set("porosity", &M::porosity, 0.5f, "open area of a loose weave")
+                  .set("pressure_loss", &M::pressure_loss, 0.4f, "screen loss coefficient about 1 (speed kept sqrt(1/(1+K)) ~ 0.6)")
+                  .set("deposition", &M::deposition, 0.1f, "fibres catch droplets")
+                  .set("filtering", &M::filtering, 0.05f, "a coarse weave stops few sub-micron particles").done());
+  v.push_back(MaterialBuilder("ice", "ice at -10 C: cools what touches it, wet droplets stick")
+                  .set("friction", &M::friction, 0.02f, kSlip).set("temperature", &M::temperature, 263.15f, "-10 C")
+                  .set("heat_transfer", &M::heat_transfer, 15.0f, kConvection)
+                  .set("deposition", &M::deposition, 0.3f, "droplets freeze onto it").done());
+  v.push_back(MaterialBuilder("hot_plate", "a cooking plate at 300 C: drives a plume")
+                  .set("friction", &M::friction, 0.1f, "smooth metal").set("temperature", &M::temperature, 573.15f, "300 C")
+                  .set("heat_transfer", &M::heat_transfer, 25.0f, kConvection).done());
+  v.push_back(MaterialBuilder("charcoal_filter", "activated charcoal: most smoke passes, most aerosol stays")
+                  .set("friction", &M::friction, 0.8f, "granular").set("roughness", &M::roughness, 0.8f, "granular")
+                  .set("porosity", &M::porosity, 0.8f, "open, granular bed")
+                  .set("pressure_loss", &M::pressure_loss, 0.5f, "bed resistance")
+                  .set("filtering", &M::filtering, 0.9f, "adsorbs 90% of the aerosol passing")
+                  .set("deposition", &M::deposition, 0.5f, "adsorbs on contact").done());
+  return v;
+}
+
+}  // namespace
+
 const std::vector<MaterialPreset>& material_presets() {
-  static const std::vector<MaterialPreset> presets = {
-      {"smooth", "glass-like: smoke slides along it", 0.0f, 0.0f,
-       {{"friction", "0", "slip wall"}, {"restitution", "0", "gas does not bounce"}}},
-      {"default", "painted or plastic surface", 0.3f, 0.0f,
-       {{"friction", "0.3", "partial slip"}, {"restitution", "0", "gas does not bounce"}}},
-      {"rough", "rough concrete or brick: smoke is held back", 1.0f, 0.0f,
-       {{"friction", "1.0", "near no-slip"}, {"restitution", "0", "gas does not bounce"}}},
-  };
+  static const std::vector<MaterialPreset> presets = make_material_presets();
   return presets;
 }
 

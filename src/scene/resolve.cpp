@@ -18,6 +18,9 @@ Json num(float v) {
 }
 Json vec(Vec3 v) { return Json::array({num(v.x), num(v.y), num(v.z)}); }
 
+Json quat(Quat q) { return {{"quaternion", Json::array({num(q.w), num(q.x), num(q.y), num(q.z)})}}; }
+
+// An emitter's shape.
 Json shape_json(const ShapeDef& s) {
   Json j;
   switch (s.type) {
@@ -26,9 +29,89 @@ Json shape_json(const ShapeDef& s) {
     case ShapeType::disc:
       j["type"] = "disc"; j["center"] = vec(s.center); j["radius"] = num(s.radius); j["normal"] = vec(s.normal);
       break;
-    case ShapeType::box: j["type"] = "box"; j["center"] = vec(s.center); j["size"] = vec(s.size); break;
-    case ShapeType::plane: j["type"] = "plane"; j["point"] = vec(s.center); j["normal"] = vec(s.normal); break;
+    default: j["type"] = "box"; j["center"] = vec(s.center); j["size"] = vec(s.size); break;
   }
+  return j;
+}
+
+const char* collider_shape_name(ShapeType t) {
+  switch (t) {
+    case ShapeType::plane: return "plane";
+    case ShapeType::box: return "box";
+    case ShapeType::sphere: return "sphere";
+    case ShapeType::cylinder: return "cylinder";
+    case ShapeType::capsule: return "capsule";
+    case ShapeType::cone: return "cone";
+    case ShapeType::torus: return "torus";
+    case ShapeType::mesh: return "mesh";
+    case ShapeType::csg_union: return "union";
+    case ShapeType::csg_intersection: return "intersection";
+    case ShapeType::csg_difference: return "difference";
+    case ShapeType::shell: return "shell";
+    case ShapeType::point:
+    case ShapeType::disc: break;
+  }
+  return "sphere";
+}
+
+Json collider_shape_json(const ShapeDef& s) {
+  Json j;
+  j["type"] = collider_shape_name(s.type);
+  j[s.type == ShapeType::plane ? "point" : "center"] = vec(s.center);
+  j["rotation"] = quat(s.rotation);
+  j["scale"] = num(s.scale);
+  switch (s.type) {
+    case ShapeType::plane: j["normal"] = vec(s.normal); break;
+    case ShapeType::box: j["size"] = vec(s.size); break;
+    case ShapeType::sphere: j["radius"] = num(s.radius); break;
+    case ShapeType::cylinder:
+      j["radius"] = num(s.radius); j["height"] = num(s.height); j["capped"] = s.capped;
+      if (!s.capped) j["thickness"] = num(s.thickness);
+      break;
+    case ShapeType::capsule: j["radius"] = num(s.radius); j["height"] = num(s.height); break;
+    case ShapeType::cone: j["radius"] = num(s.radius); j["top_radius"] = num(s.top_radius); j["height"] = num(s.height); break;
+    case ShapeType::torus: j["radius"] = num(s.radius); j["tube_radius"] = num(s.tube_radius); break;
+    case ShapeType::mesh: j["file"] = s.file; j["voxel"] = num(s.voxel); j["thickness"] = num(s.thickness); break;
+    case ShapeType::shell: j["thickness"] = num(s.thickness); j["open"] = s.open; break;
+    default: break;
+  }
+  if (!s.children.empty()) {
+    Json c = Json::array();
+    for (const ShapeDef& k : s.children) c.push_back(collider_shape_json(k));
+    j["children"] = c;
+  }
+  return j;
+}
+
+Json motion_json(const MotionDef& m) {
+  Json j{{"velocity", vec(m.velocity)}, {"angular_velocity", vec(m.angular_velocity)}};
+  if (m.pivot_set) j["pivot"] = vec(m.pivot);
+  if (!m.keyframes.empty()) {
+    Json k = Json::array();
+    for (const Keyframe& f : m.keyframes) {
+      k.push_back({{"time", f.time}, {"position", vec(f.position)}, {"rotation", quat(f.rotation)}});
+    }
+    j["keyframes"] = k;
+  }
+  j["interpolation"] = m.interpolation == Interpolation::smooth ? "smooth" : "linear";
+  return j;
+}
+
+Json collider_json(const ColliderDef& c) {
+  const MaterialDef& m = c.material;
+  Json j{{"shape", collider_shape_json(c.shape)},
+         {"role", c.role == ColliderRole::container ? "container" : "obstacle"}};
+  if (!m.name.empty()) j["material"] = m.name;
+  j["friction"] = num(m.friction);
+  j["roughness"] = num(m.roughness);
+  j["restitution"] = num(m.restitution);
+  j["temperature"] = num(m.temperature);
+  j["heat_transfer"] = num(m.heat_transfer);
+  j["deposition"] = num(m.deposition);
+  j["porosity"] = num(m.porosity);
+  j["pressure_loss"] = num(m.pressure_loss);
+  j["filtering"] = num(m.filtering);
+  j["motion"] = motion_json(c.motion);
   return j;
 }
 
@@ -122,7 +205,7 @@ std::string scene_to_json(const SceneDef& s) {
   j["emitters"] = ems;
   Json cols = Json::array();
   for (const auto& c : s.colliders) {
-    cols.push_back({{"shape", shape_json(c.shape)}, {"friction", num(c.friction)}, {"restitution", num(c.restitution)}});
+    cols.push_back(collider_json(c));
   }
   j["colliders"] = cols;
   j["output"] = {{"fps", num(s.output.fps)},

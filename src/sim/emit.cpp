@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "sim/emitter_shapes.h"
+#include "sim/deposits.h"
 #include "sim/stages.h"
 #include "sim/view.h"
 
@@ -17,7 +18,7 @@ namespace {
 // The collider p lies inside, or -1.
 int inside_collider(const WorldState& w, Vec3 p) {
   for (std::size_t c = 0; c < w.colliders.size(); ++c) {
-    if (signed_distance(w.colliders[c].shape, p) < 0.0f) return static_cast<int>(c);
+    if (w.colliders[c].distance(p) < 0.0f) return static_cast<int>(c);
   }
   return -1;
 }
@@ -78,6 +79,9 @@ void append(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Ve
     ++i;
   }
   P.resize(i);
+  if (!mx.aerosols.empty()) {
+    for (std::size_t k = first; k < i; ++k) w.aerosol.emitted += aerosol_mass(w, k);
+  }
   warn_inside(w, emitter, st, left_out, where.size(), collider);
 }
 

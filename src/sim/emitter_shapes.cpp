@@ -24,7 +24,8 @@ Vec3 sample_ball(float radius, Pcg32& rng) {
 Vec3 sample_shape(const ShapeDef& s, Pcg32& rng) {
   switch (s.type) {
     case ShapeType::point:
-    case ShapeType::plane: return s.center;
+    default:  // emitters have the four shapes above and below alone
+      return s.center;
     case ShapeType::sphere: return s.center + sample_ball(s.radius, rng);
     case ShapeType::box:
       return s.center + Vec3{rng.uniform(-0.5f, 0.5f) * s.size.x, rng.uniform(-0.5f, 0.5f) * s.size.y,
@@ -63,7 +64,8 @@ double lattice_count(const ShapeDef& s, float spacing) {
   constexpr double too_many = 9.0e15;
   switch (s.type) {
     case ShapeType::point:
-    case ShapeType::plane: return 1;
+    default:  // emitters have the four shapes above and below alone
+      return 1;
     case ShapeType::box: {
       const double n = points_across(s.size.x, spacing) * points_across(s.size.y, spacing) *
                        points_across(s.size.z, spacing);
@@ -109,7 +111,9 @@ void lattice_points(const ShapeDef& s, float spacing, std::vector<Vec3>& out) {
   out.clear();
   switch (s.type) {
     case ShapeType::point:
-    case ShapeType::plane: out.push_back(s.center); return;
+    default:  // emitters have the four shapes above and below alone
+      out.push_back(s.center);
+      return;
     case ShapeType::box: {
       const auto nx = static_cast<int>(points_across(s.size.x, spacing));
       const auto ny = static_cast<int>(points_across(s.size.y, spacing));

@@ -75,7 +75,8 @@ inline DensityConstants density_constants(const WorldState& w) {
 
 inline void finish_density(const ParticleView& P, uint32_t i, const DensitySums& sum, const CubicSpline& k,
                            const SolverDef& sv, const DensityConstants& dc) {
-  const float delta = std::max(sum.rho, k.w(0.0f));
+  // Walls stand in for the neighbours beyond them (physics/boundary_density.h).
+  const float delta = std::max(sum.rho + P.bdelta[i], k.w(0.0f));
   const float m = P.m[i];
   const float rho = m * delta;
   P.rho[i] = rho;

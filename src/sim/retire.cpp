@@ -1,5 +1,6 @@
 // Stage: retirement. Particles past their lifetime, and in an open domain
 // those that left it, are removed; the survivors keep their order.
+#include "sim/deposits.h"
 #include "sim/stages.h"
 #include "sim/view.h"
 
@@ -20,7 +21,13 @@ void retire(WorldState& w) {
     w.scratch.keep[i] = keep ? 1 : 0;
     removed += keep ? 0 : 1;
   }
-  if (removed > 0) w.particles.compact(w.scratch.keep);
+  if (removed == 0) return;
+  if (!w.mixture.aerosols.empty()) {
+    for (uint32_t i = 0; i < P.n; ++i) {
+      if (!w.scratch.keep[i]) w.aerosol.retired += aerosol_mass(w, i);
+    }
+  }
+  w.particles.compact(w.scratch.keep);
 }
 
 }  // namespace wisp

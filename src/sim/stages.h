@@ -18,8 +18,16 @@ void emit(WorldState& w, double dt);
 void emit_initial(WorldState& w);
 // Sorts particles by cell and rebuilds the grid.
 void build_grid(WorldState& w);
+// Marks the cells near colliders and closed walls (sim/collider_cells.h;
+// part of the grid stage).
+void mark_collider_cells(WorldState& w);
+// What walls add to the density of the particles near them, and its gradient
+// (sim/boundary.cpp; part of the density stage).
+void boundary_density(WorldState& w);
 // Density, pressure and vorticity from the neighbours.
 void compute_density(WorldState& w);
+// The walls' pressure push (part of the forces stage).
+void boundary_forces(WorldState& w);
 // Keeps the density pass's neighbour count (sum and largest) for statistics.
 void record_neighbours(WorldState& w, uint64_t sum, uint32_t max);
 // Accelerations and dT/dt: pair terms from the neighbours, then body forces.
@@ -44,8 +52,9 @@ Status integrate_position(WorldState& w, double dt);
 // integrate_velocity). Both change velocities only.
 void solve_divergence(WorldState& w, double dt);
 void solve_density(WorldState& w, double dt);
-// Pushes particles out of colliders and closed domain walls.
-void collide(WorldState& w);
+// Moves the colliders to the end of the step, keeps particles out of them and
+// the closed domain walls, and applies their materials (sim/collide.cpp).
+void collide(WorldState& w, double dt);
 // Removes particles past their lifetime or outside an open domain.
 void retire(WorldState& w);
 // The largest stable time step for the current state.

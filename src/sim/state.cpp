@@ -91,6 +91,12 @@ std::optional<std::string> implausible(const Particles& P, const SceneDef& scene
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (comp[i] >= scene.compositions.size()) return fmt::format("particle {} has no composition {}", i, comp[i]);
   }
+  if (const AttrId a = P.find("passage"); a < P.attributes().size()) {
+    const auto passage = P.u8(a);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (passage[i] > scene.colliders.size()) return fmt::format("particle {} passes through no collider {}", i, passage[i] - 1);
+    }
+  }
   for (AttrId a = 0; a < P.attributes().size(); ++a) {
     if (P.attributes()[a].type != AttrType::f32) continue;
     for (float v : P.f32(a)) {
@@ -122,6 +128,15 @@ std::string World::save_state() const {
     o.text(info.name);
     o.put(static_cast<uint8_t>(info.type));
     if (n > 0) o.bytes(column_data(P, a), n * attr_size(info.type));
+  }
+  o.put(w.aerosol.emitted); o.put(w.aerosol.retired);
+  o.put(static_cast<uint32_t>(w.ledgers.size()));
+  for (const ColliderLedger& l : w.ledgers) {
+    o.put(l.deposited); o.put(l.filtered);
+    o.put(static_cast<uint64_t>(l.bins.size()));
+    for (const auto& [key, bin] : l.bins) {
+      o.put(key); o.put(bin.mass); o.put(bin.x); o.put(bin.y); o.put(bin.z);
+    }
   }
   return std::move(o.out);
 }
@@ -169,7 +184,22 @@ Status World::load_state(std::string_view bytes) {
       }
       if (n > 0) in.take(column_data(loaded, a), n * attr_size(info.type));
     }
-    if (!in.done()) return refuse("it has bytes beyond its particles");
+    AerosolLedger aerosol;
+    aerosol.emitted = in.get<double>(); aerosol.retired = in.get<double>();
+    if (in.get<uint32_t>() != w.ledgers.size()) return refuse("a different number of colliders");
+    std::vector<ColliderLedger> ledgers(w.ledgers.size());
+    for (ColliderLedger& l : ledgers) {
+      l.deposited = in.get<double>(); l.filtered = in.get<double>();
+      const auto bins = in.get<uint64_t>();
+      constexpr std::size_t kBinBytes = sizeof(int64_t) + 4 * sizeof(double);
+      if (bins > in.left() / kBinBytes) throw std::string("it ends early");
+      for (uint64_t b = 0; b < bins; ++b) {
+        const auto key = in.get<int64_t>();
+        DepositBin& bin = l.bins[key];
+        bin.mass = in.get<double>(); bin.x = in.get<double>(); bin.y = in.get<double>(); bin.z = in.get<double>();
+      }
+    }
+    if (!in.done()) return refuse("it has bytes beyond its particles and deposits");
     if (auto why = implausible(loaded, w.scene)) return refuse(*why);
     w.time = next.time; w.steps = next.steps; w.last_dt = next.last_dt; w.next_id = next.next_id;
     w.max_accel = next.max_accel; w.neighbour_sum = next.neighbour_sum; w.neighbour_max = next.neighbour_max;
@@ -179,6 +209,12 @@ Status World::load_state(std::string_view bytes) {
     w.particle_limit_reached = next.particle_limit_reached;
     w.emitters = std::move(emitters);
     w.particles = std::move(loaded);
+    w.aerosol = aerosol;
+    w.ledgers = std::move(ledgers);
+    for (Collider& c : w.colliders) {
+      move_collider(c, w.time);
+      c.before = c.now;
+    }
   } catch (const std::string& why) {
     return refuse(why);
   }

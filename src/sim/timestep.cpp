@@ -38,6 +38,15 @@ double stable_dt(const WorldState& w) {
   for (const EmitterDef& e : w.scene.emitters) {
     vmax = std::max(vmax, static_cast<double>(length(e.velocity) + e.velocity_jitter));
   }
+  // A moving wall must not travel more than a particle may in a step, or it
+  // could sweep past particles; keyframes may speed up within the step, so
+  // the speed a step ahead counts too.
+  for (const Collider& col : w.colliders) {
+    if (!col.moves) continue;
+    const MotionState ahead = motion_at(col.motion, w.time + w.scene.solver.time_step.max);
+    vmax = std::max({vmax, static_cast<double>(col.max_surface_speed(col.now)),
+                     static_cast<double>(col.max_surface_speed(ahead))});
+  }
   double dt = stable_dt_bound(w.scene.solver, vmax, w.max_accel);
   // A pair conducts with the solver's diffusivity plus its compositions' own.
   if (w.scene.solver.time_step.adaptive && !w.mixture.conduction.empty()) {

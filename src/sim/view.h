@@ -14,7 +14,7 @@ struct ParticleView {
       *visibility;
   uint8_t* comp;
   uint32_t* id;
-  float *ax, *ay, *az, *dT, *wx, *wy, *wz, *wmag, *inv_delta, *p_d2, *alpha;
+  float *ax, *ay, *az, *dT, *wx, *wy, *wz, *wmag, *inv_delta, *p_d2, *alpha, *bdelta;
   uint32_t n;
 
   explicit ParticleView(WorldState& w) {
@@ -33,7 +33,7 @@ struct ParticleView {
     StepScratch& s = w.scratch;
     ax = s.ax.data(); ay = s.ay.data(); az = s.az.data(); dT = s.dtemp.data();
     wx = s.wx.data(); wy = s.wy.data(); wz = s.wz.data(); wmag = s.wmag.data();
-    inv_delta = s.inv_delta.data(); p_d2 = s.p_d2.data(); alpha = s.alpha.data();
+    inv_delta = s.inv_delta.data(); p_d2 = s.p_d2.data(); alpha = s.alpha.data(); bdelta = s.bdelta.data();
   }
 };
 

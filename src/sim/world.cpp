@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "colliders/outline.h"
+#include "sim/deposits.h"
 #include "sim/stages.h"
 #include "sim/world_state.h"
 
@@ -26,7 +28,18 @@ World::World(const SceneDef& scene) : s_(std::make_unique<WorldState>()) {
     // One independent stream per emitter: its seed, and its index as the stream.
     w.emitters.push_back({Pcg32(e.seed, k), 0.0, false, scene.solver.particle_mass() * ratio});
   }
-  for (const ColliderDef& c : scene.colliders) w.colliders.push_back({c.shape, c.friction, c.restitution});
+  w.boundary = BoundaryKernel(w.kernel, scene.solver.particle_spacing);
+  w.passage = w.particles.add("passage", AttrType::u8, false);
+  for (const ColliderDef& c : scene.colliders) {
+    Expected<Solid> solid = Solid::build(c.shape, "", collision_band(scene.solver));
+    // The loader built it once already; a mesh file changed since is reported at the first step.
+    if (!solid) {
+      if (!w.init_error) w.init_error = solid.error();
+      solid = Solid::build_analytic(ShapeDef{});
+    }
+    w.colliders.push_back(make_collider(c, std::move(*solid)));
+  }
+  w.ledgers.resize(w.colliders.size());
   emit_initial(w);
   refresh();
 }
@@ -37,22 +50,37 @@ World& World::operator=(World&&) noexcept = default;
 
 void World::refresh() {
   build_grid(*s_);
+  mark_collider_cells(*s_);
+  boundary_density(*s_);
   compute_density(*s_);
 }
 
 Status World::step(double dt) {
   WorldState& w = *s_;
+  if (w.init_error) return w.init_error;
   Profile& prof = w.profile;
   {
     StageTimer t(prof, Stage::emit);
     split_grown(w);
     emit(w, dt);
   }
-  { StageTimer t(prof, Stage::grid); build_grid(w); }
-  { StageTimer t(prof, Stage::density); compute_density(w); }
+  {
+    StageTimer t(prof, Stage::grid);
+    build_grid(w);
+    mark_collider_cells(w);
+  }
+  {
+    StageTimer t(prof, Stage::density);
+    boundary_density(w);
+    compute_density(w);
+  }
   const bool dfsph = w.scene.solver.pressure_solver == PressureSolver::dfsph;
   if (dfsph) { StageTimer t(prof, Stage::pressure); solve_divergence(w, dt); }
-  { StageTimer t(prof, Stage::forces); compute_forces(w); }
+  {
+    StageTimer t(prof, Stage::forces);
+    compute_forces(w);
+    boundary_forces(w);
+  }
   { StageTimer t(prof, Stage::integrate); integrate_velocity(w, dt); }
   if (dfsph) { StageTimer t(prof, Stage::pressure); solve_density(w, dt); }
   Status diverged;
@@ -63,7 +91,7 @@ Status World::step(double dt) {
     entrain(w, dt);
   }
   if (diverged) return diverged;
-  { StageTimer t(prof, Stage::collide); collide(w); }
+  { StageTimer t(prof, Stage::collide); collide(w, dt); }
   { StageTimer t(prof, Stage::retire); retire(w); }
   w.time += dt;
   w.last_dt = dt;
@@ -108,6 +136,42 @@ uint64_t World::pressure_iterations() const {
   return s_->dfsph_divergence_iterations + s_->dfsph_density_iterations;
 }
 
+float World::collider_distance(std::size_t c, Vec3 p) const { return s_->colliders.at(c).distance(p); }
+
+std::vector<ColliderTake> World::collider_takes() const {
+  std::vector<ColliderTake> out;
+  for (const ColliderLedger& l : s_->ledgers) out.push_back({l.deposited, l.filtered});
+  return out;
+}
+
+std::vector<DepositPoint> World::deposits(std::size_t c) const {
+  std::vector<DepositPoint> out;
+  const Collider& col = s_->colliders.at(c);
+  for (const auto& [key, bin] : s_->ledgers.at(c).bins) {
+    const double inv = bin.mass > 0 ? 1.0 / bin.mass : 0.0;
+    const Vec3 rest{static_cast<float>(bin.x * inv), static_cast<float>(bin.y * inv), static_cast<float>(bin.z * inv)};
+    out.push_back({col.to_world(rest), bin.mass});
+  }
+  return out;
+}
+
+AerosolBalance World::aerosol_balance() const {
+  const WorldState& w = *s_;
+  AerosolBalance b{w.aerosol.emitted, airborne_aerosol(w), 0, 0, w.aerosol.retired};
+  for (const ColliderLedger& l : w.ledgers) {
+    b.deposited += l.deposited;
+    b.filtered += l.filtered;
+  }
+  return b;
+}
+
+std::vector<Vec3> World::collider_surface(std::size_t c, int resolution) const {
+  const DomainDef& d = s_->scene.domain;
+  return surface_points(s_->colliders.at(c), Aabb{d.min, d.max}, resolution);
+}
+
+CullingCount World::culling() const { return {s_->collider_cells.tests, s_->collider_cells.unculled}; }
+
 std::vector<std::string> World::take_warnings() { return std::exchange(s_->warnings, {}); }
 
 std::size_t World::memory_bytes() const {
@@ -119,7 +183,10 @@ std::size_t World::memory_bytes() const {
   add(w.grid_scratch.order); add(w.grid_scratch.order_tmp); add(w.grid_scratch.permute);
   for (const auto* v : {&w.scratch.ax, &w.scratch.ay, &w.scratch.az, &w.scratch.dtemp, &w.scratch.wx,
                         &w.scratch.wy, &w.scratch.wz, &w.scratch.wmag, &w.scratch.inv_delta, &w.scratch.p_d2,
-                        &w.scratch.alpha}) add(*v);
+                        &w.scratch.alpha, &w.scratch.bdelta, &w.scratch.bgx, &w.scratch.bgy, &w.scratch.bgz,
+                        &w.scratch.deposit, &w.scratch.filtered}) add(*v);
+  add(w.scratch.deposit_on);
+  add(w.collider_cells.mask); add(w.collider_cells.marked);
   for (const auto& v : w.scratch.dfraction) add(v);
   for (const auto& v : w.scratch.neighbours) add(v);
   add(w.scratch.dfsph.inv_d); add(w.scratch.dfsph.beta); add(w.scratch.dfsph.error);

@@ -2,11 +2,14 @@
 // Everything a World owns. The stages (stages.h) are free functions over it.
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "colliders/collider.h"
+#include "wisp/error.h"
 #include "core/kernel.h"
 #include "core/rng.h"
+#include "physics/boundary_density.h"
 #include "sim/grid.h"
 #include "sim/mixture.h"
 #include "wisp/particles.h"
@@ -22,6 +25,38 @@ struct EmitterState {
   float mass = 0;        // kg per particle it emits (its gas's density at its temperature)
   bool warned_inside = false;  // has said that it places particles inside a collider (not checkpointed)
 };
+
+// Aerosol a collider took, binned on its surface (rest frame) by cells one
+// particle spacing wide: the deposition map. Bins are kept in key order so
+// the map is written the same way on every run.
+struct DepositBin {
+  double mass = 0;              // kg
+  double x = 0, y = 0, z = 0;   // kg m: mass-weighted sum of where it landed
+};
+struct ColliderLedger {
+  double deposited = 0;  // kg, stuck to the surface
+  double filtered = 0;   // kg, left in the collider by particles passing through it
+  std::map<int64_t, DepositBin> bins;
+};
+
+// Where the aerosol went, kg, since the start (airborne = what the particles
+// still carry; what evaporated is the rest).
+struct AerosolLedger {
+  double emitted = 0;
+  double retired = 0;    // carried out by particles removed at their lifetime or an open boundary
+};
+
+// Collision culling: per grid cell, which colliders' bands touch it (bit c
+// for collider c, the last bit for collider 62 and any after it, bit 63 for
+// the walls of a closed domain), and the cells where any does.
+struct ColliderCells {
+  std::vector<uint64_t> mask;
+  std::vector<uint32_t> marked;  // ascending
+  uint64_t tests = 0;            // distance queries made, since the start
+  uint64_t unculled = 0;         // those testing every particle against every collider would have made
+};
+constexpr int kWallBit = 63;
+constexpr int kLastColliderBit = 62;
 
 // Per-cell means for the cell_average neighbour mode.
 struct CellAverages {
@@ -44,13 +79,23 @@ struct StepScratch {
   // Read by every pair (number-density SPH, Solenthaler & Pajarola 2008):
   // 1/delta (the particle's volume), p/delta^2, the conduction diffusivity.
   std::vector<float> inv_delta, p_d2, alpha;
+  // What walls add: number density, and n0 A(d) n (physics/boundary_density.h).
+  std::vector<float> bdelta, bgx, bgy, bgz;
+  // Aerosol a particle left on a collider this step (kg): stuck, and
+  // filtered while passing; the collider's index + 1, or 0.
+  std::vector<float> deposit, filtered;
+  std::vector<uint8_t> deposit_on;
   std::vector<std::vector<float>> dfraction;  // d(mass fraction)/dt, per fraction, when they change
   std::vector<uint8_t> keep;
   std::vector<std::vector<uint32_t>> neighbours;  // one query buffer per thread
   DfsphScratch dfsph;
-  static constexpr std::size_t bytes_per_particle = 11 * sizeof(float) + sizeof(uint8_t);
+  static constexpr std::size_t bytes_per_particle = 17 * sizeof(float) + 2 * sizeof(uint8_t);
   void resize(std::size_t n, int threads) {
-    for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag, &inv_delta, &p_d2, &alpha}) v->resize(n);
+    for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag, &inv_delta, &p_d2, &alpha, &bdelta, &bgx, &bgy,
+                    &bgz, &deposit, &filtered}) {
+      v->resize(n);
+    }
+    deposit_on.resize(n);
     for (auto& v : dfraction) v.resize(n);
     keep.resize(n);
     if (neighbours.size() < static_cast<std::size_t>(threads)) neighbours.resize(static_cast<std::size_t>(threads));
@@ -70,6 +115,11 @@ struct WorldState {
   std::vector<EmitterState> emitters;
   std::vector<Vec3> emit_points;  // reused by the emit stage
   std::vector<Collider> colliders;
+  std::vector<ColliderLedger> ledgers;  // one per collider
+  AerosolLedger aerosol;
+  ColliderCells collider_cells;
+  BoundaryKernel boundary;
+  AttrId passage = 0;    // u8: index + 1 of the porous collider a particle is passing through, or 0
 
   double time = 0;
   uint64_t steps = 0;
@@ -81,6 +131,7 @@ struct WorldState {
   std::size_t neighbour_particles = 0;
   bool particle_limit_reached = false;  // warned once, when emission or splitting first hit the limit
   std::vector<std::string> warnings;    // not yet taken by World::take_warnings
+  Status init_error;                     // a collider that could not be built; the first step returns it
   uint64_t dfsph_divergence_iterations = 0;  // corrections made, over all steps
   uint64_t dfsph_density_iterations = 0;
   Profile profile;

@@ -1,0 +1,270 @@
+// Scene file -> ColliderDef: shapes, materials, motion.
+#include "scene/load_colliders.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "colliders/collider.h"
+#include "wisp/presets.h"
+
+namespace wisp {
+namespace {
+
+constexpr int kMaxShapeDepth = 16;  // combinations nested deeper than this are refused
+
+const std::vector<std::string>& collider_shape_names() {
+  static const std::vector<std::string> names = {"plane", "box", "sphere", "cylinder", "capsule", "cone", "torus",
+                                                 "mesh", "union", "intersection", "difference", "shell"};
+  return names;
+}
+
+ShapeType collider_shape_type(const std::string& s) {
+  static const ShapeType types[] = {ShapeType::plane, ShapeType::box, ShapeType::sphere, ShapeType::cylinder,
+                                    ShapeType::capsule, ShapeType::cone, ShapeType::torus, ShapeType::mesh,
+                                    ShapeType::csg_union, ShapeType::csg_intersection, ShapeType::csg_difference,
+                                    ShapeType::shell};
+  const auto& names = collider_shape_names();
+  return types[std::find(names.begin(), names.end(), s) - names.begin()];
+}
+
+Vec3 unit_direction(ObjectReader& r, std::string_view key, Vec3 def) {
+  const Vec3 n = r.vec3(key, def);
+  const float l = length(n);
+  if (l < 1e-6f) r.fail(key, "expected a non-zero direction [x, y, z]");
+  return std::abs(l - 1.0f) <= 1e-6f ? n : normalized(n);  // a unit one is kept, so it reads back as itself
+}
+
+std::string shape_choices() {
+  std::string names;
+  for (const auto& n : collider_shape_names()) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+  return names;
+}
+
+// Meshes are found relative to the scene's folder and stored as absolute
+// paths, so the resolved scene written into the output folder still finds them.
+std::string mesh_path(const std::string& file, std::string_view origin) {
+  namespace fs = std::filesystem;
+  fs::path p(file);
+  if (p.is_relative()) {
+    const fs::path scene(origin);
+    const bool from_file = origin != "<string>" && scene.has_parent_path();
+    p = (from_file ? scene.parent_path() : fs::path()) / p;
+  }
+  return fs::absolute(p).lexically_normal().string();
+}
+
+ShapeDef read_collider_shape(const Json& j, const std::string& ptr, std::string_view origin, int depth);
+
+std::vector<ShapeDef> read_children(ObjectReader& r, std::string_view origin, int depth, std::size_t least,
+                                    std::size_t most) {
+  const Json* c = r.child("children");
+  const std::string ptr = r.child_pointer("children");
+  if (!c) r.fail("children", fmt::format("missing; expected an array of {} shape{}", least, least > 1 ? "s or more" : ""));
+  if (!c->is_array() || c->size() < least || c->size() > most) {
+    const std::string count = least == most ? fmt::format("exactly {}", least) : fmt::format("at least {}", least);
+    throw SceneError{ptr, fmt::format("expected an array of {} shape{}, got {}", count, least == 1 && most == 1 ? "" : "s",
+                                      c->is_array() ? fmt::format("{} entries", c->size()) : json_kind(*c))};
+  }
+  std::vector<ShapeDef> out;
+  for (std::size_t k = 0; k < c->size(); ++k) {
+    out.push_back(read_collider_shape((*c)[k], fmt::format("{}/{}", ptr, k), origin, depth + 1));
+  }
+  return out;
+}
+
+ShapeDef read_collider_shape(const Json& j, const std::string& ptr, std::string_view origin, int depth) {
+  if (depth > kMaxShapeDepth) {
+    throw SceneError{ptr, fmt::format("shapes nested more than {} deep", kMaxShapeDepth)};
+  }
+  ObjectReader r(j, ptr);
+  if (!r.has("type")) r.fail("type", "missing; expected one of " + shape_choices());
+  ShapeDef s;
+  s.type = collider_shape_type(r.string("type", "", collider_shape_names()));
+  // A plane is placed by a point on it; every other shape by its center.
+  s.center = s.type == ShapeType::plane ? r.vec3("point", s.center) : r.vec3("center", s.center);
+  if (const Json* rot = r.child("rotation")) s.rotation = read_rotation(*rot, r.child_pointer("rotation"));
+  s.scale = r.real("scale", s.scale, Range::above(0));
+  const auto radius = [&](const char* key, float def) { return r.real(key, def, Range::above(0)); };
+  switch (s.type) {
+    case ShapeType::plane: s.normal = unit_direction(r, "normal", s.normal); break;
+    case ShapeType::box: s.size = r.vec3("size", s.size, Range::above(0)); break;
+    case ShapeType::sphere: s.radius = radius("radius", s.radius); break;
+    case ShapeType::cylinder:
+      s.radius = radius("radius", s.radius);
+      s.height = radius("height", s.height);
+      s.capped = r.boolean("capped", s.capped);
+      if (!s.capped) s.thickness = r.real("thickness", s.thickness, Range::at_least(0));
+      break;
+    case ShapeType::capsule:
+      s.radius = radius("radius", s.radius);
+      s.height = r.real("height", s.height, Range::at_least(0));
+      break;
+    case ShapeType::cone:
+      s.radius = radius("radius", s.radius);
+      s.top_radius = r.real("top_radius", s.top_radius, Range::at_least(0));
+      s.height = radius("height", s.height);
+      break;
+    case ShapeType::torus:
+      s.radius = radius("radius", s.radius);
+      s.tube_radius = radius("tube_radius", s.tube_radius);
+      if (s.tube_radius > s.radius) r.fail("tube_radius", fmt::format("{:g} m is larger than the ring's radius {:g} m", s.tube_radius, s.radius));
+      break;
+    case ShapeType::mesh: {
+      const std::string file = r.string("file", "");
+      if (file.empty()) r.fail("file", "missing; expected the path of a .obj or .stl file");
+      s.file = mesh_path(file, origin);
+      s.voxel = r.real("voxel", s.voxel, Range::at_least(0));
+      s.thickness = r.real("thickness", s.thickness, Range::at_least(0));
+      break;
+    }
+    case ShapeType::csg_union:
+    case ShapeType::csg_intersection:
+    case ShapeType::csg_difference: s.children = read_children(r, origin, depth, 2, 64); break;
+    case ShapeType::shell:
+      s.thickness = r.real("thickness", s.thickness, Range::at_least(0));
+      s.open = r.string("open", "", {"", "+x", "-x", "+y", "-y", "+z", "-z"});
+      s.children = read_children(r, origin, depth, 1, 1);
+      break;
+    case ShapeType::point:
+    case ShapeType::disc: break;  // not collider shapes; the name list excludes them
+  }
+  r.finish();
+  return s;
+}
+
+// A thickness or voxel of 0 means "from the particle spacing".
+void resolve_sizes(ShapeDef& s, float spacing) {
+  const bool has_wall = s.type == ShapeType::shell || s.type == ShapeType::mesh ||
+                        (s.type == ShapeType::cylinder && !s.capped);
+  if (has_wall && s.thickness == 0) s.thickness = spacing;
+  if (s.type == ShapeType::mesh && s.voxel == 0) s.voxel = 0.5f * spacing;
+  for (ShapeDef& c : s.children) resolve_sizes(c, spacing);
+}
+
+MaterialDef read_material(ObjectReader& r, const AmbientDef& ambient) {
+  std::vector<std::string> names;
+  for (const auto& m : material_presets()) names.push_back(m.name);
+  MaterialDef m = find_material_preset("default")->material;
+  if (r.has("material")) m = find_material_preset(r.string("material", "", names))->material;
+  const Range fraction = Range::between(0, 1);
+  m.friction = r.real("friction", m.friction, Range::at_least(0));
+  m.roughness = r.real("roughness", m.roughness, fraction);
+  m.restitution = r.real("restitution", m.restitution, fraction);
+  m.temperature = r.real("temperature", m.temperature, Range::at_least(0));
+  if (m.temperature == 0) m.temperature = ambient.temperature;
+  m.heat_transfer = r.real("heat_transfer", m.heat_transfer, Range::between(0, 1e5));
+  m.deposition = r.real("deposition", m.deposition, fraction);
+  m.porosity = r.real("porosity", m.porosity, fraction);
+  m.pressure_loss = r.real("pressure_loss", m.pressure_loss, fraction);
+  m.filtering = r.real("filtering", m.filtering, fraction);
+  return m;
+}
+
+std::vector<Keyframe> read_keyframes(const Json& j, const std::string& ptr) {
+  if (!j.is_array() || j.empty()) throw SceneError{ptr, fmt::format("expected an array of keyframes, got {}", json_kind(j))};
+  if (j.size() > 10000) throw SceneError{ptr, fmt::format("{} keyframes; at most 10000", j.size())};
+  std::vector<Keyframe> out;
+  for (std::size_t k = 0; k < j.size(); ++k) {
+    ObjectReader r(j[k], fmt::format("{}/{}", ptr, k));
+    Keyframe f;
+    if (!r.has("time")) r.fail("time", "missing; expected the keyframe's time in seconds");
+    f.time = r.number("time", 0, out.empty() ? Range::at_least(0) : Range::above(out.back().time));
+    f.position = r.vec3("position", f.position);
+    if (const Json* rot = r.child("rotation")) f.rotation = read_rotation(*rot, r.child_pointer("rotation"));
+    r.finish();
+    out.push_back(f);
+  }
+  return out;
+}
+
+MotionDef read_motion(ObjectReader& parent, Vec3 center) {
+  MotionDef m;
+  m.pivot = center;
+  const Json* j = parent.child("motion");
+  if (!j) return m;
+  ObjectReader r(*j, parent.child_pointer("motion"));
+  m.velocity = r.vec3("velocity", m.velocity);
+  m.angular_velocity = r.vec3("angular_velocity", m.angular_velocity);
+  if (r.has("pivot")) {
+    m.pivot = r.vec3("pivot", m.pivot);
+    m.pivot_set = true;
+  }
+  if (const Json* k = r.child("keyframes")) {
+    m.keyframes = read_keyframes(*k, r.child_pointer("keyframes"));
+    if (m.velocity != Vec3{} || m.angular_velocity != Vec3{}) {
+      r.fail("keyframes", "given with velocity or angular_velocity; a motion is one or the other");
+    }
+  }
+  m.interpolation = r.string("interpolation", "linear", {"linear", "smooth"}) == "smooth" ? Interpolation::smooth
+                                                                                           : Interpolation::linear;
+  r.finish();
+  return m;
+}
+
+}  // namespace
+
+Quat read_rotation(const Json& j, const std::string& ptr) {
+  ObjectReader r(j, ptr);
+  const int given = int{r.has("axis")} + int{r.has("euler")} + int{r.has("quaternion")};
+  if (given != 1) {
+    throw SceneError{ptr, "expected one of {\"axis\": [x, y, z], \"angle\": degrees}, {\"euler\": [x, y, z]} or "
+                          "{\"quaternion\": [w, x, y, z]}"};
+  }
+  Quat q;
+  if (r.has("axis")) {
+    const Vec3 axis = unit_direction(r, "axis", {0, 1, 0});
+    q = quat_from_axis_angle(axis, r.real("angle", 0));
+  } else if (r.has("euler")) {
+    q = quat_from_euler(r.vec3("euler", {}));
+  } else {
+    const Json* c = r.child("quaternion");
+    const std::string p = r.child_pointer("quaternion");
+    if (!c->is_array() || c->size() != 4) throw SceneError{p, fmt::format("expected [w, x, y, z], got {}", json_kind(*c))};
+    float v[4];
+    for (std::size_t k = 0; k < 4; ++k) v[k] = checked_float((*c)[k], fmt::format("{}/{}", p, k), Range::between(-1, 1));
+    q = {v[0], v[1], v[2], v[3]};
+    const float n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    if (n < 1e-6f) throw SceneError{p, "expected a non-zero quaternion"};
+    if (std::abs(n - 1.0f) > 1e-6f) q = normalized(q);  // a unit one is kept, so it reads back as itself
+  }
+  r.finish();
+  return q;
+}
+
+std::vector<ColliderDef> read_colliders(ObjectReader& root, const SolverDef& solver, const AmbientDef& ambient,
+                                        std::string_view origin) {
+  std::vector<ColliderDef> out;
+  const Json* j = root.child("colliders");
+  if (!j) return out;
+  const std::string ptr = root.child_pointer("colliders");
+  if (!j->is_array()) throw SceneError{ptr, fmt::format("expected an array of colliders, got {}", json_kind(*j))};
+  // A particle records the porous collider it is passing through in one byte.
+  constexpr std::size_t kMaxColliders = 250;
+  if (j->size() > kMaxColliders) {
+    throw SceneError{ptr, fmt::format("{} colliders; at most {} (combine shapes with \"union\")", j->size(), kMaxColliders)};
+  }
+  for (std::size_t k = 0; k < j->size(); ++k) {
+    ObjectReader r((*j)[k], fmt::format("{}/{}", ptr, k));
+    ColliderDef c;
+    const Json* s = r.child("shape");
+    if (!s) r.fail("shape", "missing; expected a shape such as {\"type\": \"box\", \"center\": [...], \"size\": [...]}");
+    c.shape = read_collider_shape(*s, r.child_pointer("shape"), origin, 0);
+    resolve_sizes(c.shape, solver.particle_spacing);
+    c.role = r.string("role", "obstacle", {"obstacle", "container"}) == "container" ? ColliderRole::container
+                                                                                   : ColliderRole::obstacle;
+    c.material = read_material(r, ambient);
+    c.motion = read_motion(r, c.shape.center);
+    r.finish();
+    // A mesh is read now, so that a damaged file is an error of the scene.
+    if (Expected<Solid> solid = Solid::build(c.shape, "", collision_band(solver)); !solid) {
+      throw SceneError{r.child_pointer("shape"), solid.error().text()};
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace wisp

@@ -1,0 +1,67 @@
+#include "sim/deposits.h"
+
+#include <cmath>
+
+#include "sim/mixture.h"
+
+namespace wisp {
+namespace {
+
+// A bin's key: the rest-frame cell of the point, 21 bits per axis.
+int64_t bin_key(Vec3 rest, float spacing) {
+  int64_t key = 0;
+  for (int a = 0; a < 3; ++a) {
+    const auto c = static_cast<int64_t>(std::floor(rest[a] / spacing));
+    key = (key << 21) | ((c + (int64_t{1} << 20)) & ((int64_t{1} << 21) - 1));
+  }
+  return key;
+}
+
+}  // namespace
+
+AerosolColumns aerosol_columns(WorldState& w) {
+  AerosolColumns a{w.particles.f32(w.mixture.mass).data(), {}, {}};
+  for (const auto& ae : w.mixture.aerosols) a.aerosol.push_back(w.particles.f32(ae.attr).data());
+  for (const auto& sp : w.mixture.species) a.species.push_back(w.particles.f32(sp.attr).data());
+  return a;
+}
+
+float aerosol_mass(const WorldState& w, std::size_t i) {
+  float f = 0;
+  for (const auto& ae : w.mixture.aerosols) f += w.particles.f32(ae.attr)[i];
+  return w.particles.f32(w.mixture.mass)[i] * f;
+}
+
+double airborne_aerosol(const WorldState& w) {
+  double sum = 0;
+  for (std::size_t i = 0; i < w.particles.size(); ++i) sum += aerosol_mass(w, i);
+  return sum;
+}
+
+void record_deposits(WorldState& w) {
+  const StepScratch& s = w.scratch;
+  const Particles& P = w.particles;
+  const auto& c = P.core();
+  const float spacing = w.scene.solver.particle_spacing;
+  bool any = false;
+  for (uint32_t cell : w.collider_cells.marked) {
+    for (uint32_t i = w.grid.begin[cell]; i < w.grid.end[cell]; ++i) {
+      if (s.deposit_on[i] == 0 || (s.deposit[i] <= 0 && s.filtered[i] <= 0)) continue;
+      any = true;
+      const std::size_t k = s.deposit_on[i] - 1u;
+      ColliderLedger& ledger = w.ledgers[k];
+      ledger.deposited += s.deposit[i];
+      ledger.filtered += s.filtered[i];
+      const Vec3 rest = w.colliders[k].to_rest({P.f32(c.x)[i], P.f32(c.y)[i], P.f32(c.z)[i]});
+      DepositBin& bin = ledger.bins[bin_key(rest, spacing)];
+      const double m = static_cast<double>(s.deposit[i]) + s.filtered[i];
+      bin.mass += m;
+      bin.x += m * rest.x;
+      bin.y += m * rest.y;
+      bin.z += m * rest.z;
+    }
+  }
+  if (any) update_mixture_state(w, 0, P.size());
+}
+
+}  // namespace wisp
