@@ -540,7 +540,7 @@ TEST(SceneValidation, EveryKeyIsRead) {
   EXPECT_NEAR(length(s.emitters[0].shape.normal), 1.0f, 1e-6f);  // normalised
   EXPECT_NEAR(s.emitters[0].shape.normal.z / s.emitters[0].shape.normal.x, 3.0f, 1e-5f);
 
-  ASSERT_EQ(s.colliders.size(), 3u);
+  ASSERT_EQ(s.colliders.size(), 11u);  // plane, box, sphere, then one of each other collider shape but the mesh
   EXPECT_EQ(s.colliders[0].shape.type, ShapeType::plane);
   EXPECT_FLOAT_EQ(s.colliders[0].shape.center.y, 0.01f);  // "point" of a plane
   EXPECT_FLOAT_EQ(s.colliders[0].material.friction, 1.0f);         // rough

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -228,9 +229,19 @@ std::vector<std::string> walk_all(const json& scene, const std::function<void(co
 // Every key the loader reads, and every shape type (shared with the validation tests).
 const std::string kFullScene = test::read_text(test::source_path("tests/scenes/every_key.json"));
 
+// The repository's mesh by its absolute path: scenes here are parsed from
+// text, and a relative path would be found from the current folder.
+std::string mesh_file() { return test::source_path("scenes/meshes/kettle.obj"); }
+
 json full_input(bool fixed_step) {
   json j = json::parse(kFullScene);
   if (fixed_step) j["solver"]["time_step"] = {{"fixed", 0.002}};
+  // every_key.json has no mesh (the validation tests read it from text and
+  // from other folders); the full scene adds one.
+  j["colliders"].push_back({{"shape", {{"type", "mesh"}, {"file", mesh_file()}, {"center", {0.3, 0.0, -0.3}},
+                                       {"rotation", {{"axis", {0, 1, 0}}, {"angle", 45}}}, {"scale", 0.8},
+                                       {"voxel", 0.1}, {"thickness", 0.02}}},
+                            {"material", "wood"}});
   return j;
 }
 
@@ -377,7 +388,8 @@ TEST(Schema, DeclaresExactlyTheKeysOfTheFormat) {
   for (const auto& e : out["emitters"]) emitter_types.insert(e["shape"]["type"].get<std::string>());
   for (const auto& c : out["colliders"]) collider_types.insert(c["shape"]["type"].get<std::string>());
   EXPECT_EQ(emitter_types, (std::set<std::string>{"point", "sphere", "disc", "box"}));
-  EXPECT_EQ(collider_types, (std::set<std::string>{"plane", "box", "sphere"}));
+  EXPECT_EQ(collider_types, (std::set<std::string>{"plane", "box", "sphere", "cylinder", "capsule", "cone", "torus",
+                                                   "mesh", "union", "intersection", "difference", "shell"}));
 }
 
 // Every "default" equals what scene_to_json writes for a key the scene leaves out.
@@ -394,10 +406,25 @@ TEST(Schema, DefaultsAreTheLoadersDefaults) {
           "emitters": [{}, {"shape": {"type": "point"}}, {"shape": {"type": "sphere"}},
                        {"shape": {"type": "disc"}}, {"shape": {"type": "box"}}],
           "colliders": [{"shape": {"type": "plane"}}, {"shape": {"type": "box"}}, {"shape": {"type": "sphere"}}]})",
+      // The other collider shapes (children and the mesh's file are required), and keyframes.
+      R"({"solver": {"particle_spacing": 0.02},
+          "colliders": [{"shape": {"type": "cylinder"}}, {"shape": {"type": "cylinder", "capped": false}},
+                        {"shape": {"type": "capsule"}}, {"shape": {"type": "cone"}}, {"shape": {"type": "torus"}},
+                        {"shape": {"type": "mesh", "file": "MESH"}},
+                        {"shape": {"type": "union", "children": [{"type": "sphere"}, {"type": "box"}]}},
+                        {"shape": {"type": "intersection", "children": [{"type": "sphere"}, {"type": "box"}]}},
+                        {"shape": {"type": "difference", "children": [{"type": "sphere"}, {"type": "box"}]}},
+                        {"shape": {"type": "shell", "children": [{"type": "sphere"}]}},
+                        {"shape": {"type": "sphere"}, "motion": {"keyframes": [{"time": 0}]}}]})",
   };
   std::set<std::string> checked;
   for (const auto& text : inputs) {
-    const json in = json::parse(text);
+    json in = json::parse(text);
+    if (in.contains("colliders")) {
+      for (auto& c : in["colliders"]) {
+        if (c["shape"].value("file", "") == "MESH") c["shape"]["file"] = mesh_file();
+      }
+    }
     const json out = resolved(in);
     const auto errors = walk_all(out, [&](const Visit& v) {
       const json& node = schema().at(v.sptr);
@@ -428,6 +455,30 @@ TEST(Schema, DefaultsAreTheLoadersDefaults) {
   const json& collider = schema().at("/$defs/collider/properties");
   EXPECT_FLOAT_EQ(collider["friction"]["default"].get<float>(), m->material.friction);
   EXPECT_FLOAT_EQ(collider["restitution"]["default"].get<float>(), m->material.restitution);
+  EXPECT_FLOAT_EQ(collider["roughness"]["default"].get<float>(), m->material.roughness);
+  EXPECT_FLOAT_EQ(collider["heat_transfer"]["default"].get<float>(), m->material.heat_transfer);
+  EXPECT_FLOAT_EQ(collider["deposition"]["default"].get<float>(), m->material.deposition);
+  EXPECT_FLOAT_EQ(collider["porosity"]["default"].get<float>(), m->material.porosity);
+  EXPECT_FLOAT_EQ(collider["pressure_loss"]["default"].get<float>(), m->material.pressure_loss);
+  EXPECT_FLOAT_EQ(collider["filtering"]["default"].get<float>(), m->material.filtering);
+  // Its temperature is the ambient one, its pivot the shape's center, and
+  // walls and mesh voxels follow the particle spacing.
+  EXPECT_FALSE(collider["temperature"].contains("default"));
+  EXPECT_NE(collider["temperature"]["description"].get<std::string>().find("ambient"), std::string::npos);
+  for (const char* p : {"/$defs/motion/oneOf/0/properties/pivot", "/$defs/motion/oneOf/1/properties/pivot"}) {
+    EXPECT_FALSE(schema().at(p).contains("default")) << p;
+    EXPECT_NE(schema().at(p)["description"].get<std::string>().find("center"), std::string::npos) << p;
+  }
+  for (const char* p : {"/$defs/open_cylinder/properties/thickness", "/$defs/mesh/properties/thickness",
+                        "/$defs/mesh/properties/voxel", "/$defs/shell/properties/thickness"}) {
+    EXPECT_FALSE(schema().at(p).contains("default")) << p;
+    EXPECT_NE(schema().at(p)["description"].get<std::string>().find("particle_spacing"), std::string::npos) << p;
+  }
+  const json walls = resolved(json::parse(R"({"ambient": {"temperature": 280}, "solver": {"particle_spacing": 0.02},
+      "colliders": [{"shape": {"type": "shell", "center": [0, 1, 0], "children": [{"type": "sphere"}]}}]})"));
+  EXPECT_EQ(walls["colliders"][0]["temperature"], 280);
+  EXPECT_EQ(walls["colliders"][0]["shape"]["thickness"], 0.02);
+  EXPECT_EQ(walls["colliders"][0]["motion"].value("pivot", json()), json());  // not written: the shape's center
 }
 
 // Leaving out a key is an error exactly where the schema says so, and the
@@ -451,15 +502,25 @@ TEST(Schema, RequiredKeysAreTheLoadersRequiredKeys) {
         const Verdict r = load(m);
         EXPECT_EQ(r.loads, expect_ok) << "without " << v.iptr << "/" << key << ": " << r.where << ": " << r.message;
         if (!expect_ok && !r.loads) {
-          EXPECT_EQ(r.where, "<string>: " + v.iptr + "/" + key) << r.message;
+          // Two errors name another place than the missing key: a rotation
+          // left without its one form is named itself, and an open cylinder
+          // without "capped" is a capped one, whose thickness is an unknown key.
+          const std::string where = key == "quaternion" ? v.iptr
+                                    : key == "capped"   ? v.iptr + "/thickness"
+                                                        : v.iptr + "/" + key;
+          EXPECT_EQ(r.where, "<string>: " + where) << r.message;
         }
         ++(expect_ok ? optional : missing);
       }
     });
     EXPECT_TRUE(errors.empty()) << json(errors).dump(1);
   }
-  // solver, particle_spacing, 3 collider shapes and 7 shape types, in each scene.
-  EXPECT_EQ(missing, 24);
+  // In each scene: solver, particle_spacing; the shape of 12 colliders; the
+  // type of 23 shapes (4 emitters', 12 colliders' and 7 children); the
+  // quaternion of 20 rotations (19 collider shapes' and a keyframe's); the
+  // children of the 4 combinations; the mesh's file; the open cylinder's
+  // capped; the keyframe's time: 64.
+  EXPECT_EQ(missing, 128);
   EXPECT_GE(optional, 100);
 }
 
@@ -488,12 +549,26 @@ TEST(Schema, EnumsAreTheLoadersChoices) {
       } else if (s.contains("oneOf") && v.value.is_object() && v.value.contains("type")) {
         // A shape: the branches' "type" constants are the loader's shape types.
         ++shapes;
-        std::set<std::string> types;
+        // The type alone is a shape unless every branch of the type requires
+        // more (a mesh's file, a combination's children); then both refuse
+        // it, and the loader names what is missing inside the shape.
+        std::set<std::string> types, bare;
         for (std::size_t b = 0; b < s["oneOf"].size(); ++b) {
           const json& br = schema().at(schema().deref(schema().deref(v.sptr) + "/oneOf/" + std::to_string(b)));
           const std::string t = br["properties"]["type"]["const"].get<std::string>();
           types.insert(t);
-          expect_verdict(*scene, v.iptr, {{"type", t}}, true);
+          if (br["required"] == json::array({"type"})) bare.insert(t);
+        }
+        for (const std::string& t : types) {
+          json m = *scene;
+          m[Pointer(v.iptr)] = {{"type", t}};
+          const bool expect_ok = bare.count(t) > 0;
+          EXPECT_EQ(schema().valid(m, ""), expect_ok) << v.iptr << " = " << m[Pointer(v.iptr)].dump();
+          const Verdict r = load(m);
+          EXPECT_EQ(r.loads, expect_ok) << v.iptr << " = " << t << ": " << r.where << ": " << r.message;
+          if (!r.loads) {
+            EXPECT_EQ(r.where.rfind("<string>: " + v.iptr + "/", 0), 0u) << r.where << ": " << r.message;
+          }
         }
         expect_verdict(*scene, v.iptr + "/type", "no-such-shape", false);
         json m = *scene;
@@ -504,7 +579,9 @@ TEST(Schema, EnumsAreTheLoadersChoices) {
     EXPECT_TRUE(errors.empty()) << json(errors).dump(1);
   }
   EXPECT_GE(enums, 6);
-  EXPECT_EQ(shapes, 14);  // 4 emitters and 3 colliders, in each of the two scenes
+  // In each of the two scenes: 4 emitter shapes, and 19 collider shapes (12
+  // colliders', 7 children in the combinations).
+  EXPECT_EQ(shapes, 46);
 
   // The preset enums name every built-in preset.
   std::set<std::string> compositions, materials;
@@ -528,7 +605,8 @@ TEST(Schema, RangesAreTheLoadersRanges) {
       if (!v.value.is_number() && !v.value.is_null()) return;
       if (!done.insert(v.iptr).second) return;
       // A species fraction cannot vary alone: the fractions must add up to 1
-      // (SceneValidation tests that check).
+      // (SceneValidation tests that check). (A torus's radius can: the full
+      // scene's tube_radius is 0.001 m, the smallest radius tried.)
       if (v.iptr.find("/species/") != std::string::npos) return;
       const json& s = schema().at(schema().deref(v.sptr));
       const json types = s.contains("type") ? (s["type"].is_array() ? s["type"] : json::array({s["type"]})) : json();
@@ -595,12 +673,21 @@ TEST(Schema, TypesAreTheLoadersTypes) {
       else wrong = true;  // arrays and objects
       expect_verdict(base, v.iptr, wrong, false);
       if (v.value.is_array() && s.contains("minItems") && !v.value.empty()) {
+        // One entry fewer or more: refused by both where that leaves the
+        // schema's count (a vector, a shell's one child), taken by both where
+        // it does not (a union's children).
+        const std::size_t lo = s["minItems"].get<std::size_t>();
+        const std::size_t hi = s.value("maxItems", std::numeric_limits<std::size_t>::max());
         json shorter = v.value;
         shorter.erase(shorter.size() - 1);
-        expect_verdict(base, v.iptr, shorter, false);
+        expect_verdict(base, v.iptr, shorter, shorter.size() >= lo);
         json longer = v.value;
         longer.push_back(v.value.back());
-        expect_verdict(base, v.iptr, longer, false);
+        // Keyframe times must increase: the copy comes a second later.
+        if (longer.back().is_object() && longer.back().contains("time")) {
+          longer.back()["time"] = longer.back()["time"].get<double>() + 1;
+        }
+        expect_verdict(base, v.iptr, longer, longer.size() <= hi);
       }
       ++checked;
     });

@@ -57,6 +57,8 @@ float Collider::max_surface_speed(const MotionState& s) const {
   return length(s.velocity) + length(s.angular_velocity) * reach;
 }
 
+float exact_band(const SolverDef& solver) { return solver.support() + 0.5f * solver.particle_spacing; }
+
 float collision_band(const SolverDef& solver) {
   return 0.5f * solver.particle_spacing + solver.support() + solver.h();
 }

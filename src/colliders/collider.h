@@ -22,15 +22,20 @@ struct Collider {
   MotionState before;    // pose at the start of the step being resolved
   Aabb bounds;           // of the solid, world, at the current pose (Aabb::everything() when unbounded)
 
-  Vec3 to_rest(Vec3 x) const { return to_rest(now, x); }
+  Vec3 to_rest(Vec3 x) const { return moves ? to_rest(now, x) : x; }
   Vec3 to_rest(const MotionState& s, Vec3 x) const {
     return pivot + rotate(conjugate(s.rotation), x - pivot - s.translation);
   }
-  Vec3 to_world(Vec3 rest) const { return pivot + now.translation + rotate(now.rotation, rest - pivot); }
+  Vec3 to_world(Vec3 rest) const {
+    return moves ? pivot + now.translation + rotate(now.rotation, rest - pivot) : rest;
+  }
   // Signed distance to the fluid region's edge: negative where the fluid may not be.
   float distance(Vec3 x) const { return sign * solid.distance(to_rest(x)); }
   // Unit normal pointing into the fluid.
-  Vec3 normal(Vec3 x, float eps) const { return rotate(now.rotation, solid.normal(to_rest(x), eps) * sign); }
+  Vec3 normal(Vec3 x, float eps) const {
+    const Vec3 n = solid.normal(to_rest(x), eps) * sign;
+    return moves ? rotate(now.rotation, n) : n;
+  }
   Vec3 surface_velocity(Vec3 x) const {
     return now.velocity + cross(now.angular_velocity, x - pivot - now.translation);
   }
@@ -46,6 +51,10 @@ void move_collider(Collider& c, double t);
 // contact margin, the kernel support (for the boundary density) and what a
 // particle can move in a step, with room to spare.
 float collision_band(const SolverDef& solver);
+// How far from a surface its distance must be exact (m): the kernel support,
+// for the wall density, and half a spacing more. Mesh fields are exact to
+// here and a lower bound beyond, which is all culling and sweeping need.
+float exact_band(const SolverDef& solver);
 
 // The velocity response to a contact with unit normal n (pointing into the
 // fluid), for velocity v relative to the surface: the normal part reflected

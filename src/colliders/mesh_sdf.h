@@ -3,7 +3,8 @@
 // (the collide stage reads it per particle, so a query is one trilinear
 // lookup, not a search over triangles).
 //
-// The grid covers the mesh's bounds grown by the band. Nodes within `band` of
+// The grid covers the mesh's bounds grown by the band (and half the
+// thickness, for a shell) and one node more. Nodes within `band` of
 // a triangle hold the exact distance to the nearest triangle; nodes farther
 // hold +-band, so a query there returns a lower bound of the true distance,
 // which is all the collide stage needs (it only acts within the band). A
@@ -12,9 +13,10 @@
 //
 // The sign: a watertight mesh (every edge shared by exactly two triangles) is
 // solid inside; its sign comes from the parity of ray crossings along grid
-// rows. A mesh with holes is instead a thin shell: distance to the surface
-// minus half of `thickness`, so an open bowl or a single sheet is a wall
-// rather than an error.
+// rows, so separate closed parts must not overlap (an overlap reads as
+// outside). A mesh with holes is instead a thin shell: distance to the
+// surface minus half of `thickness`, so an open bowl or a single sheet is a
+// wall rather than an error. Values are computed in double and stored as float.
 
 #include <cstddef>
 #include <string_view>

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <utility>
 
 #include "wisp/mesh.h"
@@ -109,6 +111,7 @@ SolidNode make_node(const ShapeDef& s) {
   SolidNode n;
   n.type = s.type;
   n.pose.rotation = normalized(s.rotation);
+  n.pose.turns = !(n.pose.rotation == Quat{});
   n.pose.translation = s.center;
   n.pose.scale = s.scale;
   const Vec3 normal = normalized(s.normal);
@@ -140,22 +143,63 @@ void collect_meshes(const ShapeDef& s, float scale, std::vector<MeshNode>& out) 
   for (const ShapeDef& c : s.children) collect_meshes(c, scale, out);
 }
 
-Expected<MeshSdf> load_mesh_sdf(const MeshNode& node, const std::string& folder, float band) {
+// Fields already built, by file (and its size and time, so an edited file is
+// read again) and options: the loader checks a scene's meshes and the world
+// then uses them, and a test may build the same scene many times.
+struct MeshKey {
+  std::string path;
+  std::uintmax_t size;
+  std::filesystem::file_time_type written;
+  float voxel, band, thickness;
+  bool operator==(const MeshKey&) const = default;
+};
+
+std::shared_ptr<const MeshSdf>* cached(const MeshKey& key, std::shared_ptr<const MeshSdf> add = nullptr) {
+  static std::mutex lock;
+  static std::vector<std::pair<MeshKey, std::shared_ptr<const MeshSdf>>> cache;
+  constexpr std::size_t kKept = 8;
+  const std::lock_guard<std::mutex> hold(lock);
+  if (add) {
+    if (cache.size() >= kKept) cache.erase(cache.begin());
+    cache.emplace_back(key, std::move(add));
+    return &cache.back().second;
+  }
+  for (auto& [k, sdf] : cache) {
+    if (k == key) return &sdf;
+  }
+  return nullptr;
+}
+
+Expected<std::shared_ptr<const MeshSdf>> load_mesh_sdf(const MeshNode& node, const std::string& folder, float band) {
   const ShapeDef& s = *node.def;
   const std::filesystem::path file(s.file);
   const std::string path = file.is_absolute() ? s.file : (std::filesystem::path(folder) / file).string();
-  Expected<TriangleMesh> mesh = load_mesh_file(path);
-  if (!mesh) return mesh.error();
   MeshSdfOptions options;
   options.voxel = s.voxel / node.scale;
   options.band = band / node.scale;
   options.thickness = s.thickness / node.scale;
-  return MeshSdf::build(*mesh, options, path);
+  std::error_code ec;
+  const MeshKey key{path, std::filesystem::file_size(path, ec), std::filesystem::last_write_time(path, ec),
+                    options.voxel, options.band, options.thickness};
+  if (!ec) {
+    if (auto* hit = cached(key)) return *hit;
+  }
+  Expected<TriangleMesh> mesh = load_mesh_file(path);
+  if (!mesh) return mesh.error();
+  Expected<MeshSdf> sdf = MeshSdf::build(*mesh, options, path);
+  if (!sdf) return sdf.error();
+  auto shared = std::make_shared<const MeshSdf>(std::move(*sdf));
+  if (!ec) cached(key, shared);
+  return shared;
 }
 
 }  // namespace
 
-Vec3 Pose::to_local(Vec3 p) const { return rotate(conjugate(rotation), p - translation) / scale; }
+Vec3 Pose::to_local(Vec3 p) const {
+  const Vec3 moved = p - translation;
+  const Vec3 turned = turns ? rotate(conjugate(rotation), moved) : moved;
+  return scale == 1.0f ? turned : turned / scale;
+}
 
 Vec3 Pose::to_parent(Vec3 local) const { return rotate(rotation, local * scale) + translation; }
 
@@ -167,7 +211,7 @@ Expected<Solid> Solid::build(const ShapeDef& shape, const std::string& folder, f
   std::size_t next = 0;
   for (SolidNode& n : solid.nodes_) {
     if (n.type != ShapeType::mesh) continue;
-    Expected<MeshSdf> sdf = load_mesh_sdf(mesh_defs[next++], folder, band);
+    Expected<std::shared_ptr<const MeshSdf>> sdf = load_mesh_sdf(mesh_defs[next++], folder, band);
     if (!sdf) return sdf.error();
     n.mesh = static_cast<int32_t>(solid.meshes_.size());
     solid.meshes_.push_back(std::move(*sdf));
@@ -218,7 +262,7 @@ Aabb Solid::primitive_bounds(const SolidNode& n) const {
       const float r = n.radius + n.tube_radius;
       return {{-r, -n.tube_radius, -r}, {r, n.tube_radius, r}};
     }
-    case ShapeType::mesh: return n.mesh >= 0 ? meshes_[n.mesh].bounds() : Aabb{};
+    case ShapeType::mesh: return n.mesh >= 0 ? meshes_[n.mesh]->bounds() : Aabb{};
     default: return {{-n.radius, -n.radius, -n.radius}, {n.radius, n.radius, n.radius}};  // sphere
   }
 }
@@ -263,7 +307,7 @@ float Solid::primitive_distance(const SolidNode& n, Vec3 local) const {
     case ShapeType::capsule: return capsule_distance(n.radius, hh, local);
     case ShapeType::cone: return capped_cone_distance(n.radius, n.top_radius, hh, local);
     case ShapeType::torus: return torus_distance(n.radius, n.tube_radius, local);
-    case ShapeType::mesh: return n.mesh >= 0 ? meshes_[n.mesh].distance(local) : length(local);
+    case ShapeType::mesh: return n.mesh >= 0 ? meshes_[n.mesh]->distance(local) : length(local);
     default: return length(local) - n.radius;  // sphere (and point, disc: never colliders)
   }
 }
@@ -296,9 +340,11 @@ float Solid::combination_distance(const SolidNode& n, Vec3 local) const {
 }
 
 Vec3 Solid::normal(Vec3 p, float eps) const {
-  const Vec3 ex{eps, 0, 0}, ey{0, eps, 0}, ez{0, 0, eps};
-  const Vec3 g{distance(p + ex) - distance(p - ex), distance(p + ey) - distance(p - ey),
-               distance(p + ez) - distance(p - ez)};
+  // Four samples at the corners of a tetrahedron (instead of six central
+  // differences): the same first-order gradient for two queries fewer.
+  const Vec3 a{1, -1, -1}, b{-1, -1, 1}, c{-1, 1, -1}, d{1, 1, 1};
+  const Vec3 g = a * distance(p + a * eps) + b * distance(p + b * eps) + c * distance(p + c * eps) +
+                 d * distance(p + d * eps);
   const Vec3 n = normalized(g);
   return n == Vec3{} ? Vec3{0, 1, 0} : n;
 }

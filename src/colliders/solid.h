@@ -11,6 +11,7 @@
 // distance, which is what a conservative collision test needs.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ namespace wisp {
 // Parent frame -> node frame: local = conjugate(rotation) * (p - translation) / scale.
 struct Pose {
   Quat rotation;
+  bool turns = false;  // rotation is not the identity (most shapes are not rotated: skip it)
   Vec3 translation{0, 0, 0};
   float scale = 1;
   Vec3 to_local(Vec3 p) const;
@@ -77,7 +79,9 @@ class Solid {
 
   std::vector<SolidNode> nodes_;  // nodes_[0] is the root
   std::vector<uint32_t> children_;
-  std::vector<MeshSdf> meshes_;
+  // Shared: a mesh's field is built once per file and options (solid.cpp's
+  // cache), however many solids and worlds use it.
+  std::vector<std::shared_ptr<const MeshSdf>> meshes_;
   Aabb bounds_;
 };
 

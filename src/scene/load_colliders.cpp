@@ -259,7 +259,7 @@ std::vector<ColliderDef> read_colliders(ObjectReader& root, const SolverDef& sol
     c.motion = read_motion(r, c.shape.center);
     r.finish();
     // A mesh is read now, so that a damaged file is an error of the scene.
-    if (Expected<Solid> solid = Solid::build(c.shape, "", collision_band(solver)); !solid) {
+    if (Expected<Solid> solid = Solid::build(c.shape, "", exact_band(solver)); !solid) {
       throw SceneError{r.child_pointer("shape"), solid.error().text()};
     }
     out.push_back(std::move(c));

@@ -31,7 +31,7 @@ World::World(const SceneDef& scene) : s_(std::make_unique<WorldState>()) {
   w.boundary = BoundaryKernel(w.kernel, scene.solver.particle_spacing);
   w.passage = w.particles.add("passage", AttrType::u8, false);
   for (const ColliderDef& c : scene.colliders) {
-    Expected<Solid> solid = Solid::build(c.shape, "", collision_band(scene.solver));
+    Expected<Solid> solid = Solid::build(c.shape, "", exact_band(scene.solver));
     // The loader built it once already; a mesh file changed since is reported at the first step.
     if (!solid) {
       if (!w.init_error) w.init_error = solid.error();
