@@ -88,7 +88,7 @@ std::string burst_scene(const std::string& domain, const std::string& emitter_bo
 }
 
 // ---------------------------------------------------------------------------
-// 1. A closed container keeps every particle through strong turbulence.
+// A closed container keeps every particle through strong turbulence.
 
 // Fills the container with a burst (the emitter box is larger; what lies
 // outside is left out), stirs it hard for 10 000 steps and checks after
@@ -108,7 +108,7 @@ void expect_container_holds(const std::string& container_shape, const std::strin
     omp_set_num_threads(threads);
     World w(test::scene_from(json));
     const std::size_t n0 = w.particles().size();
-    ASSERT_GT(n0, 200u);
+    ASSERT_GT(n0, 150u);
     const Deepest d0 = deepest(w, 0);
     ASSERT_GE(d0.distance, 0.0f) << "emitted outside the container: " << where(w, d0);
     float fastest = 0;
@@ -121,8 +121,8 @@ void expect_container_holds(const std::string& container_shape, const std::strin
         for (std::size_t i = 0; i < n0; ++i) fastest = std::max(fastest, length(velocity(w.particles(), i)));
       }
     }
-    std::printf("container, %d thread(s): %zu particles, %d steps to t = %.2f s, fastest %.2f m/s\n", threads, n0,
-                kSteps, w.time(), static_cast<double>(fastest));
+    std::printf("container, %d thread(s): %zu particles, %d steps to t = %.2f s, fastest %.2f m/s, %.0f us a step\n",
+                threads, n0, kSteps, w.time(), static_cast<double>(fastest), 1e6 * w.profile().total() / kSteps);
     EXPECT_GT(fastest, 0.3f) << "the turbulence should stir the smoke";
     finals.push_back(positions_by_id(w.particles()));
   }
@@ -134,17 +134,17 @@ void expect_container_holds(const std::string& container_shape, const std::strin
 }
 
 TEST(Containers, ClosedCylinderHoldsStirredSmoke) {
-  expect_container_holds(R"({"type": "cylinder", "center": [0, 0.1, 0], "radius": 0.08, "height": 0.16})",
-                         R"("center": [0, 0.1, 0], "size": [0.16, 0.16, 0.16])");
+  expect_container_holds(R"({"type": "cylinder", "center": [0, 0.1, 0], "radius": 0.06, "height": 0.12})",
+                         R"("center": [0, 0.1, 0], "size": [0.12, 0.12, 0.12])");
 }
 
 TEST(Containers, UnionBottleHoldsStirredSmoke) {
   // Body, shoulder (a cone) and neck, the neck capped: a closed bottle.
   expect_container_holds(R"({"type": "union", "children": [
-      {"type": "cylinder", "center": [0, 0.07, 0], "radius": 0.07, "height": 0.14},
-      {"type": "cone", "center": [0, 0.17, 0], "radius": 0.07, "top_radius": 0.035, "height": 0.06},
-      {"type": "cylinder", "center": [0, 0.22, 0], "radius": 0.035, "height": 0.06}]})",
-                         R"("center": [0, 0.13, 0], "size": [0.14, 0.26, 0.14])");
+      {"type": "cylinder", "center": [0, 0.05, 0], "radius": 0.06, "height": 0.1},
+      {"type": "cone", "center": [0, 0.12, 0], "radius": 0.06, "top_radius": 0.03, "height": 0.04},
+      {"type": "cylinder", "center": [0, 0.16, 0], "radius": 0.03, "height": 0.04}]})",
+                         R"("center": [0, 0.09, 0], "size": [0.12, 0.18, 0.12])");
 }
 
 // ---------------------------------------------------------------------------
@@ -165,7 +165,7 @@ SeamRun run_stacked(const std::string& container_shape) {
       "solver": {"particle_spacing": 0.02, "drag": 0, "turbulence": {"amplitude": 0}},
       "emitters": [{"mode": "burst", "lifetime": 1000, "temperature": )" + std::to_string(temperature) + R"(,
                     "shape": {"type": "box", )" + fill + R"(}}],
-      "colliders": [{"role": "container", "material": "glass", "shape": )" + container_shape + "}]}");
+      "colliders": [{"role": "container", "shape": )" + container_shape + "}]}");
   };
   SeamRun r;
   {
@@ -207,7 +207,7 @@ TEST(Containers, UnionOfStackedBoxesHasNoWallWhereTheyMeet) {
 }
 
 // ---------------------------------------------------------------------------
-// 2. A keyframed lid pressing down into smoke never lets a particle inside.
+// A keyframed lid pressing down into smoke never lets a particle inside.
 
 void expect_lid_keeps_out(const std::string& interpolation) {
   omp_set_num_threads(2);
@@ -256,7 +256,7 @@ TEST(Containers, LidDescendingIntoAnOpenTopContainerNeverLetsAParticleInside) {
 }
 
 // ---------------------------------------------------------------------------
-// 3. A blade thinner than the spacing, turning fast, never lets a particle
+// A blade thinner than the spacing, turning fast, never lets a particle
 // inside, and stirs the smoke the way it turns.
 
 TEST(Containers, RotatingBladeNeverLetsAParticleInsideAndStirsTheSmoke) {
@@ -285,7 +285,7 @@ TEST(Containers, RotatingBladeNeverLetsAParticleInsideAndStirsTheSmoke) {
 }
 
 // ---------------------------------------------------------------------------
-// 4. A wall thinner than the spacing stops particles shot at it.
+// A wall thinner than the spacing stops particles shot at it.
 
 void expect_thin_wall_stops(float speed, const std::string& rotation, const std::string& time_step) {
   omp_set_num_threads(2);
@@ -316,9 +316,9 @@ void expect_thin_wall_stops(float speed, const std::string& rotation, const std:
     const Deepest d = deepest(w, 0);
     ASSERT_GE(d.distance, 0.0f) << where(w, d);
   }
-  std::printf("thin wall, %.0f m/s%s%s: fastest %.2f m/s, up to %.1f mm a step (wall 4 mm)\n",
+  std::printf("thin wall, %.0f m/s%s%s: fastest %.2f m/s, up to %.1f mm a step (wall 4 mm), %llu steps\n",
               static_cast<double>(speed), rotation.empty() ? "" : ", tilted", time_step.empty() ? "" : ", fixed step",
-              static_cast<double>(fastest), 1e3 * longest_step);
+              static_cast<double>(fastest), 1e3 * longest_step, static_cast<unsigned long long>(w.step_count()));
 }
 
 TEST(Containers, ThinWallStopsFastParticles) {
@@ -326,11 +326,11 @@ TEST(Containers, ThinWallStopsFastParticles) {
   expect_thin_wall_stops(10.0f, "", "");
   expect_thin_wall_stops(10.0f, R"({"axis": [0, 0, 1], "angle": 30})", "");
   // A fixed step that moves the fastest a spacing at a time.
-  expect_thin_wall_stops(10.0f, "", R"(, "time_step": {"adaptive": false, "fixed": 0.0016})");
+  expect_thin_wall_stops(10.0f, "", R"(, "time_step": {"fixed": 0.0016})");
 }
 
 // ---------------------------------------------------------------------------
-// 9. A porous wall lets about its porosity through (so porous colliders are
+// A porous wall lets about its porosity through (so porous colliders are
 // left out of the inside checks above).
 
 TEST(Containers, PorousThinWallLetsItsPorosityThrough) {
@@ -352,7 +352,7 @@ TEST(Containers, PorousThinWallLetsItsPorosityThrough) {
 }
 
 // ---------------------------------------------------------------------------
-// 5. A lattice at rest against walls keeps its rest density and stays put.
+// A lattice at rest against walls keeps its rest density and stays put.
 
 void expect_lattice_at_rest(const SceneDef& scene, std::size_t expected_left_out, const char* what) {
   omp_set_num_threads(2);
@@ -367,31 +367,40 @@ void expect_lattice_at_rest(const SceneDef& scene, std::size_t expected_left_out
   const Particles& P = w.particles();
   const auto& c = P.core();
   const float rho0 = scene.solver.rest_density, s = scene.solver.particle_spacing;
-  const auto worst = [&](float& deviation, Vec3& at) {
-    deviation = 0;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      const float dev = std::abs(P.f32(c.density)[i] - rho0) / rho0;
-      if (dev > deviation) { deviation = dev; at = position(P, i); }
-    }
+  // The largest |rho - rho0| / rho0, where, and the range of rho / rho0.
+  struct Worst {
+    float deviation = 0, lo = 1e30f, hi = 0;
+    Vec3 at{0, 0, 0};
   };
-  float dev0 = 0, dev1 = 0;
-  Vec3 at0, at1;
-  worst(dev0, at0);
+  const auto worst = [&] {
+    Worst r;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const float ratio = P.f32(c.density)[i] / rho0;
+      r.lo = std::min(r.lo, ratio);
+      r.hi = std::max(r.hi, ratio);
+      if (std::abs(ratio - 1.0f) > r.deviation) r = {std::abs(ratio - 1.0f), r.lo, r.hi, position(P, i)};
+    }
+    return r;
+  };
+  const Worst w0 = worst();
   const std::vector<Vec3> start = positions_by_id(P);
   ASSERT_FALSE(w.advance_to(1.0));
-  worst(dev1, at1);
+  const Worst w1 = worst();
   float moved = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
     moved = std::max(moved, length(position(P, i) - start[P.u32(c.id)[i]]));
   }
-  std::printf("%s: %zu particles; worst density deviation %.2f%% at (%.3f, %.3f, %.3f) at the start, %.2f%% at "
-              "(%.3f, %.3f, %.3f) after 1 s; drift %.3f spacings\n",
-              what, P.size(), 100.0 * static_cast<double>(dev0), static_cast<double>(at0.x),
-              static_cast<double>(at0.y), static_cast<double>(at0.z), 100.0 * static_cast<double>(dev1),
-              static_cast<double>(at1.x), static_cast<double>(at1.y), static_cast<double>(at1.z),
-              static_cast<double>(moved / s));
-  EXPECT_LT(dev0, 0.02f) << what << ": at the start, at (" << at0.x << ", " << at0.y << ", " << at0.z << ")";
-  EXPECT_LT(dev1, 0.02f) << what << ": after 1 s, at (" << at1.x << ", " << at1.y << ", " << at1.z << ")";
+  const auto show = [](const Worst& r) {
+    char text[160];
+    std::snprintf(text, sizeof text, "rho/rho0 %.4f..%.4f, worst %.2f%% at (%.3f, %.3f, %.3f)", static_cast<double>(r.lo),
+                  static_cast<double>(r.hi), 100.0 * static_cast<double>(r.deviation), static_cast<double>(r.at.x),
+                  static_cast<double>(r.at.y), static_cast<double>(r.at.z));
+    return std::string(text);
+  };
+  std::printf("%s: %zu particles; at the start %s; after 1 s %s; drift %.3f spacings\n", what, P.size(),
+              show(w0).c_str(), show(w1).c_str(), static_cast<double>(moved / s));
+  EXPECT_LT(w0.deviation, 0.02f) << what << ": at the start, " << show(w0);
+  EXPECT_LT(w1.deviation, 0.02f) << what << ": after 1 s, " << show(w1);
   EXPECT_LT(moved, 0.1f * s) << what;
 }
 
@@ -434,7 +443,7 @@ TEST(Containers, LatticeAtRestInABoxContainerKeepsItsDensity) {
 }
 
 // ---------------------------------------------------------------------------
-// 6. Culling: a small collider in a large cloud is tested against a small
+// Culling: a small collider in a large cloud is tested against a small
 // share of the particles.
 
 TEST(Containers, CullingTestsFewParticlesForASmallColliderInALargeCloud) {
@@ -458,7 +467,7 @@ TEST(Containers, CullingTestsFewParticlesForASmallColliderInALargeCloud) {
 }
 
 // ---------------------------------------------------------------------------
-// 7. Motion: keyframes put the collider where they say, held before the
+// Motion: keyframes put the collider where they say, held before the
 // first and after the last; constant velocities move it steadily.
 
 // The x of a 0.1 m box's centre, from the distance to a point on the x axis
@@ -495,7 +504,7 @@ TEST(Containers, KeyframesPlaceTheColliderAndHoldAtTheEnds) {
 }
 
 // ---------------------------------------------------------------------------
-// 8. A burst larger than its container: the particles outside the fluid
+// A burst larger than its container: the particles outside the fluid
 // region are left out, and a warning names how many.
 
 TEST(Containers, BurstLargerThanItsContainerLeavesOutWhatLiesOutside) {

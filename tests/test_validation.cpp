@@ -31,13 +31,15 @@ TEST(Validation, HeavyFogSpreadsAsAGravityCurrentAtAFroudeNumberNearOne) {
   std::printf("gravity current: g' %.3f m/s^2, depth %.4f m, speed %.3f m/s, Fr %.3f (on the lock height %.3f)\n",
               r.reduced_gravity, r.depth, r.speed, r.froude, r.froude_lock);
   EXPECT_GT(r.speed, 0.05);
-  // Benjamin (1968) and Huppert & Simpson (1980): Fr about 0.7-1.0 on the
-  // current's depth, about 0.5 on a lock's height; the band allows for a
-  // particle current's coarse head.
+  // Benjamin (1968) and Huppert & Simpson (1980): Fr 0.7-1.19 on the
+  // current's depth, 1.19 in a deep ambient, which an ambient that is not
+  // simulated is. On the lock's height that is Fr sqrt(h / H): about 0.5 for
+  // a full-depth lock, about 0.85 here, where the front is about half the
+  // lock's height. The band allows for a particle current's coarse head.
   EXPECT_GT(r.froude, 0.6);
   EXPECT_LT(r.froude, 1.5);
   EXPECT_GT(r.froude_lock, 0.3);
-  EXPECT_LT(r.froude_lock, 0.8);
+  EXPECT_LT(r.froude_lock, 1.0);
 }
 
 TEST(Validation, AHotSourceMakesAPlumeThatWidensWithHeight) {

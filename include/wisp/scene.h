@@ -165,14 +165,15 @@ struct ShapeDef {
   bool capped = true;           // cylinder
   float thickness = 0.0f;       // m: shell, open cylinder, open mesh; 0 = one particle spacing (resolved at load)
   std::string open;             // shell: the open side, "" or one of +x -x +y -y +z -z
-  std::string file;             // mesh: .obj or .stl, relative to the scene file's folder
+  std::string file;             // mesh: .obj or .stl; the scene names it relative to its folder, the
+                                // loader stores it absolute
   float voxel = 0.0f;           // m: mesh distance-field cell; 0 = half the particle spacing (resolved at load)
   std::vector<ShapeDef> children;  // csg and shell
 };
 
 // A surface's physical behaviour (wisp presets lists the built-in ones).
 struct MaterialDef {
-  std::string name;             // the preset it started from, or "" (informative)
+  std::string name;             // the preset it started from (informative; keys beside it override it)
   float friction = 0.3f;        // Coulomb coefficient on impact, 0 = slip
   float roughness = 0.0f;       // wall skin friction in the contact layer: 0 = slip, 1 = the
                                 // tangential speed halves while the smoke moves one spacing

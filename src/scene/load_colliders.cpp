@@ -13,7 +13,7 @@
 namespace wisp {
 namespace {
 
-constexpr int kMaxShapeDepth = 16;  // combinations nested deeper than this are refused
+constexpr int kMaxShapeDepth = 12;  // combinations nested deeper than this are refused
 
 const std::vector<std::string>& collider_shape_names() {
   static const std::vector<std::string> names = {"plane", "box", "sphere", "cylinder", "capsule", "cone", "torus",
@@ -66,7 +66,8 @@ std::vector<ShapeDef> read_children(ObjectReader& r, std::string_view origin, in
   if (!c->is_array() || c->size() < least || c->size() > most) {
     const std::string count = least == most ? fmt::format("exactly {}", least) : fmt::format("at least {}", least);
     throw SceneError{ptr, fmt::format("expected an array of {} shape{}, got {}", count, least == 1 && most == 1 ? "" : "s",
-                                      c->is_array() ? fmt::format("{} entries", c->size()) : json_kind(*c))};
+                                      c->is_array() ? fmt::format("{} entr{}", c->size(), c->size() == 1 ? "y" : "ies")
+                                                    : json_kind(*c))};
   }
   std::vector<ShapeDef> out;
   for (std::size_t k = 0; k < c->size(); ++k) {
@@ -164,7 +165,9 @@ MaterialDef read_material(ObjectReader& r, const AmbientDef& ambient) {
 }
 
 std::vector<Keyframe> read_keyframes(const Json& j, const std::string& ptr) {
-  if (!j.is_array() || j.empty()) throw SceneError{ptr, fmt::format("expected an array of keyframes, got {}", json_kind(j))};
+  if (!j.is_array() || j.empty()) {
+    throw SceneError{ptr, fmt::format("expected a non-empty array of keyframes, got {}", j.is_array() ? "an empty one" : json_kind(j))};
+  }
   if (j.size() > 10000) throw SceneError{ptr, fmt::format("{} keyframes; at most 10000", j.size())};
   std::vector<Keyframe> out;
   for (std::size_t k = 0; k < j.size(); ++k) {
@@ -258,13 +261,17 @@ std::vector<ColliderDef> read_colliders(ObjectReader& root, const SolverDef& sol
     c.material = read_material(r, ambient);
     c.motion = read_motion(r, c.shape.center);
     r.finish();
-    // A mesh is read now, so that a damaged file is an error of the scene.
-    if (Expected<Solid> solid = Solid::build(c.shape, "", exact_band(solver)); !solid) {
-      throw SceneError{r.child_pointer("shape"), solid.error().text()};
-    }
     out.push_back(std::move(c));
   }
   return out;
+}
+
+void check_collider_solids(const std::vector<ColliderDef>& colliders, const SolverDef& solver) {
+  for (std::size_t k = 0; k < colliders.size(); ++k) {
+    if (Expected<Solid> solid = Solid::build(colliders[k].shape, "", exact_band(solver)); !solid) {
+      throw SceneError{fmt::format("/colliders/{}/shape", k), solid.error().text()};
+    }
+  }
 }
 
 }  // namespace wisp

@@ -101,7 +101,7 @@ Json collider_json(const ColliderDef& c) {
   const MaterialDef& m = c.material;
   Json j{{"shape", collider_shape_json(c.shape)},
          {"role", c.role == ColliderRole::container ? "container" : "obstacle"}};
-  if (!m.name.empty()) j["material"] = m.name;
+  if (!m.name.empty()) j["material"] = m.name;  // empty in a scene made in code
   j["friction"] = num(m.friction);
   j["roughness"] = num(m.roughness);
   j["restitution"] = num(m.restitution);
