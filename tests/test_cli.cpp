@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -204,6 +206,73 @@ TEST(Cli, ValidateOfAHugeNumberIsInvalidNotAnInternalError) {
   const auto r = run_cli("validate " + shell_word(path));
   EXPECT_EQ(r.exit_code, 2);
   expect_one_error_line(r, path.string() + ": /solver/stiffness: expected a finite number");
+}
+
+// ---------------------------------------------------------------------------
+// Mesh files: a damaged one is an invalid scene (exit 2), and the message names
+// the scene, the collider, the file, and the line or triangle.
+
+// A binary STL of `triangles` (each three corners), whose header says `count`
+// triangles, cut after `keep` bytes (all of it when keep is 0).
+std::string binary_stl(const std::vector<std::array<float, 9>>& triangles, uint32_t count, std::size_t keep = 0) {
+  std::string bytes = "wisp test mesh";
+  bytes.resize(80, ' ');
+  bytes.append(reinterpret_cast<const char*>(&count), 4);
+  for (const auto& t : triangles) {
+    const float normal[3] = {0, 0, 0};
+    bytes.append(reinterpret_cast<const char*>(normal), sizeof normal);
+    bytes.append(reinterpret_cast<const char*>(t.data()), sizeof(float) * t.size());
+    bytes.append(2, '\0');
+  }
+  if (keep > 0) bytes.resize(keep);
+  return bytes;
+}
+
+// Runs `validate` and `run` on a scene whose one collider is the mesh `file`;
+// both must refuse it with exit code 2, one error line containing `says`, and
+// no output folder.
+void expect_mesh_refused(const fs::path& dir, const std::string& file, const std::string& says) {
+  const fs::path scene = dir / ("scene-" + file + ".json");
+  test::write_text(scene, R"({"solver": {"particle_spacing": 0.05},
+    "colliders": [{"shape": {"type": "mesh", "file": ")" + file + R"("}}]})");
+  const std::string where = scene.string() + ": /colliders/0/shape: " + (dir / file).string() + says;
+  for (const std::string sub : {"validate", "run"}) {
+    SCOPED_TRACE(sub + " " + file);
+    const fs::path out = dir / ("out-" + file);
+    const auto r = run_cli(sub + " " + shell_word(scene) + (sub == "run" ? " --quiet --out " + shell_word(out) : ""));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    expect_one_error_line(r, where);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_FALSE(fs::exists(out)) << "nothing may run on a damaged mesh";
+  }
+}
+
+TEST(Cli, AMissingMeshFileIsNamed) {
+  const auto dir = test::temp_dir("cli-mesh-missing");
+  expect_mesh_refused(dir, "nowhere.obj", ": no such mesh file");
+}
+
+TEST(Cli, AnObjWithANonNumericCoordinateNamesItsLine) {
+  const auto dir = test::temp_dir("cli-mesh-obj");
+  // A tetrahedron whose third vertex, on line 4, has a letter for y.
+  test::write_text(dir / "bad.obj", "# tetrahedron\nv 0 0 0\nv 1 0 0\nv 0 1x 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  expect_mesh_refused(dir, "bad.obj", ":4: vertex coordinate \"1x\" is not a finite number");
+}
+
+TEST(Cli, ACutShortBinaryStlSaysSoWithItsSize) {
+  const auto dir = test::temp_dir("cli-mesh-stl-cut");
+  const std::array<float, 9> tri{0, 0, 0, 1, 0, 0, 0, 1, 0};
+  // Four triangles promised (284 bytes), two and a bit written.
+  test::write_text(dir / "cut.stl", binary_stl({tri, tri, tri, tri}, 4, 84 + 2 * 50 + 20));
+  expect_mesh_refused(dir, "cut.stl", ": is a binary STL of 204 bytes, but its header's 4 triangles need 284 (is it cut short?)");
+}
+
+TEST(Cli, ABinaryStlWithANonFiniteCornerNamesItsTriangle) {
+  const auto dir = test::temp_dir("cli-mesh-stl-nan");
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::array<float, 9> good{0, 0, 0, 1, 0, 0, 0, 1, 0}, bad{0, 0, 0, 1, nan, 0, 0, 1, 0};
+  test::write_text(dir / "nan.stl", binary_stl({good, good, bad, good}, 4));
+  expect_mesh_refused(dir, "nan.stl", ": triangle 3: corner 2 has a coordinate that is not a finite number");
 }
 
 // ---------------------------------------------------------------------------
@@ -728,6 +797,86 @@ TEST(Cli, DivergenceExitsThreeNamesTheTimeAndKeepsEarlierFrames) {
   for (const auto& e : fs::directory_iterator(out / "frames")) {
     EXPECT_EQ(e.path().extension(), ".ply") << "a temporary file was left behind: " << e.path();
   }
+}
+
+// ---------------------------------------------------------------------------
+// Deposits: a scene whose collider takes aerosol writes its deposition map a
+// frame, and the stats say where the aerosol is.
+
+TEST(Cli, ADepositingColliderWritesItsDepositionMapAndTheAerosolBalance) {
+  const auto dir = test::temp_dir("cli-run-deposits");
+  // Soot blown at 2 m/s against a block 0.1 m away that keeps half of what reaches it.
+  test::write_text(dir / "soot.json", R"({
+    "domain": {"min": [-0.4, 0, -0.3], "max": [0.4, 0.6, 0.3], "boundary": "closed"},
+    "solver": {"particle_spacing": 0.02},
+    "compositions": {"smoke": {"preset": "soot", "lifetime": 100}},
+    "emitters": [{"shape": {"type": "disc", "center": [-0.05, 0.25, 0], "radius": 0.05, "normal": [1, 0, 0]},
+                  "rate": 1500, "velocity": [2, 0, 0]}],
+    "colliders": [{"shape": {"type": "box", "center": [0.15, 0.25, 0], "size": [0.1, 0.4, 0.4]}, "deposition": 0.5}],
+    "output": {"fps": 30, "frames": 6, "preview_every": 0}
+  })");
+  const fs::path out = dir / "out";
+  const auto r = run_cli("run " + shell_word(dir / "soot.json") + " --out " + shell_word(out) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto stats = lines_of(test::read_text(out / "stats.jsonl"));
+  ASSERT_EQ(stats.size(), 7u);
+  for (int f = 0; f <= 6; ++f) {
+    SCOPED_TRACE(f);
+    const nlohmann::json j = nlohmann::json::parse(stats[static_cast<std::size_t>(f)]);
+    ASSERT_TRUE(j.contains("aerosol")) << j.dump();
+    for (const char* key : {"emitted", "airborne", "deposited", "filtered", "retired"}) {
+      EXPECT_TRUE(j["aerosol"].contains(key)) << key;
+    }
+    const auto& a = j["aerosol"];
+    const double emitted = a["emitted"].get<double>();
+    EXPECT_NEAR(a["airborne"].get<double>() + a["deposited"].get<double>() + a["filtered"].get<double>() +
+                    a["retired"].get<double>(),
+                emitted, 1e-4 * emitted + 1e-15);
+    ASSERT_TRUE(j.contains("colliders") && j["colliders"].is_array()) << j.dump();
+    ASSERT_EQ(j["colliders"].size(), 1u);
+    EXPECT_TRUE(j["colliders"][0].contains("deposited"));
+    EXPECT_TRUE(j["colliders"][0].contains("filtered"));
+    EXPECT_EQ(j["colliders"][0]["deposited"].get<double>(), a["deposited"].get<double>());
+    ASSERT_TRUE(j.contains("collision_tests")) << j.dump();
+    EXPECT_TRUE(j["collision_tests"].contains("made"));
+    EXPECT_TRUE(j["collision_tests"].contains("unculled"));
+
+    // The frame's deposition map: one point per bin, on the block's surface,
+    // holding what the stats say the collider took.
+    const fs::path map = out / "deposits" / frame_file_name(f);
+    ASSERT_TRUE(fs::is_regular_file(map)) << map;
+    auto t = read_ply(map.string());
+    ASSERT_TRUE(t) << t.error().text();
+    EXPECT_EQ(t->names, (std::vector<std::string>{"x", "y", "z", "mass", "collider"}));
+    double mass = 0;
+    for (std::size_t i = 0; i < t->rows; ++i) {
+      mass += t->at(i, "mass");
+      EXPECT_EQ(t->at(i, "collider"), 0.0);
+      // Outside the block [0.1, 0.2] x [0.05, 0.45] x [-0.2, 0.2], within a spacing of it.
+      const double dx = std::max({0.1 - t->at(i, "x"), t->at(i, "x") - 0.2, 0.0});
+      const double dy = std::max({0.05 - t->at(i, "y"), t->at(i, "y") - 0.45, 0.0});
+      const double dz = std::max({-0.2 - t->at(i, "z"), t->at(i, "z") - 0.2, 0.0});
+      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+      EXPECT_GT(d, 0.0) << "deposit " << i << " inside the block";
+      EXPECT_LE(d, 0.02) << "deposit " << i << " off the block's surface";
+    }
+    EXPECT_NEAR(mass, a["deposited"].get<double>(), 1e-5 * a["deposited"].get<double>() + 1e-18);
+    if (f == 0) {
+      EXPECT_EQ(t->rows, 0u) << "nothing has deposited before the first step";
+    }
+    if (f == 6) {
+      EXPECT_GT(t->rows, 10u);
+      EXPECT_GT(a["deposited"].get<double>(), 0.0);
+      EXPECT_GT(j["collision_tests"]["made"].get<double>(), 0.0);
+      EXPECT_GT(j["collision_tests"]["unculled"].get<double>(), 0.0);
+    }
+  }
+  EXPECT_FALSE(fs::exists(out / "deposits" / frame_file_name(7)));
+}
+
+TEST_F(CliRun, WritesNoDepositionMapWhenNoColliderTakesAerosol) {
+  ASSERT_EQ(result().exit_code, 0);
+  EXPECT_FALSE(fs::exists(out() / "deposits")) << "the default scene's plate neither deposits nor filters";
 }
 
 }  // namespace

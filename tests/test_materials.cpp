@@ -49,10 +49,10 @@ double percentile(std::vector<double> v, double q) {
 // ---------------------------------------------------------------------------
 // Roughness
 
-// A hot jet rises 0.5 m and spreads under a wide plate whose underside is at
-// y = 0.58; returns the 90th percentile of the distance from the axis of the
-// smoke in the two spacings under it, after `seconds`.
-// `material` holds the collider's material keys.
+// A hot jet rises 0.5 m and spreads under a wide plate (underside at y =
+// 0.58) of the material keys `material`; returns the 90th percentile of the
+// distance from the axis of the smoke in the two spacings under it after
+// `seconds`, and in `count` how many particles that is.
 double spread_under_plate(const json& material, double seconds, std::size_t& count) {
   json scene = json::parse(R"({
     "domain": {"min": [-0.8, 0, -0.8], "max": [0.8, 0.8, 0.8], "boundary": "open"},
@@ -204,12 +204,17 @@ TEST(Materials, DepositionConservesAerosolMass) {
   const std::vector<DepositPoint> map = w.deposits(0);
   ASSERT_FALSE(map.empty());
   double mapped = 0;
+  float farthest = 0;
   for (const DepositPoint& d : map) {
     mapped += d.mass;
     EXPECT_GT(d.mass, 0.0);
-    EXPECT_LE(std::abs(w.collider_distance(0, d.position)), kSpacing)
+    const float distance = w.collider_distance(0, d.position);
+    farthest = std::max(farthest, std::abs(distance));
+    EXPECT_LE(std::abs(distance), kSpacing)
         << "a deposit at " << d.position.x << " " << d.position.y << " " << d.position.z << " is off the wall";
   }
+  std::printf("deposition map: %zu bins, %.6g kg, the farthest %.4f m from the surface\n", map.size(), mapped,
+              double(farthest));
   EXPECT_NEAR(mapped, takes[0].deposited, 1e-9 * b.emitted + 1e-6 * takes[0].deposited);
 }
 

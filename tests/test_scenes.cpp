@@ -10,6 +10,7 @@
 #include "support.h"
 #include "wisp/io.h"
 #include "wisp/run.h"
+#include "wisp/world.h"
 
 namespace wisp {
 namespace {
@@ -209,6 +210,137 @@ TEST(Scenes, HotSmokeRisesThroughTheFogLayerAndMixesWithIt) {
   EXPECT_LT(fog_y, 0.15);  // the layer stays down
   EXPECT_GT(smoke_above, 100);
   EXPECT_GT(smoke_with_fog, 50);
+}
+
+// ---------------------------------------------------------------------------
+// The collider scenes. Each runs for as long as its effect takes to show; the
+// frame counts are what a single thread manages in a few seconds.
+
+Vec3 position(const PlyTable& f, std::size_t i) {
+  return {static_cast<float>(f.at(i, "x")), static_cast<float>(f.at(i, "y")), static_cast<float>(f.at(i, "z"))};
+}
+
+// The scene's colliders at t = 0, to ask where the particles are.
+World colliders_of(const std::string& scene_path) {
+  auto scene = load_scene_file(test::source_path(scene_path));
+  EXPECT_TRUE(scene) << scene.error().text();
+  return World(scene ? *scene : SceneDef{});
+}
+
+TEST(Scenes, PlatesSmoothVsRoughTheSmokeReachesBothPlatesAndSpreadsFartherUnderGlass) {
+  // 1.2 s: the two plumes have risen 0.95 m to the plates (y = 0.98 below) and spread.
+  RunOut r = run("scenes/plates_smooth_vs_rough.json", 36);
+  const PlyTable f = last_frame(r);
+  double spread[2] = {0, 0};
+  std::size_t under[2] = {0, 0};
+  for (int side = 0; side < 2; ++side) {
+    const double cx = side == 0 ? -0.55 : 0.55;  // glass, concrete
+    std::vector<double> radius;
+    for (std::size_t i = 0; i < f.rows; ++i) {
+      const double x = f.at(i, "x") - cx, y = f.at(i, "y"), z = f.at(i, "z");
+      if (y > 0.94 && y < 0.98 && std::abs(x) < 0.45 && std::abs(z) < 0.45) radius.push_back(std::hypot(x, z));
+    }
+    under[side] = radius.size();
+    if (radius.empty()) continue;
+    std::sort(radius.begin(), radius.end());
+    spread[side] = radius[radius.size() * 9 / 10];
+  }
+  std::printf("plates: %zu particles under the glass plate, 90%% within %.3f m; %zu under the concrete, within %.3f m\n",
+              under[0], spread[0], under[1], spread[1]);
+  EXPECT_GT(under[0], 100u);
+  EXPECT_GT(under[1], 100u);
+  EXPECT_GT(spread[0], 1.15 * spread[1]) << "smoke should slide farther under glass than under concrete";
+}
+
+TEST(Scenes, DryIceBowlFogSpillsOverTheRim) {
+  // The bowl (a shell of a sphere of radius 0.16 at y = 0.38, cut at its
+  // equator, the rim) fills and overflows after about 2.5 s.
+  RunOut r = run("scenes/dry_ice_bowl.json", 90);
+  const PlyTable f = last_frame(r);
+  World w = colliders_of("scenes/dry_ice_bowl.json");
+  const Vec3 centre{0, 0.38f, 0};
+  int spilled = 0, in_bowl = 0;
+  for (std::size_t i = 0; i < f.rows; ++i) {
+    const Vec3 x = position(f, i);
+    for (std::size_t c = 0; c < 2; ++c) ASSERT_GE(w.collider_distance(c, x), 0.0f) << "inside the glass";
+    const float d = length(x - centre);
+    if (x.y < 0.38f && d > 0.17f) ++spilled;  // outside the bowl, below its rim
+    if (x.y < 0.38f && d < 0.15f) ++in_bowl;
+  }
+  std::printf("bowl: %d particles in it, %d spilled outside below the rim, of %zu\n", in_bowl, spilled, f.rows);
+  EXPECT_GT(in_bowl, 1000);
+  EXPECT_GT(spilled, 100);
+}
+
+TEST(Scenes, ClosedBottleKeepsEverySmokeParticleInside) {
+  RunOut r = run("scenes/closed_bottle.json", 30);
+  const PlyTable f = last_frame(r);
+  World w = colliders_of("scenes/closed_bottle.json");
+  ASSERT_GT(f.rows, 1000u);
+  float lowest = 1;
+  for (std::size_t i = 0; i < f.rows; ++i) lowest = std::min(lowest, w.collider_distance(0, position(f, i)));
+  std::printf("bottle: %zu particles, the nearest %.4f m inside the glass\n", f.rows, double(lowest));
+  EXPECT_GE(lowest, 0.0f) << "a particle got out of the bottle";
+}
+
+TEST(Scenes, ChimneySmokeLeavesTheTopOfThePipe) {
+  // The pipe's top is at y = 1.5; the smoke gets there after about 1.3 s.
+  RunOut r = run("scenes/chimney.json", 45);
+  const PlyTable f = last_frame(r);
+  World w = colliders_of("scenes/chimney.json");
+  int out_of_top = 0;
+  for (std::size_t i = 0; i < f.rows; ++i) {
+    const Vec3 x = position(f, i);
+    ASSERT_GE(w.collider_distance(0, x), 0.0f) << "inside the pipe's wall";
+    if (x.y > 1.5f && std::hypot(x.x, x.z) < 0.3f) ++out_of_top;
+  }
+  std::printf("chimney: %d of %zu particles above the top of the pipe\n", out_of_top, f.rows);
+  EXPECT_GT(out_of_top, 100);
+}
+
+TEST(Scenes, FabricScreenLetsSomeSmokeThrough) {
+  // The screen is 0.03 m thick at x = 0; the smoke reaches it after 0.8 s.
+  RunOut r = run("scenes/fabric_screen.json", 33);
+  const PlyTable f = last_frame(r);
+  int beyond = 0, in_front = 0;
+  for (std::size_t i = 0; i < f.rows; ++i) {
+    if (f.at(i, "x") > 0.025) ++beyond;
+    if (f.at(i, "x") < -0.015) ++in_front;
+  }
+  std::printf("fabric screen: %d particles beyond it, %d in front, of %zu\n", beyond, in_front, f.rows);
+  EXPECT_GT(beyond, 20);
+  EXPECT_GT(in_front, beyond) << "the screen should hold most of the smoke back";
+  // The screen filters a little of the glycol fog it lets through.
+  ASSERT_TRUE(r.stats.back().contains("colliders"));
+  EXPECT_GT(r.stats.back()["colliders"][0]["filtered"].get<double>(), 0.0);
+}
+
+TEST(Scenes, FanBladeTurnsTheSmokeAboutItsAxis) {
+  // The fan turns at +6 rad/s about y; the smoke's mean angular velocity
+  // about that axis, sum (r x v)_y / sum r^2, follows it: 0.13 rad/s after
+  // 1/3 s (-0.13 with the fan reversed, 0.000 with it still).
+  RunOut r = run("scenes/fan_blade.json", 10);
+  const PlyTable f = last_frame(r);
+  double l = 0, i2 = 0;
+  for (std::size_t i = 0; i < f.rows; ++i) {
+    const double x = f.at(i, "x"), z = f.at(i, "z");
+    l += z * f.at(i, "vx") - x * f.at(i, "vz");
+    i2 += x * x + z * z;
+  }
+  ASSERT_GT(f.rows, 10000u);
+  std::printf("fan: the smoke turns at %.4f rad/s\n", l / i2);
+  EXPECT_GT(l / i2, 0.05);
+}
+
+TEST(Scenes, KettleMeshKeepsTheSmokeOutOfTheKettle) {
+  RunOut r = run("scenes/kettle_mesh.json", 30);
+  const PlyTable f = last_frame(r);
+  World w = colliders_of("scenes/kettle_mesh.json");
+  ASSERT_GT(f.rows, 2000u);
+  float deepest = 1;
+  for (std::size_t i = 0; i < f.rows; ++i) deepest = std::min(deepest, w.collider_distance(0, position(f, i)));
+  std::printf("kettle: %zu particles, the nearest %.4f m from the kettle's surface\n", f.rows, double(deepest));
+  EXPECT_GE(deepest, 0.0f) << "a particle is inside the kettle";
 }
 
 }  // namespace

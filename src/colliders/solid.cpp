@@ -205,6 +205,7 @@ Vec3 Pose::to_parent(Vec3 local) const { return rotate(rotation, local * scale) 
 
 Expected<Solid> Solid::build(const ShapeDef& shape, const std::string& folder, float band) {
   Solid solid;
+  solid.band_ = band;
   solid.add(shape);
   std::vector<MeshNode> mesh_defs;
   collect_meshes(shape, 1.0f, mesh_defs);
@@ -320,7 +321,7 @@ float Solid::combination_distance(const SolidNode& n, Vec3 local) const {
   switch (n.type) {
     case ShapeType::csg_union:
       for (uint32_t i = 1; i < n.child_count; ++i) d = std::min(d, node_distance(kids[i], local));
-      return d;
+      return d < 0 ? union_depth(n, local) : d;  // outside every child the minimum is exact
     case ShapeType::csg_intersection:
       for (uint32_t i = 1; i < n.child_count; ++i) d = std::max(d, node_distance(kids[i], local));
       return d;
@@ -339,12 +340,77 @@ float Solid::combination_distance(const SolidNode& n, Vec3 local) const {
   return std::max(d, n.open_sign * local[a] - (n.open_sign * edge - t));
 }
 
+// Inside a union, the minimum of the children's distances is the distance to
+// the nearest child's own surface, even where that surface lies inside
+// another child: where two parts of a container meet, it would put a wall.
+// So a child bounds the depth only if the point of its surface nearest p is
+// not inside (or on) another child. When every such point is, p is at least
+// as deep as the deepest child says and no wall is near that we can tell:
+// the band, where nothing acts, stands for that.
+float Solid::union_depth(const SolidNode& n, Vec3 p) const {
+  const uint32_t* kids = children_.data() + n.first_child;
+  const float touch = 1e-4f * std::max(band_, 1e-3f);
+  float nearest = std::numeric_limits<float>::infinity(), deepest = 0;
+  for (uint32_t i = 0; i < n.child_count; ++i) {
+    const float d = node_distance(kids[i], p);
+    if (d >= 0) continue;
+    deepest = std::max(deepest, -d);
+    if (-d >= nearest) continue;
+    const Vec3 q = p - node_normal(kids[i], p) * d;  // the child's surface point nearest p
+    bool buried = false;
+    for (uint32_t j = 0; j < n.child_count && !buried; ++j) {
+      buried = j != i && node_distance(kids[j], q) < touch;
+    }
+    if (!buried) nearest = -d;
+  }
+  return -(std::isinf(nearest) ? std::max(deepest, band_) : std::max(nearest, deepest));
+}
+
+Vec3 Solid::node_normal(uint32_t node, Vec3 p) const {
+  const float eps = 1e-3f * std::max(band_, 1e-3f);
+  const Vec3 ex{eps, 0, 0}, ey{0, eps, 0}, ez{0, 0, eps};
+  return normalized(Vec3{node_distance(node, p + ex) - node_distance(node, p - ex),
+                         node_distance(node, p + ey) - node_distance(node, p - ey),
+                         node_distance(node, p + ez) - node_distance(node, p - ez)});
+}
+
+int Solid::faces(Vec3 p, float eps, Face* out) const {
+  const SolidNode& n = nodes_[0];
+  const bool box = n.type == ShapeType::box, cylinder = n.type == ShapeType::cylinder && n.capped;
+  if (!box && !cylinder) {
+    out[0] = {distance(p), normal(p, eps)};
+    return 1;
+  }
+  // The faces' planes (and a cylinder's side) in the shape's frame, placed as it is.
+  const Vec3 local = n.pose.to_local(p);
+  const auto place = [&](float d, Vec3 normal_local) {
+    return Face{n.pose.scale * d, n.pose.turns ? rotate(n.pose.rotation, normal_local) : normal_local};
+  };
+  const float hh = 0.5f * n.height;
+  if (cylinder) {
+    const float r = std::sqrt(local.x * local.x + local.z * local.z);
+    const Vec3 radial = r > 0 ? Vec3{local.x / r, 0, local.z / r} : Vec3{1, 0, 0};
+    out[0] = place(r - n.radius, radial);
+    out[1] = place(local.y - hh, {0, 1, 0});
+    out[2] = place(-local.y - hh, {0, -1, 0});
+    return 3;
+  }
+  const Vec3 half = n.size * 0.5f;
+  for (int a = 0; a < 3; ++a) {
+    const Vec3 e{a == 0 ? 1.0f : 0.0f, a == 1 ? 1.0f : 0.0f, a == 2 ? 1.0f : 0.0f};
+    out[2 * a] = place(local[a] - half[a], e);
+    out[2 * a + 1] = place(-local[a] - half[a], -e);
+  }
+  return 6;
+}
+
 Vec3 Solid::normal(Vec3 p, float eps) const {
-  // Four samples at the corners of a tetrahedron (instead of six central
-  // differences): the same first-order gradient for two queries fewer.
-  const Vec3 a{1, -1, -1}, b{-1, -1, 1}, c{-1, 1, -1}, d{1, 1, 1};
-  const Vec3 g = a * distance(p + a * eps) + b * distance(p + b * eps) + c * distance(p + c * eps) +
-                 d * distance(p + d * eps);
+  // Central differences. (Four samples at a tetrahedron's corners cost two
+  // fewer, but on a ridge, where two faces meet, they tilt the normal along
+  // the ridge, and particles resting on a box's edge slid along it.)
+  const Vec3 ex{eps, 0, 0}, ey{0, eps, 0}, ez{0, 0, eps};
+  const Vec3 g{distance(p + ex) - distance(p - ex), distance(p + ey) - distance(p - ey),
+               distance(p + ez) - distance(p - ez)};
   const Vec3 n = normalized(g);
   return n == Vec3{} ? Vec3{0, 1, 0} : n;
 }

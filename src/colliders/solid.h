@@ -67,10 +67,24 @@ class Solid {
   Aabb bounds() const { return bounds_; }
   bool has_mesh() const { return !meshes_.empty(); }
 
+  // The solid as an intersection of faces, for the wall density map, which
+  // combines faces by the product rule (physics/boundary_density.h): a box's
+  // six face planes, a capped cylinder's side and caps, each a signed
+  // distance and outward unit normal (rest frame); any other solid is one
+  // face, its distance and normal. At most kMaxFaces.
+  struct Face {
+    float distance;
+    Vec3 normal;
+  };
+  static constexpr int kMaxFaces = 6;
+  int faces(Vec3 p, float eps, Face* out) const;
+
  private:
   float node_distance(uint32_t node, Vec3 p) const;
   float primitive_distance(const SolidNode& n, Vec3 local) const;
   float combination_distance(const SolidNode& n, Vec3 local) const;
+  float union_depth(const SolidNode& n, Vec3 local) const;
+  Vec3 node_normal(uint32_t node, Vec3 p) const;
   uint32_t add(const ShapeDef& shape);
   // Fills local_bounds of `node` and everything below it (meshes must be
   // built first); returns the node's bounds in its parent's frame.
@@ -83,6 +97,7 @@ class Solid {
   // cache), however many solids and worlds use it.
   std::vector<std::shared_ptr<const MeshSdf>> meshes_;
   Aabb bounds_;
+  float band_ = 0;  // m, how far from the surface distances must be exact (build's band)
 };
 
 }  // namespace wisp

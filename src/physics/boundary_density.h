@@ -29,7 +29,7 @@ class BoundaryKernel {
  public:
   BoundaryKernel() = default;
   BoundaryKernel(const CubicSpline& k, float spacing)
-      : lo_(-spacing), hi_(k.support), inv_step_(kSamples / (k.support + spacing)) {
+      : lo_(-k.support), hi_(k.support), inv_step_(kSamples / (2.0f * k.support)) {
     const double step = (hi_ - lo_) / kSamples;
     for (int i = 0; i <= kSamples; ++i) phi_[i] = static_cast<float>(layer_sum(k, spacing, lo_ + i * step));
     for (int i = 0; i <= kSamples; ++i) {
@@ -38,7 +38,8 @@ class BoundaryKernel {
     }
   }
 
-  // The wall's share of the kernel at signed distance d (negative: past the surface).
+  // The wall's share of the kernel at signed distance d (negative: past the
+  // surface; at -2h and beyond, the whole kernel, 1 to the lattice's 0.2%).
   float phi(float d) const { return lookup(phi_, d); }
   // -dPhi/dd, 1/m: how fast it grows toward the wall.
   float slope(float d) const { return lookup(slope_, d); }

@@ -19,12 +19,43 @@ namespace {
 struct WallShare {
   float fluid = 1;           // prod (1 - phi_c)
   Vec3 push{0, 0, 0};        // grad of the product, pointing into the fluid
-  void add(float phi, float slope, Vec3 n) {
-    // d(P f) = dP f + P df, with f = 1 - phi and grad f = slope n.
-    push = push * (1.0f - phi) + n * (fluid * slope);
+  // A wall of share phi whose -grad phi is `away`.
+  void add(float phi, Vec3 away) {
+    // grad(P f) = grad P f + P grad f, with f = 1 - phi.
+    push = push * (1.0f - phi) + away * fluid;
     fluid *= 1.0f - phi;
   }
 };
+
+// One collider's share. A solid that is an intersection of faces (a box, a
+// capped cylinder) is combined face by face: an obstacle's share is the
+// product of its faces' (the solid is beyond every face), a container's
+// faces are each a wall. Other solids are one wall at their distance.
+void add_collider(const Collider& col, const BoundaryKernel& bk, Vec3 x, float eps, WallShare& share) {
+  Solid::Face faces[Solid::kMaxFaces];
+  const int count = col.solid.faces(col.to_rest(x), eps, faces);
+  const float solid_part = 1.0f - col.material.porosity;  // a porous wall stands in for that part of the fluid
+  const auto to_world = [&](Vec3 n) { return col.moves ? rotate(col.now.rotation, n) : n; };
+  if (col.sign < 0 || count == 1) {
+    for (int f = 0; f < count; ++f) {
+      const float d = col.sign * faces[f].distance;
+      if (d >= bk.reach()) continue;
+      share.add(solid_part * bk.phi(d), to_world(faces[f].normal) * (col.sign * solid_part * bk.slope(d)));
+    }
+    return;
+  }
+  float phi = 1;
+  Vec3 away{0, 0, 0};
+  for (int f = 0; f < count; ++f) {
+    const float d = faces[f].distance;
+    if (d >= bk.reach()) return;  // beyond one face's reach: the solid is out of it
+    // -grad(prod phi_g) = sum_f slope_f n_f prod_{g != f} phi_g
+    const float pf = bk.phi(d);
+    away = away * pf + to_world(faces[f].normal) * (bk.slope(d) * phi);
+    phi *= pf;
+  }
+  share.add(solid_part * phi, away * solid_part);
+}
 
 }  // namespace
 
@@ -46,20 +77,14 @@ void boundary_density(WorldState& w) {
     const Vec3 x{P.x[i], P.y[i], P.z[i]};
     WallShare share;
     for (std::size_t c = 0; c < w.colliders.size(); ++c) {
-      if (!collider_marked(mask, c)) continue;
-      const Collider& col = w.colliders[c];
-      const float d = col.distance(x);
-      if (d >= reach) continue;
-      // A porous wall is part solid: it stands in for that part of the fluid.
-      const float solid = 1.0f - col.material.porosity;
-      share.add(solid * bk.phi(d), solid * bk.slope(d), col.normal(x, eps));
+      if (collider_marked(mask, c) && w.colliders[c].distance(x) < reach) add_collider(w.colliders[c], bk, x, eps, share);
     }
     if ((mask >> kWallBit) & 1u) {
       for (int a = 0; a < 3; ++a) {
         const Vec3 e{a == 0 ? 1.0f : 0.0f, a == 1 ? 1.0f : 0.0f, a == 2 ? 1.0f : 0.0f};
         const float lo = x[a] - dom.min[a], hi = dom.max[a] - x[a];
-        if (lo < reach) share.add(bk.phi(lo), bk.slope(lo), e);
-        if (hi < reach) share.add(bk.phi(hi), bk.slope(hi), -e);
+        if (lo < reach) share.add(bk.phi(lo), e * bk.slope(lo));
+        if (hi < reach) share.add(bk.phi(hi), e * -bk.slope(hi));
       }
     }
     s.bdelta[i] = n0 * (1.0f - share.fluid);
