@@ -44,11 +44,22 @@ struct Context {
 // One particle's state through its contacts.
 struct Contact {
   Vec3 x, v;
-  uint8_t passage;         // collider index + 1 it is passing through, or 0
-  uint32_t id;
-  float deposit = 0;       // fraction of its aerosol it leaves on walls
-  float filtered = 0;      // fraction it leaves in a porous wall it enters
-  int first_wall = -1;     // the collider it left aerosol on
+  uint8_t passage = 0;     // collider index + 1 it is passing through, or 0
+  uint32_t id = 0;
+  // What it leaves on walls this step, as fractions of its aerosol, per
+  // collider: stuck to the surface, and left in a porous wall it enters.
+  Take takes[kTakeSlots];
+  int take_count = 0;
+  void take(std::size_t c, float deposit, float filtered) {
+    int slot = 0;
+    while (slot < take_count && takes[slot].collider != c + 1) ++slot;
+    if (slot == take_count) {
+      if (take_count == kTakeSlots) slot = kTakeSlots - 1;  // a third wall in one step shares the last slot
+      else takes[take_count++] = {static_cast<uint8_t>(c + 1), 0, 0};
+    }
+    takes[slot].deposit += deposit;
+    takes[slot].filtered += filtered;
+  }
 };
 
 // One pair of walls on one axis; true where the particle was outside them.
@@ -79,10 +90,7 @@ bool enter_porous(const Collider& col, std::size_t c, Contact& k) {
   k.passage = static_cast<uint8_t>(c + 1);
   const Vec3 vs = col.surface_velocity(k.x);
   k.v = vs + (k.v - vs) * (1.0f - m.pressure_loss);
-  if (m.filtering > 0) {
-    k.filtered = m.filtering;
-    k.first_wall = static_cast<int>(c);
-  }
+  if (m.filtering > 0) k.take(c, 0, m.filtering);
   return true;
 }
 
@@ -143,8 +151,7 @@ bool place_outside(const Context& ctx, uint64_t mask, Contact& k) {
       if (pass == 0 && vn < 0 && col.material.deposition > 0) {
         // The share of the particle that reaches the wall this step carries
         // its share of the aerosol to it; `deposition` of that sticks.
-        k.deposit += col.material.deposition * std::min(1.0f, -vn * ctx.dt / ctx.spacing);
-        if (k.first_wall < 0) k.first_wall = static_cast<int>(c);
+        k.take(c, col.material.deposition * std::min(1.0f, -vn * ctx.dt / ctx.spacing), 0);
       }
       k.v = vs + contact_velocity(rel, n, col.material.friction, col.material.restitution);
       moved = true;
@@ -212,6 +219,24 @@ float take_aerosol(const AerosolColumns& a, uint32_t i, float fraction) {
   return taken;
 }
 
+// Takes what the walls took out of particle i, and records each wall's share
+// of it in `out` (kTakeSlots entries).
+void leave_aerosol(const AerosolColumns& a, uint32_t i, const Contact& k, Take* out) {
+  float deposit = 0, filtered = 0;
+  for (int t = 0; t < k.take_count; ++t) {
+    deposit += k.takes[t].deposit;
+    filtered += k.takes[t].filtered;
+  }
+  const float stuck = deposit > 0 ? take_aerosol(a, i, std::min(deposit, 1.0f)) : 0.0f;
+  const float kept = filtered > 0 ? take_aerosol(a, i, std::min(filtered, 1.0f)) : 0.0f;
+  for (int t = 0; t < kTakeSlots; ++t) {
+    const bool used = t < k.take_count;
+    out[t] = {used ? k.takes[t].collider : uint8_t{0},
+              used && deposit > 0 ? stuck * (k.takes[t].deposit / deposit) : 0.0f,
+              used && filtered > 0 ? kept * (k.takes[t].filtered / filtered) : 0.0f};
+  }
+}
+
 }  // namespace
 
 void collide(WorldState& w, double dt_d) {
@@ -229,7 +254,11 @@ void collide(WorldState& w, double dt_d) {
   const Vec3 down = length(g) > 0 ? normalized(g) : Vec3{};
 
   for_marked_particles(w, [&](uint32_t i, uint64_t mask) {
-    Contact k{{P.x[i], P.y[i], P.z[i]}, {P.vx[i], P.vy[i], P.vz[i]}, passage[i], P.id[i]};
+    Contact k;
+    k.x = {P.x[i], P.y[i], P.z[i]};
+    k.v = {P.vx[i], P.vy[i], P.vz[i]};
+    k.passage = passage[i];
+    k.id = P.id[i];
     // Where it was at the start of the step (integrate_position moved it by
     // its velocity plus its aerosol's settling slip).
     const Vec3 x_old = k.x - (k.v + down * P.settling[i]) * dt;
@@ -238,9 +267,7 @@ void collide(WorldState& w, double dt_d) {
     place_outside(ctx, mask, k);
     float T = P.T[i];
     wall_layer(ctx, mask, P.rho[i], k, T);
-    s.deposit[i] = k.deposit > 0 ? take_aerosol(aerosol, i, std::min(k.deposit, 1.0f)) : 0.0f;
-    s.filtered[i] = k.filtered > 0 ? take_aerosol(aerosol, i, k.filtered) : 0.0f;
-    s.deposit_on[i] = static_cast<uint8_t>(k.first_wall + 1);
+    leave_aerosol(aerosol, i, k, &s.takes[kTakeSlots * static_cast<std::size_t>(i)]);
     P.x[i] = k.x.x; P.y[i] = k.x.y; P.z[i] = k.x.z;
     P.vx[i] = k.v.x; P.vy[i] = k.v.y; P.vz[i] = k.v.z;
     P.T[i] = T;

@@ -46,19 +46,22 @@ void record_deposits(WorldState& w) {
   bool any = false;
   for (uint32_t cell : w.collider_cells.marked) {
     for (uint32_t i = w.grid.begin[cell]; i < w.grid.end[cell]; ++i) {
-      if (s.deposit_on[i] == 0 || (s.deposit[i] <= 0 && s.filtered[i] <= 0)) continue;
-      any = true;
-      const std::size_t k = s.deposit_on[i] - 1u;
-      ColliderLedger& ledger = w.ledgers[k];
-      ledger.deposited += s.deposit[i];
-      ledger.filtered += s.filtered[i];
-      const Vec3 rest = w.colliders[k].to_rest({P.f32(c.x)[i], P.f32(c.y)[i], P.f32(c.z)[i]});
-      DepositBin& bin = ledger.bins[bin_key(rest, spacing)];
-      const double m = static_cast<double>(s.deposit[i]) + s.filtered[i];
-      bin.mass += m;
-      bin.x += m * rest.x;
-      bin.y += m * rest.y;
-      bin.z += m * rest.z;
+      for (int t = 0; t < kTakeSlots; ++t) {
+        const Take& take = s.takes[kTakeSlots * static_cast<std::size_t>(i) + t];
+        if (take.collider == 0 || (take.deposit <= 0 && take.filtered <= 0)) continue;
+        any = true;
+        const std::size_t k = take.collider - 1u;
+        ColliderLedger& ledger = w.ledgers[k];
+        ledger.deposited += take.deposit;
+        ledger.filtered += take.filtered;
+        const Vec3 rest = w.colliders[k].to_rest({P.f32(c.x)[i], P.f32(c.y)[i], P.f32(c.z)[i]});
+        DepositBin& bin = ledger.bins[bin_key(rest, spacing)];
+        const double m = static_cast<double>(take.deposit) + take.filtered;
+        bin.mass += m;
+        bin.x += m * rest.x;
+        bin.y += m * rest.y;
+        bin.z += m * rest.z;
+      }
     }
   }
   if (any) update_mixture_state(w, 0, P.size());

@@ -71,6 +71,15 @@ struct DfsphScratch {
   }
 };
 
+// Aerosol one particle left on one collider in a step (kg): stuck to it, and
+// left in it passing through. A particle records up to kTakeSlots colliders a
+// step (two walls of a corner); a third shares the last record.
+struct Take {
+  uint8_t collider = 0;  // index + 1, or 0 for none
+  float deposit = 0, filtered = 0;
+};
+constexpr int kTakeSlots = 2;
+
 // Per-particle quantities recomputed every step, kept between steps only to
 // reuse their memory.
 struct StepScratch {
@@ -81,21 +90,19 @@ struct StepScratch {
   std::vector<float> inv_delta, p_d2, alpha;
   // What walls add: number density, and n0 A(d) n (physics/boundary_density.h).
   std::vector<float> bdelta, bgx, bgy, bgz;
-  // Aerosol a particle left on a collider this step (kg): stuck, and
-  // filtered while passing; the collider's index + 1, or 0.
-  std::vector<float> deposit, filtered;
-  std::vector<uint8_t> deposit_on;
+  // Aerosol each particle left on colliders this step, kTakeSlots per particle.
+  std::vector<Take> takes;
   std::vector<std::vector<float>> dfraction;  // d(mass fraction)/dt, per fraction, when they change
   std::vector<uint8_t> keep;
   std::vector<std::vector<uint32_t>> neighbours;  // one query buffer per thread
   DfsphScratch dfsph;
-  static constexpr std::size_t bytes_per_particle = 17 * sizeof(float) + 2 * sizeof(uint8_t);
+  static constexpr std::size_t bytes_per_particle = 15 * sizeof(float) + sizeof(uint8_t) + kTakeSlots * sizeof(Take);
   void resize(std::size_t n, int threads) {
     for (auto* v : {&ax, &ay, &az, &dtemp, &wx, &wy, &wz, &wmag, &inv_delta, &p_d2, &alpha, &bdelta, &bgx, &bgy,
-                    &bgz, &deposit, &filtered}) {
+                    &bgz}) {
       v->resize(n);
     }
-    deposit_on.resize(n);
+    takes.resize(kTakeSlots * n);
     for (auto& v : dfraction) v.resize(n);
     keep.resize(n);
     if (neighbours.size() < static_cast<std::size_t>(threads)) neighbours.resize(static_cast<std::size_t>(threads));
