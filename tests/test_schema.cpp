@@ -229,9 +229,20 @@ std::vector<std::string> walk_all(const json& scene, const std::function<void(co
 // Every key the loader reads, and every shape type (shared with the validation tests).
 const std::string kFullScene = test::read_text(test::source_path("tests/scenes/every_key.json"));
 
-// The repository's mesh by its absolute path: scenes here are parsed from
-// text, and a relative path would be found from the current folder.
-std::string mesh_file() { return test::source_path("scenes/meshes/kettle.obj"); }
+// A closed cube, by its absolute path (scenes here are parsed from text, and
+// a relative path would be found from the current folder). Twelve triangles
+// rather than the kettle: the range and type checks load the scene hundreds
+// of times, each with other settings, and so build its field anew.
+std::string mesh_file() {
+  static const std::string path = [] {
+    const auto dir = test::temp_dir("schema-mesh");
+    const std::string p = (dir / "cube.obj").string();
+    test::write_text(p, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                        "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 4 8 7 3\nf 1 5 8 4\nf 2 3 7 6\n");
+    return p;
+  }();
+  return path;
+}
 
 json full_input(bool fixed_step) {
   json j = json::parse(kFullScene);
@@ -239,7 +250,7 @@ json full_input(bool fixed_step) {
   // every_key.json has no mesh (the validation tests read it from text and
   // from other folders); the full scene adds one.
   j["colliders"].push_back({{"shape", {{"type", "mesh"}, {"file", mesh_file()}, {"center", {0.3, 0.0, -0.3}},
-                                       {"rotation", {{"axis", {0, 1, 0}}, {"angle", 45}}}, {"scale", 0.8},
+                                       {"rotation", {{"axis", {0, 1, 0}}, {"angle", 45}}}, {"scale", 0.2},
                                        {"voxel", 0.1}, {"thickness", 0.02}}},
                             {"material", "wood"}});
   return j;

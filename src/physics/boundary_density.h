@@ -67,7 +67,11 @@ class BoundaryKernel {
 
   static double layer_sum(const CubicSpline& k, double s, double d) {
     double sum = 0;
-    for (double z = d + 0.5 * s; z < k.support; z += s) sum += plane_integral(k, z);
+    for (int layer = 0;; ++layer) {
+      const double z = d + (0.5 + layer) * s;
+      if (z >= k.support) break;
+      sum += plane_integral(k, z);
+    }
     return s * sum;
   }
 

@@ -211,7 +211,8 @@ MotionDef read_motion(ObjectReader& parent, Vec3 center) {
 
 Quat read_rotation(const Json& j, const std::string& ptr) {
   ObjectReader r(j, ptr);
-  const int given = int{r.has("axis")} + int{r.has("euler")} + int{r.has("quaternion")};
+  int given = 0;
+  for (const char* form : {"axis", "euler", "quaternion"}) given += r.has(form) ? 1 : 0;
   if (given != 1) {
     throw SceneError{ptr, "expected one of {\"axis\": [x, y, z], \"angle\": degrees}, {\"euler\": [x, y, z]} or "
                           "{\"quaternion\": [w, x, y, z]}"};
