@@ -60,6 +60,9 @@ void add_collider(const Collider& col, const BoundaryKernel& bk, Vec3 x, float e
 }  // namespace
 
 void boundary_density(WorldState& w) {
+  // Without walls nothing ever writes the arrays, and they stay the zeros
+  // they were sized with: no need to clear them every step.
+  if (w.colliders.empty() && w.scene.domain.boundary != Boundary::closed) return;
   StepScratch& s = w.scratch;
   const std::size_t n = w.particles.size();
   std::fill_n(s.bdelta.begin(), n, 0.0f);
