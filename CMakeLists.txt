@@ -13,6 +13,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" WISP_TOP_LEVEL)
 option(WISP_BUILD_TESTS "Build the test suite" ${WISP_TOP_LEVEL})
 option(WISP_BUILD_BENCH "Build the Google Benchmark suite" ${WISP_TOP_LEVEL})
+# The live OpenGL viewer (wisp view): GLFW, libepoxy and Dear ImGui.
+option(WISP_BUILD_VIEWER "Build the live viewer" ON)
 option(WISP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(WISP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WISP_TSAN "Build with ThreadSanitizer (clang and its OpenMP runtime)" OFF)

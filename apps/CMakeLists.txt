@@ -2,6 +2,9 @@ add_executable(wisp_cli
   wisp/main.cpp
   wisp/bench_report.cpp
   wisp/cmd_bench.cpp
+  wisp/cmd_export.cpp
+  wisp/cmd_render.cpp
+  wisp/cmd_view.cpp
   wisp/cmd_presets.cpp
   wisp/cmd_run.cpp
   wisp/cmd_validate.cpp

@@ -1,5 +1,6 @@
 add_library(wisp
   colliders/collider.cpp
+  colliders/geometry.cpp
   colliders/motion.cpp
   colliders/outline.cpp
   colliders/mesh_sdf.cpp
@@ -7,6 +8,7 @@ add_library(wisp
   colliders/solid.cpp
   io/atomic_file.cpp
   io/checkpoint.cpp
+  io/frames.cpp
   io/input_file.cpp
   io/mesh_file.cpp
   io/mesh_obj.cpp
@@ -15,6 +17,7 @@ add_library(wisp
   io/preview.cpp
   io/stats.cpp
   physics/turbulence.cpp
+  render/volume.cpp
   run/bench.cpp
   run/bench_plume.cpp
   run/bench_search.cpp
@@ -55,8 +58,15 @@ target_link_libraries(wisp
   PUBLIC OpenMP::OpenMP_CXX
   PRIVATE wisp_warnings nlohmann_json::nlohmann_json fmt::fmt PNG::PNG)
 target_compile_definitions(wisp PUBLIC WISP_VERSION="${PROJECT_VERSION}")
+# The offline renderer (render/) and the exporters (io/vtk.cpp, io/vdb.cpp).
+add_subdirectory(render)
+add_subdirectory(export)
 
 # Internal headers for white-box tests (kernel, grid, presets).
 add_library(wisp_internal INTERFACE)
 target_include_directories(wisp_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wisp_internal INTERFACE wisp nlohmann_json::nlohmann_json fmt::fmt)
+
+if(WISP_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()

@@ -26,5 +26,8 @@ void add_run(CLI::App& app, int& exit_code);
 void add_validate(CLI::App& app, int& exit_code);
 void add_presets(CLI::App& app, int& exit_code);
 void add_bench(CLI::App& app, int& exit_code);
+void add_render(CLI::App& app, int& exit_code);
+void add_export(CLI::App& app, int& exit_code);
+void add_view(CLI::App& app, int& exit_code);
 
 }  // namespace wisp::cli

@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   add_validate(app, exit_code);
   add_presets(app, exit_code);
   add_bench(app, exit_code);
+  add_render(app, exit_code);
+  add_export(app, exit_code);
+  add_view(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -47,7 +50,8 @@ int main(int argc, char** argv) {
     // A mistyped subcommand would otherwise read "A subcommand is required".
     const auto extra = app.remaining();
     if (app.get_subcommands().empty() && !extra.empty() && extra.front().rfind('-', 0) != 0) {
-      std::fprintf(stderr, "wisp: error: unknown subcommand \"%s\"; expected run, validate, presets or bench "
+      std::fprintf(stderr, "wisp: error: unknown subcommand \"%s\"; expected run, validate, presets, bench, "
+                   "render, export or view "
                    "(see wisp --help)\n", extra.front().c_str());
       return exit_invalid;
     }

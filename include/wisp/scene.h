@@ -229,6 +229,49 @@ struct ColliderDef {
   MotionDef motion;
 };
 
+// A camera looking from `position` at `target`; unset, it frames the domain
+// as the previews do.
+struct CameraDef {
+  bool set = false;             // false: framed on the domain (resolved at render time)
+  Vec3 position{0, 0, 0};       // m
+  Vec3 target{0, 0, 0};         // m
+  float fov = 40.0f;            // degrees, vertical field of view
+};
+
+enum class LightType { directional, point };
+
+// The offline volume renderer (wisp render, and output.render in scenes).
+struct RenderDef {
+  bool enabled = false;         // render frames during `wisp run` (into render/)
+  int every = 1;                // every Nth frame (and the last)
+  int width = 640;              // px
+  int height = 480;             // px
+  CameraDef camera;
+  LightType light = LightType::directional;
+  Vec3 light_direction{-0.5f, -1.0f, -0.35f};  // toward which the light shines (directional)
+  Vec3 light_position{0, 3, 0}; // m (point); its intensity falls off as 1/r^2 from 1 m
+  Vec3 light_color{1.0f, 0.96f, 0.9f};         // linear RGB
+  float light_intensity = 3.0f; // radiance scale of the light
+  Vec3 sky_color{0.55f, 0.65f, 0.8f};          // linear RGB, the ambient light from every side
+  float sky_intensity = 0.35f;
+  Vec3 background{0.62f, 0.68f, 0.76f};        // linear RGB, behind everything
+  bool ground = true;           // a plane at the domain's floor (min y)
+  Vec3 ground_color{0.42f, 0.4f, 0.37f};       // linear RGB albedo
+  float voxel = 0.0f;           // m, of the density grid; 0 = half the particle spacing
+  float step = 0.5f;            // ray-march step, in voxels
+  bool shadows = true;          // shadow rays through the smoke (self-shadowing)
+  std::string video;            // "", "mp4" or "gif": also a video of the frames (needs ffmpeg)
+};
+
+// Volumes and particle files beside the PLY frames (output.export in scenes,
+// and wisp export).
+struct ExportDef {
+  bool vdb = false;             // vdb/frame_NNNNN.vdb: float grids density, temperature, vec3 velocity
+  bool vtk = false;             // vtk/frame_NNNNN.vtp and vtk/frames.pvd
+  int every = 1;                // every Nth frame (and the last)
+  float voxel = 0.0f;           // m, of the VDB grids; 0 = half the particle spacing
+};
+
 struct OutputDef {
   float fps = 30.0f;            // frames per simulated second
   int frames = 150;             // frames after frame 0
@@ -237,6 +280,8 @@ struct OutputDef {
   int preview_height = 480;     // px
   PreviewColor preview_color = PreviewColor::temperature;  // what colours the particles in previews
   int checkpoint_every = 0;     // a checkpoint every N frames (and at frame 0); 0 = none
+  RenderDef render;
+  ExportDef exports;            // the scene's "export" key
 };
 
 struct SceneDef {

@@ -1,0 +1,11 @@
+// wisp render: placeholder until the command lands.
+#include "commands.h"
+
+namespace wisp::cli {
+
+void add_render(CLI::App& app, int& exit_code) {
+  (void)app;
+  (void)exit_code;
+}
+
+}  // namespace wisp::cli

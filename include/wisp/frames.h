@@ -1,0 +1,35 @@
+#pragma once
+// Reading back what `wisp run` left in its output folder: the resolved scene
+// and the frame files, for the renderer, the exporters and the viewer's
+// playback. A frame becomes a Particles set with the attributes the file
+// holds, under their names, so every consumer walks the same registry it
+// walks for a live World.
+
+#include <string>
+#include <vector>
+
+#include "wisp/error.h"
+#include "wisp/particles.h"
+#include "wisp/scene.h"
+
+namespace wisp {
+
+struct RunFolder {
+  std::string dir;
+  SceneDef scene;            // from scene.resolved.json
+  std::vector<int> frames;   // the frame numbers found in frames/, ascending
+  std::string frame_path(int frame) const;  // dir/frames/frame_NNNNN.ply
+  double frame_time(int frame) const { return frame / static_cast<double>(scene.output.fps); }
+};
+
+// Fails with invalid_input naming the folder when it is not a run's output
+// (no scene.resolved.json or no frames), and with the scene's own error when
+// its scene does not load.
+Expected<RunFolder> open_run(const std::string& dir);
+
+// One frame file as particles: the core attributes (x ... id) and every other
+// column under its own name and type. Fails with an io error naming the file
+// for a file that is missing or damaged.
+Expected<Particles> read_frame(const std::string& path);
+
+}  // namespace wisp
