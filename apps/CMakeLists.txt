@@ -5,6 +5,7 @@ add_executable(wisp_cli
   wisp/cmd_export.cpp
   wisp/cmd_render.cpp
   wisp/cmd_view.cpp
+  wisp/frame_range.cpp
   wisp/cmd_presets.cpp
   wisp/cmd_run.cpp
   wisp/cmd_validate.cpp
@@ -17,3 +18,9 @@ add_executable(wisp_validation_cli validation/main.cpp)
 set_target_properties(wisp_validation_cli PROPERTIES OUTPUT_NAME wisp-validation RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(wisp_validation_cli PRIVATE WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(wisp_validation_cli PRIVATE wisp_validation wisp_internal wisp_warnings CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+
+# wisp view, when the viewer is built (without it the command says so).
+if(TARGET wisp_viewer)
+  target_link_libraries(wisp_cli PRIVATE wisp_viewer)
+  target_compile_definitions(wisp_cli PRIVATE WISP_HAS_VIEWER=1)
+endif()

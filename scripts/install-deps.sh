@@ -11,7 +11,11 @@ packages=(
   nlohmann-json3-dev             # scene files (JSON with insertion order kept)
   libcli11-dev                   # command line
   libfmt-dev                     # formatting of messages and stats
-  libpng-dev                     # PNG previews
+  libpng-dev                     # PNG previews and rendered frames
+  libopenvdb-dev libboost-iostreams-dev libtbb-dev libblosc-dev libimath-dev  # VDB export
+  libglfw3-dev libepoxy-dev libimgui-dev  # the live viewer: window, OpenGL loader, panel
+  xvfb xauth libgl1-mesa-dri libglx-mesa0  # the viewer's tests: a virtual display, software OpenGL
+  ffmpeg                         # videos of rendered frames (wisp render --video)
   libgtest-dev libgmock-dev      # tests
   libbenchmark-dev               # benchmarks
   bsdutils                       # script(1): the progress-bar test runs wisp on a terminal

@@ -26,6 +26,7 @@ add_library(wisp
   scene/json_reader.cpp
   scene/load.cpp
   scene/load_colliders.cpp
+  scene/load_pictures.cpp
   scene/presets.cpp
   scene/resolve.cpp
   sim/cell_average.cpp

@@ -15,3 +15,6 @@ foreach(src ${WISP_TEST_SOURCES})
   # programs cannot start here (a sanitizer runtime) still links.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The exporters' test reads the volumes back with OpenVDB itself.
+target_link_libraries(test_export PRIVATE OpenVDB::openvdb)

@@ -427,6 +427,9 @@ TEST(Schema, DefaultsAreTheLoadersDefaults) {
                         {"shape": {"type": "difference", "children": [{"type": "sphere"}, {"type": "box"}]}},
                         {"shape": {"type": "shell", "children": [{"type": "sphere"}]}},
                         {"shape": {"type": "sphere"}, "motion": {"keyframes": [{"time": 0}]}}]})",
+      // A camera needs its position and target; the rest of it has defaults.
+      R"({"solver": {"particle_spacing": 0.02},
+          "output": {"render": {"camera": {"position": [2, 1, 2], "target": [0, 0.5, 0]}}}})",
   };
   std::set<std::string> checked;
   for (const auto& text : inputs) {
@@ -530,8 +533,8 @@ TEST(Schema, RequiredKeysAreTheLoadersRequiredKeys) {
   // type of 23 shapes (4 emitters', 12 colliders' and 7 children); the
   // quaternion of 20 rotations (19 collider shapes' and a keyframe's); the
   // children of the 4 combinations; the mesh's file; the open cylinder's
-  // capped; the keyframe's time: 64.
-  EXPECT_EQ(missing, 128);
+  // capped; the keyframe's time; the render camera's position and target: 66.
+  EXPECT_EQ(missing, 132);
   EXPECT_GE(optional, 100);
 }
 

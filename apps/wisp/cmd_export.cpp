@@ -1,11 +1,84 @@
-// wisp export: placeholder until the command lands.
+// wisp export DIR --format vdb|vtk|vtp|vtu: a finished run's frames as
+// volumes and particle files for other tools, the same files output.export
+// writes during a run.
+#include <chrono>
+#include <cstdio>
+
+#include <fmt/format.h>
+
 #include "commands.h"
+#include "frame_range.h"
+#include "wisp/export.h"
+#include "wisp/frames.h"
 
 namespace wisp::cli {
+namespace {
+
+struct ExportArgs {
+  std::string dir, out;
+  std::vector<std::string> formats;
+  float voxel = -1;
+  int every = 0;
+  std::string frames;
+};
+
+int run_export(const ExportArgs& a) {
+  auto run = open_run(a.dir);
+  if (!run) return report(run.error());
+  ExportDef e;
+  for (const std::string& f : a.formats) {
+    if (f == "vdb") e.vdb = true;
+    else if (f == "vtk" || f == "vtp") e.vtk = true;
+    else if (f == "vtu") e.vtk = true, e.vtk_kind = VtkKind::unstructured;
+  }
+  e.voxel = a.voxel >= 0 ? a.voxel : run->scene.output.exports.voxel;
+  const int every = a.every > 0 ? a.every : 1;
+  auto range = frame_range(a.frames);
+  if (!range) return report(range.error());
+  const std::string out = a.out.empty() ? a.dir : a.out;
+
+  std::vector<int> chosen;
+  for (std::size_t k = 0; k < run->frames.size(); ++k) {
+    const int f = run->frames[k];
+    if (f < range->first || f > range->second) continue;
+    if (f % every == 0 || k + 1 == run->frames.size()) chosen.push_back(f);
+  }
+  if (chosen.empty()) {
+    return report(Error{Error::Kind::invalid_input, "--frames",
+                        fmt::format("no frame of {} is in {} (it has frames {} to {})", a.dir, a.frames,
+                                    run->frames.front(), run->frames.back())});
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    auto particles = read_frame(run->frame_path(chosen[k]));
+    if (!particles) return report(particles.error());
+    if (Status s = export_frame(*particles, run->scene, e, out, chosen[k])) return report(*s);
+    std::fprintf(stderr, "\rwisp: exported frame %d (%zu of %zu)", chosen[k], k + 1, chosen.size());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "\n");
+  std::printf("exported %zu frames of %s into %s%s%s in %.1f s\n", chosen.size(), a.dir.c_str(), out.c_str(),
+              e.vdb ? " vdb/" : "", e.vtk ? " vtk/" : "", seconds);
+  return exit_ok;
+}
+
+}  // namespace
 
 void add_export(CLI::App& app, int& exit_code) {
-  (void)app;
-  (void)exit_code;
+  auto args = std::make_shared<ExportArgs>();
+  CLI::App* cmd = app.add_subcommand("export", "Export a finished run's frames as OpenVDB volumes or VTK particle files");
+  cmd->add_option("dir", args->dir, "A run's output folder (what wisp run wrote)")->required();
+  cmd->add_option("--format", args->formats,
+                  "vdb (density, temperature, velocity grids), vtk or vtp (VTK PolyData), vtu (VTK UnstructuredGrid); "
+                  "repeat for several")
+      ->required()
+      ->check(CLI::IsMember({"vdb", "vtk", "vtp", "vtu"}));
+  cmd->add_option("--out", args->out, "Folder to write vdb/ and vtk/ into (default: the run's folder)");
+  cmd->add_option("--voxel", args->voxel, "m, the VDB voxel (default: the scene's output.export.voxel, 0 = half the spacing)")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--every", args->every, "Every Nth frame, and the last (default 1)")->check(CLI::Range(1, 10000000));
+  cmd->add_option("--frames", args->frames, "Frames A:B (inclusive), A: or :B (default: all)");
+  cmd->callback([args, &exit_code] { exit_code = run_export(*args); });
 }
 
 }  // namespace wisp::cli

@@ -239,6 +239,7 @@ struct CameraDef {
 };
 
 enum class LightType { directional, point };
+enum class VtkKind { polydata, unstructured };  // .vtp, .vtu
 
 // The offline volume renderer (wisp render, and output.render in scenes).
 struct RenderDef {
@@ -267,7 +268,8 @@ struct RenderDef {
 // and wisp export).
 struct ExportDef {
   bool vdb = false;             // vdb/frame_NNNNN.vdb: float grids density, temperature, vec3 velocity
-  bool vtk = false;             // vtk/frame_NNNNN.vtp and vtk/frames.pvd
+  bool vtk = false;             // vtk/frame_NNNNN.vtp (or .vtu) and vtk/frames.pvd
+  VtkKind vtk_kind = VtkKind::polydata;
   int every = 1;                // every Nth frame (and the last)
   float voxel = 0.0f;           // m, of the VDB grids; 0 = half the particle spacing
 };

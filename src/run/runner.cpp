@@ -1,6 +1,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "wisp/estimate.h"
+#include "wisp/export.h"
 #include "wisp/io.h"
 #include "wisp/run.h"
 #include "wisp/scene_load.h"
@@ -37,7 +39,7 @@ Status make_dir(const fs::path& p) {
 
 // The frame, preview or checkpoint files in dir, by frame number.
 std::vector<std::pair<int, fs::path>> numbered_files(const fs::path& dir) {
-  static const std::regex name(R"((frame|checkpoint)_(\d{5,9})\.(ply|png|wisp))");
+  static const std::regex name(R"((frame|checkpoint)_(\d{5,9})\.(ply|png|wisp|vdb|vtp|vtu))");
   std::error_code ec;
   std::vector<std::pair<int, fs::path>> found;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
@@ -139,7 +141,11 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   if (deposits) {
     if (Status e = make_dir(deposits_dir)) return *e;
   }
-  for (const auto& p : {dir, frames_dir, previews_dir, checkpoints_dir, deposits_dir}) remove_unfinished(p);
+  // Exports for other tools, beside the frames (output.export).
+  const ExportDef& exports = scene.output.exports;
+  const fs::path vdb_dir = dir / "vdb", vtk_dir = dir / "vtk";
+  const std::array<fs::path, 7> written{dir, frames_dir, previews_dir, checkpoints_dir, deposits_dir, vdb_dir, vtk_dir};
+  for (const auto& p : written) remove_unfinished(p);
   const std::string stats_path = (dir / "stats.jsonl").string();
 
   World world(scene);
@@ -184,6 +190,9 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
       std::vector<std::vector<DepositPoint>> maps;
       for (std::size_t c = 0; c < scene.colliders.size(); ++c) maps.push_back(world.deposits(c));
       if (Status e = write_file_atomic((deposits_dir / frame_file_name(f)).string(), encode_deposits_ply(maps))) return e;
+    }
+    if ((exports.vdb || exports.vtk) && (f % exports.every == 0 || f == last)) {
+      if (Status e = export_frame(P, scene, exports, dir.string(), f)) return e;
     }
     if (every > 0 && (f % every == 0 || f == last)) {
       std::vector<std::vector<Vec3>> surfaces;
@@ -246,6 +255,8 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     remove_frames_after(previews_dir, *from);
     remove_frames_after(deposits_dir, *from);
     remove_frames_after(checkpoints_dir, *from);
+    remove_frames_after(vdb_dir, *from);
+    remove_frames_after(vtk_dir, *from);
     if (Status e = keep_lines(stats_path, *from + 1)) return *e;
     if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
   } else {
@@ -262,6 +273,8 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     remove_frames_after(frames_dir, 0);
     remove_frames_after(previews_dir, 0);
     remove_frames_after(deposits_dir, 0);
+    remove_frames_after(vdb_dir, 0);
+    remove_frames_after(vtk_dir, 0);
     if (every == 0) {
       std::error_code ec;
       fs::remove(previews_dir / preview_file_name(0), ec);
@@ -270,6 +283,8 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
       std::error_code ec;
       fs::remove_all(checkpoints_dir, ec);
       if (!deposits) fs::remove_all(deposits_dir, ec);
+      if (!exports.vdb) fs::remove_all(vdb_dir, ec);
+      if (!exports.vtk) fs::remove_all(vtk_dir, ec);
     }
     if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
     if (Status e = write_file_atomic(stats_path, "")) return *e;

@@ -12,6 +12,7 @@
 #include "physics/gas.h"
 #include "scene/json_reader.h"
 #include "scene/load_colliders.h"
+#include "scene/load_pictures.h"
 #include "sim/emitter_shapes.h"
 #include "wisp/presets.h"
 #include "wisp/scene_load.h"
@@ -312,25 +313,14 @@ OutputDef read_output(ObjectReader& root) {
   o.frames = static_cast<int>(r.integer("frames", o.frames, Range::between(0, 1e7)));
   o.preview_every = static_cast<int>(r.integer("preview_every", o.preview_every, Range::between(0, 1e7)));
   if (const Json* sz = r.child("preview_size")) {
-    const std::string p = r.child_pointer("preview_size");
-    if (!sz->is_array() || sz->size() != 2) {
-      throw SceneError{p, fmt::format("expected [width, height] in pixels, got {}", json_kind(*sz))};
-    }
-    auto pixels = [&](std::size_t k) {
-      const std::string pk = fmt::format("{}/{}", p, k);
-      const double v = checked_number((*sz)[k], pk, Range::between(16, 8192));
-      if (v != std::floor(v)) {
-        throw SceneError{pk, fmt::format("expected a whole number of pixels, got {}", (*sz)[k].dump())};
-      }
-      return static_cast<int>(v);
-    };
-    o.preview_width = pixels(0);
-    o.preview_height = pixels(1);
+    std::tie(o.preview_width, o.preview_height) = read_pixel_size(*sz, r.child_pointer("preview_size"));
   }
   o.checkpoint_every = static_cast<int>(r.integer("checkpoint_every", o.checkpoint_every, Range::between(0, 1e7)));
   o.preview_color = r.string("preview_color", "temperature", {"temperature", "composition"}) == "composition"
                         ? PreviewColor::composition
                         : PreviewColor::temperature;
+  if (const Json* render = r.child("render")) o.render = read_render(*render, r.child_pointer("render"));
+  if (const Json* exports = r.child("export")) o.exports = read_export(*exports, r.child_pointer("export"));
   r.finish();
   return o;
 }

@@ -142,6 +142,36 @@ Json composition_json(const CompositionDef& c) {
   return j;
 }
 
+Json render_json(const RenderDef& r) {
+  Json j = {{"enabled", r.enabled}, {"every", r.every}, {"size", {r.width, r.height}}};
+  // An unset camera stays unset: it frames whatever domain the scene has.
+  if (r.camera.set) {
+    j["camera"] = {{"position", vec(r.camera.position)}, {"target", vec(r.camera.target)}, {"fov", num(r.camera.fov)}};
+  }
+  j["light"] = {{"type", r.light == LightType::point ? "point" : "directional"},
+                {"direction", vec(r.light_direction)},
+                {"position", vec(r.light_position)},
+                {"color", vec(r.light_color)},
+                {"intensity", num(r.light_intensity)}};
+  j["sky"] = {{"color", vec(r.sky_color)}, {"intensity", num(r.sky_intensity)}};
+  j["background"] = vec(r.background);
+  j["ground"] = r.ground;
+  j["ground_color"] = vec(r.ground_color);
+  j["voxel"] = num(r.voxel);
+  j["step"] = num(r.step);
+  j["shadows"] = r.shadows;
+  j["video"] = r.video;
+  return j;
+}
+
+Json export_json(const ExportDef& e) {
+  return {{"vdb", e.vdb},
+          {"vtk", e.vtk},
+          {"vtk_format", e.vtk_kind == VtkKind::unstructured ? "vtu" : "vtp"},
+          {"every", e.every},
+          {"voxel", num(e.voxel)}};
+}
+
 }  // namespace
 
 std::string scene_to_json(const SceneDef& s) {
@@ -213,7 +243,9 @@ std::string scene_to_json(const SceneDef& s) {
                  {"preview_every", s.output.preview_every},
                  {"preview_size", {s.output.preview_width, s.output.preview_height}},
                  {"preview_color", s.output.preview_color == PreviewColor::composition ? "composition" : "temperature"},
-                 {"checkpoint_every", s.output.checkpoint_every}};
+                 {"checkpoint_every", s.output.checkpoint_every},
+                 {"render", render_json(s.output.render)},
+                 {"export", export_json(s.output.exports)}};
   return j.dump(2) + "\n";
 }
 
