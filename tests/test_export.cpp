@@ -4,11 +4,14 @@
 
 #include <openvdb/openvdb.h>
 
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <regex>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "support.h"
 #include "wisp/export.h"
@@ -17,6 +20,8 @@
 
 namespace wisp {
 namespace {
+
+using json = nlohmann::json;
 
 const char* kScene = R"({
   "name": "export blob",
@@ -201,6 +206,91 @@ TEST(Export, VdbReadsBackAsTheSplattedGridInWorldMetres) {
     aerosol += static_cast<double>(P.f32(P.find("mass"))[i]) * P.f32(P.find("aerosol_smoke"))[i];
   }
   EXPECT_NEAR(mass * 0.02 * 0.02 * 0.02 / aerosol, 1.0, 0.02);
+}
+
+
+namespace fs = std::filesystem;
+
+std::string scene_with_export(const std::string& exports, int frames) {
+  json j = json::parse(kScene);
+  j["output"]["frames"] = frames;
+  if (!exports.empty()) j["output"]["export"] = json::parse(exports);
+  return j.dump();
+}
+
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Export, RunWritesTheExportsItsSceneAsksForEveryNthFrameAndTheLast) {
+  const auto dir = test::temp_dir("export-run");
+  test::write_text(dir / "s.json", scene_with_export(R"({"vdb": true, "vtk": true, "vtk_format": "vtu", "every": 2})", 5));
+  auto r = test::run_cli("run " + (dir / "s.json").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(names_in(dir / "out" / "vdb"),
+            (std::vector<std::string>{"frame_00000.vdb", "frame_00002.vdb", "frame_00004.vdb", "frame_00005.vdb"}));
+  EXPECT_EQ(names_in(dir / "out" / "vtk"), (std::vector<std::string>{"frame_00000.vtu", "frame_00002.vtu",
+                                                                     "frame_00004.vtu", "frame_00005.vtu", "frames.pvd"}));
+  const std::string pvd = test::read_text(dir / "out" / "vtk" / "frames.pvd");
+  EXPECT_NE(pvd.find("timestep=\"0.25\" part=\"0\" file=\"frame_00005.vtu\""), std::string::npos) << pvd;
+
+  // A shorter run into the same folder, without exports, leaves none of them.
+  test::write_text(dir / "s.json", scene_with_export("", 2));
+  r = test::run_cli("run " + (dir / "s.json").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "vdb"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "vtk"));
+}
+
+TEST(Export, ExportCommandWritesAFinishedRunsFramesAsAsked) {
+  const auto dir = test::temp_dir("export-cli");
+  test::write_text(dir / "s.json", scene_with_export("", 4));
+  auto r = test::run_cli("run " + (dir / "s.json").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("export " + (dir / "out").string() + " --format vdb --format vtp --frames 1:3 --every 2 --voxel 0.03");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("exported 1 frames"), std::string::npos) << r.out;
+  EXPECT_EQ(names_in(dir / "out" / "vdb"), (std::vector<std::string>{"frame_00002.vdb"}));
+  EXPECT_EQ(names_in(dir / "out" / "vtk"), (std::vector<std::string>{"frame_00002.vtp", "frames.pvd"}));
+  openvdb::initialize();
+  openvdb::io::File file((dir / "out" / "vdb" / "frame_00002.vdb").string());
+  file.open();
+  EXPECT_NEAR(file.readGrid("density")->voxelSize().x(), 0.03, 1e-7);
+  file.close();
+  // Into another folder, every frame.
+  r = test::run_cli("export " + (dir / "out").string() + " --format vtu --out " + (dir / "elsewhere").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(names_in(dir / "elsewhere" / "vtk").size(), 6u);
+}
+
+TEST(Export, ExportCommandRefusesBadArgumentsWithOneLineAndExitCode) {
+  const auto dir = test::temp_dir("export-bad");
+  test::write_text(dir / "s.json", scene_with_export("", 1));
+  auto r = test::run_cli("run " + (dir / "s.json").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string run = (dir / "out").string();
+  struct Case {
+    std::string args, says;
+    int code;
+  };
+  test::write_text(dir / "file", "x");
+  for (const Case& c : std::vector<Case>{
+           {"export " + run + " --format obj", "--format", 2},
+           {"export " + run, "--format", 2},
+           {"export " + dir.string() + " --format vdb", "scene.resolved.json", 2},
+           {"export " + run + " --format vdb --frames 5:2", "--frames", 2},
+           {"export " + run + " --format vdb --frames 7:9", "no frame", 2},
+           {"export " + run + " --format vdb --out " + (dir / "file").string(), "file", 4},
+       }) {
+    r = test::run_cli(c.args);
+    EXPECT_EQ(r.exit_code, c.code) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
 }
 
 }  // namespace
