@@ -14,7 +14,9 @@
 
 #include "wisp/estimate.h"
 #include "wisp/export.h"
+#include "wisp/geometry.h"
 #include "wisp/io.h"
+#include "wisp/render.h"
 #include "wisp/run.h"
 #include "wisp/scene_load.h"
 #include "wisp/world.h"
@@ -144,7 +146,19 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   // Exports for other tools, beside the frames (output.export).
   const ExportDef& exports = scene.output.exports;
   const fs::path vdb_dir = dir / "vdb", vtk_dir = dir / "vtk";
-  const std::array<fs::path, 7> written{dir, frames_dir, previews_dir, checkpoints_dir, deposits_dir, vdb_dir, vtk_dir};
+  // Volume renders of the frames (output.render), from the colliders as the
+  // scene places them at each frame's time.
+  const RenderDef& render = scene.output.render;
+  const fs::path render_dir = dir / "render";
+  SceneGeometry geometry;
+  if (render.enabled) {
+    auto g = SceneGeometry::build(scene);
+    if (!g) return g.error();
+    geometry = std::move(*g);
+    if (Status e = make_dir(render_dir)) return *e;
+  }
+  const std::array<fs::path, 8> written{dir,          frames_dir, previews_dir, checkpoints_dir,
+                                        deposits_dir, vdb_dir,    vtk_dir,      render_dir};
   for (const auto& p : written) remove_unfinished(p);
   const std::string stats_path = (dir / "stats.jsonl").string();
 
@@ -190,6 +204,10 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
       std::vector<std::vector<DepositPoint>> maps;
       for (std::size_t c = 0; c < scene.colliders.size(); ++c) maps.push_back(world.deposits(c));
       if (Status e = write_file_atomic((deposits_dir / frame_file_name(f)).string(), encode_deposits_ply(maps))) return e;
+    }
+    if (render.enabled && (f % render.every == 0 || f == last)) {
+      const Image image = render_particles(P, geometry, scene, render, world.time());
+      if (Status e = write_file_atomic((render_dir / render_file_name(f)).string(), encode_png(image))) return e;
     }
     if ((exports.vdb || exports.vtk) && (f % exports.every == 0 || f == last)) {
       if (Status e = export_frame(P, scene, exports, dir.string(), f)) return e;
@@ -257,6 +275,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     remove_frames_after(checkpoints_dir, *from);
     remove_frames_after(vdb_dir, *from);
     remove_frames_after(vtk_dir, *from);
+    remove_frames_after(render_dir, *from);
     if (Status e = keep_lines(stats_path, *from + 1)) return *e;
     if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
   } else {
@@ -275,6 +294,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     remove_frames_after(deposits_dir, 0);
     remove_frames_after(vdb_dir, 0);
     remove_frames_after(vtk_dir, 0);
+    remove_frames_after(render_dir, 0);
     if (every == 0) {
       std::error_code ec;
       fs::remove(previews_dir / preview_file_name(0), ec);
@@ -285,6 +305,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
       if (!deposits) fs::remove_all(deposits_dir, ec);
       if (!exports.vdb) fs::remove_all(vdb_dir, ec);
       if (!exports.vtk) fs::remove_all(vtk_dir, ec);
+      if (!render.enabled) fs::remove_all(render_dir, ec);
     }
     if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
     if (Status e = write_file_atomic(stats_path, "")) return *e;
@@ -313,6 +334,19 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     }
     if (Status e = write_files(f)) return *e;
     if (Status e = write_stats(f)) return *e;
+  }
+  // The video of every frame rendered into the folder, this run's and, when
+  // it was resumed, the earlier part's.
+  if (render.enabled && !render.video.empty() && summary.stopped_by == 0) {
+    std::vector<int> rendered;
+    for (const auto& [f, p] : numbered_files(render_dir)) rendered.push_back(f);
+    auto video = make_video(render_dir.string(), rendered, scene.output.fps / static_cast<float>(render.every),
+                            render.video, slug(scene.name));
+    if (!video) return video.error();
+    if (!video->warning.empty()) {
+      if (opt.on_warning) opt.on_warning(video->warning);
+      summary.warnings.push_back(video->warning);
+    }
   }
   summary.steps = world.step_count();
   summary.profile = world.profile();
