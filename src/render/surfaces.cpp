@@ -3,7 +3,7 @@
 // outside primitives and lower bounds for their combinations (colliders/
 // solid.h), so the march never steps through a surface; it stops within
 // `eps` of one. A point inside a solid counts as a hit at once: a ray that
-// starts in a collider sees nothing past it.
+// starts in an obstacle sees nothing past it.
 #include "render/surfaces.h"
 
 #include <algorithm>
@@ -42,6 +42,26 @@ bool trace(const Surfaces& s, std::size_t c, Vec3 o, Vec3 d, float t0, float t1,
   return false;
 }
 
+// A container is drawn cut away, as if of clear glass: the ray goes through
+// the wall facing the camera and stops at the one behind what it holds,
+// seen from inside. The march inside steps by the distance to the wall, but
+// at most s.inside_step: a union deep inside reports its band, not the
+// distance, which could step through the far wall.
+bool trace_far_wall(const Surfaces& s, std::size_t c, Vec3 o, Vec3 d, float t0, float t1, float& t_hit) {
+  float t;
+  if (!trace(s, c, o, d, t0, t1, t)) return false;
+  t += 2 * s.eps;
+  for (int it = 0; it < 4 * kMaxSteps && t <= t1; ++it) {
+    const float dist = s.geometry->distance(c, o + d * t);
+    if (dist > -s.eps) {
+      t_hit = t;
+      return true;
+    }
+    t += std::clamp(-dist, s.eps, s.inside_step);
+  }
+  return false;
+}
+
 // The ray's parameter where it meets the ground from above, or infinity.
 float ground_t(const Surfaces& s, Vec3 o, Vec3 d) {
   if (!s.ground || o.y <= s.ground_y || d.y >= 0) return std::numeric_limits<float>::infinity();
@@ -68,6 +88,7 @@ Surfaces make_surfaces(const SceneGeometry& geometry, const SceneDef& scene, con
   s.ground_square = nice_square(std::max(ext.x, ext.z));
   // About a ten-thousandth of the scene: below any feature a collider has at render sizes.
   s.eps = 1e-4f * length(ext);
+  s.inside_step = 0.25f * scene.solver.particle_spacing;
   return s;
 }
 
@@ -81,7 +102,8 @@ bool nearest_surface(const Surfaces& s, Vec3 o, Vec3 d, float t_max, SurfaceHit&
     t1 = std::min({t1, t_max, hit.t});
     if (t0 > t1) continue;
     float t;
-    if (trace(s, c, o, d, t0, t1, t) && t < hit.t) {
+    const bool found = s.geometry->container(c) ? trace_far_wall(s, c, o, d, t0, t1, t) : trace(s, c, o, d, t0, t1, t);
+    if (found && t < hit.t) {
       hit.t = t;
       hit.collider = static_cast<int>(c);
     }
@@ -93,6 +115,8 @@ bool blocked(const Surfaces& s, Vec3 o, Vec3 d, float t_max) {
   const float tg = ground_t(s, o, d);
   if (std::isfinite(tg) && tg <= t_max) return true;
   for (std::size_t c = 0; c < s.bounds.size(); ++c) {
+    // Clear glass: a container lets the light through to what it holds.
+    if (s.geometry->container(c)) continue;
     float t0, t1;
     if (!clip_ray(s.bounds[c].lo, s.bounds[c].hi, o, d, t0, t1)) continue;
     t1 = std::min(t1, t_max);

@@ -1,7 +1,9 @@
 #pragma once
 // The opaque things in a frame: the colliders, found by sphere tracing their
 // signed distances (SceneGeometry) within each one's bounds, and the ground,
-// a plane at the domain's floor that reaches to the horizon.
+// a plane at the domain's floor that reaches to the horizon. Containers are
+// cut away: only the wall behind what they hold is drawn, and they cast no
+// shadow.
 
 #include <cstddef>
 #include <limits>
@@ -23,6 +25,7 @@ struct Surfaces {
   float ground_y = 0;           // m
   float ground_square = 1;      // m, edge of the ground's checker squares
   float eps = 1e-4f;            // m, a ray within this of a surface has hit it
+  float inside_step = 1e-2f;    // m, the longest step inside a container
 };
 
 // The colliders as `geometry` is posed now. The bounds are clipped to the
