@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "frame_range.h"
 #include "wisp/frames.h"
 #include "wisp/render.h"
 
@@ -101,24 +102,10 @@ Status apply_flags(const RenderArgs& a, RenderDef& r, RenderRunOptions& opt) {
     r.every = *n;
   }
   if (!a.frames.empty()) {
-    // A:B, A: (to the end), :B (from the start) or N (that frame alone).
-    const auto parts = split(a.frames, ':');
-    std::optional<int> first = 0, last = INT_MAX;
-    if (parts.size() == 1) {
-      first = last = whole(parts[0]);
-    } else if (parts.size() == 2) {
-      if (!parts[0].empty()) first = whole(parts[0]);
-      if (!parts[1].empty()) last = whole(parts[1]);
-    } else {
-      first = std::nullopt;
-    }
-    if (!first || !last) {
-      return bad_flag("--frames", fmt::format("expected A:B (frame numbers, inclusive; A: and :B leave one end "
-                                              "open) or one frame number; got \"{}\"", a.frames));
-    }
-    if (*first > *last) return bad_flag("--frames", fmt::format("the first frame {} is after the last {}", *first, *last));
-    opt.first = *first;
-    opt.last = *last;
+    auto range = frame_range(a.frames);
+    if (!range) return range.error();
+    opt.first = range->first;
+    opt.last = range->second;
   }
   if (!a.video.empty()) {
     if (a.video != "mp4" && a.video != "gif") {

@@ -19,7 +19,8 @@ Expected<std::pair<int, int>> frame_range(const std::string& text) {
   const auto b = colon == std::string::npos ? a : number(text.substr(colon + 1), std::numeric_limits<int>::max());
   if (!a || !b || *b < *a) {
     return Error{Error::Kind::invalid_input, "--frames",
-                 fmt::format("expected A:B, A: or :B (frame numbers, A <= B), got \"{}\"", text)};
+                 fmt::format("expected A:B (frame numbers, inclusive, A <= B; A: and :B leave one end open) "
+                             "or one frame number; got \"{}\"", text)};
   }
   return std::pair{*a, *b};
 }
