@@ -86,6 +86,7 @@ TEST(RenderFurnace, AbsorbingSlabTransmitsBackgroundTimesExpMinusTau) {
   const SceneGeometry geo = no_colliders();
   SceneDef scene;
   const Vec3 B{0.5f, 0.6f, 0.7f};
+  float worst = 0;  // the largest relative error seen, printed for docs/validation.md
   for (const float tau : {0.5f, 1.0f, 2.0f}) {
     const int layers = 40;
     const VolumeGrid g = slab(tau / (layers * 0.05f), layers, 0.0f);
@@ -98,12 +99,14 @@ TEST(RenderFurnace, AbsorbingSlabTransmitsBackgroundTimesExpMinusTau) {
         const Vec3 d = cam.direction(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
         const float T = std::exp(-slab_tau(g, d));
         const Vec3 L = img.at(x, y);
+        worst = std::max(worst, std::abs(L.x / (B.x * T) - 1));
         ASSERT_NEAR(L.x, B.x * T, 0.01f * B.x * T) << "tau " << tau << " pixel " << x << "," << y;
         ASSERT_NEAR(L.y, B.y * T, 0.01f * B.y * T);
         ASSERT_NEAR(L.z, B.z * T, 0.01f * B.z * T);
       }
     }
   }
+  std::printf("slab transmittance: largest relative error %.2e (tau 0.5, 1, 2)\n", static_cast<double>(worst));
 }
 
 TEST(RenderFurnace, ScatteringSlabAddsTheSingleScatteredLight) {
