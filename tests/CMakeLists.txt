@@ -18,3 +18,9 @@ endforeach()
 
 # The exporters' test reads the volumes back with OpenVDB itself.
 target_link_libraries(test_export PRIVATE OpenVDB::openvdb)
+
+# The viewer's test also checks its simulation thread, snapshots and settings directly.
+if(TARGET wisp_viewer)
+  target_link_libraries(test_viewer PRIVATE wisp_viewer)
+  target_compile_definitions(test_viewer PRIVATE WISP_HAS_VIEWER=1)
+endif()

@@ -14,7 +14,8 @@
 
 namespace wisp {
 
-// A triangle mesh: positions and unit normals per vertex, three indices per triangle.
+// A triangle mesh: positions and unit normals per vertex, three indices per
+// triangle, wound counter-clockwise seen from outside the solid.
 struct SurfaceMesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;
