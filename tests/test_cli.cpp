@@ -380,9 +380,10 @@ TEST_F(CliRun, PlyHeaderListsTheAttributesInOrder) {
       "property float vx",      "property float vy",          "property float vz",
       "property float density", "property float pressure",    "property float temperature",
       "property float age",     "property uchar composition", "property uint id",
-      // The mixture's (compositions): mass, derived gas state, then one mass fraction per species.
+      // The mixture's (compositions): mass, derived gas state, then one mass fraction per species
+      // and one per composition that carries aerosol.
       "property float mass",    "property float molar_mass",  "property float loading",
-      "property float visibility", "property float Y_air"};
+      "property float visibility", "property float Y_air", "property float aerosol_smoke"};
   EXPECT_EQ(props, expected);
   EXPECT_TRUE(starts_with(text, "ply\nformat binary_little_endian 1.0\n")) << text.substr(0, 40);
 }

@@ -586,7 +586,14 @@ TEST(SceneValidation, MinimalSceneGetsEveryDefault) {
   EXPECT_EQ(smoke["aerosol"]["loading"], 0);
   EXPECT_EQ(smoke["color"], Json::parse("[0.8, 0.8, 0.8]"));
   EXPECT_EQ(j["output"], Json::parse(R"({"fps": 30, "frames": 150, "preview_every": 10, "preview_size": [640, 480],
-                                          "preview_color": "temperature", "checkpoint_every": 0})"));
+                                          "preview_color": "temperature", "checkpoint_every": 0,
+    "render": {"enabled": false, "every": 1, "size": [640, 480],
+               "light": {"type": "directional", "direction": [-0.5, -1, -0.35], "position": [0, 3, 0],
+                         "color": [1, 0.96, 0.9], "intensity": 3},
+               "sky": {"color": [0.55, 0.65, 0.8], "intensity": 0.35}, "background": [0.62, 0.68, 0.76],
+               "ground": true, "ground_color": [0.42, 0.4, 0.37], "voxel": 0, "step": 0.5, "shadows": true,
+               "video": ""},
+    "export": {"vdb": false, "vtk": false, "vtk_format": "vtp", "every": 1, "voxel": 0}})"));
 }
 
 TEST(SceneValidation, DeeplyNestedJsonIsRefusedWithItsPointer) {

@@ -33,6 +33,7 @@ Status write_pvd(const fs::path& dir, const SceneDef& scene, const char* ext) {
   }
   std::sort(found.begin(), found.end());
   std::vector<std::pair<double, std::string>> steps;
+  steps.reserve(found.size());
   for (const auto& [frame, file] : found) steps.emplace_back(frame / static_cast<double>(scene.output.fps), file);
   return write_file_atomic((dir / "frames.pvd").string(), encode_pvd(steps));
 }
