@@ -27,7 +27,7 @@ cppcheck_log=$build/cppcheck.log
 if ! cppcheck --project="$build/compile_commands.json" --file-filter='src/*' --file-filter='apps/*' \
   --file-filter='validation/*' --file-filter='fuzz/*' \
   --enable=warning,performance,portability --inline-suppr --error-exitcode=1 --quiet -j "$(nproc)" \
-  --suppress=missingIncludeSystem --std=c++20 --library=googletest >"$cppcheck_log" 2>&1; then
+  --suppress=missingIncludeSystem --suppress='*:/usr/include/*' --std=c++20 --library=googletest >"$cppcheck_log" 2>&1; then
   head -n 60 "$cppcheck_log" >&2
   echo "wisp: cppcheck found the problems above (all of them in $cppcheck_log)" >&2
   exit 1
