@@ -24,11 +24,11 @@ readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal|Bench)\.|^Checkpoi
 '^ParticleLimit\.ParticlesThatEntrain|^Estimate\.PeakOf|^CellAverage\.RunsTheDefault|^Emitters\.(FractionalRates|ContinuousRate)|'\
 '^Cli\.(ProgressIsPlain|ADensityRunaway)|^Colliders\.FallingColdSmoke|'\
 '^Containers\.(UnionBottle|ClosedCylinder|LatticeAtRest)|^Materials\.(RoughPlate|DepositionConserves)|'\
-'^Schema\.(Ranges|Types|Required|Enums)AreTheLoaders|^Export\.(Run|ExportCommand)|^(CliRender|RunRender)\.|'\
+'^Schema\.(Ranges|Types|Required|Enums)AreTheLoaders|^(CliRender|RunRender)\.|'\
 '^Frames\.OpenRun|_NOT_BUILT$'
 readonly ASAN_TARGETS=(test_cell_average test_checkpoint test_cli test_colliders test_compositions test_dfsph
   test_emitters test_estimate test_grid test_kernel test_mesh_io test_physics test_random_scenes
-  test_shapes test_mesh_sdf test_containers test_materials test_pictures_api test_export test_render
+  test_shapes test_mesh_sdf test_containers test_materials test_pictures_api test_render
   test_scene_validation test_schema replay_scene replay_mesh replay_checkpoint fuzz_scene fuzz_mesh fuzz_checkpoint wisp_cli)
 # The tests that run whole steps on one and two threads and compare the bytes.
 readonly TSAN_TESTS='^Determinism\.(ClosedBoxWithCollisions|DefaultSceneDfsph)'
