@@ -27,23 +27,9 @@ namespace wisp {
 namespace {
 
 namespace fs = std::filesystem;
+using test::lines_of;
 using test::run_cli;
-
-// Appended piece by piece: "'" + std::string draws a spurious -Wrestrict warning.
-std::string shell_word(const fs::path& p) {
-  std::string s(1, '\'');
-  s += p.string();
-  s += '\'';
-  return s;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) out.push_back(line);
-  return out;
-}
+using test::shell_word;
 
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 

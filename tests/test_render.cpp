@@ -381,20 +381,8 @@ TEST(RenderVideo, WithoutTheEncoderItSaysWhereTheFramesAre) {
 // ---------------------------------------------------------------------------
 // wisp render
 
-std::string shell_word(const fs::path& p) {
-  std::string s(1, '\'');
-  s += p.string();
-  s += '\'';
-  return s;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) out.push_back(line);
-  return out;
-}
+using test::lines_of;
+using test::shell_word;
 
 void expect_one_error_line(const test::CliResult& r, const std::string& must_contain) {
   const auto lines = lines_of(r.err);

@@ -98,14 +98,8 @@ TEST(ViewerCamera, OrbitKeepsTheDistanceAndPanMovesTheTarget) {
 
 #ifdef WISP_HAS_VIEWER
 
+using test::shell_word;
 using viewer::kBackground;
-
-std::string shell_word(const fs::path& p) {
-  std::string s(1, '\'');
-  s += p.string();
-  s += '\'';
-  return s;
-}
 
 // Runs a shell command line and captures its output, as test::run_cli does
 // for the wisp program alone.
