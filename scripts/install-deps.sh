@@ -14,7 +14,7 @@ packages=(
   libpng-dev                     # PNG previews and rendered frames
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libblosc-dev libimath-dev  # VDB export
   libglfw3-dev libepoxy-dev libimgui-dev  # the live viewer: window, OpenGL loader, panel
-  xvfb xauth libgl1-mesa-dri libglx-mesa0  # the viewer's tests: a virtual display, software OpenGL
+  xvfb xauth libgl1-mesa-dri libglx-mesa0 xdotool  # the viewer's tests: a virtual display, software OpenGL, keys and mouse
   ffmpeg                         # videos of rendered frames (wisp render --video)
   libgtest-dev libgmock-dev      # tests
   libbenchmark-dev               # benchmarks

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -18,6 +19,8 @@
 #include <thread>
 #include <utility>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "support.h"
 #include "viewer/camera.h"
@@ -283,6 +286,60 @@ TEST(Viewer, LiveScreenshotShowsTheSmokeWhereItsParticlesAre) {
 
   // (3) The panel was drawn over the left of the window.
   EXPECT_LT(background_fraction(img, 0, 0, viewer::kPanelWidth, kHeight), 0.2);
+}
+
+// The window driven as a user drives it: keys and a mouse drag sent through
+// the X server to the viewer, each checked by a screenshot (P) taken after it.
+TEST(Viewer, KeysAndMouseDoWhatThePanelSays) {
+  REQUIRE_XVFB();
+  ASSERT_EQ(std::system("command -v xdotool >/dev/null 2>&1"), 0)
+      << "xdotool is not installed: this test sends keys and mouse drags to the window "
+         "(scripts/install-deps.sh installs it)";
+  const TempDir scratch("viewer-keys-");
+  const fs::path& dir = scratch.path;
+  test::write_text(dir / "blob.json", blob_scene(0.3f));
+  // Each action, then P, then long enough for a frame to be drawn; the viewer
+  // is then closed as a window manager would close it.
+  test::write_text(dir / "drive.sh", std::string(R"(#!/bin/sh
+cd ")") + dir.string() + R"(" || exit 9
+")" + WISP_CLI + R"(" view blob.json --paused --threads 1 --size 800x600 &
+pid=$!
+w=$(xdotool search --sync --name "wisp" | head -1)
+xdotool windowfocus "$w"
+sleep 2
+shot() { xdotool key --window "$w" p; sleep 1.5; }
+shot
+xdotool mousemove --window "$w" 600 300 mousedown 1 mousemove --window "$w" 640 330 mouseup 1; sleep 1; shot
+xdotool key --window "$w" space; sleep 2; xdotool key --window "$w" space; sleep 0.5; shot
+xdotool key --window "$w" f; sleep 0.5; shot
+xdotool key --window "$w" r; sleep 1; shot
+kill $pid
+wait $pid
+exit 0
+)");
+  const int server = 100 + static_cast<int>((::getpid() + 400) % 800);
+  const auto r = run_shell("xvfb-run -a -n " + std::to_string(server) + " -s '-screen 0 1280x800x24' sh " +
+                           shell_word(dir / "drive.sh"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::vector<Image> shots(5);
+  for (int k = 0; k < 5; ++k) {
+    const fs::path png = dir / fmt::format("wisp_screenshot_{:03d}.png", k);
+    ASSERT_TRUE(fs::exists(png)) << "P did not save " << png << "\n" << r.err;
+    ASSERT_TRUE(read_png(png, shots[k]));
+  }
+  // Whether two screenshots differ in the 3D view (right of the panel).
+  auto view_differs = [](const Image& a, const Image& b) {
+    for (int y = 0; y < a.height; ++y) {
+      for (int x = viewer::kPanelWidth + 8; x < a.width; ++x) {
+        if (std::memcmp(a.at(x, y), b.at(x, y), 3) != 0) return true;
+      }
+    }
+    return false;
+  };
+  EXPECT_TRUE(view_differs(shots[0], shots[1])) << "the left drag did not turn the view";
+  EXPECT_TRUE(view_differs(shots[1], shots[2])) << "space (play, then pause) did not move the smoke";
+  EXPECT_TRUE(view_differs(shots[2], shots[3])) << "F did not frame the smoke";
+  EXPECT_TRUE(view_differs(shots[3], shots[4])) << "R did not put the smoke back where it started";
 }
 
 TEST(Viewer, AdditiveBlendingDrawsTheSmokeToo) {

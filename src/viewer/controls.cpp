@@ -1,20 +1,40 @@
 #include "viewer/controls.h"
 
 #include <imgui.h>
+
+#include <utility>
+#include <vector>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 namespace wisp::viewer {
 
+namespace {
+
+// One window a process: the presses of the keys below since read_keys().
+std::vector<int> g_pressed;
+GLFWkeyfun g_next = nullptr;
+
+void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+  if (action == GLFW_PRESS || (action == GLFW_REPEAT && key == GLFW_KEY_S)) g_pressed.push_back(key);
+  if (g_next != nullptr) g_next(window, key, scancode, action, mods);
+}
+
+}  // namespace
+
+void queue_key_presses(GLFWwindow* window) { g_next = glfwSetKeyCallback(window, on_key); }
+
 KeyActions read_keys() {
   KeyActions k;
+  const std::vector<int> pressed = std::exchange(g_pressed, {});
   if (ImGui::GetIO().WantCaptureKeyboard) return k;
-  // The GLFW backend of this ImGui keeps key state indexed by GLFW key codes.
-  k.play_pause = ImGui::IsKeyPressed(GLFW_KEY_SPACE, false);
-  k.step = ImGui::IsKeyPressed(GLFW_KEY_S, true);
-  k.reset = ImGui::IsKeyPressed(GLFW_KEY_R, false);
-  k.frame_smoke = ImGui::IsKeyPressed(GLFW_KEY_F, false);
-  k.screenshot = ImGui::IsKeyPressed(GLFW_KEY_P, false);
+  for (int key : pressed) {
+    k.play_pause |= key == GLFW_KEY_SPACE;
+    k.step |= key == GLFW_KEY_S;
+    k.reset |= key == GLFW_KEY_R;
+    k.frame_smoke |= key == GLFW_KEY_F;
+    k.screenshot |= key == GLFW_KEY_P;
+  }
   return k;
 }
 

@@ -5,6 +5,8 @@
 
 #include "viewer/camera.h"
 
+struct GLFWwindow;
+
 namespace wisp::viewer {
 
 struct KeyActions {
@@ -15,6 +17,12 @@ struct KeyActions {
   bool screenshot = false;   // P
 };
 
+// Queues the window's key presses as they arrive, so that a key tapped
+// between two slow frames (500k particles draw at a few frames a second in
+// software) still counts; the events then go on to ImGui. Call after the
+// GUI is set up on the window.
+void queue_key_presses(GLFWwindow* window);
+// The shortcuts pressed since the last call.
 KeyActions read_keys();
 // Left drag orbits, right or middle drag pans, the wheel zooms. `scale`:
 // framebuffer pixels per window pixel (the mouse moves in window pixels).

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "viewer/app.h"
+#include "viewer/controls.h"
 #include "wisp/frames.h"
 #include "wisp/geometry.h"
 #include "wisp/scene_load.h"
@@ -44,6 +45,7 @@ Expected<Graphics> open_graphics(const ViewOptions& o, const std::string& title,
   auto gui = Gui::create(g.window->handle());
   if (!gui) return gui.error();
   g.gui = std::move(*gui);
+  queue_key_presses(g.window->handle());
   auto particles = ParticleRenderer::create();
   if (!particles) return particles.error();
   g.particles = std::move(*particles);
