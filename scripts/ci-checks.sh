@@ -19,12 +19,14 @@ bash scripts/install-deps.sh --checks
 # slower); the faster tests of the same modules go through the same code. Left
 # out: the scene, validation, determinism and signal suites, and the tests that
 # took over 5 s under the sanitizers on the 2-core development machine.
+# ctest's regular expressions take at most 9 groups in parentheses: past that
+# the whole expression is refused and nothing is left out, so list names plainly.
 readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal|Bench)\.|^Checkpoint\.(Resume|ADamaged)|'\
 '^LatticeAtRest\.|^Momentum\.|^Dfsph\.(Keeps|Conserves)|^Compositions\.(Supersaturated|FogDroplets|Mixing|Glycol|PairForces|AnAerosol)|'\
 '^ParticleLimit\.ParticlesThatEntrain|^Estimate\.PeakOf|^CellAverage\.RunsTheDefault|^Emitters\.(FractionalRates|ContinuousRate)|'\
 '^Cli\.(ProgressIsPlain|ADensityRunaway)|^Colliders\.FallingColdSmoke|'\
 '^Containers\.(UnionBottle|ClosedCylinder|LatticeAtRest)|^Materials\.(RoughPlate|DepositionConserves)|'\
-'^Schema\.(Ranges|Types|Required|Enums)AreTheLoaders|^(CliRender|RunRender)\.|'\
+'^Schema\.(Ranges|Types|Required|Enums)AreTheLoaders|^CliRender\.|^RunRender\.|'\
 '^Frames\.OpenRun|_NOT_BUILT$'
 readonly ASAN_TARGETS=(test_cell_average test_checkpoint test_cli test_colliders test_compositions test_dfsph
   test_emitters test_estimate test_grid test_kernel test_mesh_io test_physics test_random_scenes
