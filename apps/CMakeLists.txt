@@ -1,3 +1,9 @@
+# The source tree's path, for the programs and tests that read its scenes
+# (source_tree/source_tree.h says why it is a generated file).
+configure_file(source_tree/source_tree.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/source_tree.cpp @ONLY)
+add_library(wisp_source_tree STATIC ${CMAKE_CURRENT_BINARY_DIR}/source_tree.cpp)
+target_include_directories(wisp_source_tree PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/source_tree)
+
 add_executable(wisp_cli
   wisp/main.cpp
   wisp/bench_report.cpp
@@ -16,8 +22,7 @@ target_link_libraries(wisp_cli PRIVATE wisp wisp_internal wisp_warnings CLI11::C
 
 add_executable(wisp_validation_cli validation/main.cpp)
 set_target_properties(wisp_validation_cli PROPERTIES OUTPUT_NAME wisp-validation RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_definitions(wisp_validation_cli PRIVATE WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(wisp_validation_cli PRIVATE wisp_validation wisp_internal wisp_warnings CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(wisp_validation_cli PRIVATE wisp_source_tree wisp_validation wisp_internal wisp_warnings CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
 # wisp view, when the viewer is built (without it the command says so).
 if(TARGET wisp_viewer)

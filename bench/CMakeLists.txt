@@ -6,5 +6,4 @@ target_link_libraries(wisp_bench PRIVATE wisp wisp_internal wisp_warnings benchm
 # Runs the default scene in both neighbour modes and prints how far apart
 # they end up and how long each took (docs/validation.md).
 add_executable(wisp_compare_modes compare_modes.cpp)
-target_link_libraries(wisp_compare_modes PRIVATE wisp wisp_warnings fmt::fmt)
-target_compile_definitions(wisp_compare_modes PRIVATE WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wisp_compare_modes PRIVATE wisp wisp_source_tree wisp_warnings fmt::fmt)

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "source_tree.h"
 #include "wisp/run.h"
 #include "wisp/scene_load.h"
 #include "wisp/world.h"
@@ -39,7 +40,7 @@ Snapshot snapshot(const wisp::World& w) {
 
 int main(int argc, char** argv) {
   const int seconds = argc > 1 ? std::atoi(argv[1]) : 3;
-  auto scene = wisp::load_scene_file(std::string(WISP_SOURCE_DIR) + "/scenes/default.json");
+  auto scene = wisp::load_scene_file(std::string(wisp::source_dir()) + "/scenes/default.json");
   if (!scene) {
     fmt::print(stderr, "wisp: error: {}\n", scene.error().text());
     return 2;

@@ -5,7 +5,7 @@
 #
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]   SECONDS per target (default 60);
 #                                               TARGETs among: scene mesh checkpoint
-#   bash scripts/fuzz.sh --ci                    what CI runs: a fixed seed and a fixed number
+#   bash scripts/fuzz.sh --ci [TARGET...]        what CI runs: a fixed seed and a fixed number
 #                                               of inputs per target (about 30 s each here),
 #                                               so that CI tries the same inputs every time
 #
@@ -18,8 +18,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ci=0
 if [ "${1:-}" = "--ci" ]; then ci=1; shift; fi
-seconds=${1:-60}
-shift || true
+seconds=60
+# In --ci mode every argument names a target; otherwise the first is SECONDS.
+if [ "$ci" = 0 ] && [ $# -gt 0 ]; then seconds=$1; shift; fi
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(scene mesh checkpoint)
 

@@ -3,13 +3,17 @@ include(GoogleTest)
 
 # One executable per module test file, so a failure names its module.
 file(GLOB WISP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The wisp program's path (paths.h says why it is a generated file).
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paths.cpp INPUT ${CMAKE_CURRENT_SOURCE_DIR}/paths.cpp.in)
+add_library(wisp_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/paths.cpp)
+target_include_directories(wisp_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wisp_test_paths PUBLIC wisp_source_tree)
+
 foreach(src ${WISP_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE wisp wisp_internal wisp_validation wisp_warnings GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    WISP_CLI="$<TARGET_FILE:wisp_cli>")
+  target_link_libraries(${name} PRIVATE wisp wisp_internal wisp_validation wisp_test_paths wisp_warnings
+    GTest::gtest GTest::gtest_main)
   add_dependencies(${name} wisp_cli)
   # Listed when ctest runs rather than after linking, so that a build whose
   # programs cannot start here (a sanitizer runtime) still links.

@@ -17,7 +17,7 @@ namespace wisp::test {
 
 // Starts `wisp ARGS` with stdout to /dev/null and stderr to err_file; returns its pid.
 inline pid_t start_cli(const std::string& args, const std::filesystem::path& err_file) {
-  const std::string cmd = "exec " + std::string(WISP_CLI) + " " + args + " >/dev/null 2>" + shell_word(err_file);
+  const std::string cmd = "exec " + std::string(wisp::test::cli_path()) + " " + args + " >/dev/null 2>" + shell_word(err_file);
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));

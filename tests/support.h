@@ -2,28 +2,43 @@
 // Helpers shared by the tests: paths, running the wisp command, scenes.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "paths.h"
 #include "wisp/particles.h"
 #include "wisp/scene_load.h"
 
 namespace wisp::test {
 
-inline std::string source_path(const std::string& rel) { return std::string(WISP_SOURCE_DIR) + "/" + rel; }
+inline std::string source_path(const std::string& rel) { return std::string(wisp::source_dir()) + "/" + rel; }
 
-// A fresh, empty folder under the system temp folder.
+// A fresh, empty folder under the system temp folder, named by the test's
+// process so that tests running side by side (ctest -j) never share one. The
+// folders a process made are removed when it exits, unless WISP_KEEP_TEST_DIRS
+// is set (to look at what a failing test wrote).
 inline std::filesystem::path temp_dir(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("wisp-test-" + name);
+  static struct Cleanup {
+    std::vector<std::filesystem::path> made;
+    ~Cleanup() {
+      if (std::getenv("WISP_KEEP_TEST_DIRS")) return;
+      std::error_code ec;
+      for (const auto& p : made) std::filesystem::remove_all(p, ec);
+    }
+  } cleanup_at_exit;
+  const auto p = std::filesystem::temp_directory_path() / ("wisp-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
+  cleanup_at_exit.made.push_back(p);
   return p;
 }
 
@@ -62,14 +77,19 @@ struct CliResult {
   std::string err;  // stderr
 };
 
-// Runs the wisp executable with `args` (shell words) and captures its output.
-inline CliResult run_cli(const std::string& args) {
+// Runs a shell command line and captures its output; `{wisp}` in it stands
+// for the wisp executable. Standard input is /dev/null.
+inline CliResult run_shell(const std::string& line) {
   static int counter = 0;
+  std::string cmd = line;
+  const std::string wisp = cli_path();
+  for (std::size_t at = 0; (at = cmd.find("{wisp}", at)) != std::string::npos; at += wisp.size()) {
+    cmd.replace(at, 6, wisp);
+  }
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const auto out = dir / ("wisp-cli-" + tag + ".out"), err = dir / ("wisp-cli-" + tag + ".err");
-  const std::string cmd = std::string(WISP_CLI) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
+  const auto out = dir / ("wisp-sh-" + tag + ".out"), err = dir / ("wisp-sh-" + tag + ".err");
+  const int status = std::system(("{ " + cmd + " ; } >" + out.string() + " 2>" + err.string() + " </dev/null").c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = read_text(out);
@@ -78,6 +98,9 @@ inline CliResult run_cli(const std::string& args) {
   std::filesystem::remove(err);
   return r;
 }
+
+// Runs the wisp executable with `args` (shell words) and captures its output.
+inline CliResult run_cli(const std::string& args) { return run_shell("{wisp} " + args); }
 
 // Loads a scene from text; the test fails (and returns a default scene) if it is invalid.
 inline SceneDef scene_from(const std::string& json) {

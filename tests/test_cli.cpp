@@ -479,7 +479,7 @@ TEST(Cli, ProgressIsABarOnATerminal) {
   // `script` runs the command on a pseudo-terminal and copies what it shows.
   const auto dir = test::temp_dir("cli-progress-bar");
   const auto shown = dir / "terminal.txt";
-  const std::string cmd = std::string(WISP_CLI) + " run " + shell_word(test::source_path("scenes/default.json")) +
+  const std::string cmd = std::string(wisp::test::cli_path()) + " run " + shell_word(test::source_path("scenes/default.json")) +
                           " --frames 6 --out " + shell_word(dir / "out");
   // Double quotes outside, so the single-quoted words inside reach script's shell intact.
   const std::string wrapped = "script -qec \"" + cmd + "\" /dev/null > " + shell_word(shown) + " 2>&1";
@@ -874,9 +874,7 @@ std::vector<std::string> file_names(const std::filesystem::path& dir) {
 TEST(Cli, ANewRunReplacesAnEarlierOneInTheSameFolder) {
   // A longer run first, then one that diverges after two frames: what is left
   // is the second run alone, not a mix of the two.
-  const auto dir = std::filesystem::temp_directory_path() / "wisp-test-cli-replace";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = test::temp_dir("cli-replace");
   const std::string out = (dir / "out").string();
   ASSERT_EQ(test::run_cli("run " + test::source_path("scenes/default.json") + " --frames 12 --quiet --out " + out).exit_code, 0);
   ASSERT_EQ(file_names(dir / "out" / "frames").size(), 13u);

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "paths.h"
 #include "colliders/mesh_sdf.h"
 
 namespace wisp {
@@ -523,7 +524,7 @@ TEST(MeshSdf, SameMeshAndOptionsGiveBitIdenticalValues) {
 // The scenes' kettle (made by scripts/make_kettle_obj.py).
 
 TEST(MeshSdf, KettleIsAClosedSolid) {
-  auto mesh = load_mesh_file(WISP_SOURCE_DIR "/scenes/meshes/kettle.obj");
+  auto mesh = load_mesh_file(std::string(wisp::source_dir()) + "/scenes/meshes/kettle.obj");
   ASSERT_TRUE(mesh.ok()) << mesh.error().text();
   EXPECT_LT(mesh->triangles.size(), 3000u);
   const MeshSdfOptions o = options(0.005f, 0.03f);

@@ -555,7 +555,7 @@ TEST(RunRender, RunRendersTheFramesItsSceneAsks) {
 TEST_F(CliRender, WithoutFfmpegTheFramesStayAndItWarns) {
   const fs::path out = dir() / "r-noffmpeg";
   // The command alone, found by its full path, with a PATH that has no ffmpeg.
-  const std::string cmd = "PATH=/nonexistent " + std::string(WISP_CLI) + " render " + run_dir() +
+  const std::string cmd = "PATH=/nonexistent " + std::string(wisp::test::cli_path()) + " render " + run_dir() +
                           " --size 16x12 --video mp4 --quiet --out " + shell_word(out) + " 2>" +
                           shell_word(dir() / "noffmpeg.err") + " >/dev/null";
   const int status = std::system(cmd.c_str());

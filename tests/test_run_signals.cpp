@@ -41,7 +41,7 @@ TEST_F(RunSignals, AClosedStderrDoesNotEndTheRun) {
   ASSERT_EQ(::pipe(fds), 0);
   ::close(fds[0]);  // no reader, ever
   const fs::path out = dir_ / "out";
-  const std::string cmd = "exec " + std::string(WISP_CLI) + " run " + shell_word(dir_ / "short.json") + " --out " +
+  const std::string cmd = "exec " + std::string(wisp::test::cli_path()) + " run " + shell_word(dir_ / "short.json") + " --out " +
                           shell_word(out) + " --frames 6 --threads 2 >/dev/null";
   const pid_t pid = ::fork();
   if (pid == 0) {

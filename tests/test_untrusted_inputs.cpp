@@ -32,27 +32,11 @@ namespace fs = std::filesystem;
 using test::lines_of;
 using test::shell_word;
 
-// Runs a shell command line around the wisp binary: `{wisp}` stands for it.
-test::CliResult shell(const std::string& line) {
-  std::string cmd = line;
-  const std::string wisp = WISP_CLI;
-  for (std::size_t at; (at = cmd.find("{wisp}")) != std::string::npos;) cmd.replace(at, 6, wisp);
-  const fs::path dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(std::rand());
-  const fs::path out = dir / ("wisp-sh-" + tag + ".out"), err = dir / ("wisp-sh-" + tag + ".err");
-  const int status = std::system(("{ " + cmd + " ; } >" + out.string() + " 2>" + err.string() + " </dev/null").c_str());
-  test::CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = test::read_text(out);
-  r.err = test::read_text(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
+using test::run_shell;
 
 // `wisp ARGS` under a timeout, so that a hang fails the test instead of stalling it.
 test::CliResult wisp_timed(int seconds, const std::string& args) {
-  return shell("timeout -s KILL " + std::to_string(seconds) + " {wisp} " + args);
+  return run_shell("timeout -s KILL " + std::to_string(seconds) + " {wisp} " + args);
 }
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -146,7 +130,7 @@ TEST(NeverFinishing, AFastEmitterOrSpinningColliderIsRefusedAndForcedRunsStopWit
 TEST(NotAFile, DevicesAreRefusedAtOnce) {
   for (const char* device : {"/dev/zero", "/dev/urandom", "/dev/null"}) {
     // A limit on memory too: reading /dev/zero without end must not take the machine.
-    const auto r = shell("ulimit -v 4000000; timeout -s KILL 10 {wisp} validate " + std::string(device));
+    const auto r = run_shell("ulimit -v 4000000; timeout -s KILL 10 {wisp} validate " + std::string(device));
     EXPECT_EQ(r.exit_code, 2) << device << ": " << r.err.substr(0, 500);
     expect_one_error_line(r, "is a device");
   }
@@ -160,7 +144,7 @@ TEST(NotAFile, AMeshThatIsADeviceIsRefused) {
   const fs::path p = write_scene(dir, "mesh.json",
                                  s.substr(0, s.rfind('}')) +
                                      R"(, "colliders": [{"shape": {"type": "mesh", "file": "random.stl"}}]})");
-  const auto r = shell("ulimit -v 4000000; timeout -s KILL 10 {wisp} validate " + shell_word(p));
+  const auto r = run_shell("ulimit -v 4000000; timeout -s KILL 10 {wisp} validate " + shell_word(p));
   EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 500);
   expect_one_error_line(r, "random.stl: is a device");
 }
@@ -179,7 +163,7 @@ TEST(NotAFile, AFifoIsReadNoFurtherThanTheLimit) {
   const fs::path fifo = dir / "scene.json";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // An endless writer: the reader stops one byte past 16 MB.
-  const auto r = shell("(timeout 20 cat /dev/zero >" + shell_word(fifo) +
+  const auto r = run_shell("(timeout 20 cat /dev/zero >" + shell_word(fifo) +
                        " 2>/dev/null &); ulimit -v 4000000; timeout -s KILL 10 {wisp} validate " + shell_word(fifo));
   EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 500);
   expect_one_error_line(r, "holds more than 16 MB");
@@ -189,7 +173,7 @@ TEST(NotAFile, AScenePipedThroughAFifoStillLoads) {
   const fs::path dir = test::temp_dir("hostile-fifo-scene");
   const fs::path fifo = dir / "scene.json", real = write_scene(dir, "real.json", small_scene(""));
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  const auto r = shell("(timeout 20 cat " + shell_word(real) + " >" + shell_word(fifo) +
+  const auto r = run_shell("(timeout 20 cat " + shell_word(real) + " >" + shell_word(fifo) +
                        " &); timeout -s KILL 10 {wisp} validate " + shell_word(fifo));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "valid scene \"hostile\"")) << r.out;

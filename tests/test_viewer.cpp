@@ -104,23 +104,7 @@ TEST(ViewerCamera, OrbitKeepsTheDistanceAndPanMovesTheTarget) {
 using test::shell_word;
 using viewer::kBackground;
 
-// Runs a shell command line and captures its output, as test::run_cli does
-// for the wisp program alone.
-test::CliResult run_shell(const std::string& command) {
-  static int counter = 0;
-  const auto dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const auto out = dir / ("wisp-view-" + tag + ".out"), err = dir / ("wisp-view-" + tag + ".err");
-  const std::string cmd = command + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  test::CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = test::read_text(out);
-  r.err = test::read_text(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
+using test::run_shell;
 
 // A fresh folder for one test (one per process: tests may run side by
 // side), removed when the test ends.
@@ -141,7 +125,7 @@ bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 
 // number first, so that tests running side by side do not race for one.
 test::CliResult run_view(const std::string& args) {
   const int server = 100 + static_cast<int>(::getpid() % 800);
-  return run_shell("xvfb-run -a -n " + std::to_string(server) + " -s '-screen 0 1280x800x24' " + WISP_CLI + " view " +
+  return run_shell("xvfb-run -a -n " + std::to_string(server) + " -s '-screen 0 1280x800x24' " + std::string(wisp::test::cli_path()) + " view " +
                    args);
 }
 
@@ -302,7 +286,7 @@ TEST(Viewer, KeysAndMouseDoWhatThePanelSays) {
   // is then closed as a window manager would close it.
   test::write_text(dir / "drive.sh", std::string(R"(#!/bin/sh
 cd ")") + dir.string() + R"(" || exit 9
-")" + WISP_CLI + R"(" view blob.json --paused --threads 1 --size 800x600 &
+")" + std::string(wisp::test::cli_path()) + R"(" view blob.json --paused --threads 1 --size 800x600 &
 pid=$!
 w=$(xdotool search --sync --name "wisp" | head -1)
 xdotool windowfocus "$w"
@@ -428,7 +412,7 @@ TEST(Viewer, NoDisplayIsExplained) {
   const TempDir scratch("viewer-no-display-");
   const fs::path& dir = scratch.path;
   test::write_text(dir / "blob.json", blob_scene(0));
-  const auto r = run_shell("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(WISP_CLI) + " view " +
+  const auto r = run_shell("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(wisp::test::cli_path()) + " view " +
                            shell_word(dir / "blob.json"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "wisp: error: cannot open a window: no display (set DISPLAY, or run under xvfb-run)\n");

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "physics/gas.h"
+#include "source_tree.h"
 #include "validation/checks.h"
 #include "validation/experiments.h"
 #include "wisp/presets.h"
@@ -198,7 +199,7 @@ int run(const fs::path& scenes, const fs::path& out, bool quick) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Runs wisp's validation experiments and writes their figures"};
-  std::string scenes = std::string(WISP_SOURCE_DIR) + "/scenes/validation", out = "validation-out";
+  std::string scenes = std::string(wisp::source_dir()) + "/scenes/validation", out = "validation-out";
   bool quick = false;
   app.add_option("--scenes", scenes, "Folder of the validation scenes")->check(CLI::ExistingDirectory);
   app.add_option("--out", out, "Folder for the CSV files and summary.json");
