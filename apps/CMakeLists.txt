@@ -24,3 +24,16 @@ if(TARGET wisp_viewer)
   target_link_libraries(wisp_cli PRIVATE wisp_viewer)
   target_compile_definitions(wisp_cli PRIVATE WISP_HAS_VIEWER=1)
 endif()
+
+# The scene schema and the key tables of docs/scene-format.md, from the
+# parameter tables (src/scene/params_*.cpp): `schema` writes them into the
+# build folder (generated/), `update-schema` over the committed copies.
+add_executable(wisp_schema schema/main.cpp)
+set_target_properties(wisp_schema PROPERTIES OUTPUT_NAME wisp-schema RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(wisp_schema PRIVATE wisp wisp_internal wisp_warnings)
+add_custom_target(schema
+  COMMAND wisp_schema ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated
+  COMMENT "Writing generated/schema/scene.schema.json and generated/docs/scene-format.md")
+add_custom_target(update-schema
+  COMMAND wisp_schema ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}
+  COMMENT "Updating schema/scene.schema.json and the key tables of docs/scene-format.md")

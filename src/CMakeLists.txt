@@ -32,8 +32,15 @@ add_library(wisp
   scene/load.cpp
   scene/load_colliders.cpp
   scene/load_pictures.cpp
+  scene/param_walk.cpp
+  scene/param_docs.cpp
+  scene/params.cpp
+  scene/params_items.cpp
+  scene/params_output.cpp
+  scene/params_solver.cpp
   scene/presets.cpp
   scene/resolve.cpp
+  scene/schema_structure.cpp
   sim/cell_average.cpp
   sim/collide.cpp
   sim/collider_cells.cpp

@@ -14,6 +14,7 @@
 #include "scene/json_reader.h"
 #include "scene/load_colliders.h"
 #include "scene/load_pictures.h"
+#include "scene/param_walk.h"
 #include "sim/emitter_shapes.h"
 #include "wisp/presets.h"
 #include "wisp/scene_load.h"
@@ -72,17 +73,17 @@ DomainDef read_domain(ObjectReader& root) {
   const Json* j = root.child("domain");
   if (!j) return d;
   ObjectReader r(*j, root.child_pointer("domain"));
-  d.min = r.vec3("min", d.min);
-  d.max = r.vec3("max", d.max);
-  for (int a = 0; a < 3; ++a) {
-    if (!(d.max[a] > d.min[a])) {
-      r.fail("max", fmt::format("expected max > min on every axis; axis {} has min {:g}, max {:g}",
-                                "xyz"[a], d.min[a], d.max[a]));
+  read_params(r, params::domain_table(), &d, [&](const params::Param& p) {
+    if (!is<&DomainDef::max>(p)) return false;
+    read_param(r, p, &d);
+    for (int a = 0; a < 3; ++a) {
+      if (!(d.max[a] > d.min[a])) {
+        r.fail(p.key, fmt::format("expected max > min on every axis; axis {} has min {:g}, max {:g}",
+                                  "xyz"[a], d.min[a], d.max[a]));
+      }
     }
-  }
-  d.boundary = r.string("boundary", "open", {"open", "closed"}) == "closed" ? Boundary::closed : Boundary::open;
-  d.friction = r.real("friction", d.friction, Range::at_least(0));
-  d.restitution = r.real("restitution", d.restitution, Range::between(0, 1));
+    return true;
+  });
   r.finish();
   return d;
 }
@@ -92,10 +93,7 @@ AmbientDef read_ambient(ObjectReader& root) {
   const Json* j = root.child("ambient");
   if (!j) return a;
   ObjectReader r(*j, root.child_pointer("ambient"));
-  a.temperature = r.real("temperature", a.temperature, Range::above(0));
-  a.pressure = r.real("pressure", a.pressure, Range::between(1000, 1e7));
-  a.gravity = r.vec3("gravity", a.gravity);
-  a.wind = r.vec3("wind", a.wind);
+  read_params(r, params::ambient_table(), &a);
   r.finish();
   return a;
 }
@@ -103,16 +101,17 @@ AmbientDef read_ambient(ObjectReader& root) {
 TimeStepDef read_time_step(const Json& j, const std::string& ptr) {
   TimeStepDef t;
   ObjectReader r(j, ptr);
+  const params::Table& rows = params::time_step_table();
   const bool fixed = r.has("fixed");
   if (fixed && (r.has("max") || r.has("cfl"))) {
     r.fail(r.has("max") ? "max" : "cfl", "a time step is either {\"fixed\": s} or {\"max\": s, \"cfl\": c}, not both");
   }
   if (fixed) {
     t.adaptive = false;
-    t.fixed = r.real("fixed", t.fixed, Range::above(0));
+    read_param(r, row<&TimeStepDef::fixed>(rows), &t);
   } else {
-    t.max = r.real("max", t.max, Range::above(0));
-    t.cfl = r.real("cfl", t.cfl, {0, 1, true, false});
+    read_param(r, row<&TimeStepDef::max>(rows), &t);
+    read_param(r, row<&TimeStepDef::cfl>(rows), &t);
   }
   r.finish();
   return t;
@@ -123,46 +122,16 @@ SolverDef read_solver(ObjectReader& root, const AmbientDef& ambient) {
   const Json* j = root.child("solver");
   if (!j) root.fail("solver", "missing; the solver section needs at least \"particle_spacing\" (m)");
   ObjectReader r(*j, root.child_pointer("solver"));
-  if (!r.has("particle_spacing")) r.fail("particle_spacing", "missing; expected the particle spacing in m, e.g. 0.02");
-  s.particle_spacing = r.real("particle_spacing", 0, Range::above(0));
-  s.smoothing_ratio = r.real("smoothing_ratio", s.smoothing_ratio, Range::between(0.5, 4));
-  const auto air_density = static_cast<float>(
-      ideal_gas_density(ambient.pressure, kMolarMassAir, ambient.temperature, 0.0));
-  s.rest_density = r.real("rest_density", air_density, Range::above(0));
-  s.stiffness = r.real("stiffness", s.stiffness, Range::above(0));
-  s.clamp_pressure = r.boolean("clamp_pressure", s.clamp_pressure);
-  s.viscosity = r.real("viscosity", s.viscosity, Range::at_least(0));
-  s.thermal_diffusivity = r.real("thermal_diffusivity", s.thermal_diffusivity, Range::at_least(0));
-  s.cooling_rate = r.real("cooling_rate", s.cooling_rate, Range::at_least(0));
-  s.mixing_diffusivity = r.real("mixing_diffusivity", s.mixing_diffusivity, Range::at_least(0));
-  s.drag = r.real("drag", s.drag, Range::at_least(0));
-  s.vorticity_confinement = r.real("vorticity_confinement", s.vorticity_confinement, Range::at_least(0));
-  s.damping = r.real("damping", s.damping, Range::at_least(0));
-  s.buoyancy_scale = r.real("buoyancy_scale", s.buoyancy_scale);
-  s.max_speed = r.real("max_speed", s.max_speed, Range::above(0));
-  s.max_particles = static_cast<uint32_t>(r.integer("max_particles", s.max_particles, Range::between(1, 4000000000.0)));
-  if (const Json* t = r.child("turbulence")) {
-    ObjectReader tr(*t, r.child_pointer("turbulence"));
-    s.turbulence.amplitude = tr.real("amplitude", s.turbulence.amplitude, Range::at_least(0));
-    s.turbulence.scale = tr.real("scale", s.turbulence.scale, Range::above(0));
-    s.turbulence.frequency = tr.real("frequency", s.turbulence.frequency, Range::at_least(0));
-    s.turbulence.seed = static_cast<uint32_t>(tr.integer("seed", s.turbulence.seed, Range::between(0, 4294967295.0)));
-    tr.finish();
-  }
-  s.neighbours = r.string("neighbours", "exact", {"exact", "cell_average"}) == "cell_average"
-                     ? NeighbourMode::cell_average
-                     : NeighbourMode::exact;
-  s.pressure_solver = r.string("pressure_solver", "wcsph", {"wcsph", "dfsph"}) == "dfsph" ? PressureSolver::dfsph
-                                                                                         : PressureSolver::wcsph;
-  if (const Json* d = r.child("dfsph")) {
-    ObjectReader dr(*d, r.child_pointer("dfsph"));
-    s.dfsph.max_density_error = dr.real("max_density_error", s.dfsph.max_density_error, Range::between(1e-6, 0.5));
-    s.dfsph.max_divergence_error =
-        dr.real("max_divergence_error", s.dfsph.max_divergence_error, Range::between(1e-6, 0.5));
-    s.dfsph.max_iterations = static_cast<int>(dr.integer("max_iterations", s.dfsph.max_iterations, Range::between(1, 10000)));
-    dr.finish();
-  }
-  if (const Json* t = r.child("time_step")) s.time_step = read_time_step(*t, r.child_pointer("time_step"));
+  // Left out, the rest density is the ambient air's.
+  s.rest_density = static_cast<float>(ideal_gas_density(ambient.pressure, kMolarMassAir, ambient.temperature, 0.0));
+  read_params(r, params::solver_table(), &s, [&](const params::Param& p) {
+    if (p.has(params::kRequired) && !r.has(p.key)) {
+      r.fail(p.key, "missing; expected the particle spacing in m, e.g. 0.02");
+    }
+    if (p.sub != &params::time_step_table()) return false;
+    if (const Json* t = r.child(p.key)) s.time_step = read_time_step(*t, r.child_pointer(p.key));
+    return true;
+  });
   r.finish();
   return s;
 }
@@ -208,17 +177,6 @@ std::vector<SpeciesFraction> read_species(const Json& j, const std::string& ptr)
   return out;
 }
 
-AerosolDef read_aerosol(const Json& j, const std::string& ptr, AerosolDef a) {
-  ObjectReader r(j, ptr);
-  a.loading = r.real("loading", a.loading, Range::between(0, 10));
-  a.diameter = r.real("diameter", a.diameter, Range::between(1e-9, 1e-2));
-  a.density = r.real("density", a.density, Range::between(1, 30000));
-  a.evaporation_rate = r.real("evaporation_rate", a.evaporation_rate, Range::at_least(0));
-  a.evaporates_to = r.string("evaporates_to", a.evaporates_to, species_names());
-  r.finish();
-  return a;
-}
-
 std::vector<CompositionDef> read_compositions(ObjectReader& root, const AmbientDef& ambient, const SolverDef& solver) {
   const Json* j = root.child("compositions");
   auto resolve = [&](CompositionDef c) {
@@ -234,38 +192,41 @@ std::vector<CompositionDef> read_compositions(ObjectReader& root, const AmbientD
   }
   if (j->size() > 255) throw SceneError{ptr, fmt::format("at most 255 compositions, got {}", j->size())};
   std::vector<CompositionDef> out;
-  std::vector<std::string> preset_names;
-  for (const auto& p : composition_presets()) preset_names.push_back(p.name);
   for (auto it = j->begin(); it != j->end(); ++it) {
     ObjectReader r(it.value(), pointer_join(ptr, it.key()));
     CompositionDef c;
-    if (r.has("preset")) {
-      const std::string name = r.string("preset", "", preset_names);
-      c = find_composition_preset(name)->def;
-    }
-    c.name = it.key();
-    if (r.has("species") && r.has("molar_mass")) {
-      r.fail("molar_mass", "give the gas either as \"species\" (mass fractions) or as \"molar_mass\", not both");
-    }
-    if (const Json* sp = r.child("species")) {
-      c.species = read_species(*sp, r.child_pointer("species"));
-      c.molar_mass = 0;
-    }
-    if (r.has("molar_mass")) {
-      c.molar_mass = r.real("molar_mass", 0, Range::between(0.002, 1.0));
-      c.species = {{c.name + "_gas", 1.0f}};
-    }
-    c.temperature = r.real("temperature", c.temperature > 0 ? c.temperature : ambient.temperature, Range::above(0));
-    c.cooling_rate = r.real("cooling_rate", c.cooling_rate >= 0 ? c.cooling_rate : solver.cooling_rate, Range::at_least(0));
-    c.thermal_diffusivity = r.real("thermal_diffusivity", c.thermal_diffusivity, Range::at_least(0));
-    c.entrainment = r.real("entrainment", c.entrainment, Range::between(0, 1));
-    if (const Json* a = r.child("aerosol")) c.aerosol = read_aerosol(*a, r.child_pointer("aerosol"), c.aerosol);
-    c.color = r.vec3("color", c.color, Range::between(0, 1));
-    c.albedo = r.real("albedo", c.albedo, Range::between(0, 1));
-    c.extinction = r.real("extinction", c.extinction, Range::at_least(0));
-    c.lifetime = r.real("lifetime", c.lifetime, Range::above(0));
-    c.fade_in = r.real("fade_in", c.fade_in, Range::at_least(0));
-    c.fade_out = r.real("fade_out", c.fade_out, Range::at_least(0));
+    read_params(r, params::composition_table(), &c, [&](const params::Param& p) {
+      if (p.key == "preset") {
+        if (r.has(p.key)) c = find_composition_preset(r.string(p.key, "", allowed_names(p)))->def;
+        c.name = it.key();
+        return true;
+      }
+      if (p.key == "species") {
+        if (r.has("species") && r.has("molar_mass")) {
+          r.fail("molar_mass", "give the gas either as \"species\" (mass fractions) or as \"molar_mass\", not both");
+        }
+        if (const Json* sp = r.child(p.key)) {
+          c.species = read_species(*sp, r.child_pointer(p.key));
+          c.molar_mass = 0;
+        }
+        return true;
+      }
+      if (p.key == "molar_mass") {
+        if (r.has(p.key)) {
+          read_param(r, p, &c);
+          c.species = {{c.name + "_gas", 1.0f}};
+        }
+        return true;
+      }
+      // Defaults from other sections, unless the preset sets its own.
+      if (is<&CompositionDef::temperature>(p) && c.temperature <= 0) {
+        c.temperature = ambient.temperature;
+      }
+      if (is<&CompositionDef::cooling_rate>(p) && c.cooling_rate < 0) {
+        c.cooling_rate = solver.cooling_rate;
+      }
+      return false;
+    });
     r.finish();
     out.push_back(resolve(c));
   }
@@ -284,23 +245,29 @@ std::vector<EmitterDef> read_emitters(ObjectReader& root, const std::vector<Comp
   for (std::size_t k = 0; k < j->size(); ++k) {
     ObjectReader r((*j)[k], fmt::format("{}/{}", ptr, k));
     EmitterDef e;
-    const std::string comp = r.string("composition", comps.front().name, names);
-    e.composition = static_cast<int>(std::find(names.begin(), names.end(), comp) - names.begin());
-    e.mode = r.string("mode", "continuous", {"continuous", "burst"}) == "burst" ? EmitMode::burst
-                                                                                : EmitMode::continuous;
-    if (const Json* s = r.child("shape")) e.shape = read_emitter_shape(*s, r.child_pointer("shape"));
-    e.rate = r.real("rate", e.rate, Range::between(0, 1e9));
-    e.velocity = r.vec3("velocity", e.velocity);
-    e.velocity_jitter = r.real("velocity_jitter", e.velocity_jitter, Range::at_least(0));
-    e.position_jitter = r.real("position_jitter", e.position_jitter, Range::at_least(0));
-    const CompositionDef& c = comps[static_cast<std::size_t>(e.composition)];
-    e.temperature = r.real("temperature", c.temperature, Range::above(0));
-    e.lifetime = r.real("lifetime", c.lifetime, Range::above(0));
-    e.start = r.number("start", e.start, Range::at_least(0));
-    if (const Json* stop = r.child("stop"); stop && !stop->is_null()) {
-      e.stop = checked_number(*stop, r.child_pointer("stop"), Range::at_least(e.start));
-    }
-    e.seed = static_cast<uint64_t>(r.integer("seed", static_cast<int64_t>(k) + 1, Range::between(0, 9.0e15)));
+    read_params(r, params::emitter_table(), &e, [&](const params::Param& p) {
+      const CompositionDef& c = comps[static_cast<std::size_t>(e.composition)];
+      if (p.key == "composition") {
+        const std::string comp = r.string(p.key, comps.front().name, names);
+        e.composition = static_cast<int>(std::find(names.begin(), names.end(), comp) - names.begin());
+        return true;
+      }
+      if (p.key == "shape") {
+        if (const Json* s = r.child(p.key)) e.shape = read_emitter_shape(*s, r.child_pointer(p.key));
+        return true;
+      }
+      if (p.key == "stop") {
+        if (const Json* stop = r.child(p.key); stop && !stop->is_null()) {
+          e.stop = checked_number(*stop, r.child_pointer(p.key), Range::at_least(e.start));
+        }
+        return true;
+      }
+      // Defaults from the composition and from the emitter's place in the list.
+      if (is<&EmitterDef::temperature>(p)) e.temperature = c.temperature;
+      if (is<&EmitterDef::lifetime>(p)) e.lifetime = c.lifetime;
+      if (is<&EmitterDef::seed>(p)) e.seed = k + 1;
+      return false;
+    });
     r.finish();
     out.push_back(e);
   }
@@ -312,18 +279,27 @@ OutputDef read_output(ObjectReader& root) {
   const Json* j = root.child("output");
   if (!j) return o;
   ObjectReader r(*j, root.child_pointer("output"));
-  o.fps = r.real("fps", o.fps, Range::above(0));
-  o.frames = static_cast<int>(r.integer("frames", o.frames, Range::between(0, 1e7)));
-  o.preview_every = static_cast<int>(r.integer("preview_every", o.preview_every, Range::between(0, 1e7)));
-  if (const Json* sz = r.child("preview_size")) {
-    std::tie(o.preview_width, o.preview_height) = read_pixel_size(*sz, r.child_pointer("preview_size"));
-  }
-  o.checkpoint_every = static_cast<int>(r.integer("checkpoint_every", o.checkpoint_every, Range::between(0, 1e7)));
-  o.preview_color = r.string("preview_color", "temperature", {"temperature", "composition"}) == "composition"
-                        ? PreviewColor::composition
-                        : PreviewColor::temperature;
-  if (const Json* render = r.child("render")) o.render = read_render(*render, r.child_pointer("render"));
-  if (const Json* exports = r.child("export")) o.exports = read_export(*exports, r.child_pointer("export"));
+  const params::Table& rows = params::output_table();
+  read_params(r, rows, &o, [&](const params::Param& p) {
+    if (p.key == "preview_size") {
+      if (const Json* sz = r.child(p.key)) std::tie(o.preview_width, o.preview_height) = read_pixel_size(*sz, r.child_pointer(p.key));
+      return true;
+    }
+    // Read in the order of the messages that list the keys, checkpoint_every
+    // first; scene.resolved.json writes preview_color first.
+    const params::Param& checkpoint = row<&OutputDef::checkpoint_every>(rows);
+    if (&p == &checkpoint) return true;
+    if (is<&OutputDef::preview_color>(p)) {
+      read_param(r, checkpoint, &o);
+      read_param(r, p, &o);
+      return true;
+    }
+    if (p.sub == &params::render_table()) {
+      if (const Json* render = r.child(p.key)) o.render = read_render(*render, r.child_pointer(p.key));
+      return true;
+    }
+    return false;
+  });
   r.finish();
   return o;
 }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "colliders/collider.h"
+#include "scene/param_walk.h"
 #include "wisp/presets.h"
 
 namespace wisp {
@@ -145,22 +146,16 @@ void resolve_sizes(ShapeDef& s, float spacing) {
   for (ShapeDef& c : s.children) resolve_sizes(c, spacing);
 }
 
-MaterialDef read_material(ObjectReader& r, const AmbientDef& ambient) {
-  std::vector<std::string> names;
-  for (const auto& m : material_presets()) names.push_back(m.name);
+// The material's keys sit in the collider's object, beside "material" (the preset).
+MaterialDef read_material(ObjectReader& r, const params::Param& preset, const AmbientDef& ambient) {
   MaterialDef m = find_material_preset("default")->material;
-  if (r.has("material")) m = find_material_preset(r.string("material", "", names))->material;
-  const Range fraction = Range::between(0, 1);
-  m.friction = r.real("friction", m.friction, Range::at_least(0));
-  m.roughness = r.real("roughness", m.roughness, fraction);
-  m.restitution = r.real("restitution", m.restitution, fraction);
-  m.temperature = r.real("temperature", m.temperature, Range::at_least(0));
-  if (m.temperature == 0) m.temperature = ambient.temperature;
-  m.heat_transfer = r.real("heat_transfer", m.heat_transfer, Range::between(0, 1e5));
-  m.deposition = r.real("deposition", m.deposition, fraction);
-  m.porosity = r.real("porosity", m.porosity, fraction);
-  m.pressure_loss = r.real("pressure_loss", m.pressure_loss, fraction);
-  m.filtering = r.real("filtering", m.filtering, fraction);
+  if (r.has(preset.key)) m = find_material_preset(r.string(preset.key, "", allowed_names(preset)))->material;
+  read_params(r, params::material_table(), &m, [&](const params::Param& p) {
+    if (!is<&MaterialDef::temperature>(p)) return false;
+    read_param(r, p, &m);
+    if (m.temperature == 0) m.temperature = ambient.temperature;
+    return true;
+  });
   return m;
 }
 
@@ -189,20 +184,23 @@ MotionDef read_motion(ObjectReader& parent, Vec3 center) {
   const Json* j = parent.child("motion");
   if (!j) return m;
   ObjectReader r(*j, parent.child_pointer("motion"));
-  m.velocity = r.vec3("velocity", m.velocity);
-  m.angular_velocity = r.vec3("angular_velocity", m.angular_velocity);
-  if (r.has("pivot")) {
-    m.pivot = r.vec3("pivot", m.pivot);
-    m.pivot_set = true;
-  }
-  if (const Json* k = r.child("keyframes")) {
-    m.keyframes = read_keyframes(*k, r.child_pointer("keyframes"));
-    if (m.velocity != Vec3{} || m.angular_velocity != Vec3{}) {
-      r.fail("keyframes", "given with velocity or angular_velocity; a motion is one or the other");
+  read_params(r, params::motion_table(), &m, [&](const params::Param& p) {
+    if (is<&MotionDef::pivot>(p)) {
+      if (r.has(p.key)) {
+        read_param(r, p, &m);
+        m.pivot_set = true;
+      }
+      return true;
     }
-  }
-  m.interpolation = r.string("interpolation", "linear", {"linear", "smooth"}) == "smooth" ? Interpolation::smooth
-                                                                                           : Interpolation::linear;
+    if (p.key != "keyframes") return false;
+    if (const Json* k = r.child(p.key)) {
+      m.keyframes = read_keyframes(*k, r.child_pointer(p.key));
+      if (m.velocity != Vec3{} || m.angular_velocity != Vec3{}) {
+        r.fail(p.key, "given with velocity or angular_velocity; a motion is one or the other");
+      }
+    }
+    return true;
+  });
   r.finish();
   return m;
 }
@@ -253,14 +251,25 @@ std::vector<ColliderDef> read_colliders(ObjectReader& root, const SolverDef& sol
   for (std::size_t k = 0; k < j->size(); ++k) {
     ObjectReader r((*j)[k], fmt::format("{}/{}", ptr, k));
     ColliderDef c;
-    const Json* s = r.child("shape");
-    if (!s) r.fail("shape", "missing; expected a shape such as {\"type\": \"box\", \"center\": [...], \"size\": [...]}");
-    c.shape = read_collider_shape(*s, r.child_pointer("shape"), origin, 0);
-    resolve_sizes(c.shape, solver.particle_spacing);
-    c.role = r.string("role", "obstacle", {"obstacle", "container"}) == "container" ? ColliderRole::container
-                                                                                   : ColliderRole::obstacle;
-    c.material = read_material(r, ambient);
-    c.motion = read_motion(r, c.shape.center);
+    read_params(r, params::collider_table(), &c, [&](const params::Param& p) {
+      if (p.key == "shape") {
+        const Json* s = r.child(p.key);
+        if (!s) r.fail(p.key, "missing; expected a shape such as {\"type\": \"box\", \"center\": [...], \"size\": [...]}");
+        c.shape = read_collider_shape(*s, r.child_pointer(p.key), origin, 0);
+        resolve_sizes(c.shape, solver.particle_spacing);
+        return true;
+      }
+      if (p.key == "material") {
+        c.material = read_material(r, p, ambient);
+        return true;
+      }
+      if (p.sub == &params::material_table()) return true;  // read with the preset above
+      if (p.sub == &params::motion_table()) {
+        c.motion = read_motion(r, c.shape.center);
+        return true;
+      }
+      return false;
+    });
     r.finish();
     out.push_back(std::move(c));
   }

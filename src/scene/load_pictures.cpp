@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "scene/param_walk.h"
+
 namespace wisp {
 
 std::pair<int, int> read_pixel_size(const Json& j, const std::string& p) {
@@ -21,34 +23,33 @@ std::pair<int, int> read_pixel_size(const Json& j, const std::string& p) {
 
 namespace {
 
-void read_camera(ObjectReader& r, CameraDef& c) {
-  const Json* j = r.child("camera");
+void read_camera(ObjectReader& r, const params::Param& row, CameraDef& c) {
+  const Json* j = r.child(row.key);
   if (!j) return;
-  ObjectReader cr(*j, r.child_pointer("camera"));
+  ObjectReader cr(*j, r.child_pointer(row.key));
   c.set = true;
-  for (const char* key : {"position", "target"}) {
-    if (!cr.has(key)) cr.fail(key, "missing: a camera needs its position and target ([x, y, z] in m)");
+  for (const params::Param& p : row.sub->params) {
+    if (p.has(params::kRequired) && !cr.has(p.key)) {
+      cr.fail(p.key, "missing: a camera needs its position and target ([x, y, z] in m)");
+    }
   }
-  c.position = cr.vec3("position", c.position);
-  c.target = cr.vec3("target", c.target);
-  c.fov = cr.real("fov", c.fov, Range::between(1, 170));
+  read_params(cr, *row.sub, &c);
   cr.finish();
   if (length(c.position - c.target) <= 0) {
-    throw SceneError{r.child_pointer("camera"), "the camera's position and target are the same point"};
+    throw SceneError{r.child_pointer(row.key), "the camera's position and target are the same point"};
   }
 }
 
-void read_light(ObjectReader& r, RenderDef& d) {
-  const Json* j = r.child("light");
+void read_light(ObjectReader& r, const params::Param& row, RenderDef& d) {
+  const Json* j = r.child(row.key);
   if (!j) return;
-  ObjectReader lr(*j, r.child_pointer("light"));
-  d.light = lr.string("type", "directional", {"directional", "point"}) == "point" ? LightType::point
-                                                                                : LightType::directional;
-  d.light_direction = lr.vec3("direction", d.light_direction);
-  if (length(d.light_direction) <= 0) lr.fail("direction", "expected a non-zero direction");
-  d.light_position = lr.vec3("position", d.light_position);
-  d.light_color = lr.vec3("color", d.light_color, Range::between(0, 1));
-  d.light_intensity = lr.real("intensity", d.light_intensity, Range::between(0, 1e6));
+  ObjectReader lr(*j, r.child_pointer(row.key));
+  read_params(lr, *row.sub, &d, [&](const params::Param& p) {
+    if (!is<&RenderDef::light_direction>(p)) return false;
+    read_param(lr, p, &d);
+    if (length(d.light_direction) <= 0) lr.fail(p.key, "expected a non-zero direction");
+    return true;
+  });
   lr.finish();
 }
 
@@ -57,36 +58,21 @@ void read_light(ObjectReader& r, RenderDef& d) {
 RenderDef read_render(const Json& j, const std::string& pointer) {
   RenderDef d;
   ObjectReader r(j, pointer);
-  d.enabled = r.boolean("enabled", d.enabled);
-  d.every = static_cast<int>(r.integer("every", d.every, Range::between(1, 1e7)));
-  if (const Json* sz = r.child("size")) std::tie(d.width, d.height) = read_pixel_size(*sz, r.child_pointer("size"));
-  read_camera(r, d.camera);
-  read_light(r, d);
-  if (const Json* sky = r.child("sky")) {
-    ObjectReader sr(*sky, r.child_pointer("sky"));
-    d.sky_color = sr.vec3("color", d.sky_color, Range::between(0, 1));
-    d.sky_intensity = sr.real("intensity", d.sky_intensity, Range::between(0, 1e6));
-    sr.finish();
-  }
-  d.background = r.vec3("background", d.background, Range::between(0, 1));
-  d.ground = r.boolean("ground", d.ground);
-  d.ground_color = r.vec3("ground_color", d.ground_color, Range::between(0, 1));
-  d.voxel = r.real("voxel", d.voxel, Range::between(0, 10));
-  d.step = r.real("step", d.step, Range::between(0.05, 4));
-  d.shadows = r.boolean("shadows", d.shadows);
-  d.video = r.string("video", "", {"", "mp4", "gif"});
-  r.finish();
-  return d;
-}
-
-ExportDef read_export(const Json& j, const std::string& pointer) {
-  ExportDef d;
-  ObjectReader r(j, pointer);
-  d.vdb = r.boolean("vdb", d.vdb);
-  d.vtk = r.boolean("vtk", d.vtk);
-  d.vtk_kind = r.string("vtk_format", "vtp", {"vtp", "vtu"}) == "vtu" ? VtkKind::unstructured : VtkKind::polydata;
-  d.every = static_cast<int>(r.integer("every", d.every, Range::between(1, 1e7)));
-  d.voxel = r.real("voxel", d.voxel, Range::between(0, 10));
+  read_params(r, params::render_table(), &d, [&](const params::Param& p) {
+    if (p.key == "size") {
+      if (const Json* sz = r.child(p.key)) std::tie(d.width, d.height) = read_pixel_size(*sz, r.child_pointer(p.key));
+      return true;
+    }
+    if (p.sub == &params::camera_table()) {
+      read_camera(r, p, d.camera);
+      return true;
+    }
+    if (p.sub == &params::light_table()) {
+      read_light(r, p, d);
+      return true;
+    }
+    return false;
+  });
   r.finish();
   return d;
 }

@@ -1,6 +1,5 @@
 #pragma once
-// Reading output.render and output.export (scene-format.md, "render" and
-// "export"), and the [width, height] sizes both previews and renders take.
+// Reading output.render (scene-format.md, "output.render"), and the [width, height] sizes both previews and renders take.
 
 #include <string>
 #include <utility>
@@ -13,6 +12,5 @@ namespace wisp {
 // [width, height], whole pixels from 16 to 8192.
 std::pair<int, int> read_pixel_size(const Json& j, const std::string& pointer);
 RenderDef read_render(const Json& j, const std::string& pointer);
-ExportDef read_export(const Json& j, const std::string& pointer);
 
 }  // namespace wisp

@@ -1,22 +1,14 @@
 // SceneDef -> JSON with every default written out (scene.resolved.json).
 #include <cmath>
 
-#include "scene/json_reader.h"
+#include "scene/param_walk.h"
 #include "wisp/scene_load.h"
 
 namespace wisp {
 namespace {
 
-// Floats printed as the shortest decimal that reads back to the same float.
-Json num(float v) {
-  char buf[32];
-  for (int prec = 6; prec <= 9; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, static_cast<double>(v));
-    if (std::strtof(buf, nullptr) == v) break;
-  }
-  return Json::parse(buf);
-}
-Json vec(Vec3 v) { return Json::array({num(v.x), num(v.y), num(v.z)}); }
+Json num(float v) { return float_json(v); }
+Json vec(Vec3 v) { return vec3_json(v); }
 
 Json quat(Quat q) { return {{"quaternion", Json::array({num(q.w), num(q.x), num(q.y), num(q.z)})}}; }
 
@@ -84,92 +76,115 @@ Json collider_shape_json(const ShapeDef& s) {
 }
 
 Json motion_json(const MotionDef& m) {
-  Json j{{"velocity", vec(m.velocity)}, {"angular_velocity", vec(m.angular_velocity)}};
-  if (m.pivot_set) j["pivot"] = vec(m.pivot);
-  if (!m.keyframes.empty()) {
-    Json k = Json::array();
-    for (const Keyframe& f : m.keyframes) {
-      k.push_back({{"time", f.time}, {"position", vec(f.position)}, {"rotation", quat(f.rotation)}});
+  Json j = Json::object();
+  write_params(j, params::motion_table(), &m, [&](const params::Param& p, Json& out) {
+    if (is<&MotionDef::pivot>(p)) {
+      if (m.pivot_set) write_param(out, p, &m);
+      return true;
     }
-    j["keyframes"] = k;
-  }
-  j["interpolation"] = m.interpolation == Interpolation::smooth ? "smooth" : "linear";
+    if (p.key != "keyframes") return false;
+    if (!m.keyframes.empty()) {
+      Json k = Json::array();
+      for (const Keyframe& f : m.keyframes) {
+        k.push_back({{"time", f.time}, {"position", vec(f.position)}, {"rotation", quat(f.rotation)}});
+      }
+      out[std::string(p.key)] = k;
+    }
+    return true;
+  });
   return j;
 }
 
 Json collider_json(const ColliderDef& c) {
-  const MaterialDef& m = c.material;
-  Json j{{"shape", collider_shape_json(c.shape)},
-         {"role", c.role == ColliderRole::container ? "container" : "obstacle"}};
-  if (!m.name.empty()) j["material"] = m.name;  // empty in a scene made in code
-  j["friction"] = num(m.friction);
-  j["roughness"] = num(m.roughness);
-  j["restitution"] = num(m.restitution);
-  j["temperature"] = num(m.temperature);
-  j["heat_transfer"] = num(m.heat_transfer);
-  j["deposition"] = num(m.deposition);
-  j["porosity"] = num(m.porosity);
-  j["pressure_loss"] = num(m.pressure_loss);
-  j["filtering"] = num(m.filtering);
-  j["motion"] = motion_json(c.motion);
+  Json j = Json::object();
+  write_params(j, params::collider_table(), &c, [&](const params::Param& p, Json& out) {
+    if (p.key == "shape") out[std::string(p.key)] = collider_shape_json(c.shape);
+    else if (p.key == "material" && !c.material.name.empty()) out[std::string(p.key)] = c.material.name;  // empty in a scene made in code
+    else if (p.sub == &params::motion_table()) out[std::string(p.key)] = motion_json(c.motion);
+    else return false;
+    return true;
+  });
   return j;
 }
 
 Json composition_json(const CompositionDef& c) {
-  Json j;
-  if (c.molar_mass > 0) {
-    j["molar_mass"] = num(c.molar_mass);
-  } else {
-    Json sp = Json::object();
-    for (const auto& f : c.species) sp[f.species] = num(f.mass_fraction);
-    j["species"] = sp;
-  }
-  j["temperature"] = num(c.temperature);
-  j["cooling_rate"] = num(c.cooling_rate);
-  j["thermal_diffusivity"] = num(c.thermal_diffusivity);
-  j["entrainment"] = num(c.entrainment);
-  j["aerosol"] = {{"loading", num(c.aerosol.loading)},
-                  {"diameter", num(c.aerosol.diameter)},
-                  {"density", num(c.aerosol.density)},
-                  {"evaporation_rate", num(c.aerosol.evaporation_rate)},
-                  {"evaporates_to", c.aerosol.evaporates_to}};
-  j["color"] = vec(c.color);
-  j["albedo"] = num(c.albedo);
-  j["extinction"] = num(c.extinction);
-  j["lifetime"] = num(c.lifetime);
-  j["fade_in"] = num(c.fade_in);
-  j["fade_out"] = num(c.fade_out);
+  Json j = Json::object();
+  write_params(j, params::composition_table(), &c, [&](const params::Param& p, Json& out) {
+    if (p.key == "species") {
+      // The gas as the scene gave it: a molar mass, or species fractions.
+      if (c.molar_mass > 0) {
+        write_param(out, row<&CompositionDef::molar_mass>(params::composition_table()), &c);
+      } else {
+        Json sp = Json::object();
+        for (const auto& f : c.species) sp[f.species] = num(f.mass_fraction);
+        out[std::string(p.key)] = sp;
+      }
+      return true;
+    }
+    return p.has(params::kCustom);  // the preset is not written; the molar mass is, above
+  });
   return j;
 }
 
 Json render_json(const RenderDef& r) {
-  Json j = {{"enabled", r.enabled}, {"every", r.every}, {"size", {r.width, r.height}}};
-  // An unset camera stays unset: it frames whatever domain the scene has.
-  if (r.camera.set) {
-    j["camera"] = {{"position", vec(r.camera.position)}, {"target", vec(r.camera.target)}, {"fov", num(r.camera.fov)}};
-  }
-  j["light"] = {{"type", r.light == LightType::point ? "point" : "directional"},
-                {"direction", vec(r.light_direction)},
-                {"position", vec(r.light_position)},
-                {"color", vec(r.light_color)},
-                {"intensity", num(r.light_intensity)}};
-  j["sky"] = {{"color", vec(r.sky_color)}, {"intensity", num(r.sky_intensity)}};
-  j["background"] = vec(r.background);
-  j["ground"] = r.ground;
-  j["ground_color"] = vec(r.ground_color);
-  j["voxel"] = num(r.voxel);
-  j["step"] = num(r.step);
-  j["shadows"] = r.shadows;
-  j["video"] = r.video;
+  Json j = Json::object();
+  write_params(j, params::render_table(), &r, [&](const params::Param& p, Json& out) {
+    if (p.key == "size") {
+      out[std::string(p.key)] = {r.width, r.height};
+      return true;
+    }
+    // An unset camera stays unset: it frames whatever domain the scene has.
+    return p.sub == &params::camera_table() && !r.camera.set;
+  });
   return j;
 }
 
-Json export_json(const ExportDef& e) {
-  return {{"vdb", e.vdb},
-          {"vtk", e.vtk},
-          {"vtk_format", e.vtk_kind == VtkKind::unstructured ? "vtu" : "vtp"},
-          {"every", e.every},
-          {"voxel", num(e.voxel)}};
+Json emitter_json(const EmitterDef& e, const std::vector<CompositionDef>& compositions) {
+  Json j = Json::object();
+  write_params(j, params::emitter_table(), &e, [&](const params::Param& p, Json& out) {
+    if (p.key == "composition") out[std::string(p.key)] = compositions[static_cast<std::size_t>(e.composition)].name;
+    else if (p.key == "shape") out[std::string(p.key)] = shape_json(e.shape);
+    else if (is<&EmitterDef::stop>(p)) out[std::string(p.key)] = std::isinf(e.stop) ? Json(nullptr) : Json(e.stop);
+    else return false;
+    return true;
+  });
+  return j;
+}
+
+Json solver_json(const SolverDef& v) {
+  Json j = Json::object();
+  write_params(j, params::solver_table(), &v, [&](const params::Param& p, Json& out) {
+    if (p.sub != &params::time_step_table()) return false;
+    const params::Table& rows = *p.sub;
+    Json ts = Json::object();
+    if (v.time_step.adaptive) {
+      write_param(ts, row<&TimeStepDef::max>(rows), &v.time_step);
+      write_param(ts, row<&TimeStepDef::cfl>(rows), &v.time_step);
+    } else {
+      write_param(ts, row<&TimeStepDef::fixed>(rows), &v.time_step);
+    }
+    out[std::string(p.key)] = ts;
+    return true;
+  });
+  return j;
+}
+
+Json output_json(const OutputDef& o) {
+  Json j = Json::object();
+  write_params(j, params::output_table(), &o, [&](const params::Param& p, Json& out) {
+    if (p.key == "preview_size") out[std::string(p.key)] = {o.preview_width, o.preview_height};
+    else if (p.sub == &params::render_table()) out[std::string(p.key)] = render_json(o.render);
+    else return false;
+    return true;
+  });
+  return j;
+}
+
+template <class S>
+Json section_json(const params::Table& t, const S& owner) {
+  Json j = Json::object();
+  write_params(j, t, &owner);
+  return j;
 }
 
 }  // namespace
@@ -177,75 +192,19 @@ Json export_json(const ExportDef& e) {
 std::string scene_to_json(const SceneDef& s) {
   Json j;
   j["name"] = s.name;
-  j["domain"] = {{"min", vec(s.domain.min)},
-                 {"max", vec(s.domain.max)},
-                 {"boundary", s.domain.boundary == Boundary::closed ? "closed" : "open"},
-                 {"friction", num(s.domain.friction)},
-                 {"restitution", num(s.domain.restitution)}};
-  j["ambient"] = {{"temperature", num(s.ambient.temperature)},
-                  {"pressure", num(s.ambient.pressure)},
-                  {"gravity", vec(s.ambient.gravity)},
-                  {"wind", vec(s.ambient.wind)}};
-  const SolverDef& v = s.solver;
-  Json ts = v.time_step.adaptive ? Json{{"max", num(v.time_step.max)}, {"cfl", num(v.time_step.cfl)}}
-                                 : Json{{"fixed", num(v.time_step.fixed)}};
-  j["solver"] = {{"particle_spacing", num(v.particle_spacing)},
-                 {"smoothing_ratio", num(v.smoothing_ratio)},
-                 {"rest_density", num(v.rest_density)},
-                 {"stiffness", num(v.stiffness)},
-                 {"clamp_pressure", v.clamp_pressure},
-                 {"viscosity", num(v.viscosity)},
-                 {"thermal_diffusivity", num(v.thermal_diffusivity)},
-                 {"cooling_rate", num(v.cooling_rate)},
-                 {"mixing_diffusivity", num(v.mixing_diffusivity)},
-                 {"drag", num(v.drag)},
-                 {"vorticity_confinement", num(v.vorticity_confinement)},
-                 {"damping", num(v.damping)},
-                 {"buoyancy_scale", num(v.buoyancy_scale)},
-                 {"max_speed", num(v.max_speed)},
-                 {"max_particles", v.max_particles},
-                 {"turbulence", {{"amplitude", num(v.turbulence.amplitude)},
-                                 {"scale", num(v.turbulence.scale)},
-                                 {"frequency", num(v.turbulence.frequency)},
-                                 {"seed", v.turbulence.seed}}},
-                 {"neighbours", v.neighbours == NeighbourMode::cell_average ? "cell_average" : "exact"},
-                 {"pressure_solver", v.pressure_solver == PressureSolver::dfsph ? "dfsph" : "wcsph"},
-                 {"dfsph", {{"max_density_error", num(v.dfsph.max_density_error)},
-                            {"max_divergence_error", num(v.dfsph.max_divergence_error)},
-                            {"max_iterations", v.dfsph.max_iterations}}},
-                 {"time_step", ts}};
+  j["domain"] = section_json(params::domain_table(), s.domain);
+  j["ambient"] = section_json(params::ambient_table(), s.ambient);
+  j["solver"] = solver_json(s.solver);
   Json comps = Json::object();
   for (const auto& c : s.compositions) comps[c.name] = composition_json(c);
   j["compositions"] = comps;
   Json ems = Json::array();
-  for (const auto& e : s.emitters) {
-    ems.push_back({{"composition", s.compositions[e.composition].name},
-                   {"mode", e.mode == EmitMode::burst ? "burst" : "continuous"},
-                   {"shape", shape_json(e.shape)},
-                   {"rate", num(e.rate)},
-                   {"velocity", vec(e.velocity)},
-                   {"velocity_jitter", num(e.velocity_jitter)},
-                   {"position_jitter", num(e.position_jitter)},
-                   {"temperature", num(e.temperature)},
-                   {"lifetime", num(e.lifetime)},
-                   {"start", e.start},
-                   {"stop", std::isinf(e.stop) ? Json(nullptr) : Json(e.stop)},
-                   {"seed", e.seed}});
-  }
+  for (const auto& e : s.emitters) ems.push_back(emitter_json(e, s.compositions));
   j["emitters"] = ems;
   Json cols = Json::array();
-  for (const auto& c : s.colliders) {
-    cols.push_back(collider_json(c));
-  }
+  for (const auto& c : s.colliders) cols.push_back(collider_json(c));
   j["colliders"] = cols;
-  j["output"] = {{"fps", num(s.output.fps)},
-                 {"frames", s.output.frames},
-                 {"preview_every", s.output.preview_every},
-                 {"preview_size", {s.output.preview_width, s.output.preview_height}},
-                 {"preview_color", s.output.preview_color == PreviewColor::composition ? "composition" : "temperature"},
-                 {"checkpoint_every", s.output.checkpoint_every},
-                 {"render", render_json(s.output.render)},
-                 {"export", export_json(s.output.exports)}};
+  j["output"] = output_json(s.output);
   return j.dump(2) + "\n";
 }
 

@@ -59,6 +59,7 @@ add_library(wisp_viewer STATIC
   controls.cpp
   depth_sort.cpp
   edit_items.cpp
+  edit_params.cpp
   edit_solver.cpp
   gl_util.cpp
   gui.cpp

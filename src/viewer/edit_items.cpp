@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-
+#include "viewer/edit_params.h"
 #include "viewer/scene_editor.h"
 #include "viewer/widgets.h"
 
@@ -19,38 +19,20 @@ namespace {
 
 using widgets::edit;
 
-bool edit_aerosol(AerosolDef& a) {
-  bool changed = false;
-  if (!ImGui::TreeNode("aerosol")) return false;
-  changed |= edit("loading (kg/kg)", a.loading, 0.0f, 10.0f, "%.4g");
-  changed |= edit("diameter (m)", a.diameter, 1e-9f, 1e-2f, "%.3g", true);
-  changed |= edit("density (kg/m^3)", a.density, 1.0f, 30000.0f, "%.5g", true);
-  changed |= edit("evaporation rate (1/s)", a.evaporation_rate, 0.0f, 1000.0f);
-  changed |= edit("evaporates to", a.evaporates_to);
-  ImGui::TreePop();
-  return changed;
-}
-
 bool edit_composition(CompositionDef& c) {
-  bool changed = false;
-  if (c.molar_mass > 0) {
-    changed |= edit("molar mass (kg/mol)", c.molar_mass, 0.002f, 1.0f, "%.5g");
-  } else if (ImGui::TreeNode("species (mass fractions, sum 1)")) {
-    for (SpeciesFraction& f : c.species) changed |= edit(f.species.c_str(), f.mass_fraction, 0.0f, 1.0f, "%.4f");
-    ImGui::TreePop();
-  }
-  changed |= edit("temperature (K)", c.temperature, 1.0f, 5000.0f);
-  changed |= edit("cooling rate (1/s)", c.cooling_rate, 0.0f, 100.0f);
-  changed |= edit("thermal diffusivity (m^2/s)", c.thermal_diffusivity, 0.0f, 1.0f, "%.4g");
-  changed |= edit("entrainment", c.entrainment, 0.0f, 1.0f);
-  changed |= edit_aerosol(c.aerosol);
-  changed |= widgets::edit_color("color", c.color);
-  changed |= edit("albedo", c.albedo, 0.0f, 1.0f);
-  changed |= edit("extinction (m^2/kg)", c.extinction, 0.0f, 1e6f, "%.5g");
-  changed |= edit("lifetime (s)", c.lifetime, 1e-3f, 1e5f, "%.4g", true);
-  changed |= edit("fade in (s)", c.fade_in, 0.0f, 1e4f);
-  changed |= edit("fade out (s)", c.fade_out, 0.0f, 1e4f);
-  return changed;
+  return edit_params(params::composition_table(), &c, [&](const params::Param& p, bool& changed) {
+    if (p.key == "species") {
+      // The gas as the scene gave it: a molar mass, or species fractions.
+      if (c.molar_mass > 0) {
+        changed |= edit_param(params::row<&CompositionDef::molar_mass>(params::composition_table()), &c);
+      } else if (ImGui::TreeNode("species (mass fractions, sum 1)")) {
+        for (SpeciesFraction& f : c.species) changed |= edit(f.species.c_str(), f.mass_fraction, 0.0f, 1.0f, "%.4f");
+        ImGui::TreePop();
+      }
+      return true;
+    }
+    return false;
+  });
 }
 
 bool edit_shape(ShapeDef& s) {
@@ -78,50 +60,36 @@ bool edit_shape(ShapeDef& s) {
 }
 
 bool edit_emitter(EmitterDef& e, const std::vector<CompositionDef>& compositions) {
-  bool changed = false;
-  std::vector<std::string_view> names;  // panel drawing, not the step
-  names.reserve(compositions.size());
-  for (const auto& c : compositions) names.emplace_back(c.name);
-  changed |= widgets::choose("composition", e.composition, names);
-  constexpr std::array<std::string_view, 2> modes = {"continuous", "burst"};
-  int mode = static_cast<int>(e.mode);
-  if (widgets::choose("mode", mode, modes)) {
-    e.mode = static_cast<EmitMode>(mode);
-    changed = true;
-  }
-  changed |= edit_shape(e.shape);
-  if (e.mode == EmitMode::continuous) changed |= edit("rate (1/s)", e.rate, 0.0f, 1e9f, "%.5g", true);
-  changed |= edit("velocity (m/s)", e.velocity, -1000.0f, 1000.0f);
-  changed |= edit("velocity jitter (m/s)", e.velocity_jitter, 0.0f, 100.0f);
-  changed |= edit("position jitter (spacings)", e.position_jitter, 0.0f, 10.0f);
-  changed |= edit("temperature (K)", e.temperature, 1.0f, 5000.0f);
-  changed |= edit("lifetime (s)", e.lifetime, 1e-3f, 1e5f, "%.4g", true);
-  changed |= edit("start (s)", e.start, 0.0, 1e6);
-  if (e.mode == EmitMode::continuous) {
-    bool forever = std::isinf(e.stop);
-    if (edit("never stops", forever)) {
-      e.stop = forever ? std::numeric_limits<double>::infinity() : e.start + 1.0;
-      changed = true;
+  return edit_params(params::emitter_table(), &e, [&](const params::Param& p, bool& changed) {
+    if (p.key == "composition") {
+      std::vector<std::string_view> names;  // panel drawing, not the step
+      names.reserve(compositions.size());
+      for (const auto& c : compositions) names.emplace_back(c.name);
+      changed |= widgets::choose("composition", e.composition, names);
+      return true;
     }
-    if (!forever) changed |= edit("stop (s)", e.stop, e.start, 1e6);
-  }
-  changed |= edit("seed", e.seed);
-  return changed;
+    if (p.key == "shape") {
+      changed |= edit_shape(e.shape);
+      return true;
+    }
+    if (params::is<&EmitterDef::stop>(p)) {
+      if (e.mode != EmitMode::continuous) return true;
+      bool forever = std::isinf(e.stop);
+      if (edit("never stops", forever)) {
+        e.stop = forever ? std::numeric_limits<double>::infinity() : e.start + 1.0;
+        changed = true;
+      }
+      if (!forever) changed |= edit("stop (s)", e.stop, e.start, 1e6);
+      return true;
+    }
+    // Emission rate: continuous mode only.
+    return params::is<&EmitterDef::rate>(p) && e.mode != EmitMode::continuous;
+  });
 }
 
 bool edit_material(MaterialDef& m) {
-  bool changed = false;
   widgets::show("preset", m.name.empty() ? std::string("(none)") : m.name);
-  changed |= edit("friction", m.friction, 0.0f, 10.0f);
-  changed |= edit("roughness", m.roughness, 0.0f, 1.0f);
-  changed |= edit("restitution", m.restitution, 0.0f, 1.0f);
-  changed |= edit("temperature (K)", m.temperature, 1.0f, 5000.0f);
-  changed |= edit("heat transfer (W/m^2K)", m.heat_transfer, 0.0f, 1e5f, "%.4g");
-  changed |= edit("deposition", m.deposition, 0.0f, 1.0f);
-  changed |= edit("porosity", m.porosity, 0.0f, 1.0f);
-  changed |= edit("pressure loss", m.pressure_loss, 0.0f, 1.0f);
-  changed |= edit("filtering", m.filtering, 0.0f, 1.0f);
-  return changed;
+  return edit_params(params::material_table(), &m);
 }
 
 }  // namespace
