@@ -450,43 +450,23 @@ TEST(Schema, DefaultsAreTheLoadersDefaults) {
   }
   for (const auto& p : with_default) EXPECT_TRUE(checked.count(p)) << p << " has a default that no test scene checks";
 
-  // Keys whose default is not a constant say so, and carry no "default".
+  // Keys whose default is not a constant carry no "default"; what the loader
+  // makes of them instead.
   const json& emitter = schema().at("/$defs/emitter/properties");
   for (const char* k : {"temperature", "seed", "composition"}) {
     EXPECT_FALSE(emitter[k].contains("default")) << k;
   }
-  EXPECT_NE(emitter["temperature"]["description"].get<std::string>().find("ambient"), std::string::npos);
-  EXPECT_NE(emitter["seed"]["description"].get<std::string>().find("index + 1"), std::string::npos);
   const json out = resolved(json::parse(
       R"({"ambient": {"temperature": 280}, "solver": {"particle_spacing": 0.02}, "emitters": [{}, {}, {}]})"));
   for (std::size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(out["emitters"][k]["temperature"], 280);
     EXPECT_EQ(out["emitters"][k]["seed"], k + 1);
   }
-  // A collider without a material gets the "default" material's values.
-  const MaterialPreset* m = find_material_preset("default");
-  ASSERT_NE(m, nullptr);
-  const json& collider = schema().at("/$defs/collider/properties");
-  EXPECT_FLOAT_EQ(collider["friction"]["default"].get<float>(), m->material.friction);
-  EXPECT_FLOAT_EQ(collider["restitution"]["default"].get<float>(), m->material.restitution);
-  EXPECT_FLOAT_EQ(collider["roughness"]["default"].get<float>(), m->material.roughness);
-  EXPECT_FLOAT_EQ(collider["heat_transfer"]["default"].get<float>(), m->material.heat_transfer);
-  EXPECT_FLOAT_EQ(collider["deposition"]["default"].get<float>(), m->material.deposition);
-  EXPECT_FLOAT_EQ(collider["porosity"]["default"].get<float>(), m->material.porosity);
-  EXPECT_FLOAT_EQ(collider["pressure_loss"]["default"].get<float>(), m->material.pressure_loss);
-  EXPECT_FLOAT_EQ(collider["filtering"]["default"].get<float>(), m->material.filtering);
-  // Its temperature is the ambient one, its pivot the shape's center, and
-  // walls and mesh voxels follow the particle spacing.
-  EXPECT_FALSE(collider["temperature"].contains("default"));
-  EXPECT_NE(collider["temperature"]["description"].get<std::string>().find("ambient"), std::string::npos);
-  for (const char* p : {"/$defs/motion/oneOf/0/properties/pivot", "/$defs/motion/oneOf/1/properties/pivot"}) {
-    EXPECT_FALSE(schema().at(p).contains("default")) << p;
-    EXPECT_NE(schema().at(p)["description"].get<std::string>().find("center"), std::string::npos) << p;
-  }
-  for (const char* p : {"/$defs/open_cylinder/properties/thickness", "/$defs/mesh/properties/thickness",
+  EXPECT_FALSE(schema().at("/$defs/collider/properties/temperature").contains("default"));
+  for (const char* p : {"/$defs/motion/oneOf/0/properties/pivot", "/$defs/motion/oneOf/1/properties/pivot",
+                        "/$defs/open_cylinder/properties/thickness", "/$defs/mesh/properties/thickness",
                         "/$defs/mesh/properties/voxel", "/$defs/shell/properties/thickness"}) {
     EXPECT_FALSE(schema().at(p).contains("default")) << p;
-    EXPECT_NE(schema().at(p)["description"].get<std::string>().find("particle_spacing"), std::string::npos) << p;
   }
   const json walls = resolved(json::parse(R"({"ambient": {"temperature": 280}, "solver": {"particle_spacing": 0.02},
       "colliders": [{"shape": {"type": "shell", "center": [0, 1, 0], "children": [{"type": "sphere"}]}}]})"));

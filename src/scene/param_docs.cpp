@@ -40,13 +40,16 @@ std::string plain(std::string_view md) {
 }
 
 std::string description(const Param& p) {
-  std::string d = p.unit.empty() || p.unit == "1" ? std::string() : std::string(p.unit) + ", ";
-  d += plain(p.doc);
-  if (!p.range_text.empty()) d += "; " + plain(p.range_text);
-  if (p.has(params::kDerived)) d += ". Default: " + plain(p.default_text);
+  std::string d = plain(p.doc);
+  while (!d.empty() && d.back() == '.') d.pop_back();
+  const bool number = p.type != Type::section && p.type != Type::string && p.type != Type::choice &&
+                      p.type != Type::boolean;
+  if (number && !p.range_text.empty()) d += "; " + plain(p.range_text);
+  if (p.has(params::kDerived) && p.default_text != "none") d += ". Default: " + plain(p.default_text);
+  if (!p.unit.empty() && p.unit != "1") d = std::string(p.unit) + ", " + d;
+  else if (!d.empty() && d[0] >= 'a' && d[0] <= 'z') d[0] = static_cast<char>(d[0] - 'a' + 'A');
   if (p.has(params::kRequired)) d = "Required: " + d;
-  if (!d.empty() && d.back() != '.') d += '.';
-  return d;
+  return d + ".";
 }
 
 bool is_integer(Type t) { return t == Type::i32 || t == Type::u32 || t == Type::u64; }
@@ -148,6 +151,12 @@ Json entry_in(const Param& p, const Table* t) {
       }
       break;
     case Type::section:
+      if (!p.sub) {  // a custom key without a member: a string (of allowed names), an array, an object
+        const auto names = allowed_names(p);
+        if (names.empty()) s["type"] = p.type_text;
+        else s["enum"] = names;
+        break;
+      }
       s = object_schema(*p.sub);
       s["description"] = p.sub->doc;
       return s;
@@ -194,7 +203,7 @@ Json object_schema(const Table& t) {
 
 std::string number_text(double v, bool integer) {
   if (integer || (v == std::floor(v) && std::abs(v) < 1e6)) return fmt::format("{}", static_cast<int64_t>(v));
-  std::string s = fmt::format("{:g}", v);
+  std::string s = fmt::format("{}", v);
   for (const char* e : {"e+0", "e+", "e-0"}) {
     if (const auto at = s.find(e); at != std::string::npos) {
       s.replace(at, std::string_view(e).size(), std::string_view(e) == "e-0" ? "e-" : "e");
@@ -227,6 +236,7 @@ std::string md_json(const Json& j) {
     for (auto it = j.begin(); it != j.end(); ++it) s += (s.size() > 1 ? ", " : "") + Json(it.key()).dump() + ": " + md_json(*it);
     return s + "}";
   }
+  if (j.is_number_float()) return number_text(j.get<double>(), false);
   return j.dump();
 }
 
@@ -249,8 +259,8 @@ std::string type_text(const Param& p) {
 
 std::string range_text(const Param& p) {
   std::string r;
-  if (p.type == Type::choice || (p.type == Type::string && !p.names.empty())) {
-    for (const auto& n : p.names) r += (r.empty() ? "`\"" : ", `\"") + std::string(n) + "\"`";
+  if (p.type == Type::choice || (p.type == Type::string && p.range_text.empty())) {
+    for (const auto& n : allowed_names(p)) r += (r.empty() ? "`\"" : ", `\"") + std::string(n) + "\"`";
   } else if (p.type != Type::boolean && p.type != Type::string && p.type != Type::section) {
     r = bounds_text(p.valid, is_integer(p.type));
     if (p.type == Type::vec3 && !r.empty()) r = "each " + r;
