@@ -1,6 +1,6 @@
 #pragma once
-// What the particles are made of, as a multi-component mixture (compositions
-// issue; physics.md sections 2-3). Each particle carries the mass fraction of
+// What the particles are made of, as a multi-component mixture (physics.md
+// sections 2-3). Each particle carries the mass fraction of
 // every gas species in the scene and of every composition's aerosol, as a
 // fraction of the particle's mass, so the fractions sum to 1 and mixing that
 // moves fractions between particles of fixed mass conserves every species.
