@@ -20,21 +20,25 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}" CCACHE_NOHASHDIR="${CCACHE_NOHAS
 
 # Runs of whole scenes take minutes each under the sanitizers (10 to 30 times
 # slower); the faster tests of the same modules go through the same code. Left
-# out: the scene, validation, determinism and signal suites, and the tests that
-# took over 5 s under the sanitizers on the 2-core development machine.
+# out: the scene, validation, determinism and signal suites, the tests that
+# took over 5 s under the sanitizers on the 2-core development machine, and
+# those that cap the address space (ulimit -v), which the sanitizers' shadow
+# memory cannot live under. The tests run side by side, one per core.
 # ctest's regular expressions take at most 9 groups in parentheses: past that
 # the whole expression is refused and nothing is left out, so list names plainly.
-readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal|Bench)\.|^Checkpoint\.(Resume|ADamaged)|'\
+readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal|Bench)\.|^Checkpoint\.(Resume|ADamaged|AFlippedFrame)|'\
 '^LatticeAtRest\.|^Momentum\.|^Dfsph\.(Keeps|Conserves)|^Compositions\.(Supersaturated|FogDroplets|Mixing|Glycol|PairForces|AnAerosol)|'\
 '^ParticleLimit\.ParticlesThatEntrain|^Estimate\.PeakOf|^CellAverage\.RunsTheDefault|^Emitters\.(FractionalRates|ContinuousRate)|'\
-'^Cli\.(ProgressIsPlain|ADensityRunaway)|^Colliders\.FallingColdSmoke|'\
-'^Containers\.(UnionBottle|ClosedCylinder|LatticeAtRest)|^Materials\.(RoughPlate|DepositionConserves)|'\
+'^Cli\.(ProgressIsPlain|ADensityRunaway|ANewRunReplaces)|^Colliders\.FallingColdSmoke|'\
+'^Containers\.(UnionBottle|ClosedCylinder|LatticeAtRest|UnionOfStackedBoxes)|^Materials\.(RoughPlate|DepositionConserves)|'\
 '^Schema\.(Ranges|Types|Required|Enums)AreTheLoaders|^CliRender\.|^RunRender\.|'\
-'^Frames\.OpenRun|_NOT_BUILT$'
+'^Frames\.OpenRun|^Settling\.LoneParticles|^Conduction\.TwoSlabs|^Vorticity\.Confinement|'\
+'^NotAFile\.AFifoIsRead|^NotAFile\.AMeshThatIsADevice|^NotAFile\.DevicesAreRefused|_NOT_BUILT$'
 readonly ASAN_TARGETS=(test_cell_average test_checkpoint test_cli test_colliders test_compositions test_dfsph
   test_emitters test_estimate test_grid test_kernel test_mesh_io test_physics test_random_scenes
   test_shapes test_mesh_sdf test_containers test_materials test_pictures_api test_render
-  test_scene_validation test_schema replay_scene replay_mesh replay_checkpoint fuzz_scene fuzz_mesh fuzz_checkpoint wisp_cli)
+  test_scene_validation test_schema test_gas test_conduction test_settling test_vorticity
+  test_untrusted_inputs test_run_folder replay_scene replay_mesh replay_checkpoint fuzz_scene fuzz_mesh fuzz_checkpoint wisp_cli)
 # The tests that run whole steps on one and two threads and compare the bytes.
 readonly TSAN_TESTS='^Determinism\.(ClosedBoxWithCollisions|DefaultSceneDfsph)'
 
@@ -57,7 +61,8 @@ for job in "${jobs[@]}"; do
       build fuzz "${ASAN_TARGETS[@]}"
       echo "wisp: tests under AddressSanitizer and UndefinedBehaviorSanitizer" >&2
       (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure --timeout 900 -E "$ASAN_SKIP")
+        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 OMP_WAIT_POLICY=passive \
+        ctest --output-on-failure --timeout 900 -j"$(nproc)" -E "$ASAN_SKIP")
       ;;
     fuzz)
       bash scripts/fuzz.sh --ci
