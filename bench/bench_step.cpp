@@ -6,6 +6,7 @@
 #include "sim/grid.h"
 #include "wisp/bench.h"
 #include "wisp/run.h"
+#include "wisp/scene_load.h"
 #include "wisp/world.h"
 
 namespace wisp {
@@ -13,7 +14,7 @@ namespace {
 
 void BM_GridBuild(benchmark::State& state) {
   set_threads(static_cast<int>(state.range(1)));
-  World world(block_scene(static_cast<std::size_t>(state.range(0)), 1.5f, NeighbourMode::exact));
+  World world(*compile_scene(block_scene(static_cast<std::size_t>(state.range(0)), 1.5f, NeighbourMode::exact)));
   Particles particles = world.particles();
   Grid grid;
   GridScratch scratch;
@@ -31,7 +32,7 @@ void BM_Step(benchmark::State& state) {
   const auto mode = state.range(1) ? NeighbourMode::cell_average : NeighbourMode::exact;
   const float ratio = static_cast<float>(state.range(2)) / 10.0f;
   set_threads(static_cast<int>(state.range(3)));
-  World world(block_scene(static_cast<std::size_t>(state.range(0)), ratio, mode));
+  World world(*compile_scene(block_scene(static_cast<std::size_t>(state.range(0)), ratio, mode)));
   if (world.step(1e-4)) state.SkipWithError("diverged");
   for (auto _ : state) {
     if (world.step(1e-4)) state.SkipWithError("diverged");

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   std::vector<double> wall;
   for (auto mode : {wisp::NeighbourMode::exact, wisp::NeighbourMode::cell_average}) {
     scene->solver.neighbours = mode;
-    wisp::World w(*scene);
+    wisp::World w(*wisp::compile_scene(*scene));
     std::vector<Snapshot> snaps;
     const auto t0 = std::chrono::steady_clock::now();
     double step_seconds = 0;

@@ -34,23 +34,27 @@ constexpr const char* kScene = R"({
   "output": {"frames": 2}
 })";
 
-const wisp::SceneDef& scene() {
-  static const wisp::SceneDef s = [] {
+const std::shared_ptr<const wisp::CompiledScene>& compiled() {
+  static const std::shared_ptr<const wisp::CompiledScene> s = [] {
     auto loaded = wisp::parse_scene(kScene, "fuzz scene");
-    if (!loaded) {
-      std::fprintf(stderr, "%s\n", loaded.error().text().c_str());
+    using Compiled = wisp::Expected<std::shared_ptr<const wisp::CompiledScene>>;
+    const Compiled built = loaded ? wisp::compile_scene(*loaded) : Compiled(loaded.error());
+    if (!built) {
+      std::fprintf(stderr, "%s\n", built.error().text().c_str());
       std::abort();
     }
-    return *loaded;
+    return *built;
   }();
   return s;
 }
+
+const wisp::SceneDef& scene() { return compiled()->def(); }
 
 }  // namespace
 
 // Seeds for the corpus: a real checkpoint and a real state, a few steps in.
 std::vector<std::string> wisp_fuzz_seeds() {
-  wisp::World world(scene());
+  wisp::World world(compiled());
   for (int i = 0; i < 5; ++i) {
     if (world.step(world.stable_dt())) std::abort();
   }
@@ -83,7 +87,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } else {
     state = std::string(rest);
   }
-  wisp::World world(scene());
+  wisp::World world(compiled());
   if (world.load_state(state)) return 0;
   if (world.step(world.stable_dt())) return 0;  // a diverged state is reported, which is fine
   const wisp::Particles& P = world.particles();

@@ -1,5 +1,6 @@
 add_library(wisp
   colliders/collider.cpp
+  colliders/compiled_scene.cpp
   colliders/geometry.cpp
   colliders/motion.cpp
   colliders/outline.cpp
@@ -23,9 +24,11 @@ add_library(wisp
   run/bench_plume.cpp
   run/bench_search.cpp
   run/estimate.cpp
+  run/outputs.cpp
   run/resume_check.cpp
   run/run_folder.cpp
   run/runner.cpp
+  scene/compile.cpp
   scene/json_parse.cpp
   run/threads.cpp
   scene/json_reader.cpp

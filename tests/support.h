@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -87,6 +88,17 @@ inline SceneDef scene_from(const std::string& json) {
     return SceneDef{};
   }
   return *s;
+}
+
+// The scene with its colliders built, for a World or pictures; the test fails
+// (and gets a scene without colliders) if they cannot be.
+inline std::shared_ptr<const CompiledScene> compiled(SceneDef scene) {
+  auto c = compile_scene(std::move(scene));
+  if (!c) {
+    ADD_FAILURE() << "scene did not compile: " << c.error().text();
+    return *compile_scene(SceneDef{});
+  }
+  return *c;
 }
 
 // |sum of m v| over the particles (kg m/s), with each particle's mass, and

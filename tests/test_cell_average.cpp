@@ -18,7 +18,7 @@ Summary simulate(NeighbourMode mode, double seconds) {
   auto scene = load_scene_file(test::source_path("scenes/default.json"));
   EXPECT_TRUE(scene);
   scene->solver.neighbours = mode;
-  World w(*scene);
+  World w(test::compiled(*scene));
   EXPECT_FALSE(w.advance_to(seconds));
   const auto& P = w.particles();
   const auto& c = P.core();

@@ -31,7 +31,7 @@ Expected<RunSummary> run(const SceneDef& scene, const fs::path& dir, int frames,
   opt.frames = frames;
   opt.threads = threads;
   opt.resume = resume;
-  return run_scene(scene, opt);
+  return run_scene(test::compiled(scene), opt);
 }
 
 void expect_same_frames(const fs::path& a, const fs::path& b, int frames) {
@@ -132,7 +132,7 @@ TEST(Checkpoint, ACheckpointOfAnotherSceneOrVersionIsRefused) {
 // as another frame to resume from or another scene to refuse.
 TEST(Checkpoint, AFlippedByteAnywhereIsDamage) {
   const SceneDef scene = scene_with_checkpoints("scenes/default.json", 1);
-  World world(scene);
+  World world(test::compiled(scene));
   ASSERT_FALSE(world.step(world.stable_dt()));
   const uint64_t fp = scene_fingerprint(scene);
   const std::string good = encode_checkpoint(5, fp, world.save_state());
@@ -195,7 +195,7 @@ TEST(Checkpoint, AFolderWithoutCheckpointsCannotBeResumed) {
 // by hand, or by a tool). Each such state is refused before any step trusts it.
 TEST(Checkpoint, AStateNoRunCouldHaveWrittenIsRefused) {
   const SceneDef scene = scene_with_checkpoints("scenes/smoke_through_fog.json", 1);
-  World world(scene);
+  World world(test::compiled(scene));
   ASSERT_FALSE(world.step(world.stable_dt()));
   const std::string good = world.save_state();
   const Particles& P = world.particles();
@@ -212,7 +212,7 @@ TEST(Checkpoint, AStateNoRunCouldHaveWrittenIsRefused) {
   const auto at_x = column("x"), at_vy = column("vy");
 
   auto refused = [&](std::string bytes, const char* says) {
-    World w(scene);
+    World w(test::compiled(scene));
     Status s = w.load_state(bytes);
     ASSERT_TRUE(s) << says;
     EXPECT_NE(s->message.find(says), std::string::npos) << s->message;
@@ -242,7 +242,7 @@ TEST(Checkpoint, AStateNoRunCouldHaveWrittenIsRefused) {
   huge.replace(at_n, 8, reinterpret_cast<const char*>(&many), 8);
   refused(huge, "ends early");
 
-  World fine(scene);
+  World fine(test::compiled(scene));
   EXPECT_FALSE(fine.load_state(good));
   EXPECT_EQ(fine.particles().size(), P.size());
 }
@@ -264,7 +264,7 @@ TEST(Checkpoint, ARunStopsBeforeTheDiskIsFullAndResumesWhenThereIsRoom) {
     EXPECT_EQ(path, cut.string());
     return ++asked <= 4 ? std::size_t{1} << 40 : 300;
   };
-  auto r = run_scene(scene, opt);
+  auto r = run_scene(test::compiled(scene), opt);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().kind, Error::Kind::io);
   EXPECT_EQ(r.error().where, cut.string());

@@ -65,13 +65,13 @@ TEST(Colliders, ContactResponse) {
 TEST(Colliders, FallingColdSmokeStaysOutOfABoxAndSpreadsOnIt) {
   // Cold, heavy smoke poured onto a box: none of it may end up inside, and
   // it spreads sideways over the top.
-  World w(test::scene_from(R"({
+  World w(test::compiled(test::scene_from(R"({
     "domain": {"min": [-1, -1, -1], "max": [1, 1, 1], "boundary": "open"},
     "solver": {"particle_spacing": 0.02, "turbulence": {"amplitude": 0}, "drag": 0.2},
     "emitters": [{"shape": {"type": "disc", "center": [0, 0.5, 0], "radius": 0.05, "normal": [0, 1, 0]},
                   "rate": 2000, "velocity": [0, -1, 0], "temperature": 200, "lifetime": 10, "stop": 0.5}],
     "colliders": [{"shape": {"type": "box", "center": [0, 0, 0], "size": [0.6, 0.2, 0.6]}, "friction": 0.2}]
-  })"));
+  })")));
   ASSERT_FALSE(w.advance_to(1.0));
   const auto& P = w.particles();
   const auto& c = P.core();

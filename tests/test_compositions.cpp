@@ -59,7 +59,7 @@ TEST(Compositions, EveryPresetHasTheIdealGasDensityAtEveryTemperature) {
       // With rest_density the ambient air's density, a particle's density
       // at emission is its gas's: m = rho_p spacing^3.
       s["solver"]["rest_density"] = air_density(293.15);
-      World w(scene_from(s.dump()));
+      World w(test::compiled(scene_from(s.dump())));
       ASSERT_EQ(w.particles().size(), 1u);
       const double m = w.particles().f32(w.particles().find("mass"))[0];
       const double rho = m / std::pow(0.02, 3.0);
@@ -137,7 +137,7 @@ json two_compositions_in_a_box(double evaporation) {
 }
 
 TEST(Compositions, MixingConservesEverySpeciesAndAerosol) {
-  World w(scene_from(two_compositions_in_a_box(0).dump()));
+  World w(test::compiled(scene_from(two_compositions_in_a_box(0).dump())));
   const Particles& P = w.particles();
   const std::vector<std::string> names = {"Y_air", "Y_CO2", "Y_H2O", "aerosol_fog", "aerosol_smoke"};
   std::vector<double> before;
@@ -167,7 +167,7 @@ TEST(Compositions, GlycolDropletsEvaporateAtTheirRateAndConserveTheirSumWithTheV
   s["compositions"]["fog"] = {{"preset", "glycol_fog"}, {"entrainment", 0}};
   const double rate = 0.5;
   s["compositions"]["fog"]["aerosol"] = {{"evaporation_rate", rate}};
-  World w(scene_from(s.dump()));
+  World w(test::compiled(scene_from(s.dump())));
   const Particles& P = w.particles();
   const double a0 = test::total_of(P, "aerosol_fog"), v0 = test::total_of(P, "Y_propylene_glycol");
   ASSERT_FALSE(w.advance_to(1.0));
@@ -200,9 +200,9 @@ json water_box(const json& composition) {
 
 TEST(Compositions, SupersaturatedVapourCondensesToSaturation) {
   // Humid air at 290 K holding 5% water vapour, over three times what it can hold.
-  World w(scene_from(water_box({{"species", {{"air", 0.95}, {"H2O", 0.05}}}, {"temperature", 290},
+  World w(test::compiled(scene_from(water_box({{"species", {{"air", 0.95}, {"H2O", 0.05}}}, {"temperature", 290},
                                 {"cooling_rate", 0},
-                                {"aerosol", {{"diameter", 5e-6}, {"evaporation_rate", 2}}}}).dump()));
+                                {"aerosol", {{"diameter", 5e-6}, {"evaporation_rate", 2}}}}).dump())));
   const Particles& P = w.particles();
   const double total0 = test::total_of(P, "Y_H2O") + test::total_of(P, "aerosol_c");
   ASSERT_FALSE(w.advance_to(4.0));
@@ -220,8 +220,8 @@ TEST(Compositions, SupersaturatedVapourCondensesToSaturation) {
 }
 
 TEST(Compositions, FogDropletsEvaporateUntilTheColdGasIsSaturated) {
-  World w(scene_from(water_box({{"preset", "dry_ice_fog"}, {"entrainment", 0}, {"cooling_rate", 0},
-                                {"aerosol", {{"evaporation_rate", 2}}}}).dump()));
+  World w(test::compiled(scene_from(water_box({{"preset", "dry_ice_fog"}, {"entrainment", 0}, {"cooling_rate", 0},
+                                {"aerosol", {{"evaporation_rate", 2}}}}).dump())));
   const Particles& P = w.particles();
   const double droplets0 = test::total_of(P, "aerosol_c");
   ASSERT_FALSE(w.advance_to(4.0));
@@ -249,7 +249,7 @@ TEST(Compositions, PairForcesConserveMomentumBetweenParticlesOfDifferentMass) {
     e["velocity_jitter"] = 0.5;
     e["position_jitter"] = 0.3;
   }
-  World w(scene_from(s.dump()));
+  World w(test::compiled(scene_from(s.dump())));
   const auto mass = w.particles().f32(w.particles().find("mass"));
   const auto [lo, hi] = std::minmax_element(mass.begin(), mass.end());
   ASSERT_GT(*hi / *lo, 2.0f);  // cold fog is over twice as heavy as hot smoke
@@ -270,7 +270,7 @@ TEST(Compositions, NumberDensityMakesNoFalseDensityAtAnInterface) {
   s["domain"] = {{"min", {-1, -1, -1}}, {"max", {1, 1, 1}}, {"boundary", "open"}};
   s["emitters"][0]["shape"] = {{"type", "box"}, {"center", {0, 0.0, 0}}, {"size", {0.2, 0.2, 0.2}}};
   s["emitters"][1]["shape"] = {{"type", "box"}, {"center", {0, 0.2, 0}}, {"size", {0.2, 0.2, 0.2}}};
-  World w(scene_from(s.dump()));
+  World w(test::compiled(scene_from(s.dump())));
   const Particles& P = w.particles();
   const auto y = P.f32(P.core().y), x = P.f32(P.core().x), z = P.f32(P.core().z);
   const auto rho = P.f32(P.core().density), m = P.f32(P.find("mass"));

@@ -106,7 +106,7 @@ void expect_container_holds(const std::string& container_shape, const std::strin
   std::vector<std::vector<Vec3>> finals;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    World w(test::scene_from(json));
+    World w(test::compiled(test::scene_from(json)));
     const std::size_t n0 = w.particles().size();
     ASSERT_GT(n0, 150u);
     const Deepest d0 = deepest(w, 0);
@@ -169,7 +169,7 @@ SeamRun run_stacked(const std::string& container_shape) {
   };
   SeamRun r;
   {
-    const World w(scene(R"("center": [0, 0.2, 0], "size": [0.2, 0.4, 0.2])", 293.15f));
+    const World w(test::compiled(scene(R"("center": [0, 0.2, 0], "size": [0.2, 0.4, 0.2])", 293.15f)));
     const Particles& P = w.particles();
     double sum = 0;
     int n = 0;
@@ -182,7 +182,7 @@ SeamRun run_stacked(const std::string& container_shape) {
     EXPECT_GT(n, 10);
     r.density_at_seam = static_cast<float>(sum / std::max(n, 1));
   }
-  World w(scene(R"("center": [0, 0.1, 0], "size": [0.2, 0.2, 0.2])", 450.0f));
+  World w(test::compiled(scene(R"("center": [0, 0.1, 0], "size": [0.2, 0.2, 0.2])", 450.0f)));
   EXPECT_FALSE(w.advance_to(1.0));
   const Particles& P = w.particles();
   int up = 0;
@@ -211,13 +211,13 @@ TEST(Containers, UnionOfStackedBoxesHasNoWallWhereTheyMeet) {
 
 void expect_lid_keeps_out(const std::string& interpolation) {
   omp_set_num_threads(2);
-  World w(test::scene_from(burst_scene(
+  World w(test::compiled(test::scene_from(burst_scene(
       R"({"min": [-0.15, 0, -0.15], "max": [0.15, 0.4, 0.15], "boundary": "closed"})",
       R"("center": [0, 0.14, 0], "size": [0.3, 0.28, 0.3])",
       R"([{"shape": {"type": "box", "center": [0, 0.35, 0], "size": [0.2, 0.03, 0.2]},
           "motion": {"interpolation": ")" + interpolation + R"(",
                      "keyframes": [{"time": 0.05, "position": [0, 0, 0]},
-                                   {"time": 0.25, "position": [0, -0.25, 0]}]}}])")));
+                                   {"time": 0.25, "position": [0, -0.25, 0]}]}}])"))));
   ASSERT_GT(w.particles().size(), 3000u);
   step_and_check_outside(w, 0, 0.4);
   // It went all the way down: its bottom is now at y = 0.085, in the smoke's
@@ -237,14 +237,14 @@ TEST(Containers, SmoothlyMovingLidNeverLetsAParticleInside) { expect_lid_keeps_o
 TEST(Containers, LidDescendingIntoAnOpenTopContainerNeverLetsAParticleInside) {
   // A shell box open at the top holds the smoke; the lid goes down into it.
   omp_set_num_threads(2);
-  World w(test::scene_from(burst_scene(
+  World w(test::compiled(test::scene_from(burst_scene(
       R"({"min": [-0.2, -0.05, -0.2], "max": [0.2, 0.5, 0.2], "boundary": "open"})",
       R"("center": [0, 0.13, 0], "size": [0.24, 0.24, 0.24])",
       R"([{"role": "obstacle", "shape": {"type": "shell", "thickness": 0.02, "open": "+y",
                          "children": [{"type": "box", "center": [0, 0.14, 0], "size": [0.28, 0.3, 0.28]}]}},
           {"shape": {"type": "box", "center": [0, 0.33, 0], "size": [0.16, 0.03, 0.16]},
            "motion": {"keyframes": [{"time": 0, "position": [0, 0, 0]},
-                                    {"time": 0.2, "position": [0, -0.2, 0]}]}}])")));
+                                    {"time": 0.2, "position": [0, -0.2, 0]}]}}])"))));
   ASSERT_GT(w.particles().size(), 1000u);
   while (w.time() < 0.35) {
     ASSERT_FALSE(w.step(w.stable_dt()));
@@ -262,11 +262,11 @@ TEST(Containers, LidDescendingIntoAnOpenTopContainerNeverLetsAParticleInside) {
 TEST(Containers, RotatingBladeNeverLetsAParticleInsideAndStirsTheSmoke) {
   omp_set_num_threads(2);
   const float omega = 15.0f;  // rad/s about +z: the tip moves at 3.75 m/s across the blade's 0.01 m
-  World w(test::scene_from(burst_scene(
+  World w(test::compiled(test::scene_from(burst_scene(
       R"({"min": [-0.3, -0.3, -0.06], "max": [0.3, 0.3, 0.06], "boundary": "closed"})",
       R"("center": [0, 0, 0], "size": [0.6, 0.6, 0.12])",
       R"([{"shape": {"type": "box", "center": [0, 0, 0], "size": [0.5, 0.01, 0.08]},
-          "motion": {"angular_velocity": [0, 0, 15]}}])")));
+          "motion": {"angular_velocity": [0, 0, 15]}}])"))));
   const Particles& P = w.particles();
   ASSERT_GT(P.size(), 4000u);
   step_and_check_outside(w, 0, 0.4);
@@ -292,12 +292,12 @@ void expect_thin_wall_stops(float speed, const std::string& rotation, const std:
   const float angle = rotation.empty() ? 0.0f : 30.0f * 3.14159265f / 180.0f;
   const std::string rot = rotation.empty() ? "" : R"(, "rotation": )" + rotation;
   const std::string v = std::to_string(speed);
-  World w(test::scene_from(burst_scene(
+  World w(test::compiled(test::scene_from(burst_scene(
       R"({"min": [-0.2, -0.2, -0.2], "max": [0.2, 0.2, 0.2], "boundary": "closed"})",
       R"("center": [-0.1, 0, 0], "size": [0.1, 0.1, 0.1])",
       R"([{"shape": {"type": "box", "center": [0, 0, 0], "size": [0.004, 0.6, 0.6])" + rot + R"(}}])",
       R"(, "max_speed": 1000)" + time_step,
-      R"(, "velocity": [)" + v + R"(, 0, 0], "velocity_jitter": )" + std::to_string(0.2f * speed))));
+      R"(, "velocity": [)" + v + R"(, 0, 0], "velocity_jitter": )" + std::to_string(0.2f * speed)))));
   const Particles& P = w.particles();
   ASSERT_EQ(P.size(), 125u);
   const Vec3 n{std::cos(angle), std::sin(angle), 0};  // the wall's normal, toward the far side
@@ -335,11 +335,11 @@ TEST(Containers, ThinWallStopsFastParticles) {
 
 TEST(Containers, PorousThinWallLetsItsPorosityThrough) {
   omp_set_num_threads(2);
-  World w(test::scene_from(burst_scene(
+  World w(test::compiled(test::scene_from(burst_scene(
       R"({"min": [-0.2, -0.2, -0.2], "max": [0.2, 0.2, 0.2], "boundary": "closed"})",
       R"("center": [-0.1, 0, 0], "size": [0.1, 0.1, 0.1])",
       R"([{"shape": {"type": "box", "center": [0, 0, 0], "size": [0.004, 0.6, 0.6]}, "porosity": 0.5}])", "",
-      R"(, "velocity": [5, 0, 0])")));
+      R"(, "velocity": [5, 0, 0])"))));
   // Until those that passed reach the far wall (the way back is as open to them).
   ASSERT_FALSE(w.advance_to(0.06));
   const Particles& P = w.particles();
@@ -356,7 +356,7 @@ TEST(Containers, PorousThinWallLetsItsPorosityThrough) {
 
 void expect_lattice_at_rest(const SceneDef& scene, std::size_t expected_left_out, const char* what) {
   omp_set_num_threads(2);
-  World w(scene);
+  World w(test::compiled(scene));
   const std::vector<std::string> warnings = w.take_warnings();
   if (expected_left_out > 0) {
     ASSERT_EQ(warnings.size(), 1u);
@@ -448,10 +448,10 @@ TEST(Containers, LatticeAtRestInABoxContainerKeepsItsDensity) {
 
 TEST(Containers, CullingTestsFewParticlesForASmallColliderInALargeCloud) {
   omp_set_num_threads(2);
-  World w(test::scene_from(burst_scene(
+  World w(test::compiled(test::scene_from(burst_scene(
       R"({"min": [-1, -1, -1], "max": [1, 1, 1], "boundary": "open"})", R"("center": [0, 0, 0], "size": [0.5, 0.5, 0.5])",
       R"([{"shape": {"type": "sphere", "center": [0, 0, 0], "radius": 0.05},
-          "motion": {"velocity": [0.5, 0, 0]}}])")));
+          "motion": {"velocity": [0.5, 0, 0]}}])"))));
   ASSERT_GT(w.particles().size(), 15000u);
   for (int k = 0; k < 20; ++k) {
     ASSERT_FALSE(w.step(w.stable_dt()));
@@ -475,7 +475,7 @@ TEST(Containers, CullingTestsFewParticlesForASmallColliderInALargeCloud) {
 float box_center_x(const World& w, std::size_t c) { return w.collider_distance(c, {-0.5f, 0, 0}) - 0.45f; }
 
 TEST(Containers, KeyframesPlaceTheColliderAndHoldAtTheEnds) {
-  World w(test::scene_from(R"({
+  World w(test::compiled(test::scene_from(R"({
     "domain": {"min": [-1, -1, -1], "max": [1, 1, 1]},
     "solver": {"particle_spacing": 0.02},
     "colliders": [
@@ -487,7 +487,7 @@ TEST(Containers, KeyframesPlaceTheColliderAndHoldAtTheEnds) {
       {"shape": {"type": "box", "center": [0, 0, 0], "size": [0.1, 0.1, 0.1]}, "motion": {"velocity": [0.1, 0, 0]}},
       {"shape": {"type": "box", "center": [0.5, 0, 0], "size": [0.3, 0.02, 0.02]},
        "motion": {"keyframes": [{"time": 0.5}, {"time": 1.0, "rotation": {"axis": [0, 1, 0], "angle": 90}}]}}]
-  })"));
+  })")));
   const auto smooth = [](double u) { return u * u * (3 - 2 * u); };
   for (double t : {0.0, 0.25, 0.5, 0.6, 0.75, 0.9, 1.0, 1.5}) {
     ASSERT_FALSE(w.advance_to(t));
@@ -508,10 +508,10 @@ TEST(Containers, KeyframesPlaceTheColliderAndHoldAtTheEnds) {
 // region are left out, and a warning names how many.
 
 TEST(Containers, BurstLargerThanItsContainerLeavesOutWhatLiesOutside) {
-  World w(test::scene_from(burst_scene(
+  World w(test::compiled(test::scene_from(burst_scene(
       R"({"min": [-0.3, -0.1, -0.3], "max": [0.3, 0.4, 0.3], "boundary": "open"})",
       R"("center": [0, 0.15, 0], "size": [0.3, 0.3, 0.3])",
-      R"([{"role": "container", "shape": {"type": "cylinder", "center": [0, 0.15, 0], "radius": 0.1, "height": 0.2}}])")));
+      R"([{"role": "container", "shape": {"type": "cylinder", "center": [0, 0.15, 0], "radius": 0.1, "height": 0.2}}])"))));
   // The burst's lattice: 15 points a side at 0.02 around the centre.
   std::size_t outside = 0;
   for (int i = 0; i < 15; ++i) {

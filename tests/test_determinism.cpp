@@ -23,7 +23,7 @@ void expect_identical_runs(const std::string& scene_path, int frames, const std:
     opt.out_dir = dir.string();
     opt.frames = frames;
     opt.threads = threads;
-    auto r = run_scene(*scene, opt);
+    auto r = run_scene(test::compiled(*scene), opt);
     ASSERT_TRUE(r) << r.error().text();
     dirs.push_back(dir);
   }

@@ -36,7 +36,7 @@ SceneDef cold_layer(const char* solver) {
 // Mean compression max(rho / rho0 - 1, 0) over the particles after `seconds`;
 // a particle's rest density is its mass over the spacing cubed.
 double mean_compression(const SceneDef& scene, double seconds) {
-  World w(scene);
+  World w(test::compiled(scene));
   EXPECT_FALSE(w.advance_to(seconds));
   const Particles& P = w.particles();
   const float* rho = P.f32(P.core().density).data();
@@ -70,7 +70,7 @@ TEST(Dfsph, ConservesLinearMomentum) {
     "emitters": [{"mode": "burst", "shape": {"type": "sphere", "center": [0, 0, 0], "radius": 0.15},
                   "position_jitter": 0.3, "velocity_jitter": 0.5, "temperature": 400, "lifetime": 100}]
   })");
-  World w(s);
+  World w(test::compiled(s));
   double abs0 = 0;
   const double p0 = test::total_momentum(w.particles(), abs0);
   for (int k = 0; k < 100; ++k) ASSERT_FALSE(w.step(0.002));

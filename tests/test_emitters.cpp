@@ -25,9 +25,9 @@ std::string quiet_solver() {
 }
 
 TEST(Emitters, ContinuousRateAndLifetimeGiveExpectedCounts) {
-  World w(scene_from(R"({)" + quiet_solver() + R"(,
+  World w(test::compiled(scene_from(R"({)" + quiet_solver() + R"(,
     "emitters": [{"shape": {"type": "sphere", "center": [0, 0, 0], "radius": 2},
-                  "rate": 1000, "lifetime": 0.5, "start": 0.2, "stop": 1.5}]})"));
+                  "rate": 1000, "lifetime": 0.5, "start": 0.2, "stop": 1.5}]})")));
   EXPECT_EQ(w.particles().size(), 0u);
   struct Check { double t; double expected; };
   // Alive = rate * |[max(start, t - lifetime), min(stop, t)]|.
@@ -41,15 +41,15 @@ TEST(Emitters, ContinuousRateAndLifetimeGiveExpectedCounts) {
 
 TEST(Emitters, FractionalRatesCarryOverExactly) {
   // 333.3 particles per second over 3 s with 1 ms steps (0.3333 per step).
-  World w(scene_from(R"({)" + quiet_solver() + R"(,
-    "emitters": [{"shape": {"type": "point"}, "rate": 333.3, "lifetime": 100, "position_jitter": 0.5}]})"));
+  World w(test::compiled(scene_from(R"({)" + quiet_solver() + R"(,
+    "emitters": [{"shape": {"type": "point"}, "rate": 333.3, "lifetime": 100, "position_jitter": 0.5}]})")));
   ASSERT_FALSE(w.advance_to(3.0));
   EXPECT_NEAR(static_cast<double>(w.particles().size()), 999.9, 1.0);
 }
 
 TEST(Emitters, IdsAreUniqueAndStable) {
-  World w(scene_from(R"({)" + quiet_solver() + R"(,
-    "emitters": [{"shape": {"type": "box", "center": [0, 0, 0], "size": [1, 1, 1]}, "rate": 2000, "lifetime": 0.3}]})"));
+  World w(test::compiled(scene_from(R"({)" + quiet_solver() + R"(,
+    "emitters": [{"shape": {"type": "box", "center": [0, 0, 0], "size": [1, 1, 1]}, "rate": 2000, "lifetime": 0.3}]})")));
   ASSERT_FALSE(w.advance_to(0.6));
   const auto& P = w.particles();
   std::set<uint32_t> ids(P.u32(P.core().id).begin(), P.u32(P.core().id).end());
@@ -59,8 +59,8 @@ TEST(Emitters, IdsAreUniqueAndStable) {
 }
 
 TEST(Emitters, BurstFillsABoxAtTheSpacing) {
-  World w(scene_from(R"({)" + quiet_solver() + R"(,
-    "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [1, 2, 3], "size": [0.5, 0.3, 0.2]}}]})"));
+  World w(test::compiled(scene_from(R"({)" + quiet_solver() + R"(,
+    "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [1, 2, 3], "size": [0.5, 0.3, 0.2]}}]})")));
   const auto& P = w.particles();
   const auto& c = P.core();
   ASSERT_EQ(P.size(), 10u * 6u * 4u);
@@ -92,9 +92,9 @@ TEST(Emitters, BurstFillsASphereWithItsVolume) {
 }
 
 TEST(Emitters, BurstAtALaterStartFiresOnceThen) {
-  World w(scene_from(R"({)" + quiet_solver() + R"(,
+  World w(test::compiled(scene_from(R"({)" + quiet_solver() + R"(,
     "emitters": [{"mode": "burst", "start": 0.5, "lifetime": 10,
-                  "shape": {"type": "disc", "center": [0, 0, 0], "radius": 0.2, "normal": [1, 1, 0]}}]})"));
+                  "shape": {"type": "disc", "center": [0, 0, 0], "radius": 0.2, "normal": [1, 1, 0]}}]})")));
   EXPECT_EQ(w.particles().size(), 0u);
   ASSERT_FALSE(w.advance_to(0.49));
   EXPECT_EQ(w.particles().size(), 0u);
@@ -107,9 +107,9 @@ TEST(Emitters, BurstAtALaterStartFiresOnceThen) {
 }
 
 TEST(Emitters, ContinuousEmissionIsInsideItsShapeWithItsVelocity) {
-  World w(scene_from(R"({)" + quiet_solver() + R"(,
+  World w(test::compiled(scene_from(R"({)" + quiet_solver() + R"(,
     "emitters": [{"shape": {"type": "disc", "center": [0, 1, 0], "radius": 0.3, "normal": [0, 1, 0]},
-                  "rate": 5000, "velocity": [0, 2, 0], "velocity_jitter": 0.1, "temperature": 293.15}]})"));
+                  "rate": 5000, "velocity": [0, 2, 0], "velocity_jitter": 0.1, "temperature": 293.15}]})")));
   ASSERT_FALSE(w.step(0.002));
   const auto& P = w.particles();
   const auto& c = P.core();
@@ -156,11 +156,11 @@ namespace wisp {
 namespace {
 
 TEST(ParticleLimit, EmissionStopsAtTheLimitWithOneWarningAndTheRunGoesOn) {
-  World w(test::scene_from(R"({
+  World w(test::compiled(test::scene_from(R"({
     "domain": {"min": [-5, -5, -5], "max": [5, 5, 5]},
     "solver": {"particle_spacing": 0.05, "max_particles": 300, "turbulence": {"amplitude": 0}},
     "emitters": [{"rate": 1000, "lifetime": 100, "shape": {"type": "sphere", "center": [0, 0, 0], "radius": 1}}]
-  })"));
+  })")));
   ASSERT_FALSE(w.advance_to(0.2));
   EXPECT_EQ(w.particles().size(), 200u);
   EXPECT_TRUE(w.take_warnings().empty());
@@ -178,7 +178,7 @@ TEST(ParticleLimit, ParticlesThatEntrainAirStopSplittingAtTheLimit) {
   auto scene = load_scene_file(test::source_path("scenes/validation/plume.json"));
   ASSERT_TRUE(scene) << scene.error().text();
   scene->solver.max_particles = 1500;
-  World w(*scene);
+  World w(test::compiled(*scene));
   std::size_t most = 0;
   for (int k = 1; k <= 40; ++k) {
     ASSERT_FALSE(w.advance_to(0.1 * k));
@@ -196,8 +196,8 @@ TEST(EmitInsideSolids, ParticlesThatWouldStartInsideAColliderAreLeftOutWithAWarn
     "domain": {"min": [-1, -1, -1], "max": [1, 1, 1]},
     "solver": {"particle_spacing": 0.05, "turbulence": {"amplitude": 0}},
     "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0, 0, 0], "size": [0.5, 0.5, 0.5]}}])";
-  World alone(test::scene_from(burst + "}"));
-  World w(test::scene_from(burst + R"(, "colliders": [{"shape": {"type": "sphere", "center": [0.25, 0, 0], "radius": 0.2}}]})"));
+  World alone(test::compiled(test::scene_from(burst + "}")));
+  World w(test::compiled(test::scene_from(burst + R"(, "colliders": [{"shape": {"type": "sphere", "center": [0.25, 0, 0], "radius": 0.2}}]})")));
   const std::size_t all = alone.particles().size(), kept = w.particles().size();
   ASSERT_GT(all, kept);
   // The half of the sphere inside the box, (2/3) pi 0.2^3, at (0.05 m)^3 a particle: about 134.

@@ -53,7 +53,7 @@ TEST(Estimate, PeakOfOverlappingEmittersMatchesASimulation) {
   EXPECT_TRUE(other_warnings(e).empty());
 
   // The simulated count never exceeds the estimate by more than one step's emission.
-  World w(s);
+  World w(test::compiled(s));
   std::size_t most = 0;
   for (int f = 1; f <= 20; ++f) {
     ASSERT_FALSE(w.advance_to(f * 0.1));

@@ -88,7 +88,7 @@ T element(const VtkArray& a, std::size_t i) {
 
 TEST(Export, VtkHoldsEveryExportedAttributeAndTheParticlesAsVertices) {
   const SceneDef scene = test::scene_from(kScene);
-  World w(scene);
+  World w(test::compiled(scene));
   ASSERT_FALSE(w.step(2e-3));
   const Particles& P = w.particles();
   for (VtkKind kind : {VtkKind::polydata, VtkKind::unstructured}) {
@@ -130,7 +130,7 @@ TEST(Export, VtkHoldsEveryExportedAttributeAndTheParticlesAsVertices) {
 
 TEST(Export, PvdListsEveryFrameFileWithItsTime) {
   const SceneDef scene = test::scene_from(kScene);
-  World w(scene);
+  World w(test::compiled(scene));
   const auto dir = test::temp_dir("export-pvd");
   ExportDef e;
   e.vtk = true;
@@ -149,7 +149,7 @@ TEST(Export, PvdListsEveryFrameFileWithItsTime) {
 
 TEST(Export, VdbReadsBackAsTheSplattedGridInWorldMetres) {
   const SceneDef scene = test::scene_from(kScene);
-  World w(scene);
+  World w(test::compiled(scene));
   ASSERT_FALSE(w.step(2e-3));
   const auto dir = test::temp_dir("export-vdb");
   ExportDef e;

@@ -33,7 +33,7 @@ double newton_cooling(double t0, double t_wall, double h, double spacing, double
   return t_wall + (t0 - t_wall) * std::exp(-k * seconds);
 }
 
-World world_of(const json& scene) { return World(test::scene_from(scene.dump())); }
+World world_of(const json& scene) { return World(test::compiled(test::scene_from(scene.dump()))); }
 
 // One particle's attributes by name.
 struct Reader {

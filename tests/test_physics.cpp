@@ -26,7 +26,7 @@ float speed(const Particles& P, std::size_t i) {
 TEST(LatticeAtRest, InteriorDensityIsRestDensityAndItStaysAtRest) {
   auto loaded = load_scene_file(test::source_path("scenes/lattice_at_rest.json"));
   ASSERT_TRUE(loaded) << loaded.error().text();
-  World w(*loaded);
+  World w(test::compiled(*loaded));
   const Particles& P = w.particles();
   const auto& c = P.core();
   const SceneDef& s = w.scene();
@@ -70,7 +70,7 @@ TEST(Momentum, PairForcesConserveLinearMomentum) {
     "emitters": [{"mode": "burst", "shape": {"type": "sphere", "center": [0, 0, 0], "radius": 0.15},
                   "position_jitter": 0.3, "velocity_jitter": 0.5, "temperature": 400, "lifetime": 100}]
   })");
-  World w(s);
+  World w(test::compiled(s));
   const Particles& P = w.particles();
   double abs0 = 0;
   const double p0 = test::total_momentum(P, abs0);
@@ -100,7 +100,7 @@ World lone_particle(float temperature, const nlohmann::json& solver = nlohmann::
   scene["emitters"][0]["temperature"] = temperature;
   scene["solver"].update(solver);
   scene["ambient"].update(ambient);
-  return World(scene_from(scene.dump()));
+  return World(test::compiled(scene_from(scene.dump())));
 }
 
 TEST(Buoyancy, HotRisesAmbientStaysColdSinks) {

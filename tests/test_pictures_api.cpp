@@ -31,7 +31,7 @@ const char* kSmokeScene = R"({
 
 TEST(Frames, ReadFrameGivesBackEveryExportedAttribute) {
   const SceneDef scene = test::scene_from(kSmokeScene);
-  World w(scene);
+  World w(test::compiled(scene));
   ASSERT_FALSE(w.step(1e-3));
   const auto dir = test::temp_dir("frames-read");
   const std::string path = (dir / "f.ply").string();
@@ -60,7 +60,7 @@ TEST(Frames, ReadFrameGivesBackEveryExportedAttribute) {
 // cannot be opened is an io error. Both name the file.
 TEST(Frames, DamagedFilesAreInvalidInputMissingOnesIoErrorsNamingTheFile) {
   const SceneDef scene = test::scene_from(kSmokeScene);
-  World w(scene);
+  World w(test::compiled(scene));
   const auto dir = test::temp_dir("frames-damaged");
   const std::string bytes = encode_ply(w.particles());
   test::write_text(dir / "cut.ply", bytes.substr(0, bytes.size() - 7));
@@ -94,10 +94,9 @@ TEST(Frames, OpenRunListsTheFramesOfARunAndRefusesOtherFolders) {
 
 TEST(Geometry, SphereMeshIsClosedOnTheSurfaceAndFacesOut) {
   const SceneDef scene = test::scene_from(kSmokeScene);
-  auto g = SceneGeometry::build(scene);
-  ASSERT_TRUE(g) << g.error().text();
-  ASSERT_EQ(g->size(), 1u);
-  const SurfaceMesh m = g->rest_mesh(0, scene.domain.min, scene.domain.max, 32);
+  SceneGeometry g(*test::compiled(scene));
+  ASSERT_EQ(g.size(), 1u);
+  const SurfaceMesh m = g.rest_mesh(0, scene.domain.min, scene.domain.max, 32);
   ASSERT_GT(m.indices.size(), 300u);
   ASSERT_EQ(m.indices.size() % 3, 0u);
   const Vec3 c{0.3f, 0.2f, 0.3f};
@@ -120,22 +119,21 @@ TEST(Geometry, SphereMeshIsClosedOnTheSurfaceAndFacesOut) {
 
 TEST(Geometry, CollidersArePosedAtTheTimeAsked) {
   const SceneDef scene = test::scene_from(kSmokeScene);
-  auto g = SceneGeometry::build(scene);
-  ASSERT_TRUE(g);
-  EXPECT_NEAR(g->distance(0, {0.3f, 0.2f, 0.3f}), -0.1f, 1e-5f);
-  g->set_time(0.4);
-  EXPECT_NEAR(g->distance(0, {0.3f, 0.4f, 0.3f}), -0.1f, 1e-5f);
-  EXPECT_NEAR(g->distance({0.3f, 0.6f, 0.3f}), 0.1f, 1e-5f);
-  const ColliderPlacement at = g->placement(0);
+  SceneGeometry g(*test::compiled(scene));
+  EXPECT_NEAR(g.distance(0, {0.3f, 0.2f, 0.3f}), -0.1f, 1e-5f);
+  g.set_time(0.4);
+  EXPECT_NEAR(g.distance(0, {0.3f, 0.4f, 0.3f}), -0.1f, 1e-5f);
+  EXPECT_NEAR(g.distance({0.3f, 0.6f, 0.3f}), 0.1f, 1e-5f);
+  const ColliderPlacement at = g.placement(0);
   const Vec3 moved = at.to_world({0.3f, 0.3f, 0.3f});
   EXPECT_NEAR(moved.y, 0.5f, 1e-5f);
-  EXPECT_GT(dot(g->normal(0, {0.3f, 0.6f, 0.3f}), Vec3{0, 1, 0}), 0.999f);
-  EXPECT_FALSE(g->container(0));
+  EXPECT_GT(dot(g.normal(0, {0.3f, 0.6f, 0.3f}), Vec3{0, 1, 0}), 0.999f);
+  EXPECT_FALSE(g.container(0));
 }
 
 TEST(Volume, SplatKeepsTheVisibleAerosolMassAndIsTheSameOnAnyThreadCount) {
   const SceneDef scene = test::scene_from(kSmokeScene);
-  World w(scene);
+  World w(test::compiled(scene));
   const Particles& P = w.particles();
   double aerosol = 0;
   const auto mass = P.f32(P.find("mass")), a = P.f32(P.find("aerosol_smoke"));
@@ -171,7 +169,7 @@ TEST(Volume, SplatKeepsTheVisibleAerosolMassAndIsTheSameOnAnyThreadCount) {
 
 TEST(Volume, GridGrowsItsVoxelToStayWithinTheLimit) {
   const SceneDef scene = test::scene_from(kSmokeScene);
-  World w(scene);
+  World w(test::compiled(scene));
   SplatOptions opt;
   opt.voxel = 0.002f;
   opt.max_voxels = 100000;

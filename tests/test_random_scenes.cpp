@@ -163,7 +163,7 @@ TEST(RandomScenes, RunWithoutCrashNonFiniteStateOrParticlesInSolids) {
     const Json j = random_scene(seed);
     auto scene = parse_scene(j.dump(), fmt::format("random scene {}", seed));
     ASSERT_TRUE(scene) << scene.error().text() << "\n" << j.dump(2);
-    World world(*scene);
+    World world(test::compiled(*scene));
     ASSERT_EQ(broken_invariant(world), "") << "at the start of scene " << seed << "\n" << j.dump(2);
     for (int step = 0; step < kSteps; ++step) {
       Status s = world.step(world.stable_dt());

@@ -38,12 +38,7 @@ RenderDef dark_render(int w, int h, Vec3 background) {
   return r;
 }
 
-SceneGeometry no_colliders() {
-  SceneDef s;
-  auto g = SceneGeometry::build(s);
-  EXPECT_TRUE(g) << g.error().text();
-  return std::move(*g);
-}
+SceneGeometry no_colliders() { return SceneGeometry(*test::compiled(SceneDef{})); }
 
 // A slab of uniform extinction sigma (1/m) `layers` voxels thick along z,
 // wide in x and y, scattering `albedo` of what it removes, white.
@@ -190,14 +185,13 @@ TEST(RenderSettings, BadValuesNameTheirKey) {
 
 TEST(RenderImage, EmptyFrameIsTheBackgroundEverywhere) {
   SceneDef scene = test::scene_from(R"({"solver": {"particle_spacing": 0.05}})");
-  auto geo = SceneGeometry::build(scene);
-  ASSERT_TRUE(geo);
+  SceneGeometry geo(*test::compiled(scene));
   RenderDef r;
   r.width = 40;
   r.height = 30;
   r.ground = false;
   const Particles none;
-  const Image img = render_particles(none, *geo, scene, r, 0.0, 2);
+  const Image img = render_particles(none, geo, scene, r, 0.0, 2);
   Image bg{1, 1, {r.background.x, r.background.y, r.background.z}};
   const std::vector<uint8_t> want = to_srgb8(bg);
   auto png = decode_png(encode_png(img));
@@ -229,11 +223,10 @@ TEST(RenderImage, SmokeShowsWhereItsParticlesProjectAndNowhereFarFromThem) {
   const Vec3 center{0.2f, 1.0f, -0.1f};
   const float radius = 0.2f;
   SceneDef scene = test::scene_from(blob_scene(center, radius, ""));
-  World world(scene);
+  World world(test::compiled(scene));
   const Particles& P = world.particles();
   ASSERT_GT(P.size(), 100u);
-  auto geo = SceneGeometry::build(scene);
-  ASSERT_TRUE(geo);
+  SceneGeometry geo(*test::compiled(scene));
   RenderDef r;
   r.width = 80;
   r.height = 60;
@@ -242,7 +235,7 @@ TEST(RenderImage, SmokeShowsWhereItsParticlesProjectAndNowhereFarFromThem) {
   r.camera.position = {0.5f, 1.4f, 3.0f};
   r.camera.target = {0.0f, 1.0f, 0.0f};
   r.camera.fov = 30;
-  const Image img = render_particles(P, *geo, scene, r, 0.0, 2);
+  const Image img = render_particles(P, geo, scene, r, 0.0, 2);
   const Camera cam = resolve_camera(r.camera, scene.domain, r.width, r.height);
 
   const auto& c = P.core();
@@ -298,13 +291,12 @@ struct ColliderScene {
 
 TEST(RenderImage, ColliderIsAShadedSurfaceInFrontOfTheSmokeAndTheGroundShowsBelowTheHorizon) {
   ColliderScene cs;
-  World world(cs.with_smoke);
+  World world(test::compiled(cs.with_smoke));
   const Particles& smoke = world.particles();
   const Particles none;
-  auto geo = SceneGeometry::build(cs.with_smoke);
-  ASSERT_TRUE(geo);
-  const Image with = render_particles(smoke, *geo, cs.with_smoke, cs.render, 0.0, 2);
-  const Image without = render_particles(none, *geo, cs.with_smoke, cs.render, 0.0, 2);
+  SceneGeometry geo(*test::compiled(cs.with_smoke));
+  const Image with = render_particles(smoke, geo, cs.with_smoke, cs.render, 0.0, 2);
+  const Image without = render_particles(none, geo, cs.with_smoke, cs.render, 0.0, 2);
   const Camera cam = cs.camera();
   auto pixel = [&](Vec3 p, int& x, int& y) {
     float px, py;
@@ -341,14 +333,13 @@ TEST(RenderImage, ColliderIsAShadedSurfaceInFrontOfTheSmokeAndTheGroundShowsBelo
 
 TEST(RenderImage, SameImageForOneAndTwoThreads) {
   ColliderScene cs;
-  World world(cs.with_smoke);
+  World world(test::compiled(cs.with_smoke));
   SplatOptions opt;
   opt.fields = false;
   const VolumeGrid grid = splat(world.particles(), cs.with_smoke, opt);
-  auto geo = SceneGeometry::build(cs.with_smoke);
-  ASSERT_TRUE(geo);
-  const Image one = render_volume(grid, *geo, cs.with_smoke, cs.render, 1);
-  const Image two = render_volume(grid, *geo, cs.with_smoke, cs.render, 2);
+  SceneGeometry geo(*test::compiled(cs.with_smoke));
+  const Image one = render_volume(grid, geo, cs.with_smoke, cs.render, 1);
+  const Image two = render_volume(grid, geo, cs.with_smoke, cs.render, 2);
   ASSERT_EQ(one.rgb.size(), two.rgb.size());
   EXPECT_EQ(std::memcmp(one.rgb.data(), two.rgb.data(), one.rgb.size() * sizeof(float)), 0);
 }

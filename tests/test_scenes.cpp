@@ -29,7 +29,7 @@ RunOut run(const std::string& scene_path, int frames) {
   RunOptions opt;
   opt.out_dir = out.dir.string();
   opt.frames = frames;
-  auto r = run_scene(*scene, opt);
+  auto r = run_scene(test::compiled(*scene), opt);
   EXPECT_TRUE(r) << r.error().text();
   std::istringstream lines(test::read_text(out.dir / "stats.jsonl"));
   std::string line;
@@ -224,7 +224,7 @@ Vec3 position(const PlyTable& f, std::size_t i) {
 World colliders_of(const std::string& scene_path) {
   auto scene = load_scene_file(test::source_path(scene_path));
   EXPECT_TRUE(scene) << scene.error().text();
-  return World(scene ? *scene : SceneDef{});
+  return World(test::compiled(scene ? *scene : SceneDef{}));
 }
 
 TEST(Scenes, PlatesSmoothVsRoughTheSmokeReachesBothPlatesAndSpreadsFartherUnderGlass) {

@@ -113,7 +113,7 @@ TEST(NeverFinishing, AnEmitterAt1e20MetresASecondHasAStepAboveZero) {
   EXPECT_GT(e.dt, 0.0);
   EXPECT_TRUE(std::isfinite(e.dt));
   EXPECT_GT(e.steps, kMaxRunSteps);
-  World w(s);
+  World w(test::compiled(s));
   EXPECT_GT(w.stable_dt(), 0.0);
 }
 
@@ -286,7 +286,7 @@ TEST(BurstOverTheLimit, TakesAnEvenSubsetOfItsShapeAndCountsRight) {
     "solver": {"particle_spacing": 0.02, "max_particles": 1000},
     "compositions": {"smoke": {"aerosol": {"loading": 0.005}}},
     "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0.5, 0.5, 0.5], "size": [0.4, 0.4, 0.4]}}]})");
-  World w(s);
+  World w(test::compiled(s));
   ASSERT_FALSE(w.step(w.stable_dt()));
   const Particles& P = w.particles();
   ASSERT_EQ(P.size(), 1000u);
@@ -340,7 +340,7 @@ TEST(VdbBounds, FollowTheVisibleAerosolNotAStrayParticle) {
     "solver": {"particle_spacing": 0.04},
     "compositions": {"smoke": {"aerosol": {"loading": 0.005}}},
     "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0.5, 0.5, 0.5], "size": [0.2, 0.2, 0.2]}}]})");
-  World w(s);
+  World w(test::compiled(s));
   Particles P = w.particles();
   const std::size_t n = P.size();
   ASSERT_GT(n, 10u);

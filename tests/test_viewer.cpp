@@ -566,9 +566,9 @@ TEST(ViewerSettings, EditsAreCheckedAsASceneFileIs) {
 class ViewerSim : public ::testing::Test {
  protected:
   void start(const SceneDef& scene, viewer::SimOptions o) {
-    auto g = SceneGeometry::build(scene);
-    ASSERT_TRUE(g.ok()) << g.error().text();
-    sim = std::make_unique<viewer::SimThread>(scene, std::move(*g), channel, o);
+    auto compiled = test::compiled(scene);
+    SceneGeometry g(*compiled);
+    sim = std::make_unique<viewer::SimThread>(compiled, std::move(g), channel, o);
   }
   // The next snapshot after `after` that satisfies `pred`.
   std::shared_ptr<const viewer::Snapshot> wait_for(uint64_t after,

@@ -59,7 +59,7 @@ double shear_layer_energy(float confinement) {
     ]
   })");
   j["solver"]["vorticity_confinement"] = confinement;
-  World w(scene_from(j.dump()));
+  World w(test::compiled(scene_from(j.dump())));
   if (auto e = w.advance_to(0.5)) ADD_FAILURE() << e->text();
   return kinetic_energy(w);
 }

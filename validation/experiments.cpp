@@ -69,6 +69,12 @@ SceneDef scene_from_json(const nlohmann::json& j) {
   return *s;
 }
 
+std::shared_ptr<const CompiledScene> compiled(SceneDef scene) {
+  auto s = compile_scene(std::move(scene));
+  if (!s) throw std::runtime_error(s.error().text());
+  return *s;
+}
+
 }  // namespace
 
 double settling_theory(double d, double rho_s) {
@@ -93,7 +99,7 @@ double cloud_fall_speed(double diameter, double particle_density, double seconds
   })");
   j["compositions"]["aerosol"]["aerosol"]["diameter"] = diameter;
   j["compositions"]["aerosol"]["aerosol"]["density"] = particle_density;
-  World w(scene_from_json(j));
+  World w(compiled(scene_from_json(j)));
   auto centroid = [&w] {
     const auto y = w.particles().f32(w.particles().core().y);
     double sum = 0;
@@ -117,7 +123,7 @@ double parcel_acceleration(const std::string& preset, double temperature) {
   j["compositions"]["c"] = {{"preset", preset}, {"cooling_rate", 0}, {"entrainment", 0}};
   j["compositions"]["c"]["aerosol"] = {{"evaporation_rate", 0}};
   j["emitters"][0]["temperature"] = temperature;
-  World w(scene_from_json(j));
+  World w(compiled(scene_from_json(j)));
   const double t = 0.1;
   advance(w, t);
   return w.particles().f32(w.particles().core().vy)[0] / t;
@@ -134,12 +140,12 @@ double parcel_density(const std::string& preset, double temperature) {
   j["solver"]["rest_density"] = 101325 * kMolarMassAir / (8.314462618 * 293.15);
   j["compositions"]["c"] = {{"preset", preset}};
   j["emitters"][0]["temperature"] = temperature;
-  World w(scene_from_json(j));
+  World w(compiled(scene_from_json(j)));
   return column(w.particles(), "mass")[0] / std::pow(0.02, 3.0);
 }
 
 Mixing mixing(const SceneDef& scene, double seconds) {
-  World w(scene);
+  World w(compiled(scene));
   Mixing mx;
   std::vector<std::string> names;
   for (const auto& a : w.particles().attributes()) {
@@ -202,7 +208,7 @@ std::string Series::csv() const {
 }
 
 GravityCurrent gravity_current(const SceneDef& scene, double seconds) {
-  World w(scene);
+  World w(compiled(scene));
   GravityCurrent g;
   const EmitterDef& lock = scene.emitters.at(0);
   g.lock_height = lock.shape.size.y;
@@ -250,7 +256,7 @@ GravityCurrent gravity_current(const SceneDef& scene, double seconds) {
 }
 
 Plume plume(const SceneDef& scene, double seconds, double average_from) {
-  World w(scene);
+  World w(compiled(scene));
   Plume p;
   const double source = scene.emitters.at(0).shape.center.y, dz = 0.1;
   const auto bins = static_cast<std::size_t>(std::ceil((scene.domain.max.y - source) / dz));
@@ -298,7 +304,7 @@ Plume plume(const SceneDef& scene, double seconds, double average_from) {
 }
 
 Thermal thermal(const SceneDef& scene, double seconds) {
-  World w(scene);
+  World w(compiled(scene));
   Thermal th;
   th.path.columns = {"time_s", "height_m", "radius_m"};
   std::vector<double> zs, rs, logt, logz;
@@ -329,7 +335,7 @@ Thermal thermal(const SceneDef& scene, double seconds) {
 }
 
 TwoLayer two_layer(const SceneDef& scene, double seconds) {
-  World w(scene);
+  World w(compiled(scene));
   TwoLayer tl;
   // The interface is where the first (lower) emitter's box ends.
   const ShapeDef& lower = scene.emitters.at(0).shape;

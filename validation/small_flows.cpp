@@ -16,7 +16,9 @@ namespace {
 World world_of(const nlohmann::json& j) {
   auto s = parse_scene(j.dump());
   if (!s) throw std::runtime_error(s.error().text());
-  return World(*s);
+  auto c = compile_scene(std::move(*s));
+  if (!c) throw std::runtime_error(c.error().text());
+  return World(*c);
 }
 
 void advance(World& w, double t) {

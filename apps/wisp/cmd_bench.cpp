@@ -87,8 +87,9 @@ class Suite {
       Expected<SceneDef> scene = load_scene_file(path);
       if (!scene) return scene.error();
       for (const PressureSolver solver : {PressureSolver::wcsph, PressureSolver::dfsph}) {
-        const SceneDef s = with_solver(*scene, solver);
-        for (const int t : threads_) add(named(run_plume_bench(s, t, a_.repeats), solver, ""));
+        auto s = compile_scene(with_solver(*scene, solver), path);
+        if (!s) return s.error();
+        for (const int t : threads_) add(named(run_plume_bench(*s, t, a_.repeats), solver, ""));
       }
     }
     for (const std::string& path : a_.steady_scenes) {
@@ -97,8 +98,9 @@ class Suite {
       double steady = 0;
       for (const EmitterDef& e : scene->emitters) steady = std::max<double>(steady, e.lifetime);
       for (const PressureSolver solver : {PressureSolver::wcsph, PressureSolver::dfsph}) {
-        const SceneDef s = with_solver(*scene, solver);
-        for (BenchResult& r : run_steady_plume_bench(s, threads_, a_.repeats, steady, std::max(10, a_.steps * 3))) {
+        auto s = compile_scene(with_solver(*scene, solver), path);
+        if (!s) return s.error();
+        for (BenchResult& r : run_steady_plume_bench(*s, threads_, a_.repeats, steady, std::max(10, a_.steps * 3))) {
           add(named(std::move(r), solver, ", steady"));
         }
       }
@@ -147,7 +149,7 @@ int bench(const BenchArgs& a) {
   if (all || a.suite == "plume") {
     for (const auto* list : {&a.plume_scenes, &a.steady_scenes}) {
       for (const std::string& path : *list) {
-        if (Expected<SceneDef> s = load_scene_file(path); !s) return report(s.error());
+        if (auto s = load_compiled_scene(path); !s) return report(s.error());
       }
     }
   }

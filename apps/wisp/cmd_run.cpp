@@ -68,10 +68,15 @@ int run(const RunArgs& a) {
     return report(Error{Error::Kind::invalid_input, "--out",
                         "is empty; give a folder, or leave --out out to write to out/<scene name>"});
   }
-  auto scene = load_scene_file(a.scene);
-  if (!scene) return report(scene.error());
-  if (a.frames >= 0) scene->output.frames = a.frames;
-  if (a.checkpoint_every >= 0) scene->output.checkpoint_every = a.checkpoint_every;
+  auto compiled = load_compiled_scene(a.scene);
+  if (!compiled) return report(compiled.error());
+  if (a.frames >= 0 || a.checkpoint_every >= 0) {
+    OutputDef output = (*compiled)->def().output;
+    if (a.frames >= 0) output.frames = a.frames;
+    if (a.checkpoint_every >= 0) output.checkpoint_every = a.checkpoint_every;
+    *compiled = (*compiled)->with_output(output);
+  }
+  const SceneDef* scene = &(*compiled)->def();
   for (const auto& w : estimate(*scene).warnings) {
     std::fprintf(stderr, "wisp: warning: %s: %s\n", a.scene.c_str(), w.c_str());
   }
@@ -100,7 +105,7 @@ int run(const RunArgs& a) {
     progress.finish();  // ends a progress bar's line first
     std::fprintf(stderr, "wisp: warning: %s: %s\n", a.scene.c_str(), w.c_str());
   };
-  auto result = run_scene(*scene, opt);
+  auto result = run_scene(*compiled, opt);
   progress.finish();
   if (!result) {
     const int code = report(result.error());

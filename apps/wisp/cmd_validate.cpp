@@ -21,8 +21,9 @@ std::string bytes_text(double b) {
 }
 
 int validate(const std::string& path) {
-  auto scene = load_scene_file(path);
-  if (!scene) return report(scene.error());
+  auto compiled = load_compiled_scene(path);
+  if (!compiled) return report(compiled.error());
+  const SceneDef* scene = &(*compiled)->def();
   const SceneEstimate e = estimate(*scene);
   const SolverDef& s = scene->solver;
   std::printf("%s: valid scene \"%s\"\n", path.c_str(), scene->name.c_str());

@@ -11,9 +11,11 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "wisp/compiled_scene.h"
 #include "wisp/profile.h"
 #include "wisp/scene.h"
 
@@ -55,13 +57,14 @@ BenchResult run_block_bench(const BenchConfig& config);
 
 // `repeats` whole runs of a scene (to its last frame) at `threads`: what a
 // user waits for.
-BenchResult run_plume_bench(const SceneDef& scene, int threads, int repeats);
+BenchResult run_plume_bench(const std::shared_ptr<const CompiledScene>& scene, int threads, int repeats);
 
 // A scene run untimed to warmup_seconds, then, for each thread count,
 // `repeats` runs of `steps` steps going on from there: the figures of a
 // plume at the size it has then.
-std::vector<BenchResult> run_steady_plume_bench(const SceneDef& scene, const std::vector<int>& threads, int repeats,
-                                                double warmup_seconds, int steps);
+std::vector<BenchResult> run_steady_plume_bench(const std::shared_ptr<const CompiledScene>& scene,
+                                                const std::vector<int>& threads, int repeats, double warmup_seconds,
+                                                int steps);
 
 // Grid build and sort plus one neighbour query per particle, with the
 // support of the block at ratio 1.0 (2 x spacing). Before each repeat the

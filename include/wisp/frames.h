@@ -5,9 +5,11 @@
 // holds, under their names, so every consumer walks the same registry it
 // walks for a live World.
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "wisp/compiled_scene.h"
 #include "wisp/error.h"
 #include "wisp/particles.h"
 #include "wisp/scene.h"
@@ -17,6 +19,7 @@ namespace wisp {
 struct RunFolder {
   std::string dir;
   SceneDef scene;            // from scene.resolved.json
+  std::shared_ptr<const CompiledScene> compiled;  // the same, with its colliders built
   std::vector<int> frames;   // the frame numbers found in frames/, ascending
   std::string frame_path(int frame) const;  // dir/frames/frame_NNNNN.ply
   double frame_time(int frame) const { return frame / static_cast<double>(scene.output.fps); }

@@ -1,14 +1,14 @@
 #pragma once
 // Colliders as pictures need them: the signed distance and normal of each
 // collider's surface at any time, its bounds, and a triangle mesh of its
-// surface, for the renderer and the viewer. Built from the scene alone, so a
-// finished run's colliders can be drawn at any of its frames.
+// surface, for the renderer and the viewer. Made from the compiled scene
+// alone, so a finished run's colliders can be drawn at any of its frames.
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
-#include "wisp/error.h"
+#include "wisp/compiled_scene.h"
 #include "wisp/quat.h"
 #include "wisp/scene.h"
 
@@ -33,9 +33,9 @@ struct ColliderPlacement {
 
 class SceneGeometry {
  public:
-  // Compiles every collider of the scene (mesh files are read, with the
-  // errors the loader gives).
-  static Expected<SceneGeometry> build(const SceneDef& scene);
+  // The scene's colliders, posed at t = 0; their solids are the compiled
+  // scene's (a mesh's distance field is shared, not built again).
+  explicit SceneGeometry(const CompiledScene& scene);
   SceneGeometry();
   ~SceneGeometry();
   SceneGeometry(SceneGeometry&&) noexcept;

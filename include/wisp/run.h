@@ -4,10 +4,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "wisp/compiled_scene.h"
 #include "wisp/error.h"
 #include "wisp/profile.h"
 #include "wisp/scene.h"
@@ -68,7 +70,7 @@ struct RunSummary {
 // Fails with Error::Kind::io when an output cannot be written and with
 // Error::Kind::diverged when the simulation blows up; frames written before
 // a failure stay whole and valid.
-Expected<RunSummary> run_scene(const SceneDef& scene, const RunOptions& options);
+Expected<RunSummary> run_scene(std::shared_ptr<const CompiledScene> scene, const RunOptions& options);
 
 // The file names of frame k.
 std::string frame_file_name(int frame);    // frame_00012.ply

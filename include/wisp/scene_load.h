@@ -3,17 +3,28 @@
 // unknown keys (with a "did you mean"), wrong types, out-of-range and
 // non-finite values are errors that name the JSON pointer; a syntax error
 // names the line and column. docs/scene-format.md documents the format.
+// Loading is two steps: the definitions (no file but the scene is read), then
+// compiling them, which builds the colliders' solids and reads their meshes.
 
+#include <memory>
 #include <string>
 #include <string_view>
 
+#include "wisp/compiled_scene.h"
 #include "wisp/error.h"
 #include "wisp/scene.h"
 
 namespace wisp {
 
-// Reads and validates a scene file. Error::where is "path" or "path:line:col"
-// or "path: /json/pointer".
+// Reads and validates a scene file, then builds its colliders: what a
+// command that runs or draws the scene loads.
+Expected<std::shared_ptr<const CompiledScene>> load_compiled_scene(const std::string& path);
+// Builds every collider's solid, reading its mesh files; a mesh that cannot
+// be read or built is an error at "origin: /colliders/k/shape", as in a file.
+Expected<std::shared_ptr<const CompiledScene>> compile_scene(SceneDef scene, std::string_view origin = "<string>");
+
+// The definitions alone (mesh files are not read). Error::where is "path" or
+// "path:line:col" or "path: /json/pointer".
 Expected<SceneDef> load_scene_file(const std::string& path);
 // Validates scene text; `origin` names it in errors (a path, or "<string>").
 Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin = "<string>");

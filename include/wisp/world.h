@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "wisp/compiled_scene.h"
 #include "wisp/error.h"
 #include "wisp/particles.h"
 #include "wisp/profile.h"
@@ -46,8 +47,9 @@ struct CullingCount {
 class World {
  public:
   // Fires the bursts that start at t = 0 and computes density and pressure, so
-  // that the state before the first step is complete (it is frame 0).
-  explicit World(const SceneDef& scene);
+  // that the state before the first step is complete (it is frame 0). The
+  // colliders come built (compile_scene), so nothing here can fail.
+  explicit World(std::shared_ptr<const CompiledScene> scene);
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
@@ -63,6 +65,8 @@ class World {
   double stable_dt() const;
 
   const SceneDef& scene() const;
+  // What the world was built from, to share with the pictures of it.
+  const std::shared_ptr<const CompiledScene>& compiled() const;
   // The particles, sorted by grid cell: their order changes every step, so
   // follow a particle by its "id" attribute, not its index.
   const Particles& particles() const;

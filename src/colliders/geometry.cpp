@@ -24,15 +24,12 @@ SceneGeometry::~SceneGeometry() = default;
 SceneGeometry::SceneGeometry(SceneGeometry&&) noexcept = default;
 SceneGeometry& SceneGeometry::operator=(SceneGeometry&&) noexcept = default;
 
-Expected<SceneGeometry> SceneGeometry::build(const SceneDef& scene) {
-  SceneGeometry g;
-  g.p_->eps = 0.05f * scene.solver.particle_spacing;
-  for (std::size_t c = 0; c < scene.colliders.size(); ++c) {
-    Expected<Solid> solid = Solid::build(scene.colliders[c].shape, "", exact_band(scene.solver));
-    if (!solid) return solid.error();
-    g.p_->colliders.push_back(make_collider(scene.colliders[c], std::move(*solid)));
+SceneGeometry::SceneGeometry(const CompiledScene& scene) : SceneGeometry() {
+  const SceneDef& def = scene.def();
+  p_->eps = 0.05f * def.solver.particle_spacing;
+  for (std::size_t c = 0; c < def.colliders.size(); ++c) {
+    p_->colliders.push_back(make_collider(def.colliders[c], scene.solid(c)));
   }
-  return g;
 }
 
 std::size_t SceneGeometry::size() const { return p_->colliders.size(); }

@@ -32,9 +32,9 @@ Expected<RunFolder> open_run(const std::string& dir) {
     return Error{Error::Kind::invalid_input, dir,
                  "not a run's output folder: it has no scene.resolved.json (expected the folder wisp run wrote)"};
   }
-  auto scene = load_scene_file(scene_path.string());
+  auto scene = load_compiled_scene(scene_path.string());
   if (!scene) return scene.error();
-  RunFolder run{dir, std::move(*scene), {}};
+  RunFolder run{dir, (*scene)->def(), *scene, {}};
   static const std::regex name(R"(frame_(\d{5,9})\.ply)");
   for (const auto& entry : fs::directory_iterator(fs::path(dir) / "frames", ec)) {
     std::smatch m;

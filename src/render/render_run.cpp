@@ -45,8 +45,7 @@ Expected<RenderRunSummary> render_run(const RunFolder& run, const RenderDef& ren
   if (ec || !std::filesystem::is_directory(out_dir)) {
     return Error{Error::Kind::io, out_dir, "cannot create the output folder: " + (ec ? ec.message() : "not a folder")};
   }
-  auto geometry = SceneGeometry::build(run.scene);
-  if (!geometry) return geometry.error();
+  SceneGeometry geometry(*run.compiled);
   if (options.threads > 0) set_threads(options.threads);
 
   using clock = std::chrono::steady_clock;
@@ -57,7 +56,7 @@ Expected<RenderRunSummary> render_run(const RunFolder& run, const RenderDef& ren
     auto particles = read_frame(run.frame_path(frame));
     if (!particles) return particles.error();
     if (visible_aerosol_mass(*particles, run.scene) <= 0) ++summary.empty_frames;
-    const Image img = render_particles(*particles, *geometry, run.scene, render, run.frame_time(frame), options.threads);
+    const Image img = render_particles(*particles, geometry, run.scene, render, run.frame_time(frame), options.threads);
     const std::string png = encode_png(img);
     const std::string path = (std::filesystem::path(out_dir) / render_file_name(frame)).string();
     if (png.empty()) return Error{Error::Kind::io, path, "PNG encoding failed"};

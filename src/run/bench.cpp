@@ -9,6 +9,7 @@
 #include "run/bench_support.h"
 #include "sim/neighbour_gather.h"
 #include "wisp/run.h"
+#include "wisp/scene_load.h"
 #include "wisp/world.h"
 
 namespace wisp {
@@ -69,7 +70,7 @@ void reset_peak_rss() {
 BenchResult run_block_bench(const BenchConfig& cfg) {
   set_threads(cfg.threads);
   reset_peak_rss();
-  World world(block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode));
+  World world(*compile_scene(block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode)));  // no colliders: cannot fail
   const double dt = 1e-4;
   if (world.step(dt)) return {};  // warm-up: first-touch allocation of all scratch
 

@@ -19,8 +19,10 @@ struct PlumeRun {
 };
 
 // Whole runs: every frame of the scene from t = 0.
-PlumeRun whole_run(const SceneDef& scene, double& neighbours, uint32_t& nmax, double& world_bytes) {
-  World world(scene);
+PlumeRun whole_run(const std::shared_ptr<const CompiledScene>& compiled, double& neighbours, uint32_t& nmax,
+                   double& world_bytes) {
+  const SceneDef& scene = compiled->def();
+  World world(compiled);
   PlumeRun run;
   const auto t0 = Clock::now();
   for (int f = 1; f <= scene.output.frames; ++f) {
@@ -92,18 +94,19 @@ BenchResult plume_result(const SceneDef& scene, int threads, std::vector<PlumeRu
 
 }  // namespace
 
-BenchResult run_plume_bench(const SceneDef& scene, int threads, int repeats) {
+BenchResult run_plume_bench(const std::shared_ptr<const CompiledScene>& scene, int threads, int repeats) {
   set_threads(threads);
   reset_peak_rss();
   std::vector<PlumeRun> runs;
   double neighbours = 0, world_bytes = 0;
   uint32_t nmax = 0;
   for (int k = 0; k < std::max(1, repeats); ++k) runs.push_back(whole_run(scene, neighbours, nmax, world_bytes));
-  return plume_result(scene, threads, runs, neighbours, nmax, world_bytes);
+  return plume_result(scene->def(), threads, runs, neighbours, nmax, world_bytes);
 }
 
-std::vector<BenchResult> run_steady_plume_bench(const SceneDef& scene, const std::vector<int>& threads, int repeats,
-                                                double warmup_seconds, int steps) {
+std::vector<BenchResult> run_steady_plume_bench(const std::shared_ptr<const CompiledScene>& scene,
+                                                const std::vector<int>& threads, int repeats, double warmup_seconds,
+                                                int steps) {
   std::vector<BenchResult> out;
   set_threads(threads.empty() ? 1 : threads.back());
   reset_peak_rss();
@@ -113,7 +116,7 @@ std::vector<BenchResult> run_steady_plume_bench(const SceneDef& scene, const std
     set_threads(t);
     std::vector<PlumeRun> runs;
     for (int k = 0; k < std::max(1, repeats); ++k) runs.push_back(window(world, steps));
-    out.push_back(plume_result(scene, t, runs, world.mean_neighbours(), world.max_neighbours(),
+    out.push_back(plume_result(scene->def(), t, runs, world.mean_neighbours(), world.max_neighbours(),
                                static_cast<double>(world.memory_bytes())));
   }
   return out;

@@ -1,10 +1,8 @@
 #include <omp.h>
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -12,16 +10,15 @@
 #include <fmt/format.h>
 
 #include "wisp/estimate.h"
-#include "wisp/export.h"
 #include "wisp/folder_lock.h"
 #include "wisp/geometry.h"
 #include "wisp/io.h"
-#include "wisp/render.h"
 #include "wisp/run.h"
 #include "wisp/run_folder.h"
 #include "wisp/scene_load.h"
 #include "wisp/world.h"
-#include "resume_check.h"
+#include "run/outputs.h"
+#include "run/resume_check.h"
 
 namespace wisp {
 namespace fs = std::filesystem;
@@ -39,29 +36,6 @@ Status make_dir(const fs::path& p) {
   fs::create_directories(p, ec);
   if (ec) return Error{Error::Kind::io, p.string(), fmt::format("cannot create folder: {}", ec.message())};
   return std::nullopt;
-}
-
-// The frame, preview or checkpoint files in dir, by frame number.
-std::vector<std::pair<int, fs::path>> numbered_files(const fs::path& dir) {
-  static const std::regex name(R"((frame|checkpoint)_(\d{5,9})\.(ply|png|wisp|vdb|vtp|vtu))");
-  std::error_code ec;
-  std::vector<std::pair<int, fs::path>> found;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    std::smatch m;
-    const std::string f = entry.path().filename().string();
-    if (std::regex_match(f, m, name)) found.emplace_back(std::stoi(m[2]), entry.path());
-  }
-  std::sort(found.begin(), found.end());
-  return found;
-}
-
-// Files of frames after `after`: an earlier run into the same folder must not
-// leave any of them behind to mix with this run's.
-void remove_frames_after(const fs::path& dir, int after) {
-  std::error_code ec;
-  for (const auto& [f, p] : numbered_files(dir)) {
-    if (f > after) fs::remove(p, ec);
-  }
 }
 
 Expected<std::string> read_file(const fs::path& p) {
@@ -105,15 +79,6 @@ Status keep_lines(const std::string& path, int lines) {
   return write_file_atomic(path, std::string_view(*text).substr(0, at));
 }
 
-// Bytes of one particle in a frame file.
-std::size_t ply_row_bytes(const Particles& P) {
-  std::size_t n = 0;
-  for (const AttrInfo& a : P.attributes()) {
-    if (a.exported) n += a.type == AttrType::u8 ? 1 : 4;
-  }
-  return n;
-}
-
 // A run whose time no longer advances would loop for ever: t + dt == t once
 // dt is below t's precision, or a step so short no run finishes. Checked
 // after every step.
@@ -143,11 +108,15 @@ Error stall_error(const SceneDef& scene, const World& world, int frame, const st
 
 }  // namespace
 
-Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) {
+Expected<RunSummary> run_scene(std::shared_ptr<const CompiledScene> compiled, const RunOptions& opt) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  SceneDef scene = scene_in;
-  if (opt.frames) scene.output.frames = *opt.frames;
+  if (opt.frames) {
+    OutputDef output = compiled->def().output;
+    output.frames = *opt.frames;
+    compiled = compiled->with_output(output);
+  }
+  const SceneDef& scene = compiled->def();
   set_threads(opt.threads);
 
   const fs::path dir(opt.out_dir);
@@ -159,64 +128,26 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   if (Status e = make_dir(dir)) return *e;
   auto lock = FolderLock::take(opt.out_dir);
   if (!lock) return lock.error();
-  const fs::path frames_dir = dir / "frames", previews_dir = dir / "previews", checkpoints_dir = dir / "checkpoints";
-  // The colliders' deposition maps, one point set a frame, when any takes aerosol.
-  const fs::path deposits_dir = dir / "deposits";
-  const bool deposits = std::any_of(scene.colliders.begin(), scene.colliders.end(), [](const ColliderDef& c) {
-    return c.material.deposition > 0 || (c.material.porosity > 0 && c.material.filtering > 0);
-  });
-  // Exports for other tools, beside the frames (output.export).
-  const ExportDef& exports = scene.output.exports;
-  const fs::path vdb_dir = dir / "vdb", vtk_dir = dir / "vtk";
-  // Volume renders of the frames (output.render), from the colliders as the
-  // scene places them at each frame's time.
-  const RenderDef& render = scene.output.render;
-  const fs::path render_dir = dir / "render";
   SceneGeometry geometry;
-  if (render.enabled) {
-    auto g = SceneGeometry::build(scene);
-    if (!g) return g.error();
-    geometry = std::move(*g);
-  }
+  if (scene.output.render.enabled) geometry = SceneGeometry(*compiled);
+  World world(compiled);
+  OutputContext out{scene, world, geometry, dir};
+  const std::vector<Output> outputs = scene_outputs(out);
   // What this run writes, listed in the folder's marker before it is written.
-  std::vector<std::string> ours{"stats.jsonl", "scene.resolved.json", "frames/", "previews/", "checkpoints/"};
-  if (deposits) ours.emplace_back("deposits/");
-  if (render.enabled) ours.emplace_back("render/");
-  if (exports.vdb) ours.emplace_back("vdb/");
-  if (exports.vtk) ours.emplace_back("vtk/");
+  std::vector<std::string> ours{"stats.jsonl", "scene.resolved.json"};
+  for (std::string& e : output_entries(outputs)) ours.push_back(std::move(e));
   if (Status e = mark_entries(opt.out_dir, ours)) return *e;
-  for (const auto& p : {frames_dir, previews_dir}) {
-    if (Status e = make_dir(p)) return *e;
-  }
-  if (deposits) {
-    if (Status e = make_dir(deposits_dir)) return *e;
-  }
-  if (render.enabled) {
-    if (Status e = make_dir(render_dir)) return *e;
-  }
+  if (Status e = make_output_folders(outputs, dir)) return *e;
   // Temporary files a killed run left behind: never whole, so never worth keeping.
   remove_unfinished_files(opt.out_dir, "");
-  for (const char* sub : {"frames", "previews", "checkpoints", "deposits", "vdb", "vtk", "render"}) {
-    remove_unfinished_files(opt.out_dir, sub);
-  }
+  remove_unfinished_outputs(outputs, dir);
   const std::string stats_path = (dir / "stats.jsonl").string();
 
-  World world(scene);
-  const PreviewRange range = preview_range(scene);
   const int last = scene.output.frames;
-  const int every = scene.output.preview_every;
   RunSummary summary;
-
-  // Bytes the last frame's files and checkpoint took, to judge whether the
-  // next ones fit.
-  std::size_t frame_bytes = 0, checkpoint_bytes = 0;
-  // A checkpoint is named by the last frame written before its state: one
-  // written when a run is stopped holds a state between that frame and the next.
-  auto write_checkpoint = [&](int f) -> Status {
-    if (Status e = make_dir(checkpoints_dir)) return e;
-    const std::string cp = encode_checkpoint(f, scene_fingerprint(scene), world.save_state());
-    checkpoint_bytes = cp.size();
-    return write_file_atomic((checkpoints_dir / checkpoint_file_name(f)).string(), cp);
+  auto warn = [&](const std::string& w) {
+    if (opt.on_warning) opt.on_warning(w);
+    summary.warnings.push_back(w);
   };
   const std::function<std::size_t(const std::string&)> free_disk =
       opt.free_disk ? opt.free_disk : [](const std::string& p) { return free_disk_bytes(p); };
@@ -225,7 +156,8 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     if (free == 0) return std::nullopt;  // cannot be told
     const bool checkpoint_due = scene.output.checkpoint_every > 0 && f % scene.output.checkpoint_every == 0;
     // Twice the last frame (it grows), the checkpoint due, and a stopping checkpoint's room.
-    const std::size_t need = 2 * frame_bytes + (checkpoint_due ? checkpoint_bytes : 0) + checkpoint_bytes + (1u << 20);
+    const std::size_t need =
+        2 * out.frame_bytes + (checkpoint_due ? out.checkpoint_bytes : 0) + out.checkpoint_bytes + (1u << 20);
     if (free >= need) return std::nullopt;
     return Error{Error::Kind::io, dir.string(),
                  fmt::format("the disk is nearly full: {:.1f} MB free, and frame {} needs about {:.1f} MB; the run "
@@ -235,28 +167,12 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
                                  ? "; free some space and continue with --resume"
                                  : "")};
   };
-  auto write_files = [&](int f) -> Status {
-    const Particles& P = world.particles();
-    frame_bytes = P.size() * ply_row_bytes(P) + 4096;
-    if (Status e = write_ply((frames_dir / frame_file_name(f)).string(), P)) return e;
-    if (deposits) {
-      std::vector<std::vector<DepositPoint>> maps;
-      for (std::size_t c = 0; c < scene.colliders.size(); ++c) maps.push_back(world.deposits(c));
-      if (Status e = write_file_atomic((deposits_dir / frame_file_name(f)).string(), encode_deposits_ply(maps))) return e;
-    }
-    if (render.enabled && (f % render.every == 0 || f == last)) {
-      const Image image = render_particles(P, geometry, scene, render, world.time());
-      if (Status e = write_file_atomic((render_dir / render_file_name(f)).string(), encode_png(image))) return e;
-    }
-    if ((exports.vdb || exports.vtk) && (f % exports.every == 0 || f == last)) {
-      if (Status e = export_frame(P, scene, exports, dir.string(), f)) return e;
-    }
-    if (every > 0 && (f % every == 0 || f == last)) {
-      std::vector<std::vector<Vec3>> surfaces;
-      for (std::size_t c = 0; c < scene.colliders.size(); ++c) surfaces.push_back(world.collider_surface(c, 64));
-      if (Status e = write_preview((previews_dir / preview_file_name(f)).string(), P, scene, range, surfaces)) {
-        return e;
-      }
+  // The outputs due at frame f: those written with its files, or those
+  // written after its stats line.
+  auto write_outputs = [&](int f, bool after_stats) -> Status {
+    for (const Output& o : outputs) {
+      if (o.after_stats != after_stats || !o.due(f, last)) continue;
+      if (Status e = o.write(f)) return e;
     }
     return std::nullopt;
   };
@@ -279,14 +195,7 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     }
     if (Status e = append_line(stats_path, stats_json_line(st))) return e;
     ++summary.frames_written;
-    if (scene.output.checkpoint_every > 0 && f % scene.output.checkpoint_every == 0) {
-      if (Status e = write_checkpoint(f)) return e;
-      // The one before stays, for when this one is found damaged.
-      std::error_code ec;
-      for (const auto& [g, p] : numbered_files(checkpoints_dir)) {
-        if (g < f - scene.output.checkpoint_every) fs::remove(p, ec);
-      }
-    }
+    if (Status e = write_outputs(f, true)) return e;
     for (std::string& w : world.take_warnings()) {
       if (opt.on_warning) opt.on_warning(w);
       summary.warnings.push_back(std::move(w));
@@ -299,12 +208,10 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
   };
 
   int first = 1;
+  const fs::path checkpoints_dir = dir / "checkpoints";
   if (opt.resume) {
     // The frames up to the checkpoint stay; what came after it is made again.
-    auto from = resume_from(checkpoints_dir, scene, world, [&](const std::string& w) {
-      if (opt.on_warning) opt.on_warning(w);
-      summary.warnings.push_back(w);
-    });
+    auto from = resume_from(checkpoints_dir, scene, world, warn);
     if (!from) return from.error();
     // Cut back to fewer frames than it has run, a resume would run nothing
     // and leave the run shortened: refused before anything changes.
@@ -315,20 +222,11 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
                                "--out",
                                *from, last, *from + 1)};
     }
-    auto kept = check_resume_outputs(opt.out_dir, *from, opt.force, [&](const std::string& w) {
-      if (opt.on_warning) opt.on_warning(w);
-      summary.warnings.push_back(w);
-    });
+    auto kept = check_resume_outputs(opt.out_dir, *from, opt.force, warn);
     if (!kept) return kept.error();
     summary.resumed_from = *from;
     first = *from + 1;
-    remove_frames_after(frames_dir, *from);
-    remove_frames_after(previews_dir, *from);
-    remove_frames_after(deposits_dir, *from);
-    remove_frames_after(checkpoints_dir, *from);
-    remove_frames_after(vdb_dir, *from);
-    remove_frames_after(vtk_dir, *from);
-    remove_frames_after(render_dir, *from);
+    remove_outputs_after(outputs, dir, *from);
     if (!fs::exists(stats_path)) {
       if (Status e = write_file_atomic(stats_path, "")) return *e;
     }
@@ -338,30 +236,12 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     // An earlier run in this folder stays whole until this run has its frame
     // 0; then all of it is replaced.
     const bool earlier = fs::exists(stats_path);
-    if (Status e = write_files(0)) return *e;
+    if (Status e = write_outputs(0, false)) return *e;
     if (earlier) {
-      const std::string note = fmt::format("{} held an earlier run; this run replaces it (use --resume to continue "
-                                           "a run instead)", dir.string());
-      if (opt.on_warning) opt.on_warning(note);
-      summary.warnings.push_back(note);
+      warn(fmt::format("{} held an earlier run; this run replaces it (use --resume to continue a run instead)",
+                       dir.string()));
     }
-    remove_frames_after(frames_dir, 0);
-    remove_frames_after(previews_dir, 0);
-    remove_frames_after(deposits_dir, 0);
-    remove_frames_after(vdb_dir, 0);
-    remove_frames_after(vtk_dir, 0);
-    remove_frames_after(render_dir, 0);
-    if (every == 0) {
-      std::error_code ec;
-      fs::remove(previews_dir / preview_file_name(0), ec);
-    }
-    // Only files wisp names, in the folders its marker lists: a person's own
-    // files there, and the folders holding them, stay.
-    remove_wisp_files(opt.out_dir, "checkpoints");
-    if (!deposits) remove_wisp_files(opt.out_dir, "deposits");
-    if (!exports.vdb) remove_wisp_files(opt.out_dir, "vdb");
-    if (!exports.vtk) remove_wisp_files(opt.out_dir, "vtk");
-    if (!render.enabled) remove_wisp_files(opt.out_dir, "render");
+    remove_earlier_outputs(outputs, dir, last);
     if (Status e = prune_marker(opt.out_dir, ours)) return *e;
     if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
     if (Status e = write_file_atomic(stats_path, "")) return *e;
@@ -381,30 +261,23 @@ Expected<RunSummary> run_scene(const SceneDef& scene_in, const RunOptions& opt) 
     if (Status e = world.advance_to(t, should_stop)) return *e;
     if (!stall.why.empty()) return stall_error(scene, world, f, stall.why);
     if (world.time() < t) {
-      if (Status e = write_checkpoint(f - 1)) return *e;
+      if (Status e = write_checkpoint(out, f - 1)) return *e;
       summary.stopped_by = signal;
       summary.stopped_at = world.time();
       break;
     }
     if (Status e = check_disk(f)) {
       // A checkpoint of this moment, when there is one to continue from.
-      if (scene.output.checkpoint_every > 0) (void)write_checkpoint(f - 1);
+      if (scene.output.checkpoint_every > 0) (void)write_checkpoint(out, f - 1);
       return *e;
     }
-    if (Status e = write_files(f)) return *e;
+    if (Status e = write_outputs(f, false)) return *e;
     if (Status e = write_stats(f)) return *e;
   }
-  // The video of every frame rendered into the folder, this run's and, when
-  // it was resumed, the earlier part's.
-  if (render.enabled && !render.video.empty() && summary.stopped_by == 0) {
-    std::vector<int> rendered;
-    for (const auto& [f, p] : numbered_files(render_dir)) rendered.push_back(f);
-    auto video = make_video(render_dir.string(), rendered, scene.output.fps / static_cast<float>(render.every),
-                            render.video, slug(scene.name));
-    if (!video) return video.error();
-    if (!video->warning.empty()) {
-      if (opt.on_warning) opt.on_warning(video->warning);
-      summary.warnings.push_back(video->warning);
+  if (summary.stopped_by == 0) {
+    for (const Output& o : outputs) {
+      if (!o.enabled || !o.finish) continue;
+      if (Status e = o.finish(warn)) return *e;
     }
   }
   summary.steps = world.step_count();

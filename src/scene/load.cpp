@@ -371,7 +371,6 @@ SceneDef read_scene(const Json& j, std::string_view origin) {
                      fmt::format("{:g} s is longer than one output frame (1/fps = {:g} s)",
                                  s.solver.time_step.fixed, 1.0 / s.output.fps)};
   }
-  check_collider_solids(s.colliders, s.solver);
   return s;
 }
 

@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "colliders/collider.h"
 #include "wisp/presets.h"
 
 namespace wisp {
@@ -265,14 +264,6 @@ std::vector<ColliderDef> read_colliders(ObjectReader& root, const SolverDef& sol
     out.push_back(std::move(c));
   }
   return out;
-}
-
-void check_collider_solids(const std::vector<ColliderDef>& colliders, const SolverDef& solver) {
-  for (std::size_t k = 0; k < colliders.size(); ++k) {
-    if (Expected<Solid> solid = Solid::build(colliders[k].shape, "", exact_band(solver)); !solid) {
-      throw SceneError{fmt::format("/colliders/{}/shape", k), solid.error().text()};
-    }
-  }
 }
 
 }  // namespace wisp

@@ -15,9 +15,6 @@ namespace wisp {
 // already read.
 std::vector<ColliderDef> read_colliders(ObjectReader& root, const SolverDef& solver, const AmbientDef& ambient,
                                         std::string_view origin);
-// Builds each collider's solid once, reading its meshes, so that a damaged or
-// missing mesh file is an error of the scene (after the checks that are cheap).
-void check_collider_solids(const std::vector<ColliderDef>& colliders, const SolverDef& solver);
 // Reads a rotation object: {"axis": [x, y, z], "angle": degrees},
 // {"euler": [x, y, z]} (degrees) or {"quaternion": [w, x, y, z]}.
 Quat read_rotation(const Json& j, const std::string& pointer);

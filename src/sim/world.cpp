@@ -12,9 +12,11 @@
 
 namespace wisp {
 
-World::World(const SceneDef& scene) : s_(std::make_unique<WorldState>()) {
+World::World(std::shared_ptr<const CompiledScene> compiled) : s_(std::make_unique<WorldState>()) {
   WorldState& w = *s_;
-  w.scene = scene;
+  w.compiled = std::move(compiled);
+  w.scene = w.compiled->def();
+  const SceneDef& scene = w.scene;
   w.kernel = CubicSpline(scene.solver.h());
   const float s = scene.solver.particle_spacing;
   w.rest_number_density = 1.0f / (s * s * s);
@@ -37,14 +39,9 @@ World::World(const SceneDef& scene) : s_(std::make_unique<WorldState>()) {
   w.carry_x = w.particles.add("carry_x", AttrType::f32, false);
   w.carry_y = w.particles.add("carry_y", AttrType::f32, false);
   w.carry_z = w.particles.add("carry_z", AttrType::f32, false);
-  for (const ColliderDef& c : scene.colliders) {
-    Expected<Solid> solid = Solid::build(c.shape, "", exact_band(scene.solver));
-    // The loader built it once already; a mesh file changed since is reported at the first step.
-    if (!solid) {
-      if (!w.init_error) w.init_error = solid.error();
-      solid = Solid::build_analytic(ShapeDef{});
-    }
-    w.colliders.push_back(make_collider(c, std::move(*solid)));
+  // A copy of each compiled solid: its nodes are small, its mesh fields shared.
+  for (std::size_t c = 0; c < scene.colliders.size(); ++c) {
+    w.colliders.push_back(make_collider(scene.colliders[c], w.compiled->solid(c)));
   }
   w.ledgers.resize(w.colliders.size());
   emit_initial(w);
@@ -64,7 +61,6 @@ void World::update() {
 
 Status World::step(double dt) {
   WorldState& w = *s_;
-  if (w.init_error) return w.init_error;
   Profile& prof = w.profile;
   {
     StageTimer t(prof, Stage::emit);
@@ -126,6 +122,7 @@ Status World::advance_to(double t_end, const std::function<bool()>& should_stop)
 
 double World::stable_dt() const { return wisp::stable_dt(*s_); }
 const SceneDef& World::scene() const { return s_->scene; }
+const std::shared_ptr<const CompiledScene>& World::compiled() const { return s_->compiled; }
 const Particles& World::particles() const { return s_->particles; }
 Particles& World::edit_particles() { return s_->particles; }
 

@@ -3,9 +3,11 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "colliders/collider.h"
+#include "wisp/compiled_scene.h"
 #include "wisp/error.h"
 #include "core/kernel.h"
 #include "core/rng.h"
@@ -110,7 +112,8 @@ struct StepScratch {
 };
 
 struct WorldState {
-  SceneDef scene;
+  std::shared_ptr<const CompiledScene> compiled;  // what the world was built from (the colliders' solids)
+  SceneDef scene;                                 // compiled->def()
   CubicSpline kernel;
   float rest_number_density = 0;  // 1/m^3, 1 / spacing^3: a particle's rest density is its mass times this
   Particles particles;
@@ -146,7 +149,6 @@ struct WorldState {
   std::size_t neighbour_particles = 0;
   bool particle_limit_reached = false;  // warned once, when emission or splitting first hit the limit
   std::vector<std::string> warnings;    // not yet taken by World::take_warnings
-  Status init_error;                     // a collider that could not be built; the first step returns it
   uint64_t dfsph_divergence_iterations = 0;  // corrections made, over all steps
   uint64_t dfsph_density_iterations = 0;
   Profile profile;

@@ -38,8 +38,9 @@ ViewSettings initial_view(const ViewOptions& o, const SceneDef& scene) {
 
 }  // namespace
 
-App::App(const ViewOptions& options, SceneDef scene, SceneGeometry geometry, Graphics graphics)
-    : options_(options), base_(scene), latest_sent_(scene), gfx_(std::move(graphics)) {
+App::App(const ViewOptions& options, std::shared_ptr<const CompiledScene> scene, SceneGeometry geometry,
+         Graphics graphics)
+    : options_(options), base_(scene->def()), latest_sent_(scene->def()), gfx_(std::move(graphics)) {
   SimOptions so;
   // By default every core but one: the one left draws, and a step's
   // threads spinning on every core would starve it.

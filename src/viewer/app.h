@@ -39,7 +39,8 @@ struct Graphics {
 class App {
  public:
   // A live simulation of `scene`.
-  App(const ViewOptions& options, SceneDef scene, SceneGeometry geometry, Graphics graphics);
+  App(const ViewOptions& options, std::shared_ptr<const CompiledScene> scene, SceneGeometry geometry,
+      Graphics graphics);
   // A finished run played back.
   App(const ViewOptions& options, RunFolder run, SceneGeometry geometry, Graphics graphics);
   ~App();

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "wisp/run.h"
+#include "wisp/scene_load.h"
 
 namespace wisp::viewer {
 namespace {
@@ -19,13 +20,15 @@ constexpr std::size_t kWarningsKept = 5;
 
 }  // namespace
 
-SimThread::SimThread(SceneDef scene, SceneGeometry geometry, SnapshotChannel& out, SimOptions options)
+SimThread::SimThread(std::shared_ptr<const CompiledScene> scene, SceneGeometry geometry, SnapshotChannel& out,
+                     SimOptions options)
     : out_(out),
       threads_(options.threads),
       stop_at_frame_(options.stop_at_frame),
       playing_(options.playing && options.stop_at_frame != 0),
-      reset_scene_(scene),
-      scene_(std::move(scene)),
+      reset_scene_(scene->def()),
+      scene_(scene->def()),
+      compiled_(std::move(scene)),
       geometry_(std::move(geometry)),
       thread_([this] { run(); }) {}
 
@@ -109,6 +112,7 @@ void SimThread::run() {
       reset_requested_ = false;
       if (reset) {
         scene_ = reset_scene_;
+        compiled_.reset();
         pending_.reset();
       }
       settings = std::exchange(pending_, std::nullopt);
@@ -134,8 +138,19 @@ void SimThread::build() {
     status_.reset_pending = false;
   }
   world_.reset();  // its memory back before the next one takes as much
+  if (!compiled_) {
+    auto compiled = compile_scene(scene_, "edited settings");
+    if (!compiled) {
+      std::lock_guard lock(mutex_);
+      status_.building = false;
+      status_.error = compiled.error();
+      playing_ = false;
+      return;
+    }
+    compiled_ = std::move(*compiled);
+  }
   try {
-    world_ = std::make_unique<World>(scene_);
+    world_ = std::make_unique<World>(compiled_);
   } catch (const std::exception& e) {
     std::lock_guard lock(mutex_);
     status_.building = false;
@@ -159,13 +174,22 @@ void SimThread::try_apply(SceneDef settings) {
     status_.applying = true;
   }
   std::string refused;
+  auto compiled = compile_scene(settings, "edited settings");
+  if (!compiled) {
+    std::lock_guard lock(mutex_);
+    status_.applying = false;
+    status_.reset_pending = true;
+    status_.notice = "these settings cannot be applied: " + compiled.error().text();
+    return;
+  }
   try {
-    World fresh(settings);
+    World fresh(*compiled);
     if (Status e = fresh.load_state(world_->save_state())) {
       refused = e->message;
     } else {
       *world_ = std::move(fresh);
       scene_ = std::move(settings);
+      compiled_ = std::move(*compiled);
       shown_profile_ = Profile{};
       publish(true);  // a new colour shows while paused too
     }

@@ -45,7 +45,8 @@ struct SimStatus {
 
 class SimThread {
  public:
-  SimThread(SceneDef scene, SceneGeometry geometry, SnapshotChannel& out, SimOptions options);
+  SimThread(std::shared_ptr<const CompiledScene> scene, SceneGeometry geometry, SnapshotChannel& out,
+            SimOptions options);
   ~SimThread();
   SimThread(const SimThread&) = delete;
   SimThread& operator=(const SimThread&) = delete;
@@ -79,8 +80,11 @@ class SimThread {
   SceneDef reset_scene_;             // what the next reset builds
   SimStatus status_;
 
-  // The thread's own.
+  // The thread's own. Edited settings are compiled here, off the drawing
+  // thread (a mesh's field comes from solid.cpp's cache when its file and
+  // options are unchanged); null until the next build compiles scene_.
   SceneDef scene_;
+  std::shared_ptr<const CompiledScene> compiled_;
   SceneGeometry geometry_;
   std::unique_ptr<World> world_;
   int frame_ = 0;

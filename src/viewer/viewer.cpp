@@ -73,20 +73,18 @@ Expected<ViewReport> run_viewer(const ViewOptions& o) {
   if (kind == fs::file_type::directory) {
     auto run = open_run(o.input);
     if (!run) return run.error();
-    auto geometry = SceneGeometry::build(run->scene);
-    if (!geometry) return geometry.error();
-    auto gfx = open_graphics(o, fmt::format("wisp view: {} ({})", run->scene.name, o.input), *geometry, run->scene);
+    SceneGeometry geometry(*run->compiled);
+    auto gfx = open_graphics(o, fmt::format("wisp view: {} ({})", run->scene.name, o.input), geometry, run->scene);
     if (!gfx) return gfx.error();
-    App app(o, std::move(*run), std::move(*geometry), std::move(*gfx));
+    App app(o, std::move(*run), std::move(geometry), std::move(*gfx));
     return app.run();
   }
-  auto scene = load_scene_file(o.input);
+  auto scene = load_compiled_scene(o.input);
   if (!scene) return scene.error();
-  auto geometry = SceneGeometry::build(*scene);
-  if (!geometry) return geometry.error();
-  auto gfx = open_graphics(o, fmt::format("wisp view: {}", scene->name), *geometry, *scene);
+  SceneGeometry geometry(**scene);
+  auto gfx = open_graphics(o, fmt::format("wisp view: {}", (*scene)->def().name), geometry, (*scene)->def());
   if (!gfx) return gfx.error();
-  App app(o, std::move(*scene), std::move(*geometry), std::move(*gfx));
+  App app(o, std::move(*scene), std::move(geometry), std::move(*gfx));
   return app.run();
 }
 
