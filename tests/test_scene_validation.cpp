@@ -718,3 +718,38 @@ TEST(SceneValidationDuplicates, ADuplicateKeyIsAnErrorNamingIt) {
 
 }  // namespace
 }  // namespace wisp
+
+namespace wisp {
+namespace {
+
+constexpr const char* kMeshMissing =
+    R"({"solver": {"particle_spacing": 0.02}, "colliders": [{"shape": {"type": "sphere", "radius": 0.1}},
+        {"shape": {"type": "mesh", "file": "no-such-folder/kettle.obj"}}]})";
+
+TEST(CompiledScene, TheDefinitionsLoadWithoutTheMeshAndCompilingNamesTheShapeThatFails) {
+  auto def = parse_scene(kMeshMissing, "kettle.json");
+  ASSERT_TRUE(def) << def.error().text();
+  auto compiled = compile_scene(*def, "kettle.json");
+  ASSERT_FALSE(compiled);
+  EXPECT_EQ(compiled.error().kind, Error::Kind::invalid_input);
+  EXPECT_EQ(compiled.error().where, "kettle.json: /colliders/1/shape");
+  EXPECT_NE(compiled.error().message.find("no such mesh file"), std::string::npos) << compiled.error().message;
+}
+
+TEST(CompiledScene, OtherOutputSettingsShareTheSolids) {
+  auto def = parse_scene(R"({"solver": {"particle_spacing": 0.02},
+                            "colliders": [{"shape": {"type": "box", "size": [0.2, 0.2, 0.2]}}]})");
+  ASSERT_TRUE(def) << def.error().text();
+  auto compiled = compile_scene(*def);
+  ASSERT_TRUE(compiled) << compiled.error().text();
+  OutputDef output = (*compiled)->def().output;
+  output.frames = 3;
+  const auto fewer = (*compiled)->with_output(output);
+  EXPECT_EQ(fewer->def().output.frames, 3);
+  EXPECT_NE((*compiled)->def().output.frames, 3);
+  ASSERT_EQ(fewer->collider_count(), 1u);
+  EXPECT_EQ(&fewer->solid(0), &(*compiled)->solid(0));
+}
+
+}  // namespace
+}  // namespace wisp

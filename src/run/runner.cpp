@@ -79,6 +79,26 @@ Status keep_lines(const std::string& path, int lines) {
   return write_file_atomic(path, std::string_view(*text).substr(0, at));
 }
 
+// stats.jsonl's line of frame f.
+FrameStats frame_stats(const World& world, int f, double wall_seconds) {
+  const SceneDef& scene = world.scene();
+  FrameStats st = measure(world.particles(), scene);
+  st.frame = f;
+  st.time = world.time();
+  st.steps = world.step_count();
+  st.dt = world.last_dt();
+  st.wall_seconds = wall_seconds;
+  if (!scene.colliders.empty()) {
+    st.colliders = world.collider_takes();
+    st.culling = world.culling();
+  }
+  st.aerosol = world.aerosol_balance();
+  if (scene.solver.pressure_solver == PressureSolver::dfsph && world.step_count() > 0) {
+    st.dfsph_iterations = static_cast<double>(world.pressure_iterations()) / static_cast<double>(world.step_count());
+  }
+  return st;
+}
+
 // A run whose time no longer advances would loop for ever: t + dt == t once
 // dt is below t's precision, or a step so short no run finishes. Checked
 // after every step.
@@ -176,30 +196,15 @@ Expected<RunSummary> run_scene(std::shared_ptr<const CompiledScene> compiled, co
     }
     return std::nullopt;
   };
+  // The frame's stats line, then what is written after it, then the
+  // warnings and the progress.
   auto write_stats = [&](int f) -> Status {
     const Particles& P = world.particles();
-    FrameStats st = measure(P, scene);
-    st.frame = f;
-    st.time = world.time();
-    st.steps = world.step_count();
-    st.dt = world.last_dt();
-    st.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
-    if (!scene.colliders.empty()) {
-      st.colliders = world.collider_takes();
-      st.culling = world.culling();
-    }
-    st.aerosol = world.aerosol_balance();
-    if (scene.solver.pressure_solver == PressureSolver::dfsph && world.step_count() > 0) {
-      st.dfsph_iterations =
-          static_cast<double>(world.pressure_iterations()) / static_cast<double>(world.step_count());
-    }
+    const FrameStats st = frame_stats(world, f, std::chrono::duration<double>(clock::now() - t0).count());
     if (Status e = append_line(stats_path, stats_json_line(st))) return e;
     ++summary.frames_written;
     if (Status e = write_outputs(f, true)) return e;
-    for (std::string& w : world.take_warnings()) {
-      if (opt.on_warning) opt.on_warning(w);
-      summary.warnings.push_back(std::move(w));
-    }
+    for (const std::string& w : world.take_warnings()) warn(w);
     if (opt.on_frame) {
       opt.on_frame({f, last, world.time(), last / static_cast<double>(scene.output.fps), P.size(),
                     world.step_count(), st.wall_seconds});
