@@ -163,7 +163,9 @@ TEST(RandomScenes, RunWithoutCrashNonFiniteStateOrParticlesInSolids) {
     const Json j = random_scene(seed);
     auto scene = parse_scene(j.dump(), fmt::format("random scene {}", seed));
     ASSERT_TRUE(scene) << scene.error().text() << "\n" << j.dump(2);
-    World world(test::compiled(*scene));
+    auto compiled = compile_scene(*scene);
+    ASSERT_TRUE(compiled) << compiled.error().text() << "\n" << j.dump(2);
+    World world(*compiled);
     ASSERT_EQ(broken_invariant(world), "") << "at the start of scene " << seed << "\n" << j.dump(2);
     for (int step = 0; step < kSteps; ++step) {
       Status s = world.step(world.stable_dt());
