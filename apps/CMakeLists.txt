@@ -18,11 +18,11 @@ add_executable(wisp_cli
   wisp/progress.cpp
 )
 set_target_properties(wisp_cli PROPERTIES OUTPUT_NAME wisp RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(wisp_cli PRIVATE wisp wisp_internal wisp_warnings CLI11::CLI11 fmt::fmt)
+target_link_libraries(wisp_cli PRIVATE wisp wisp_warnings CLI11::CLI11 fmt::fmt)
 
 add_executable(wisp_validation_cli validation/main.cpp)
 set_target_properties(wisp_validation_cli PROPERTIES OUTPUT_NAME wisp-validation RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(wisp_validation_cli PRIVATE wisp_source_tree wisp_validation wisp_internal wisp_warnings CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(wisp_validation_cli PRIVATE wisp_source_tree wisp_validation wisp_warnings CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
 # wisp view, when the viewer is built (without it the command says so).
 if(TARGET wisp_viewer)
@@ -35,7 +35,7 @@ endif()
 # build folder (generated/), `update-schema` over the committed copies.
 add_executable(wisp_schema schema/main.cpp)
 set_target_properties(wisp_schema PROPERTIES OUTPUT_NAME wisp-schema RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(wisp_schema PRIVATE wisp wisp_internal wisp_warnings)
+target_link_libraries(wisp_schema PRIVATE wisp wisp_warnings)
 add_custom_target(schema
   COMMAND wisp_schema ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated
   COMMENT "Writing generated/schema/scene.schema.json and generated/docs/scene-format.md")

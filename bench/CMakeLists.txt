@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(wisp_bench bench_step.cpp)
-target_link_libraries(wisp_bench PRIVATE wisp wisp_internal wisp_warnings benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(wisp_bench PRIVATE wisp wisp_warnings benchmark::benchmark benchmark::benchmark_main)
 
 # Runs the default scene in both neighbour modes and prints how far apart
 # they end up and how long each took (docs/validation.md).

@@ -3,7 +3,6 @@
 // Run: build/bench/wisp_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
-#include "sim/grid.h"
 #include "wisp/bench.h"
 #include "wisp/run.h"
 #include "wisp/scene_load.h"
@@ -15,16 +14,10 @@ namespace {
 void BM_GridBuild(benchmark::State& state) {
   set_threads(static_cast<int>(state.range(1)));
   World world(*compile_scene(block_scene(static_cast<std::size_t>(state.range(0)), 1.5f, NeighbourMode::exact)));
-  Particles particles = world.particles();
-  Grid grid;
-  GridScratch scratch;
-  const float support = world.scene().solver.support();
-  for (auto _ : state) {
-    build_grid(particles, support, grid, scratch);
-    benchmark::DoNotOptimize(grid.begin.data());
-  }
-  state.counters["particles"] = static_cast<double>(particles.size());
-  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(particles.size()));
+  GridBuildTimer grid(world.particles(), world.scene().solver.support());
+  for (auto _ : state) grid.build();
+  state.counters["particles"] = static_cast<double>(grid.particles());
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(grid.particles()));
 }
 BENCHMARK(BM_GridBuild)->ArgsProduct({{100000, 1000000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 

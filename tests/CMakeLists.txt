@@ -20,6 +20,10 @@ foreach(src ${WISP_TEST_SOURCES})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# No source includes a header from a library layer above its own.
+add_test(NAME Layers.NoFileIncludesALayerAboveItsOwn
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+
 # The exporters' test reads the volumes back with OpenVDB itself.
 target_link_libraries(test_export PRIVATE OpenVDB::openvdb)
 

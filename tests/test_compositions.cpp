@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "physics/gas.h"
+#include "wisp/gas.h"
 #include "support.h"
 #include "validation/experiments.h"
 #include "wisp/presets.h"

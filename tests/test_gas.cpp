@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "physics/gas.h"
+#include "wisp/gas.h"
 
 namespace wisp {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "scene/param_docs.h"
+#include "wisp/param_docs.h"
 #include "support.h"
 #include "wisp/params.h"
 

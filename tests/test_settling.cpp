@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "physics/settling.h"
+#include "wisp/settling.h"
 #include "validation/experiments.h"
 
 namespace wisp {

@@ -540,7 +540,7 @@ TEST(Shapes, MeshErrorsNameTheFile) {
   m.file = "no-such-mesh.obj";
   m.voxel = 0.05f;
   m.thickness = 0.05f;
-  const Expected<Solid> s = Solid::build(m, std::filesystem::temp_directory_path().string(), 0.2f);
+  const Expected<Solid> s = Solid::build(m, std::filesystem::temp_directory_path().string(), 0.2f, &load_mesh_file);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().text().find("no-such-mesh.obj"), std::string::npos) << s.error().text();
   // Without files to read, a mesh in an analytic tree is a point.
@@ -564,7 +564,7 @@ TEST(Shapes, MeshFromFileRelativeToFolder) {
   m.thickness = 0.02f;
   m.center = {2, 0, 0};
   m.scale = 2;  // a cube of side 2 about (2, 0, 0)
-  const Expected<Solid> s = Solid::build(m, dir.string(), 0.2f);
+  const Expected<Solid> s = Solid::build(m, dir.string(), 0.2f, &load_mesh_file);
   ASSERT_TRUE(s.ok()) << s.error().text();
   EXPECT_TRUE(s->has_mesh());
   // Within the band the field is the exact distance, up to the grid's interpolation.
@@ -581,7 +581,7 @@ TEST(Shapes, MeshFromFileRelativeToFolder) {
 
 TEST(Shapes, BuildMatchesBuildAnalyticWithoutMeshes) {
   const ShapeDef tree = combine(ShapeType::csg_difference, {box({2, 2, 2}), sphere({1, 1, 0}, 0.8f)});
-  const Expected<Solid> built = Solid::build(tree, "", 0.1f);
+  const Expected<Solid> built = Solid::build(tree, "", 0.1f, &load_mesh_file);
   ASSERT_TRUE(built.ok());
   EXPECT_FALSE(built->has_mesh());
   const Solid analytic = Solid::build_analytic(tree);

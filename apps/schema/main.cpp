@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "scene/param_docs.h"
+#include "wisp/param_docs.h"
 
 namespace fs = std::filesystem;
 

@@ -14,7 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "physics/gas.h"
+#include "wisp/gas.h"
 #include "source_tree.h"
 #include "validation/checks.h"
 #include "validation/experiments.h"

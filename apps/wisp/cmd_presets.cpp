@@ -3,7 +3,7 @@
 #include <string>
 
 #include "commands.h"
-#include "physics/gas.h"
+#include "wisp/gas.h"
 #include "wisp/presets.h"
 
 namespace wisp::cli {

@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "physics/gas.h"
-#include "physics/settling.h"
+#include "wisp/gas.h"
+#include "wisp/settling.h"
 #include "wisp/estimate.h"
 #include "wisp/scene_load.h"
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "wisp/compiled_scene.h"
+#include "wisp/particles.h"
 #include "wisp/profile.h"
 #include "wisp/scene.h"
 
@@ -81,5 +82,22 @@ std::string query_path();
 // reset of that peak so the next benchmark measures its own.
 std::size_t peak_rss_bytes();
 void reset_peak_rss();
+
+// The grid stage alone (sort by cell, then each cell's range) over a copy of
+// `particles`, for bench/'s BM_GridBuild. Each build() after the first
+// re-sorts particles that are already sorted, as a step's grid stage does.
+class GridBuildTimer {
+ public:
+  GridBuildTimer(const Particles& particles, float support);
+  ~GridBuildTimer();
+  GridBuildTimer(const GridBuildTimer&) = delete;
+  GridBuildTimer& operator=(const GridBuildTimer&) = delete;
+  void build();
+  std::size_t particles() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace wisp

@@ -170,7 +170,8 @@ std::shared_ptr<const MeshSdf>* cached(const MeshKey& key, std::shared_ptr<const
   return nullptr;
 }
 
-Expected<std::shared_ptr<const MeshSdf>> load_mesh_sdf(const MeshNode& node, const std::string& folder, float band) {
+Expected<std::shared_ptr<const MeshSdf>> load_mesh_sdf(const MeshNode& node, const std::string& folder, float band,
+                                                       Solid::MeshReader read) {
   const ShapeDef& s = *node.def;
   const std::filesystem::path file(s.file);
   const std::string path = file.is_absolute() ? s.file : (std::filesystem::path(folder) / file).string();
@@ -184,7 +185,7 @@ Expected<std::shared_ptr<const MeshSdf>> load_mesh_sdf(const MeshNode& node, con
   if (!ec) {
     if (auto* hit = cached(key)) return *hit;
   }
-  Expected<TriangleMesh> mesh = load_mesh_file(path);
+  Expected<TriangleMesh> mesh = read(path);
   if (!mesh) return mesh.error();
   Expected<MeshSdf> sdf = MeshSdf::build(*mesh, options, path);
   if (!sdf) return sdf.error();
@@ -203,7 +204,7 @@ Vec3 Pose::to_local(Vec3 p) const {
 
 Vec3 Pose::to_parent(Vec3 local) const { return rotate(rotation, local * scale) + translation; }
 
-Expected<Solid> Solid::build(const ShapeDef& shape, const std::string& folder, float band) {
+Expected<Solid> Solid::build(const ShapeDef& shape, const std::string& folder, float band, MeshReader read) {
   Solid solid;
   solid.band_ = band;
   solid.add(shape);
@@ -212,7 +213,7 @@ Expected<Solid> Solid::build(const ShapeDef& shape, const std::string& folder, f
   std::size_t next = 0;
   for (SolidNode& n : solid.nodes_) {
     if (n.type != ShapeType::mesh) continue;
-    Expected<std::shared_ptr<const MeshSdf>> sdf = load_mesh_sdf(mesh_defs[next++], folder, band);
+    Expected<std::shared_ptr<const MeshSdf>> sdf = load_mesh_sdf(mesh_defs[next++], folder, band, read);
     if (!sdf) return sdf.error();
     n.mesh = static_cast<int32_t>(solid.meshes_.size());
     solid.meshes_.push_back(std::move(*sdf));

@@ -49,10 +49,13 @@ struct SolidNode {
 
 class Solid {
  public:
+  // Reads a mesh file (.obj or .stl). The engine reads no files itself: the
+  // scene layer passes its reader (load_mesh_file, wisp/mesh.h) in.
+  using MeshReader = Expected<TriangleMesh> (*)(const std::string& path);
   // Compiles `shape` (a collider shape; thickness and voxel already resolved).
-  // Meshes are read from shape.file, resolved against `folder`; errors name
-  // the file and line, or `pointer` for the shape.
-  static Expected<Solid> build(const ShapeDef& shape, const std::string& folder, float band);
+  // Meshes are read by `read` from shape.file, resolved against `folder`;
+  // errors name the file and line, or `pointer` for the shape.
+  static Expected<Solid> build(const ShapeDef& shape, const std::string& folder, float band, MeshReader read);
   // For shapes without meshes (tests, previews). It has no error to return,
   // so a mesh node, whose file it does not read, becomes a point (a sphere of
   // radius 0) rather than stopping the program.

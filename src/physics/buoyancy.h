@@ -6,7 +6,7 @@
 // feels this instead of g itself; `scale` (solver.buoyancy_scale, default 1)
 // is for art direction only.
 
-#include "physics/gas.h"
+#include "wisp/gas.h"
 #include "wisp/vec3.h"
 
 namespace wisp {

@@ -131,4 +131,17 @@ BenchResult run_search_bench(std::size_t n, bool clustered, int threads, int rep
   return r;
 }
 
+struct GridBuildTimer::State {
+  Particles particles;
+  float support;
+  Grid grid;
+  GridScratch scratch;
+};
+
+GridBuildTimer::GridBuildTimer(const Particles& particles, float support)
+    : state_(std::make_unique<State>(State{particles, support, {}, {}})) {}
+GridBuildTimer::~GridBuildTimer() = default;
+void GridBuildTimer::build() { build_grid(state_->particles, state_->support, state_->grid, state_->scratch); }
+std::size_t GridBuildTimer::particles() const { return state_->particles.size(); }
+
 }  // namespace wisp

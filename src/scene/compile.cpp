@@ -7,6 +7,7 @@
 
 #include "colliders/collider.h"
 #include "wisp/compiled_scene.h"
+#include "wisp/mesh.h"
 #include "wisp/scene_load.h"
 
 namespace wisp {
@@ -15,7 +16,7 @@ Expected<std::shared_ptr<const CompiledScene>> compile_scene(SceneDef scene, std
   std::vector<Solid> solids;
   solids.reserve(scene.colliders.size());
   for (std::size_t k = 0; k < scene.colliders.size(); ++k) {
-    Expected<Solid> solid = Solid::build(scene.colliders[k].shape, "", exact_band(scene.solver));
+    Expected<Solid> solid = Solid::build(scene.colliders[k].shape, "", exact_band(scene.solver), &load_mesh_file);
     if (!solid) {
       return Error{Error::Kind::invalid_input, fmt::format("{}: /colliders/{}/shape", origin, k), solid.error().text()};
     }

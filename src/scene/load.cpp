@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "io/input_file.h"
-#include "physics/gas.h"
+#include "wisp/gas.h"
 #include "scene/json_parse.h"
 #include "scene/json_reader.h"
 #include "scene/load_colliders.h"

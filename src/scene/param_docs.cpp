@@ -1,4 +1,4 @@
-#include "scene/param_docs.h"
+#include "wisp/param_docs.h"
 
 #include <cmath>
 #include <stdexcept>

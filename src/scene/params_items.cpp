@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "physics/gas.h"
+#include "wisp/gas.h"
 #include "wisp/params.h"
 #include "wisp/presets.h"
 #include "wisp/scene.h"

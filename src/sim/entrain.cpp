@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "physics/gas.h"
+#include "wisp/gas.h"
 #include "sim/emitter_shapes.h"
 #include "sim/stages.h"
 #include "sim/view.h"

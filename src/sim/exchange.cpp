@@ -14,7 +14,7 @@
 #include <cmath>
 #include <vector>
 
-#include "physics/gas.h"
+#include "wisp/gas.h"
 #include "physics/heat_conduction.h"
 #include "physics/viscosity.h"
 #include "sim/pair_loop.h"

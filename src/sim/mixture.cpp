@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "physics/gas.h"
-#include "physics/settling.h"
+#include "wisp/gas.h"
+#include "wisp/settling.h"
 #include "sim/world_state.h"
 
 namespace wisp {

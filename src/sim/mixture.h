@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "physics/settling.h"
+#include "wisp/settling.h"
 #include "wisp/particles.h"
 #include "wisp/scene.h"
 

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "colliders/outline.h"
-#include "physics/gas.h"
+#include "wisp/gas.h"
 #include "sim/deposits.h"
 #include "sim/stages.h"
 #include "sim/world_state.h"

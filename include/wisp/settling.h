@@ -19,7 +19,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "physics/gas.h"
+#include "wisp/gas.h"
 
 namespace wisp {
 
