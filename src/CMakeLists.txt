@@ -15,7 +15,6 @@ add_library(wisp
   io/mesh_obj.cpp
   io/mesh_stl.cpp
   io/ply.cpp
-  io/preview.cpp
   io/stats.cpp
   physics/turbulence.cpp
   render/volume.cpp

@@ -6,6 +6,7 @@
 // walks for a live World.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "wisp/error.h"
@@ -29,7 +30,11 @@ Expected<RunFolder> open_run(const std::string& dir);
 
 // One frame file as particles: the core attributes (x ... id) and every other
 // column under its own name and type. Fails, naming the file, with an io
-// error for a file that cannot be opened, invalid_input for a damaged one.
+// error for a file that cannot be opened, invalid_input ("damaged frame
+// file: ...") for a damaged one; the header is read by wisp/io.h's
+// parse_ply_header, as read_ply() reads it.
 Expected<Particles> read_frame(const std::string& path);
+// The same from bytes already read; `path` names them in errors.
+Expected<Particles> decode_frame(std::string_view bytes, const std::string& path);
 
 }  // namespace wisp

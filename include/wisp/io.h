@@ -33,8 +33,30 @@ Status write_ply(const std::string& path, const Particles& particles);
 // and the collider's index, per bin.
 std::string encode_deposits_ply(const std::vector<std::vector<DepositPoint>>& per_collider);
 
-// Reads a PLY written by encode_ply() back: attribute names and values as
-// doubles, row-major. For tests and tools; not a general PLY reader.
+// Reading PLY files back: the one parser of read_ply() and read_frame()
+// (wisp/frames.h), for the files wisp writes: binary little-endian, one
+// element, properties float, uint or uchar. One policy for errors: a file
+// that cannot be read is an io error; anything wrong with its bytes is
+// invalid_input, "damaged <frame file|PLY file>: <what is wrong>".
+struct PlyLayout {
+  struct Property {
+    std::string name;
+    AttrType type;
+  };
+  std::vector<Property> properties;
+  std::size_t rows = 0;        // of the one element
+  std::size_t body = 0;        // bytes before the first row (the header's)
+  std::size_t row_bytes = 0;   // of one row, packed
+};
+// The header at the start of `bytes` (the rows need not follow). Fails with
+// invalid_input naming no file, its message what is wrong.
+Expected<PlyLayout> parse_ply_header(std::string_view bytes);
+// Whether a file of `size` bytes holds exactly the rows `layout` declares
+// (the same kind of error as parse_ply_header's otherwise).
+Status check_ply_size(const PlyLayout& layout, std::size_t size);
+
+// A PLY of wisp's kind (frames, deposition maps) as attribute names and
+// values as doubles, row-major. For tests and tools.
 struct PlyTable {
   std::vector<std::string> names;
   std::vector<std::string> types;  // "float", "uchar", "uint"
@@ -43,6 +65,8 @@ struct PlyTable {
   double at(std::size_t row, std::string_view name) const;
 };
 Expected<PlyTable> read_ply(const std::string& path);
+// The same from bytes already read; `path` names them in errors.
+Expected<PlyTable> decode_ply(std::string_view bytes, const std::string& path);
 
 // Checkpoints (src/io/checkpoint.cpp has the layout). A checkpoint holds a
 // World's save_state() at a frame, the fingerprint of the scene that wrote it,
@@ -85,18 +109,5 @@ struct FrameStats {
 };
 FrameStats measure(const Particles& particles, const SceneDef& scene);
 std::string stats_json_line(const FrameStats& s);
-
-// A PNG of the particles from a fixed camera looking at the domain, coloured
-// by temperature between t_lo and t_hi, with the domain box and colliders.
-struct PreviewRange {
-  float t_lo, t_hi;
-};
-PreviewRange preview_range(const SceneDef& scene);
-// `surfaces`: per collider, points on its surface as it is now
-// (World::collider_surface); a collider without them is drawn from the scene.
-std::string encode_preview_png(const Particles& particles, const SceneDef& scene, PreviewRange range,
-                               const std::vector<std::vector<Vec3>>& surfaces = {});
-Status write_preview(const std::string& path, const Particles& particles, const SceneDef& scene,
-                     PreviewRange range, const std::vector<std::vector<Vec3>>& surfaces = {});
 
 }  // namespace wisp

@@ -1,13 +1,15 @@
 #pragma once
 // Particle state as a structure of arrays with a registry of named attributes.
-// Every writer (PLY, later VDB/VTK, checkpoints) and the viewer walks the
-// registry, so an attribute added by a later feature is exported, reordered,
-// compacted and resized without touching them.
+// Every writer (PLY, VDB/VTK, checkpoints) and the viewer walks the registry,
+// so an attribute added by a later feature is exported, reordered, compacted,
+// resized and offered for colouring without touching them. The registry
+// knows each attribute's size in bytes and its unit.
 
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -15,10 +17,20 @@ namespace wisp {
 
 enum class AttrType : uint8_t { f32, u32, u8 };
 
+// Bytes of one value of the type: in memory, in frame files and in checkpoints.
+constexpr std::size_t attr_bytes(AttrType t) { return t == AttrType::u8 ? 1 : 4; }
+
+// The unit of an attribute wisp registers under `name` ("m", "kg/m^3";
+// "1" for fractions; empty for indices, ids and names wisp does not know).
+// Names of a family match by prefix: Y_<species>, aerosol_<composition>.
+std::string_view attr_unit(std::string_view name);
+
 struct AttrInfo {
   std::string name;
   AttrType type;
-  bool exported;  // written to frame files
+  bool exported;     // written to frame files
+  std::string unit;  // attr_unit(name)
+  std::size_t bytes() const { return attr_bytes(type); }
 };
 
 using AttrId = uint32_t;
@@ -34,6 +46,7 @@ class Particles {
 
   Particles();
 
+  // Registers an attribute (its unit from attr_unit()), zero for every particle.
   AttrId add(std::string name, AttrType type, bool exported);
   const std::vector<AttrInfo>& attributes() const { return info_; }
   const Core& core() const { return core_; }
@@ -59,6 +72,8 @@ class Particles {
   // Appends a copy of each listed particle, in list order.
   void append_copies(std::span<const uint32_t> rows);
 
+  // Bytes of one particle's exported attributes: a row of a frame file.
+  std::size_t exported_bytes() const;
   // Bytes held by all attribute arrays (capacity, not size).
   std::size_t memory_bytes() const;
 

@@ -6,6 +6,7 @@
 // images and sRGB PNGs; a run's frames to a folder of PNGs, and those to a
 // video with ffmpeg. src/render/*.cpp document the lighting model where it is
 // implemented; the same frame renders to the same bytes for any thread count.
+// Previews are a cheap preset of the same pipeline (render_preview below).
 
 #include <cstdint>
 #include <functional>
@@ -14,55 +15,16 @@
 #include <string>
 #include <vector>
 
+#include "wisp/camera.h"
 #include "wisp/error.h"
 #include "wisp/frames.h"
 #include "wisp/geometry.h"
+#include "wisp/image.h"
 #include "wisp/particles.h"
 #include "wisp/scene.h"
 #include "wisp/volume.h"
 
 namespace wisp {
-
-// Linear RGB radiance, row-major from the top-left pixel, 3 floats a pixel.
-struct Image {
-  int width = 0, height = 0;
-  std::vector<float> rgb;
-  Vec3 at(int x, int y) const {
-    const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
-    return {rgb[i], rgb[i + 1], rgb[i + 2]};
-  }
-};
-
-// A pinhole camera. Pixel coordinates run from (0, 0), the top-left corner
-// of the image, to (width, height); pixel (x, y) has its centre at
-// (x + 0.5, y + 0.5).
-struct Camera {
-  Vec3 eye{0, 0, 0};        // m
-  Vec3 forward{0, 0, -1};   // unit, the view direction
-  Vec3 right{1, 0, 0};      // unit, image x
-  Vec3 up{0, 1, 0};         // unit, image -y
-  float focal = 1;          // px, distance from the eye to the image plane
-  int width = 1, height = 1;  // px
-
-  // Unit direction of the ray through pixel coordinates (px, py).
-  Vec3 direction(float px, float py) const {
-    return normalized(forward * focal + right * (px - 0.5f * static_cast<float>(width)) +
-                      up * (0.5f * static_cast<float>(height) - py));
-  }
-  // Pixel coordinates of p; false when p is not in front of the camera.
-  bool project(Vec3 p, float& px, float& py) const {
-    const Vec3 d = p - eye;
-    const float depth = dot(d, forward);
-    if (depth <= 1e-6f) return false;
-    px = 0.5f * static_cast<float>(width) + focal * dot(d, right) / depth;
-    py = 0.5f * static_cast<float>(height) - focal * dot(d, up) / depth;
-    return true;
-  }
-};
-
-// The camera of `camera`, or, when it is not set, the previews' framing of
-// the domain (in front, a little above and to the side, the whole box in view).
-Camera resolve_camera(const CameraDef& camera, const DomainDef& domain, int width, int height);
 
 // Checks the settings a scene or the command line gave (sizes, steps,
 // colours, the camera, the video format); errors name output.render.<key>.
@@ -80,18 +42,26 @@ Image render_volume(const VolumeGrid& grid, const SceneGeometry& geometry, const
 Image render_particles(const Particles& particles, SceneGeometry& geometry, const SceneDef& scene,
                        const RenderDef& render, double time, int threads = 0);
 
-// 8-bit sRGB of the image: a soft shoulder above 0.8 (identity below it,
-// so that colours the scene names come out as named), then the sRGB curve.
-std::vector<uint8_t> to_srgb8(const Image& image);
-// A PNG (8-bit RGB, no alpha) of width x height pixels, 3 bytes each, row-major.
-std::string encode_png(int width, int height, std::span<const uint8_t> rgb8);
-std::string encode_png(const Image& image);
-// Decodes an 8-bit RGB or RGBA PNG to RGB bytes (for tests and tools).
-struct Rgb8 {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgb;
+// Previews: the cheap preset of the pictures above. The same camera
+// (default_framing() of the domain), Image and PNG writer, but no volume and
+// no lighting: each particle a soft disc coloured by temperature (blue below
+// ambient, grey at it, orange to yellow above) or by the aerosol it carries
+// (output.preview_color), over the domain box and the colliders drawn as
+// lines, tone-mapped with ToneMap::preview. A glance at what happened.
+struct PreviewRange {
+  float t_lo, t_hi;  // K, the temperatures the colour ramp spans
 };
-Expected<Rgb8> decode_png(const std::string& bytes);
+// The ambient temperature and every emitter's.
+PreviewRange preview_range(const SceneDef& scene);
+// `surfaces`: per collider, points on its surface as it is now
+// (World::collider_surface); a collider without them is drawn from the scene.
+Image render_preview(const Particles& particles, const SceneDef& scene, PreviewRange range,
+                     const std::vector<std::vector<Vec3>>& surfaces = {});
+std::string encode_preview_png(const Particles& particles, const SceneDef& scene, PreviewRange range,
+                               const std::vector<std::vector<Vec3>>& surfaces = {});
+// encode_preview_png() written atomically to path.
+Status write_preview(const std::string& path, const Particles& particles, const SceneDef& scene,
+                     PreviewRange range, const std::vector<std::vector<Vec3>>& surfaces = {});
 
 // The frames of `available` (ascending) within [first, last] that are
 // multiples of `every`, and the last of them always.

@@ -34,8 +34,9 @@ std::string encode_vdb(const VolumeGrid& g, const SceneDef& scene) {
     grid->setSaveFloatAsHalf(false);
   }
   density->insertMeta("units", openvdb::StringMetadata("kg/m^3 of visible aerosol"));
-  temperature->insertMeta("units", openvdb::StringMetadata("K"));
-  velocity->insertMeta("units", openvdb::StringMetadata("m/s"));
+  // The particles' units, from the registry: the grids hold their values.
+  temperature->insertMeta("units", openvdb::StringMetadata(std::string(attr_unit("temperature"))));
+  velocity->insertMeta("units", openvdb::StringMetadata(std::string(attr_unit("vx"))));
 
   const bool fields = !g.temperature.empty();
   auto d = density->getAccessor();

@@ -1,6 +1,7 @@
 // Reading a run's output folder back (wisp/frames.h). Frames are read straight
-// into particle columns rather than through read_ply()'s table of doubles: a
-// 500k-particle frame is then one read and one copy per column.
+// into particle columns rather than through read_ply()'s table of doubles (a
+// 500k-particle frame is then one read and one copy per column), after the
+// header parser they share (io/ply.cpp).
 #include "wisp/frames.h"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "wisp/io.h"
 #include "wisp/scene_load.h"
 
 namespace wisp {
@@ -50,13 +52,6 @@ Expected<RunFolder> open_run(const std::string& dir) {
 
 namespace {
 
-struct Column {
-  std::string name;
-  AttrType type;
-};
-
-std::size_t bytes_of(AttrType t) { return t == AttrType::u8 ? 1 : 4; }
-
 // Invalid input, not an io error: the file could be read, and what it holds
 // is wrong (render and export exit 2 for it, as for any bad input).
 Error damaged(const std::string& path, const std::string& what) {
@@ -70,48 +65,17 @@ Expected<Particles> read_frame(const std::string& path) {
   if (!in) return Error{Error::Kind::io, path, "cannot open the frame file"};
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string data = ss.str();
-  const std::size_t end = data.find("end_header\n");
-  if (data.rfind("ply\n", 0) != 0 || end == std::string::npos) return damaged(path, "not a PLY file");
+  return decode_frame(ss.str(), path);
+}
 
-  std::vector<Column> cols;
-  std::size_t rows = 0;
-  bool rows_seen = false;
-  std::istringstream header(data.substr(0, end));
-  std::string line;
-  while (std::getline(header, line)) {
-    std::istringstream ls(line);
-    std::string word;
-    ls >> word;
-    if (word == "format" && line.find("binary_little_endian") == std::string::npos) {
-      return damaged(path, "only binary little-endian PLY is read");
-    }
-    if (word == "element") {
-      std::string element;
-      if (rows_seen || !(ls >> element >> rows)) return damaged(path, fmt::format("bad element line \"{}\"", line));
-      rows_seen = true;
-    } else if (word == "property") {
-      std::string type, name;
-      ls >> type >> name;
-      AttrType t;
-      if (type == "float") t = AttrType::f32;
-      else if (type == "uint") t = AttrType::u32;
-      else if (type == "uchar") t = AttrType::u8;
-      else return damaged(path, fmt::format("property \"{}\" has type \"{}\" (float, uint or uchar expected)", name, type));
-      cols.push_back({name, t});
-    }
-  }
-  std::size_t row_bytes = 0;
-  for (const Column& c : cols) row_bytes += bytes_of(c.type);
-  const std::size_t body = data.size() - (end + 11);
-  if (row_bytes == 0 || body / row_bytes != rows || body % row_bytes != 0) {
-    return damaged(path, fmt::format("{} bytes of data for {} particles of {} bytes (cut short?)", body, rows,
-                                     row_bytes));
-  }
+Expected<Particles> decode_frame(std::string_view data, const std::string& path) {
+  auto layout = parse_ply_header(data);
+  if (!layout) return damaged(path, layout.error().message);
+  if (Status e = check_ply_size(*layout, data.size())) return damaged(path, e->message);
 
   Particles P;
   std::vector<AttrId> ids;
-  for (const Column& c : cols) {
+  for (const PlyLayout::Property& c : layout->properties) {
     AttrId a = P.find(c.name);
     if (a == P.attributes().size()) a = P.add(c.name, c.type, true);
     if (P.attributes()[a].type != c.type) {
@@ -119,16 +83,18 @@ Expected<Particles> read_frame(const std::string& path) {
     }
     ids.push_back(a);
   }
-  P.resize(rows);
-  const char* p = data.data() + end + 11;
+  const auto& cols = layout->properties;
+  P.resize(layout->rows);
+  const char* p = data.data() + layout->body;
   // Rows are interleaved; one pass per row keeps the file read sequential.
-  for (std::size_t r = 0; r < rows; ++r) {
+  for (std::size_t r = 0; r < layout->rows; ++r) {
     for (std::size_t k = 0; k < cols.size(); ++k) {
       switch (cols[k].type) {
-        case AttrType::f32: std::memcpy(&P.f32(ids[k])[r], p, 4); p += 4; break;
-        case AttrType::u32: std::memcpy(&P.u32(ids[k])[r], p, 4); p += 4; break;
-        case AttrType::u8: P.u8(ids[k])[r] = static_cast<uint8_t>(*p); p += 1; break;
+        case AttrType::f32: std::memcpy(&P.f32(ids[k])[r], p, 4); break;
+        case AttrType::u32: std::memcpy(&P.u32(ids[k])[r], p, 4); break;
+        case AttrType::u8: P.u8(ids[k])[r] = static_cast<uint8_t>(*p); break;
       }
+      p += attr_bytes(cols[k].type);
     }
   }
   return P;

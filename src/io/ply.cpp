@@ -1,9 +1,12 @@
 // Binary little-endian PLY: one element "vertex" with every exported particle
 // attribute as a property, in registry order (x y z vx vy vz density pressure
 // temperature age composition id first). ParaView, Blender and MeshLab read it.
+// And the one reader of such files' headers (parse_ply_header), which
+// read_ply() below, read_frame() (frames.cpp) and the resume check share.
 #include <bit>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -24,7 +27,19 @@ const char* ply_type(AttrType t) {
   return "float";
 }
 
-std::size_t type_size(AttrType t) { return t == AttrType::u8 ? 1 : 4; }
+std::optional<AttrType> attr_type(std::string_view ply) {
+  if (ply == "float") return AttrType::f32;
+  if (ply == "uint") return AttrType::u32;
+  if (ply == "uchar") return AttrType::u8;
+  return std::nullopt;
+}
+
+Error bad(const std::string& what) { return Error{Error::Kind::invalid_input, "", what}; }
+
+// The header parser's error, naming the file it was read from.
+Error damaged(const Error& e, const std::string& path) {
+  return Error{e.kind, path, fmt::format("damaged PLY file: {}", e.message)};
+}
 
 }  // namespace
 
@@ -37,7 +52,7 @@ std::string encode_ply(const Particles& P) {
   for (AttrId a = 0; a < attrs.size(); ++a) {
     if (!attrs[a].exported) continue;
     cols.push_back(a);
-    row += type_size(attrs[a].type);
+    row += attrs[a].bytes();
     header += fmt::format("property {} {}\n", ply_type(attrs[a].type), attrs[a].name);
   }
   header += "end_header\n";
@@ -85,50 +100,81 @@ double PlyTable::at(std::size_t row, std::string_view name) const {
   return 0.0;
 }
 
-Expected<PlyTable> read_ply(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{Error::Kind::io, path, "cannot open"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string data = ss.str();
-  const std::size_t end = data.find("end_header\n");
-  if (data.rfind("ply\n", 0) != 0 || end == std::string::npos) {
-    return Error{Error::Kind::invalid_input, path, "not a PLY file"};
-  }
-  PlyTable t;
-  std::istringstream header(data.substr(0, end));
+Expected<PlyLayout> parse_ply_header(std::string_view bytes) {
+  const std::size_t end = bytes.find("end_header\n");
+  if (!bytes.starts_with("ply\n") || end == std::string_view::npos) return bad("not a PLY file");
+  PlyLayout layout;
+  layout.body = end + 11;
+  bool element_seen = false;
+  std::istringstream header{std::string(bytes.substr(0, end))};
   std::string line;
   while (std::getline(header, line)) {
     std::istringstream ls(line);
     std::string word;
     ls >> word;
-    if (word == "element") {
-      std::string name;
-      ls >> name >> t.rows;
+    if (word == "format") {
+      std::string format;
+      ls >> format;
+      if (format != "binary_little_endian") {
+        return bad(fmt::format("the header says \"{}\": only binary_little_endian PLY is read", line));
+      }
+    } else if (word == "element") {
+      std::string element;
+      if (element_seen || !(ls >> element >> layout.rows)) return bad(fmt::format("bad element line \"{}\"", line));
+      element_seen = true;
     } else if (word == "property") {
       std::string type, name;
       ls >> type >> name;
-      t.types.push_back(type);
-      t.names.push_back(name);
-    } else if (word == "format" && line.find("binary_little_endian") == std::string::npos) {
-      return Error{Error::Kind::invalid_input, path, "only binary_little_endian PLY is read"};
+      const auto t = attr_type(type);
+      if (!t) return bad(fmt::format("property \"{}\" has type \"{}\" (float, uint or uchar expected)", name, type));
+      layout.properties.push_back({name, *t});
+      layout.row_bytes += attr_bytes(*t);
     }
   }
-  std::size_t row_bytes = 0;
-  for (const auto& ty : t.types) row_bytes += ty == "uchar" ? 1 : 4;
-  const char* p = data.data() + end + 11;
-  if (data.size() - (end + 11) != row_bytes * t.rows) {
-    return Error{Error::Kind::invalid_input, path, "PLY body size does not match its header"};
+  return layout;
+}
+
+Status check_ply_size(const PlyLayout& layout, std::size_t size) {
+  const std::size_t body = size >= layout.body ? size - layout.body : 0;
+  // Divided, not multiplied: a header's row count can be anything.
+  const std::size_t row = layout.row_bytes;
+  if (size < layout.body || row == 0 || body / row != layout.rows || body % row != 0) {
+    return bad(fmt::format("{} bytes of data for {} particles of {} bytes (cut short?)", body, layout.rows, row));
   }
+  return std::nullopt;
+}
+
+Expected<PlyTable> decode_ply(std::string_view data, const std::string& path) {
+  auto layout = parse_ply_header(data);
+  if (!layout) return damaged(layout.error(), path);
+  if (Status e = check_ply_size(*layout, data.size())) return damaged(*e, path);
+  PlyTable t;
+  t.rows = layout->rows;
+  for (const auto& p : layout->properties) {
+    t.names.push_back(p.name);
+    t.types.emplace_back(ply_type(p.type));
+  }
+  const char* p = data.data() + layout->body;
   t.values.reserve(t.rows * t.names.size());
   for (std::size_t r = 0; r < t.rows; ++r) {
-    for (const auto& ty : t.types) {
-      if (ty == "float") { float f; std::memcpy(&f, p, 4); p += 4; t.values.push_back(f); }
-      else if (ty == "uint") { uint32_t u; std::memcpy(&u, p, 4); p += 4; t.values.push_back(u); }
-      else { t.values.push_back(static_cast<unsigned char>(*p)); p += 1; }
+    for (const auto& prop : layout->properties) {
+      switch (prop.type) {
+        case AttrType::f32: { float f; std::memcpy(&f, p, 4); t.values.push_back(f); break; }
+        case AttrType::u32: { uint32_t u; std::memcpy(&u, p, 4); t.values.push_back(u); break; }
+        case AttrType::u8: t.values.push_back(static_cast<unsigned char>(*p)); break;
+      }
+      p += attr_bytes(prop.type);
     }
   }
   return t;
+}
+
+Expected<PlyTable> read_ply(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{Error::Kind::io, path, "cannot open the PLY file"};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return decode_ply(ss.str(), path);
 }
 
 }  // namespace wisp

@@ -1,17 +1,26 @@
-// The renderer's camera: the scene's own, or the previews' framing of the
-// domain, so that a render and a preview of a frame show the same view.
-#include <cmath>
+// The camera every picture uses (wisp/camera.h), and the default framing of
+// a domain that previews, renders and the viewer share.
+#include "wisp/camera.h"
 
-#include "wisp/render.h"
+#include <cmath>
 
 namespace wisp {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
 
-// A camera at `eye` looking along `forward` (unit). The image's up is the
-// world's +y projected; looking straight up or down, where +y gives no
-// direction, the image's up is -z.
+}  // namespace
+
+Framing default_framing(Vec3 lo, Vec3 hi) {
+  Framing f;
+  f.target = (lo + hi) * 0.5f;
+  const float radius = 0.5f * length(hi - lo);
+  // 5% beyond the distance at which the bounding sphere just fills the view.
+  const float dist = radius / std::tan(0.5f * f.fov) * 1.05f;
+  f.eye = f.target + normalized(Vec3{0.35f, 0.3f, 1.0f}) * dist;
+  return f;
+}
+
 Camera look_along(Vec3 eye, Vec3 forward, float fov_radians, int width, int height) {
   Camera c;
   c.eye = eye;
@@ -26,21 +35,16 @@ Camera look_along(Vec3 eye, Vec3 forward, float fov_radians, int width, int heig
   return c;
 }
 
-}  // namespace
+Camera framed_camera(const Framing& framing, int width, int height) {
+  return look_along(framing.eye, normalized(framing.target - framing.eye), framing.fov, width, height);
+}
 
 Camera resolve_camera(const CameraDef& camera, const DomainDef& domain, int width, int height) {
   if (camera.set) {
     return look_along(camera.position, normalized(camera.target - camera.position), camera.fov * kPi / 180.0f,
                       width, height);
   }
-  // The framing of io/preview.cpp: the box's bounding sphere fills the
-  // vertical field of view, seen from the front, right and above.
-  const Vec3 center = (domain.min + domain.max) * 0.5f;
-  const float radius = 0.5f * length(domain.max - domain.min);
-  const float fov = 0.7f;
-  const float dist = radius / std::tan(0.5f * fov) * 1.05f;
-  const Vec3 eye = center + normalized(Vec3{0.35f, 0.3f, 1.0f}) * dist;
-  return look_along(eye, normalized(center - eye), fov, width, height);
+  return framed_camera(default_framing(domain.min, domain.max), width, height);
 }
 
 }  // namespace wisp

@@ -1,6 +1,6 @@
-// Linear radiance to 8-bit sRGB PNGs.
+// Linear images to 8-bit PNGs (wisp/image.h).
 //
-// Tone map: the identity up to k = 0.8, then a shoulder, per channel:
+// Renders' tone map: the identity up to k = 0.8, then a shoulder, per channel:
 //   y = k + (1 - k) u / (1 + u),  u = (x - k) / (1 - k),
 // Reinhard's curve on the excess, meeting the line with the same slope and
 // approaching 1 slowly (2 maps to 0.97, 8 to 0.995).
@@ -8,13 +8,17 @@
 // colours the scene names; this one leaves everything below the knee as
 // given and only keeps lit smoke from clipping flat. Then the sRGB transfer
 // curve (IEC 61966-2-1), rounded to the nearest of 256 levels.
+//
+// Previews' tone map: 1 - exp(-1.6 v), rounded, with no transfer curve: a
+// glance at the particles, where dense smoke should saturate softly.
 #include <png.h>
 
 #include <algorithm>
 #include <cmath>
 #include <csetjmp>
 
-#include "wisp/render.h"
+#include "wisp/image.h"
+#include "wisp/io.h"
 
 namespace wisp {
 namespace {
@@ -34,6 +38,11 @@ uint8_t srgb8(float linear) {
   return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
 }
 
+uint8_t preview8(float linear) {
+  const float mapped = 1.0f - std::exp(-1.6f * linear);
+  return static_cast<uint8_t>(std::lround(std::clamp(mapped, 0.0f, 1.0f) * 255.0f));
+}
+
 void append_to_string(png_structp png, png_bytep data, png_size_t len) {
   auto* out = static_cast<std::string*>(png_get_io_ptr(png));
   out->append(reinterpret_cast<const char*>(data), len);
@@ -41,13 +50,17 @@ void append_to_string(png_structp png, png_bytep data, png_size_t len) {
 
 }  // namespace
 
-std::vector<uint8_t> to_srgb8(const Image& image) {
+std::vector<uint8_t> to_rgb8(const Image& image, ToneMap tone) {
   std::vector<uint8_t> out(image.rgb.size());
-  for (std::size_t i = 0; i < image.rgb.size(); ++i) out[i] = srgb8(image.rgb[i]);
+  for (std::size_t i = 0; i < image.rgb.size(); ++i) {
+    out[i] = tone == ToneMap::srgb ? srgb8(image.rgb[i]) : preview8(image.rgb[i]);
+  }
   return out;
 }
 
-std::string encode_png(int width, int height, std::span<const uint8_t> rgb8) {
+std::vector<uint8_t> to_srgb8(const Image& image) { return to_rgb8(image, ToneMap::srgb); }
+
+std::string encode_png(int width, int height, std::span<const uint8_t> rgb8, bool srgb) {
   const std::size_t row_bytes = static_cast<std::size_t>(width) * 3;
   if (width <= 0 || height <= 0 || rgb8.size() != row_bytes * static_cast<std::size_t>(height)) return {};
   std::string out;
@@ -61,7 +74,7 @@ std::string encode_png(int width, int height, std::span<const uint8_t> rgb8) {
   png_set_write_fn(png, &out, append_to_string, nullptr);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  if (srgb) png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
   for (int y = 0; y < height; ++y) {
     // libpng takes a non-const row pointer but only reads it.
@@ -72,9 +85,15 @@ std::string encode_png(int width, int height, std::span<const uint8_t> rgb8) {
   return out;
 }
 
-std::string encode_png(const Image& image) {
-  const std::vector<uint8_t> rgb = to_srgb8(image);
-  return encode_png(image.width, image.height, rgb);
+std::string encode_png(const Image& image, ToneMap tone) {
+  const std::vector<uint8_t> rgb = to_rgb8(image, tone);
+  return encode_png(image.width, image.height, rgb, tone == ToneMap::srgb);
+}
+
+Status write_png(const std::string& path, const Image& image, ToneMap tone) {
+  const std::string png = encode_png(image, tone);
+  if (png.empty()) return Error{Error::Kind::io, path, "PNG encoding failed"};
+  return write_file_atomic(path, png);
 }
 
 Expected<Rgb8> decode_png(const std::string& bytes) {

@@ -58,10 +58,8 @@ Expected<RenderRunSummary> render_run(const RunFolder& run, const RenderDef& ren
     if (!particles) return particles.error();
     if (visible_aerosol_mass(*particles, run.scene) <= 0) ++summary.empty_frames;
     const Image img = render_particles(*particles, *geometry, run.scene, render, run.frame_time(frame), options.threads);
-    const std::string png = encode_png(img);
     const std::string path = (std::filesystem::path(out_dir) / render_file_name(frame)).string();
-    if (png.empty()) return Error{Error::Kind::io, path, "PNG encoding failed"};
-    if (Status e = write_file_atomic(path, png)) return *e;
+    if (Status e = write_png(path, img)) return *e;
     ++done;
     if (options.on_frame) {
       RenderFrameProgress p;

@@ -178,7 +178,7 @@ std::size_t bytes_per_particle(const SceneDef& scene) {
   Particles probe;
   const Mixture m = make_mixture(scene, probe);
   std::size_t attrs = 0;
-  for (const auto& a : probe.attributes()) attrs += a.type == AttrType::u8 ? 1 : 4;
+  for (const auto& a : probe.attributes()) attrs += a.bytes();
   const std::size_t rates = m.fractions_change ? 4 * m.fraction_count() : 0;
   return attrs + rates + StepScratch::bytes_per_particle + GridScratch::bytes_per_particle;
 }
@@ -233,12 +233,9 @@ SceneEstimate estimate(const SceneDef& s) {
   const std::size_t cell_bytes = s.solver.neighbours == NeighbourMode::cell_average ? 8 + 11 * 4 : 8;
   est.memory_bytes = 2 * n * bytes_per_particle(s) + cell_bytes * std::max<std::size_t>(1u << 20, 8 * n) +
                      image_bytes(s);
-  std::size_t row = 0;
   Particles probe;
   make_mixture(s, probe);
-  for (const auto& a : probe.attributes()) {
-    if (a.exported) row += a.type == AttrType::u8 ? 1 : 4;
-  }
+  const std::size_t row = probe.exported_bytes();
   est.output_bytes = (static_cast<std::size_t>(s.output.frames) + 1) * (n * row + 512);
   est.warnings = scene_warnings(s, est.duration);
   return est;

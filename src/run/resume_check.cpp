@@ -1,6 +1,5 @@
 #include "resume_check.h"
 
-#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -8,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "wisp/io.h"
 #include "wisp/run.h"
 
 namespace wisp {
@@ -15,44 +15,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::size_t ply_type_bytes(const std::string& t) {
-  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
-  if (t == "double" || t == "float64") return 8;
-  return 0;
-}
-
-// Whether a frame file is whole: its header reads and its size is what the
-// header says. The rows are not read: a resume of a long run has thousands.
+// Whether a frame file is whole: its header reads (parse_ply_header, as
+// read_frame reads it) and its size is what the header says. The rows are
+// not read: a resume of a long run has thousands.
 bool whole_ply(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   if (!in) return false;
   std::string head(65536, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  const auto end = head.find("end_header\n");
-  if (head.rfind("ply\n", 0) != 0 || end == std::string::npos) return false;
-  std::istringstream lines(head.substr(0, end));
-  std::string line;
-  std::size_t rows = 0, row_bytes = 0;
-  bool vertex = false;
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string w, a, b;
-    words >> w >> a >> b;
-    if (w == "element") {
-      vertex = a == "vertex";
-      if (vertex && std::from_chars(b.data(), b.data() + b.size(), rows).ec != std::errc{}) return false;
-    } else if (w == "property" && vertex) {
-      const std::size_t n = ply_type_bytes(a);
-      if (n == 0) return false;
-      row_bytes += n;
-    }
-  }
+  const auto layout = parse_ply_header(head);
+  if (!layout) return false;
   std::error_code ec;
   const auto size = fs::file_size(p, ec);
-  return !ec && size == end + 11 + rows * row_bytes;
+  return !ec && !check_ply_size(*layout, static_cast<std::size_t>(size));
 }
 
 // "frame_00003.ply, frame_00004.ply and 2 more".

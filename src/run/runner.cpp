@@ -109,7 +109,7 @@ Status keep_lines(const std::string& path, int lines) {
 std::size_t ply_row_bytes(const Particles& P) {
   std::size_t n = 0;
   for (const AttrInfo& a : P.attributes()) {
-    if (a.exported) n += a.type == AttrType::u8 ? 1 : 4;
+    if (a.exported) n += a.bytes();
   }
   return n;
 }

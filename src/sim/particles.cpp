@@ -4,6 +4,30 @@
 #include <cstring>
 
 namespace wisp {
+namespace {
+
+// Every attribute wisp registers and its unit (docs/scene-format.md lists the
+// exported ones); a name ending in '_' stands for a family of that prefix.
+struct UnitOf {
+  std::string_view name, unit;
+};
+constexpr UnitOf kUnits[] = {
+    {"x", "m"}, {"y", "m"}, {"z", "m"}, {"vx", "m/s"}, {"vy", "m/s"}, {"vz", "m/s"},
+    {"density", "kg/m^3"}, {"pressure", "Pa"}, {"temperature", "K"}, {"age", "s"}, {"composition", ""},
+    {"id", ""}, {"lifetime", "s"}, {"mass", "kg"}, {"molar_mass", "kg/mol"}, {"loading", "kg/kg"},
+    {"visibility", "1"}, {"settling_speed", "m/s"}, {"passage", ""}, {"carry_x", "m"}, {"carry_y", "m"},
+    {"carry_z", "m"}, {"Y_", "1"}, {"aerosol_", "1"},
+};
+
+}  // namespace
+
+std::string_view attr_unit(std::string_view name) {
+  for (const UnitOf& u : kUnits) {
+    const bool family = u.name.back() == '_';
+    if (family ? name.size() > u.name.size() && name.starts_with(u.name) : name == u.name) return u.unit;
+  }
+  return {};
+}
 
 Particles::Particles() {
   core_.x = add("x", AttrType::f32, true);
@@ -22,7 +46,8 @@ Particles::Particles() {
 }
 
 AttrId Particles::add(std::string name, AttrType type, bool exported) {
-  info_.push_back({std::move(name), type, exported});
+  std::string unit(attr_unit(name));
+  info_.push_back({std::move(name), type, exported, std::move(unit)});
   switch (type) {
     case AttrType::f32: cols_.emplace_back(Col<float>(size_)); break;
     case AttrType::u32: cols_.emplace_back(Col<uint32_t>(size_)); break;
@@ -94,6 +119,14 @@ void Particles::append_copies(std::span<const uint32_t> rows) {
         },
         c);
   }
+}
+
+std::size_t Particles::exported_bytes() const {
+  std::size_t n = 0;
+  for (const AttrInfo& a : info_) {
+    if (a.exported) n += a.bytes();
+  }
+  return n;
 }
 
 std::size_t Particles::memory_bytes() const {

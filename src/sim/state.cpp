@@ -61,8 +61,6 @@ class Reader {
   std::size_t at_ = 0;
 };
 
-std::size_t attr_size(AttrType t) { return t == AttrType::u8 ? 1 : 4; }
-
 const void* column_data(const Particles& P, AttrId a) {
   switch (P.attributes()[a].type) {
     case AttrType::f32: return P.f32(a).data();
@@ -127,7 +125,7 @@ std::string World::save_state() const {
     const AttrInfo& info = P.attributes()[a];
     o.text(info.name);
     o.put(static_cast<uint8_t>(info.type));
-    if (n > 0) o.bytes(column_data(P, a), n * attr_size(info.type));
+    if (n > 0) o.bytes(column_data(P, a), n * info.bytes());
   }
   o.put(w.aerosol.emitted); o.put(w.aerosol.retired);
   o.put(static_cast<uint32_t>(w.ledgers.size()));
@@ -173,7 +171,7 @@ Status World::load_state(std::string_view bytes) {
     if (in.get<uint32_t>() != P.attributes().size()) return refuse("a different set of particle attributes");
     // Bounds the allocation by what the bytes can hold, before making it.
     std::size_t row_bytes = 0;
-    for (const AttrInfo& info : P.attributes()) row_bytes += attr_size(info.type);
+    for (const AttrInfo& info : P.attributes()) row_bytes += info.bytes();
     if (row_bytes == 0 || n > in.left() / row_bytes) throw std::string("it ends early");
     Particles loaded = P;
     loaded.resize(static_cast<std::size_t>(n));
@@ -182,7 +180,7 @@ Status World::load_state(std::string_view bytes) {
       if (in.text() != info.name || in.get<uint8_t>() != static_cast<uint8_t>(info.type)) {
         return refuse(fmt::format("particle attribute {} is not \"{}\"", a, info.name));
       }
-      if (n > 0) in.take(column_data(loaded, a), n * attr_size(info.type));
+      if (n > 0) in.take(column_data(loaded, a), n * info.bytes());
     }
     AerosolLedger aerosol;
     aerosol.emitted = in.get<double>(); aerosol.retired = in.get<double>();

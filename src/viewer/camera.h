@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "viewer/mat4.h"
+#include "wisp/camera.h"
 #include "wisp/vec3.h"
 
 namespace wisp::viewer {
@@ -84,12 +85,15 @@ inline void frame_box(OrbitCamera& c, Vec3 lo, Vec3 hi, float aspect) {
   c.distance = radius / std::sin(std::min(half_x, half_y)) * 1.05f;
 }
 
-// From in front of the domain, a little above and to the right, as the
-// previews see it.
+// The view previews and renders have of the box (wisp::default_framing), so
+// that the viewer opens on the picture a run's previews show. A window
+// narrower than it is tall would cut the box's sides off, so there the
+// camera steps back until the box fits across.
 inline OrbitCamera domain_camera(Vec3 lo, Vec3 hi, float aspect) {
-  const Vec3 center = (lo + hi) * 0.5f;
-  OrbitCamera c = camera_looking(center + normalized(Vec3{0.35f, 0.3f, 1.0f}), center, 0.5f * length(hi - lo));
-  frame_box(c, lo, hi, aspect);
+  const Framing f = default_framing(lo, hi);
+  OrbitCamera c = camera_looking(f.eye, f.target, 0.5f * length(hi - lo));
+  c.fov_y = f.fov;
+  if (aspect < 1) frame_box(c, lo, hi, aspect);
   return c;
 }
 

@@ -1,80 +1,51 @@
-// Preview images: particles splatted as soft discs from a fixed perspective
-// camera in front of the domain, a little above it, coloured by temperature
-// (blue below ambient, grey at ambient, orange to yellow above), with the
-// domain box and colliders drawn as lines. A glance at what happened; the
-// renderer issue brings images that look like smoke.
-#include <png.h>
-
+// Previews (wisp/render.h): the renderer's cheap preset. Particles splatted
+// as soft discs through the renderer's camera (default_framing() of the
+// domain), coloured by temperature (blue below ambient, grey at ambient,
+// orange to yellow above) or by the aerosol they carry, with the domain box
+// and colliders drawn as lines, into an Image that the one PNG writer tone
+// maps with ToneMap::preview. A glance at what happened; render_particles()
+// makes images that look like smoke.
 #include <algorithm>
 #include <cmath>
 #include <span>
 #include <utility>
 #include <vector>
 
-#include "wisp/io.h"
+#include "wisp/render.h"
 
 namespace wisp {
 namespace {
 
-struct Camera {
-  Vec3 eye, fwd, right, up;
-  float focal;  // px
-  int w, h;
+// Particles nearer the eye than this are not drawn: their discs would cover the image.
+constexpr float kNearest = 1e-4f;  // m
 
-  // Pixel coordinates and depth; depth <= 0 is behind the camera.
-  bool project(Vec3 p, float& px, float& py, float& depth) const {
-    const Vec3 d = p - eye;
-    depth = dot(d, fwd);
-    if (depth <= 1e-4f) return false;
-    px = 0.5f * static_cast<float>(w) + focal * dot(d, right) / depth;
-    py = 0.5f * static_cast<float>(h) - focal * dot(d, up) / depth;
-    return true;
-  }
-};
-
-Camera make_camera(const SceneDef& s, int w, int h) {
-  const Vec3 lo = s.domain.min, hi = s.domain.max;
-  const Vec3 center = (lo + hi) * 0.5f;
-  const Vec3 ext = hi - lo;
-  const float radius = 0.5f * length(ext);
-  const float fov = 0.7f;  // vertical, radians
-  const float dist = radius / std::tan(0.5f * fov) * 1.05f;
-  Camera c;
-  c.w = w;
-  c.h = h;
-  c.eye = center + normalized(Vec3{0.35f, 0.3f, 1.0f}) * dist;
-  c.fwd = normalized(center - c.eye);
-  c.right = normalized(cross(c.fwd, Vec3{0, 1, 0}));
-  c.up = cross(c.right, c.fwd);
-  c.focal = 0.5f * static_cast<float>(h) / std::tan(0.5f * fov);
-  return c;
+void add(Image& img, int x, int y, Vec3 c, float a) {
+  float* p = img.pixel(x, y);
+  if (p == nullptr) return;
+  p[0] += c.x * a; p[1] += c.y * a; p[2] += c.z * a;
 }
 
-struct Image {
-  int w, h;
-  std::vector<float> rgb;
-  void add(int x, int y, Vec3 c, float a) {
-    if (x < 0 || y < 0 || x >= w || y >= h) return;
-    float* p = &rgb[(static_cast<std::size_t>(y) * w + x) * 3];
-    p[0] += c.x * a; p[1] += c.y * a; p[2] += c.z * a;
-  }
-  void blend(int x, int y, Vec3 c, float a) {
-    if (x < 0 || y < 0 || x >= w || y >= h) return;
-    float* p = &rgb[(static_cast<std::size_t>(y) * w + x) * 3];
-    p[0] += (c.x - p[0]) * a; p[1] += (c.y - p[1]) * a; p[2] += (c.z - p[2]) * a;
-  }
-};
+void blend(Image& img, int x, int y, Vec3 c, float a) {
+  float* p = img.pixel(x, y);
+  if (p == nullptr) return;
+  p[0] += (c.x - p[0]) * a; p[1] += (c.y - p[1]) * a; p[2] += (c.z - p[2]) * a;
+}
+
+// Projects p for a preview: in front of the camera and not nearer than kNearest.
+bool project(const Camera& cam, Vec3 p, float& px, float& py, float& depth) {
+  return cam.project(p, px, py, depth) && depth > kNearest;
+}
 
 void draw_line(Image& img, const Camera& cam, Vec3 a, Vec3 b, Vec3 color) {
   float ax, ay, ad, bx, by, bd;
-  if (!cam.project(a, ax, ay, ad) || !cam.project(b, bx, by, bd)) return;
+  if (!project(cam, a, ax, ay, ad) || !project(cam, b, bx, by, bd)) return;
   // A line far longer than the image (a plane seen edge-on) is not drawn.
   const float span = std::max(std::abs(bx - ax), std::abs(by - ay));
   if (!(span < 20000.0f)) return;
   const int steps = static_cast<int>(span) + 1;
   for (int k = 0; k <= steps; ++k) {
     const float t = static_cast<float>(k) / static_cast<float>(steps);
-    img.blend(static_cast<int>(ax + (bx - ax) * t), static_cast<int>(ay + (by - ay) * t), color, 0.8f);
+    blend(img, static_cast<int>(ax + (bx - ax) * t), static_cast<int>(ay + (by - ay) * t), color, 0.8f);
   }
 }
 
@@ -129,9 +100,10 @@ Vec3 temperature_color(float T, float ambient, PreviewRange r) {
   return s < 0.5f ? mid + (warm - mid) * (2 * s) : warm + (hot - warm) * (2 * s - 1);
 }
 
-void png_append(png_structp png, png_bytep data, png_size_t len) {
-  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
-  out->append(reinterpret_cast<const char*>(data), len);
+// A collider as dots on its surface, where it is now.
+void draw_surface(Image& img, const Camera& cam, const std::vector<Vec3>& points) {
+  const Vec3 grey{0.55f, 0.6f, 0.65f};
+  for (const Vec3& p : points) draw_line(img, cam, p, p, grey * 0.6f);
 }
 
 }  // namespace
@@ -145,20 +117,14 @@ PreviewRange preview_range(const SceneDef& s) {
   return r;
 }
 
-// A collider as dots on its surface, where it is now.
-void draw_surface(Image& img, const Camera& cam, const std::vector<Vec3>& points) {
-  const Vec3 grey{0.55f, 0.6f, 0.65f};
-  for (const Vec3& p : points) draw_line(img, cam, p, p, grey * 0.6f);
-}
-
-std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRange range,
-                               const std::vector<std::vector<Vec3>>& surfaces) {
+Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
+                     const std::vector<std::vector<Vec3>>& surfaces) {
   const int w = s.output.preview_width, h = s.output.preview_height;
-  const Camera cam = make_camera(s, w, h);
-  Image img{w, h, std::vector<float>(static_cast<std::size_t>(w) * h * 3)};
+  const Camera cam = framed_camera(default_framing(s.domain.min, s.domain.max), w, h);
+  Image img{w, h, std::vector<float>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3)};
   for (int y = 0; y < h; ++y) {  // a dark vertical gradient
     const float g = 0.04f + 0.06f * static_cast<float>(y) / static_cast<float>(h);
-    for (int x = 0; x < w; ++x) img.add(x, y, {g, g, g * 1.3f}, 1.0f);
+    for (int x = 0; x < w; ++x) add(img, x, y, {g, g, g * 1.3f}, 1.0f);
   }
   draw_box(img, cam, s.domain.min, s.domain.max, {0.35f, 0.35f, 0.4f});
   for (std::size_t k = 0; k < s.colliders.size(); ++k) {
@@ -215,7 +181,7 @@ std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRan
   };
   for (std::size_t i = 0; i < P.size(); ++i) {
     float px, py, depth;
-    if (!cam.project({x[i], y[i], z[i]}, px, py, depth)) continue;
+    if (!project(cam, {x[i], y[i], z[i]}, px, py, depth)) continue;
     const float rad = std::clamp(cam.focal * spacing / depth, 0.75f, 12.0f);
     const Vec3 col = color_of(i);
     // Smaller discs are brighter per pixel so that total light tracks particle count.
@@ -226,42 +192,22 @@ std::string encode_preview_png(const Particles& P, const SceneDef& s, PreviewRan
         const float d2 = (static_cast<float>(dx * dx + dy * dy)) / (rad * rad);
         if (d2 >= 1.0f) continue;
         const float fall = (1.0f - d2) * (1.0f - d2);
-        img.add(static_cast<int>(px) + dx, static_cast<int>(py) + dy, col, alpha * fall);
+        add(img, static_cast<int>(px) + dx, static_cast<int>(py) + dy, col, alpha * fall);
       }
     }
   }
 
-  std::string out;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return {};
-  }
-  png_set_write_fn(png, &out, png_append, nullptr);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  std::vector<png_byte> row(static_cast<std::size_t>(w) * 3);
-  for (int yy = 0; yy < h; ++yy) {
-    for (int k = 0; k < w * 3; ++k) {
-      // Soft tone map so dense smoke saturates gracefully.
-      const float v = img.rgb[static_cast<std::size_t>(yy) * w * 3 + k];
-      const float mapped = 1.0f - std::exp(-1.6f * v);
-      row[k] = static_cast<png_byte>(std::lround(std::clamp(mapped, 0.0f, 1.0f) * 255.0f));
-    }
-    png_write_row(png, row.data());
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return out;
+  return img;
+}
+
+std::string encode_preview_png(const Particles& particles, const SceneDef& scene, PreviewRange range,
+                               const std::vector<std::vector<Vec3>>& surfaces) {
+  return encode_png(render_preview(particles, scene, range, surfaces), ToneMap::preview);
 }
 
 Status write_preview(const std::string& path, const Particles& particles, const SceneDef& scene,
                      PreviewRange range, const std::vector<std::vector<Vec3>>& surfaces) {
-  const std::string png = encode_preview_png(particles, scene, range, surfaces);
-  if (png.empty()) return Error{Error::Kind::io, path, "PNG encoding failed"};
-  return write_file_atomic(path, png);
+  return write_png(path, render_preview(particles, scene, range, surfaces), ToneMap::preview);
 }
 
 }  // namespace wisp
