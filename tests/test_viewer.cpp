@@ -499,9 +499,11 @@ TEST(ViewerSnapshots, ParticlesAreCopiedWithTheirSpeedsAndBounds) {
   ASSERT_EQ(s.count, 2u);
   EXPECT_EQ(s.position[3], 1);
   EXPECT_EQ(s.position[4], -2);
-  EXPECT_FLOAT_EQ(s.values(viewer::Scalar::speed)[1], 5);
-  EXPECT_EQ(s.range_of(viewer::Scalar::temperature).lo, 300);
-  EXPECT_EQ(s.range_of(viewer::Scalar::temperature).hi, 350);
+  ASSERT_NE(s.scalar("speed"), nullptr);
+  ASSERT_NE(s.scalar("temperature"), nullptr);
+  EXPECT_FLOAT_EQ(s.scalar("speed")->values[1], 5);
+  EXPECT_EQ(s.scalar("temperature")->range.lo, 300);
+  EXPECT_EQ(s.scalar("temperature")->range.hi, 350);
   EXPECT_EQ(s.lo, (Vec3{0, -2, 0}));
   EXPECT_EQ(s.hi, (Vec3{1, 0, 0.5f}));
   // By composition, the composition's colour (0.8 grey unless set), fully visible.
@@ -511,13 +513,56 @@ TEST(ViewerSnapshots, ParticlesAreCopiedWithTheirSpeedsAndBounds) {
 
   // A scalar mode spans the ramp from its lowest value to its highest.
   std::vector<uint32_t> rgba;
-  viewer::Range range;
-  viewer::particle_colors(s, viewer::ColorMode::temperature, rgba, range);
-  EXPECT_EQ(range.lo, 300);
-  EXPECT_EQ(range.hi, 350);
+  viewer::Legend legend;
+  viewer::particle_colors(s, "temperature", rgba, legend);
+  EXPECT_TRUE(legend.scalar);
+  EXPECT_EQ(legend.range.lo, 300);
+  EXPECT_EQ(legend.range.hi, 350);
+  EXPECT_EQ(legend.unit, "K");
   auto byte = [](float v) { return static_cast<uint32_t>(std::lround(v * 255.0f)); };
   EXPECT_EQ(rgba[0] & 0xff, byte(viewer::ramp(0).x));
   EXPECT_EQ(rgba[1] & 0xff, byte(viewer::ramp(1).x));
+}
+
+// The colour-by list comes from the registry: the five modes of every scene
+// first, in their order, then each other float attribute the frames hold,
+// each with the registry's unit; an attribute added later shows up as well.
+TEST(ViewerSnapshots, ColourModesAreTheRegistrysFloatAttributesAfterTheBasicFive) {
+  const SceneDef scene = test::scene_from(blob_scene(0));
+  Particles P;
+  P.resize(3);
+  const AttrId later = P.add("Y_helium", AttrType::f32, true);
+  P.add("hidden", AttrType::f32, false);
+  P.f32(later)[0] = 0.25f;
+  P.f32(later)[2] = 0.75f;
+  viewer::Snapshot s;
+  viewer::fill_particles(P, scene, s);
+  const auto modes = viewer::color_modes(s);
+  ASSERT_GE(modes.size(), 5u);
+  for (std::size_t k = 0; k < viewer::kBasicColorModes.size(); ++k) EXPECT_EQ(modes[k], viewer::kBasicColorModes[k]);
+  EXPECT_NE(std::find(modes.begin(), modes.end(), "pressure"), modes.end());
+  EXPECT_NE(std::find(modes.begin(), modes.end(), "Y_helium"), modes.end());
+  EXPECT_EQ(std::find(modes.begin(), modes.end(), "hidden"), modes.end());  // not in frame files
+  EXPECT_EQ(std::find(modes.begin(), modes.end(), "id"), modes.end());      // not a float
+  EXPECT_EQ(std::count(modes.begin(), modes.end(), "temperature"), 1);
+
+  std::vector<uint32_t> rgba;
+  viewer::Legend legend;
+  viewer::particle_colors(s, "Y_helium", rgba, legend);
+  EXPECT_TRUE(legend.scalar);
+  EXPECT_EQ(legend.range.lo, 0);
+  EXPECT_EQ(legend.range.hi, 0.75f);
+  EXPECT_EQ(legend.unit, "1");
+  viewer::particle_colors(s, "pressure", rgba, legend);
+  EXPECT_EQ(legend.unit, "Pa");
+  viewer::particle_colors(s, "speed", rgba, legend);
+  EXPECT_EQ(legend.unit, "m/s");
+  // Composition, or a field these particles lack, has no ramp.
+  viewer::particle_colors(s, "Y_argon", rgba, legend);
+  EXPECT_FALSE(legend.scalar);
+  EXPECT_EQ(rgba, s.composition_rgba);
+  EXPECT_EQ(viewer::parse_color_mode("density"), std::optional<std::string>("density"));
+  EXPECT_FALSE(viewer::parse_color_mode("rainbow"));
 }
 
 TEST(ViewerSorting, ParticlesComeFarthestFirst) {

@@ -27,8 +27,7 @@ constexpr double kBenchmarkTurn = 0.4;  // rad/s
 
 ViewSettings initial_view(const ViewOptions& o, const SceneDef& scene) {
   ViewSettings v;
-  v.color = o.color.value_or(scene.output.preview_color == PreviewColor::composition ? ColorMode::composition
-                                                                                      : ColorMode::temperature);
+  v.color = o.color.value_or(scene.output.preview_color == PreviewColor::composition ? "composition" : "temperature");
   v.blend = o.blend;
   // Added light saturates where sprites pile up along the line of sight:
   // a fainter start keeps a dense ball from reading as a white disc.

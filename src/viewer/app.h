@@ -76,7 +76,7 @@ class App {
   OrbitCamera camera_;
   std::shared_ptr<const Snapshot> shown_;
   std::vector<uint32_t> rgba_;
-  Range legend_;
+  Legend legend_;
   std::optional<ColorMode> colored_as_;
   DepthSorter sorter_;
   bool order_stale_ = true;

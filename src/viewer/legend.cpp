@@ -13,9 +13,11 @@ ImU32 to_imgui(Vec3 c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, 
 
 }  // namespace
 
-void draw_legend(ColorMode mode, Range range) {
-  if (!scalar_of(mode)) return;
-  const std::string unit(color_mode_units[static_cast<int>(mode)]);
+void draw_legend(const Legend& legend) {
+  if (!legend.scalar) return;
+  const Range range = legend.range;
+  // A fraction's unit, 1, would read as a digit after the number.
+  const std::string unit = legend.unit == "1" ? std::string() : legend.unit;
   const float width = ImGui::GetContentRegionAvail().x, height = 14.0f;
   const ImVec2 at = ImGui::GetCursorScreenPos();
   ImDrawList* draw = ImGui::GetWindowDrawList();

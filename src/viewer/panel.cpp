@@ -131,9 +131,12 @@ void Panel::draw_statistics(const PanelInput& in) const {
 
 void Panel::draw_view(const PanelInput& in, ViewSettings& view, PanelActions& act) const {
   if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  int color = static_cast<int>(view.color);
-  if (widgets::choose("color by", color, color_mode_names)) view.color = static_cast<ColorMode>(color);
-  if (in.snapshot != nullptr && in.snapshot->count > 0) draw_legend(view.color, in.legend);
+  std::vector<std::string_view> modes(kBasicColorModes.begin(), kBasicColorModes.end());
+  if (in.snapshot != nullptr) modes = color_modes(*in.snapshot);
+  const auto at = std::find(modes.begin(), modes.end(), view.color);
+  int color = at == modes.end() ? -1 : static_cast<int>(at - modes.begin());
+  if (widgets::choose("color by", color, modes)) view.color = std::string(modes[static_cast<std::size_t>(color)]);
+  if (in.snapshot != nullptr && in.snapshot->count > 0) draw_legend(in.legend);
   constexpr std::array<std::string_view, 2> blends = {"additive", "alpha (sorted)"};
   int blend = static_cast<int>(view.blend);
   if (widgets::choose("blending", blend, blends)) view.blend = static_cast<Blend>(blend);

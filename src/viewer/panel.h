@@ -18,7 +18,7 @@ namespace wisp::viewer {
 
 // How the particles are drawn: the viewer's own settings, not the scene's.
 struct ViewSettings {
-  ColorMode color = ColorMode::composition;
+  ColorMode color = "composition";
   Blend blend = Blend::alpha;
   float size = 1.5f;      // sprite diameter, in particle spacings
   float opacity = 0.35f;  // multiplies each particle's own
@@ -34,7 +34,7 @@ struct PanelInput {
   bool playing = false;
   std::string playback_error;
   double draw_fps = 0;
-  Range legend;
+  Legend legend;
 };
 
 // What the user asked for this frame.

@@ -14,21 +14,18 @@ uint32_t pack(Vec3 c) {
 }  // namespace
 
 std::optional<ColorMode> parse_color_mode(std::string_view name) {
-  for (std::size_t k = 0; k < color_mode_names.size(); ++k) {
-    if (color_mode_names[k] == name) return static_cast<ColorMode>(k);
+  for (std::string_view m : kBasicColorModes) {
+    if (m == name) return ColorMode(m);
   }
   return std::nullopt;
 }
 
-std::optional<Scalar> scalar_of(ColorMode m) {
-  switch (m) {
-    case ColorMode::composition: return std::nullopt;
-    case ColorMode::temperature: return Scalar::temperature;
-    case ColorMode::age: return Scalar::age;
-    case ColorMode::speed: return Scalar::speed;
-    case ColorMode::density: return Scalar::density;
+std::vector<std::string_view> color_modes(const Snapshot& s) {
+  std::vector<std::string_view> modes(kBasicColorModes.begin(), kBasicColorModes.end());
+  for (const ScalarField& f : s.scalars) {
+    if (std::find(modes.begin(), modes.end(), f.name) == modes.end()) modes.push_back(f.name);
   }
-  return std::nullopt;
+  return modes;
 }
 
 Vec3 ramp(float t) {
@@ -42,14 +39,17 @@ Vec3 ramp(float t) {
   return stops[k] + (stops[k + 1] - stops[k]) * f;
 }
 
-void particle_colors(const Snapshot& s, ColorMode mode, std::vector<uint32_t>& out, Range& range) {
-  const auto scalar = scalar_of(mode);
-  if (!scalar) {
+void particle_colors(const Snapshot& s, std::string_view mode, std::vector<uint32_t>& out, Legend& legend) {
+  const ScalarField* field = s.scalar(mode);
+  legend.scalar = field != nullptr;
+  if (field == nullptr) {
     out.assign(s.composition_rgba.begin(), s.composition_rgba.end());
     return;
   }
-  range = s.range_of(*scalar);
-  const std::vector<float>& v = s.values(*scalar);
+  legend.range = field->range;
+  legend.unit = field->unit;
+  const Range range = field->range;
+  const std::vector<float>& v = field->values;
   out.resize(v.size());
   // A uniform field (all at ambient temperature) sits mid-ramp, not at an end.
   const float span = range.hi - range.lo;

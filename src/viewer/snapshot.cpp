@@ -31,7 +31,7 @@ void copy_or_zero(std::span<const float> from, std::vector<float>& to, std::size
   }
 }
 
-Range range_of(const std::vector<float>& v) {
+Range range_over(const std::vector<float>& v) {
   if (v.empty()) return {};
   Range r{std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()};
   for (float x : v) {
@@ -109,18 +109,42 @@ void fill_particles(const Particles& P, const SceneDef& scene, Snapshot& out) {
   out.lo = n > 0 ? lo : Vec3{};
   out.hi = n > 0 ? hi : Vec3{};
 
-  copy_or_zero(optional_f32(P, "temperature"), out.values(Scalar::temperature), n);
-  copy_or_zero(optional_f32(P, "age"), out.values(Scalar::age), n);
-  copy_or_zero(optional_f32(P, "density"), out.values(Scalar::density), n);
+  // Fields are refilled in place, so that their storage is reused.
+  std::size_t used = 0;
+  auto next_field = [&](std::string_view name, std::string_view unit) -> ScalarField& {
+    if (used == out.scalars.size()) out.scalars.emplace_back();
+    ScalarField& f = out.scalars[used++];
+    f.name = name;
+    f.unit = unit;
+    return f;
+  };
   const auto vx = optional_f32(P, "vx"), vy = optional_f32(P, "vy"), vz = optional_f32(P, "vz");
-  auto& speed = out.values(Scalar::speed);
+  auto& speed = next_field("speed", attr_unit("vx")).values;
   speed.resize(n);
   const bool has_v = vx.size() >= n && vy.size() >= n && vz.size() >= n;
   for (std::size_t i = 0; i < n; ++i) {
     speed[i] = has_v ? std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]) : 0.0f;
   }
-  for (int s = 0; s < static_cast<int>(Scalar::count); ++s) out.range[s] = range_of(out.scalar[s]);
+  // The five fields every run's particles have are there even when a frame
+  // file of an older wisp lacks one (as zeros), so that those modes always work.
+  for (const char* name : {"temperature", "age", "density"}) {
+    if (P.find(name) == P.attributes().size()) copy_or_zero({}, next_field(name, attr_unit(name)).values, n);
+  }
+  for (AttrId a = 0; a < P.attributes().size(); ++a) {
+    const AttrInfo& info = P.attributes()[a];
+    if (!info.exported || info.type != AttrType::f32) continue;
+    copy_or_zero(P.f32(a), next_field(info.name, info.unit).values, n);
+  }
+  out.scalars.resize(used);
+  for (ScalarField& f : out.scalars) f.range = range_over(f.values);
   fill_composition(P, scene, out.composition_rgba);
+}
+
+const ScalarField* Snapshot::scalar(std::string_view name) const {
+  for (const ScalarField& f : scalars) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
 }
 
 std::shared_ptr<Snapshot> SnapshotChannel::acquire() {

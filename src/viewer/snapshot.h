@@ -4,11 +4,11 @@
 // render thread only ever reads a complete, published one, so drawing never
 // waits for a step and never sees particles half-way through one.
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "wisp/geometry.h"
@@ -18,12 +18,18 @@
 
 namespace wisp::viewer {
 
-// The per-particle scalars a snapshot keeps, so that changing what colours
-// the particles needs no new snapshot.
-enum class Scalar : uint8_t { temperature, age, speed, density, count };
-
 struct Range {
   float lo = 0, hi = 0;
+};
+
+// One per-particle scalar a snapshot keeps. It keeps every float attribute
+// the registry exports (those of the frame files) and the speed, so that
+// changing what colours the particles needs no new snapshot.
+struct ScalarField {
+  std::string name;           // the attribute's, or "speed"
+  std::string unit;           // the registry's (attr_unit)
+  std::vector<float> values;  // per particle
+  Range range;                // over the particles
 };
 
 struct Snapshot {
@@ -34,8 +40,8 @@ struct Snapshot {
   double last_dt = 0;          // s
   std::size_t count = 0;       // particles
   std::vector<float> position;                         // x y z per particle, m
-  std::array<std::vector<float>, static_cast<int>(Scalar::count)> scalar;  // per particle, SI units
-  std::array<Range, static_cast<int>(Scalar::count)> range;               // of each scalar over the particles
+  // "speed", then the exported float attributes in registry order.
+  std::vector<ScalarField> scalars;
   // Per particle, RGBA8 (r in the low byte): the colour of the aerosol it
   // carries, or of its composition, and how visible it is (preview.cpp's rule).
   std::vector<uint32_t> composition_rgba;
@@ -45,9 +51,8 @@ struct Snapshot {
   double steps_per_second = 0; // wall clock, recent
   double mean_neighbours = 0;
 
-  std::vector<float>& values(Scalar s) { return scalar[static_cast<int>(s)]; }
-  const std::vector<float>& values(Scalar s) const { return scalar[static_cast<int>(s)]; }
-  Range range_of(Scalar s) const { return range[static_cast<int>(s)]; }
+  // The scalar of that name, or null.
+  const ScalarField* scalar(std::string_view name) const;
 };
 
 // Copies what drawing needs of the particles into `out`, reusing its
