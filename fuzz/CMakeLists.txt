@@ -4,10 +4,11 @@
 #    on any compiler;
 #  - fuzz_<name>, with WISP_FUZZ=ON (clang): linked with libFuzzer, for
 #    scripts/fuzz.sh.
-set(WISP_FUZZ_TARGETS scene mesh checkpoint)
+set(WISP_FUZZ_TARGETS scene mesh checkpoint ply)
 set(WISP_FUZZ_SEEDS_scene ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/tests/scenes)
 set(WISP_FUZZ_SEEDS_mesh ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh)
 set(WISP_FUZZ_SEEDS_checkpoint)  # made by the target itself (replay_checkpoint --write-seeds)
+set(WISP_FUZZ_SEEDS_ply)         # made by the target itself, as for checkpoints
 
 foreach(name ${WISP_FUZZ_TARGETS})
   add_executable(replay_${name} fuzz_${name}.cpp replay_main.cpp)

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Fuzzes what wisp reads from outside: scene files, OBJ and STL meshes, and
-# checkpoints. Builds build-fuzz (clang, libFuzzer, AddressSanitizer and
-# UndefinedBehaviorSanitizer) and runs each target for a while, two at a time.
+# Fuzzes what wisp reads from outside: scene files, OBJ and STL meshes,
+# checkpoints and PLY frame files. Builds build-fuzz (clang, libFuzzer,
+# AddressSanitizer and UndefinedBehaviorSanitizer) and runs each target for a
+# while, two at a time.
 #
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]   SECONDS per target (default 60);
-#                                               TARGETs among: scene mesh checkpoint
+#                                               TARGETs among: scene mesh checkpoint ply
 #   bash scripts/fuzz.sh --ci                    what CI runs: a fixed seed and a fixed number
 #                                               of inputs per target (about 30 s each here),
 #                                               so that CI tries the same inputs every time
@@ -21,7 +22,7 @@ if [ "${1:-}" = "--ci" ]; then ci=1; shift; fi
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scene mesh checkpoint)
+[ ${#targets[@]} -eq 0 ] && targets=(scene mesh checkpoint ply)
 
 if ! command -v clang++ >/dev/null; then
   echo "wisp: fuzzing needs clang (bash scripts/install-deps.sh --checks)" >&2
@@ -31,18 +32,20 @@ bash scripts/install-deps.sh --checks
 # The "fuzz" preset: the same folder serves the sanitizer run of the tests.
 [ -f build-fuzz/CMakeCache.txt ] || cmake --preset fuzz >/dev/null
 echo "wisp: building the fuzz targets in build-fuzz/" >&2
-if ! cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" replay_checkpoint >build-fuzz/build.log 2>&1; then
+if ! cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" replay_checkpoint replay_ply >build-fuzz/build.log 2>&1; then
   tail -n 40 build-fuzz/build.log >&2
   exit 1
 fi
-# Checkpoints come from a simulation, so that target makes its own seeds.
+# Checkpoints and frames come from a simulation, so those targets make their own seeds.
 build-fuzz/fuzz/replay_checkpoint --write-seeds build-fuzz/seeds/checkpoint >/dev/null
+build-fuzz/fuzz/replay_ply --write-seeds build-fuzz/seeds/ply >/dev/null
 
 seeds() {
   case $1 in
     scene) echo scenes tests/scenes ;;
     mesh) echo fuzz/seeds/mesh ;;
     checkpoint) echo build-fuzz/seeds/checkpoint ;;
+    ply) echo build-fuzz/seeds/ply ;;
   esac
 }
 options() {
@@ -50,6 +53,7 @@ options() {
     scene) echo -dict=fuzz/scene.dict -max_len=65536 ;;
     mesh) echo -max_len=65536 ;;
     checkpoint) echo -max_len=262144 ;;
+    ply) echo -dict=fuzz/ply.dict -max_len=65536 ;;
   esac
 }
 
@@ -59,6 +63,7 @@ ci_runs() {
     scene) echo 250000 ;;
     mesh) echo 1000000 ;;
     checkpoint) echo 5000 ;;
+    ply) echo 200000 ;;
   esac
 }
 
