@@ -189,5 +189,83 @@ TEST(Volume, NoParticlesGiveAnEmptyGridAtAmbient) {
   EXPECT_EQ(g.temperature[0], scene.ambient.temperature);
 }
 
+// read_ply and read_frame read headers with one parser: what one refuses
+// the other refuses, both as invalid input naming the file, each with its
+// own "damaged ... file" and the same reason.
+TEST(Frames, BothPlyReadersRefuseTheSameHeadersForTheSameReason) {
+  const auto dir = test::temp_dir("frames-headers");
+  const std::string row(4, '\0');
+  const std::string head = "ply\nformat binary_little_endian 1.0\n";
+  const std::pair<const char*, std::string> cases[] = {
+      {"not a PLY file", "plyx\nend_header\n"},
+      {"only binary_little_endian PLY is read", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n"},
+      {"has type \"double\" (float, uint or uchar expected)", head + "element vertex 0\nproperty double x\nend_header\n"},
+      {"bad element line \"element face 1\"",
+       head + "element vertex 1\nproperty float x\nelement face 1\nend_header\n" + row},
+      {"4 bytes of data for 2 particles of 4 bytes (cut short?)",
+       head + "element vertex 2\nproperty float x\nend_header\n" + row},
+      {"for 18446744073709551615 particles",
+       head + "element vertex 18446744073709551615\nproperty float x\nend_header\n" + row},
+  };
+  const std::string path = (dir / "bad.ply").string();
+  for (const auto& [why, bytes] : cases) {
+    test::write_text(path, bytes);
+    const auto table = read_ply(path);
+    const auto frame = read_frame(path);
+    ASSERT_FALSE(table) << why;
+    ASSERT_FALSE(frame) << why;
+    EXPECT_EQ(table.error().kind, Error::Kind::invalid_input) << why;
+    EXPECT_EQ(frame.error().kind, Error::Kind::invalid_input) << why;
+    EXPECT_EQ(table.error().where, path);
+    EXPECT_EQ(frame.error().where, path);
+    EXPECT_EQ(table.error().message.rfind("damaged PLY file: ", 0), 0u) << table.error().message;
+    EXPECT_EQ(frame.error().message.rfind("damaged frame file: ", 0), 0u) << frame.error().message;
+    EXPECT_NE(table.error().message.find(why), std::string::npos) << table.error().message;
+    EXPECT_NE(frame.error().message.find(why), std::string::npos) << frame.error().message;
+  }
+  // The same header with its whole body is read by both.
+  test::write_text(dir / "good.ply", head + "element vertex 1\nproperty float x\nend_header\n" + row);
+  const auto table = read_ply((dir / "good.ply").string());
+  const auto frame = read_frame((dir / "good.ply").string());
+  ASSERT_TRUE(table) << table.error().text();
+  ASSERT_TRUE(frame) << frame.error().text();
+  EXPECT_EQ(table->rows, 1u);
+  EXPECT_EQ(frame->size(), 1u);
+  auto missing = read_ply((dir / "none.ply").string());
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error().kind, Error::Kind::io);
+}
+
+// The registry knows each attribute's unit and size: frame files, checkpoints
+// and the viewer take them from it, and a frame read back has them too.
+TEST(Frames, TheRegistryGivesEachAttributesUnitAndSize) {
+  const SceneDef scene = test::scene_from(kSmokeScene);
+  World w(scene);
+  ASSERT_FALSE(w.step(1e-3));
+  const Particles& P = w.particles();
+  ASSERT_GT(P.size(), 0u);
+  auto info = [&](std::string_view name) { return P.attributes()[P.find(name)]; };
+  EXPECT_EQ(info("x").unit, "m");
+  EXPECT_EQ(info("vy").unit, "m/s");
+  EXPECT_EQ(info("density").unit, "kg/m^3");
+  EXPECT_EQ(info("temperature").unit, "K");
+  EXPECT_EQ(info("molar_mass").unit, "kg/mol");
+  EXPECT_EQ(info("aerosol_smoke").unit, "1");
+  EXPECT_EQ(info("composition").bytes(), 1u);
+  EXPECT_EQ(info("id").bytes(), 4u);
+  EXPECT_EQ(attr_unit("aerosol_"), "");  // a family's prefix alone names nothing
+  EXPECT_EQ(attr_unit("no_such"), "");
+  // 45 bytes for the first twelve (docs/scene-format.md), 4 for each float after.
+  std::size_t floats_after = 0;
+  for (AttrId a = P.core().id + 1; a < P.attributes().size(); ++a) floats_after += P.attributes()[a].exported;
+  EXPECT_EQ(P.exported_bytes(), 45 + 4 * floats_after);
+  const std::string ply = encode_ply(P);
+  EXPECT_EQ(ply.size() - ply.find("end_header\n") - 11, P.size() * P.exported_bytes());
+  const auto back = decode_frame(ply, "f.ply");
+  ASSERT_TRUE(back) << back.error().text();
+  EXPECT_EQ(back->attributes()[back->find("aerosol_smoke")].unit, "1");
+  EXPECT_EQ(back->exported_bytes(), P.exported_bytes());
+}
+
 }  // namespace
 }  // namespace wisp

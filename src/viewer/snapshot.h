@@ -43,7 +43,7 @@ struct Snapshot {
   // "speed", then the exported float attributes in registry order.
   std::vector<ScalarField> scalars;
   // Per particle, RGBA8 (r in the low byte): the colour of the aerosol it
-  // carries, or of its composition, and how visible it is (preview.cpp's rule).
+  // carries, or of its composition, and how visible it is (render/preview.cpp's rule).
   std::vector<uint32_t> composition_rgba;
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};                       // m, bounds of the particles
   std::vector<ColliderPlacement> placements;           // per collider, at `time`
