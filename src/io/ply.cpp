@@ -101,14 +101,20 @@ double PlyTable::at(std::size_t row, std::string_view name) const {
 }
 
 Expected<PlyLayout> parse_ply_header(std::string_view bytes) {
-  const std::size_t end = bytes.find("end_header\n");
-  if (!bytes.starts_with("ply\n") || end == std::string_view::npos) return bad("not a PLY file");
+  if (!bytes.starts_with("ply\n")) return bad("not a PLY file");
   PlyLayout layout;
-  layout.body = end + 11;
   bool element_seen = false;
-  std::istringstream header{std::string(bytes.substr(0, end))};
-  std::string line;
-  while (std::getline(header, line)) {
+  // Line by line to the first that is "end_header" alone: a property name
+  // that merely ends in it does not end the header.
+  for (std::size_t at = 4;;) {
+    const std::size_t nl = bytes.find('\n', at);
+    if (nl == std::string_view::npos) return bad("not a PLY file");
+    const std::string line(bytes.substr(at, nl - at));
+    at = nl + 1;
+    if (line == "end_header") {
+      layout.body = at;
+      return layout;
+    }
     std::istringstream ls(line);
     std::string word;
     ls >> word;
@@ -131,7 +137,6 @@ Expected<PlyLayout> parse_ply_header(std::string_view bytes) {
       layout.row_bytes += attr_bytes(*t);
     }
   }
-  return layout;
 }
 
 Status check_ply_size(const PlyLayout& layout, std::size_t size) {
