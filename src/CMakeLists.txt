@@ -62,7 +62,6 @@ add_library(wisp
   io/mesh_obj.cpp
   io/mesh_stl.cpp
   io/ply.cpp
-  io/preview.cpp
   io/stats.cpp
   render/volume.cpp
   run/bench.cpp

@@ -32,15 +32,6 @@ void remove_frames_after(const fs::path& dir, int after) {
   }
 }
 
-// Bytes of one particle in a frame file.
-std::size_t ply_row_bytes(const Particles& P) {
-  std::size_t n = 0;
-  for (const AttrInfo& a : P.attributes()) {
-    if (a.exported) n += a.type == AttrType::u8 ? 1 : 4;
-  }
-  return n;
-}
-
 std::string numbered(int frame, const char* ext) { return fmt::format("frame_{:05d}{}", frame, ext); }
 
 Output frames(OutputContext& c) {
@@ -50,7 +41,7 @@ Output frames(OutputContext& c) {
   o.file_name = frame_file_name;
   o.write = [&c](int f) {
     const Particles& P = c.world.particles();
-    c.frame_bytes = P.size() * ply_row_bytes(P) + 4096;
+    c.frame_bytes = P.size() * P.exported_bytes() + 4096;
     return write_ply((c.dir / "frames" / frame_file_name(f)).string(), P);
   };
   return o;
