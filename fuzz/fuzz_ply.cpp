@@ -39,7 +39,9 @@ std::vector<std::string> wisp_fuzz_seeds() {
     "output": {"frames": 1}
   })", "fuzz scene");
   if (!scene) std::abort();
-  wisp::World world(*scene);
+  auto compiled = wisp::compile_scene(*scene);
+  if (!compiled) std::abort();
+  wisp::World world(*compiled);
   for (int i = 0; i < 3; ++i) {
     if (world.step(world.stable_dt())) std::abort();
   }

@@ -238,7 +238,7 @@ TEST(Frames, BothPlyReadersRefuseTheSameHeadersForTheSameReason) {
 // and the viewer take them from it, and a frame read back has them too.
 TEST(Frames, TheRegistryGivesEachAttributesUnitAndSize) {
   const SceneDef scene = test::scene_from(kSmokeScene);
-  World w(scene);
+  World w(test::compiled(scene));
   ASSERT_FALSE(w.step(1e-3));
   const Particles& P = w.particles();
   ASSERT_GT(P.size(), 0u);

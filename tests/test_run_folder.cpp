@@ -232,10 +232,13 @@ TEST_F(RunFolder, AKilledRunsLockIsNoObstacle) {
   ::kill(first, SIGKILL);
   test::wait_exit_code(first);
   ASSERT_TRUE(fs::exists(out / ".wisp-lock"));
+  // The run may have got further than two frames before the kill landed: the
+  // resume asks for one frame past the last it wrote.
+  const int next = static_cast<int>(lines_of(read_text(out / "stats.jsonl")).size());
   const auto r = run_cli("run " + shell_word(dir_ / "long.json") + " --resume " + shell_word(out) +
-                         " --quiet --frames 3");
+                         " --quiet --frames " + std::to_string(next));
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(out / "frames" / frame_file_name(3)));
+  EXPECT_TRUE(fs::exists(out / "frames" / frame_file_name(next)));
 }
 
 // ---------------------------------------------------------------------------

@@ -64,7 +64,7 @@ std::vector<Check> declared_checks() {
        "a stable stratification at rest stays at rest", "2 spacings"},
       {"settling_cloud", K::unit,
        "A settling cloud at the origin against the code's own settling law, largest relative difference over 0.3-500 "
-       "um", "", 0, 0, 0.02, "physics/settling.h, rewritten", "2%"},
+       "um", "", 0, 0, 0.02, "wisp/settling.h, rewritten", "2%"},
       {"preset_density", K::unit,
        "Each preset's particle density at 200-1200 K against p M / (R T) (1 + loading), largest relative difference",
        "", 0, 0, 1e-6, "the ideal-gas law the code applies, rewritten", "1e-6: float round-off"},

@@ -105,7 +105,7 @@ struct SolverDef {
 
 // One gas species of a composition's carrier gas, by mass fraction.
 struct SpeciesFraction {
-  std::string species;          // a name from gas_species() (physics/gas.h), or "<composition>_gas"
+  std::string species;          // a name from gas_species() (wisp/gas.h), or "<composition>_gas"
   float mass_fraction = 1.0f;
 };
 

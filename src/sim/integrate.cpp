@@ -49,7 +49,7 @@ Status integrate_position(WorldState& w, double dt_d) {
   const auto dt = static_cast<float>(dt_d);
   const float vmax2 = w.scene.solver.max_speed * w.scene.solver.max_speed;
   // Particles stand for their aerosol, which slips through the gas at its
-  // settling speed along gravity (physics/settling.h).
+  // settling speed along gravity (wisp/settling.h).
   const Vec3 g = w.scene.ambient.gravity;
   const float gl = length(g);
   const Vec3 down = gl > 0 ? g * (1.0f / gl) : Vec3{0, 0, 0};

@@ -6,7 +6,7 @@
 // moves fractions between particles of fixed mass conserves every species.
 // From them follow the particle's gas molar mass, its aerosol loading (kg
 // aerosol per kg gas), the aerosol's mean settling speed, and so its
-// buoyancy (physics/gas.h, physics/buoyancy.h).
+// buoyancy (wisp/gas.h, physics/buoyancy.h).
 
 #include <string>
 #include <vector>
@@ -28,17 +28,17 @@ struct Mixture {
   struct Aerosol {
     int composition;
     AttrId attr;             // "aerosol_<composition>"
-    SettlingTable settling;  // m/s along gravity, by the temperature of the gas around it (physics/settling.h)
+    SettlingTable settling;  // m/s along gravity, by the temperature of the gas around it (wisp/settling.h)
     float evaporation_rate;  // 1/s
     int evaporates_to;       // index into species
-    bool saturates;          // water: evaporates and condenses toward saturation (physics/gas.h)
+    bool saturates;          // water: evaporates and condenses toward saturation (wisp/gas.h)
   };
   // Per composition, what its particles start with and the rates they follow.
   struct Start {
     std::vector<float> fractions;  // species then aerosols, as in fraction()
     float molar_mass, loading;
     float settling_speed;          // m/s, at the composition's temperature
-    float heat_capacity;           // J/(kg K), c_p of its gas: the species' values by mass fraction (physics/gas.h)
+    float heat_capacity;           // J/(kg K), c_p of its gas: the species' values by mass fraction (wisp/gas.h)
     float cooling_rate, thermal_diffusivity, entrainment, fade_in, fade_out;
     // How far from ambient air it starts: the mass fraction that is not air,
     // and |1 - rho_a / rho_p| at the composition's temperature.
