@@ -38,7 +38,8 @@ readonly ASAN_TARGETS=(test_cell_average test_checkpoint test_cli test_colliders
   test_emitters test_estimate test_grid test_kernel test_mesh_io test_physics test_random_scenes
   test_shapes test_mesh_sdf test_containers test_materials test_pictures_api test_render
   test_scene_validation test_schema test_gas test_conduction test_settling test_vorticity
-  test_untrusted_inputs test_run_folder replay_scene replay_mesh replay_checkpoint fuzz_scene fuzz_mesh fuzz_checkpoint wisp_cli)
+  test_untrusted_inputs test_run_folder test_schema_generated replay_scene replay_mesh replay_checkpoint replay_ply
+  fuzz_scene fuzz_mesh fuzz_checkpoint fuzz_ply wisp_cli)
 # The tests that run whole steps on one and two threads and compare the bytes.
 readonly TSAN_TESTS='^Determinism\.(ClosedBoxWithCollisions|DefaultSceneDfsph)'
 
