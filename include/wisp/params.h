@@ -69,7 +69,7 @@ struct Param {
   bool has(Flag f) const { return (flags & f) != 0; }
 
   // Builders, so that a table row reads as one line.
-  constexpr Param range(Bounds b) const { Param p = *this; p.valid = b; return p; }
+  constexpr Param range(const Bounds& b) const { Param p = *this; p.valid = b; return p; }
   constexpr Param slider(float lo, float hi, bool log = false) const {
     Param p = *this; p.ui_lo = lo; p.ui_hi = hi; p.ui_log = log; return p;
   }
@@ -202,6 +202,9 @@ constexpr Param custom(std::string_view key, std::string_view type_text, std::st
 // --- Rows by member (the loader's hooks and the viewer name rows so) ---------
 
 // Whether `p` is the row of member M (hooks name rows by member, not by key).
+// It compares the addresses of field_of<M>'s instantiations, which the
+// dynamic linker makes one across libwisp and the programs and libraries
+// that include this header (default symbol visibility, as wisp builds).
 template <auto M>
 bool is(const Param& p) {
   return p.field == &detail::field_of<M>;
