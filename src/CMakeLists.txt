@@ -83,6 +83,7 @@ add_library(wisp
   scene/param_walk.cpp
   scene/params.cpp
   scene/params_items.cpp
+  scene/params_shapes.cpp
   scene/params_output.cpp
   scene/params_solver.cpp
   scene/presets.cpp

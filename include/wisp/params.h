@@ -19,6 +19,10 @@
 
 #include "wisp/vec3.h"
 
+namespace wisp {
+enum class ShapeType;  // wisp/scene.h
+}
+
 namespace wisp::params {
 
 // How a member is stored; choice is an enum whose underlying type is int,
@@ -113,6 +117,19 @@ const Table& camera_table();
 const Table& light_table();
 const Table& sky_table();
 const Table& export_table();
+// One table per shape type (its keys after "type"), emitters' and colliders'.
+struct ShapeKind {
+  std::string_view name;                   // its "type" in scene files
+  ShapeType type;
+  const Table* keys;
+};
+// In the order the loader's messages list them.
+std::span<const ShapeKind> emitter_shapes();
+std::span<const ShapeKind> collider_shapes();
+// The kind of `type` (or named `name`) in `kinds`, or null.
+const ShapeKind* find_shape(std::span<const ShapeKind> kinds, ShapeType type);
+const ShapeKind* find_shape(std::span<const ShapeKind> kinds, std::string_view name);
+
 std::span<const Table* const> all_tables();
 
 // The table named `name` ("solver.turbulence"), or null.

@@ -22,16 +22,10 @@
 namespace wisp {
 namespace {
 
-const std::vector<std::string>& emitter_shape_names() {
-  static const std::vector<std::string> names = {"point", "sphere", "disc", "box"};
+std::vector<std::string> shape_names(std::span<const params::ShapeKind> kinds) {
+  std::vector<std::string> names;
+  for (const auto& k : kinds) names.emplace_back(k.name);
   return names;
-}
-
-ShapeType emitter_shape_type(const std::string& s) {
-  if (s == "point") return ShapeType::point;
-  if (s == "sphere") return ShapeType::sphere;
-  if (s == "disc") return ShapeType::disc;
-  return ShapeType::box;
 }
 
 Vec3 unit_normal(ObjectReader& r, std::string_view key, Vec3 def) {
@@ -44,26 +38,24 @@ Vec3 unit_normal(ObjectReader& r, std::string_view key, Vec3 def) {
   return std::abs(l - 1.0f) <= 1e-6f ? n : normalized(n);
 }
 
-// An emitter's shape (colliders have their own: load_colliders.cpp).
+// An emitter's shape (colliders have their own: load_colliders.cpp): its
+// type, then the keys of its type's table.
 ShapeDef read_emitter_shape(const Json& j, const std::string& ptr) {
   ObjectReader r(j, ptr);
-  ShapeDef s;
+  const std::vector<std::string> names = shape_names(params::emitter_shapes());
   if (!r.has("type")) {
-    std::string names;
-    for (const auto& n : emitter_shape_names()) names += (names.empty() ? "\"" : ", \"") + n + "\"";
-    r.fail("type", "missing; expected one of " + names);
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+    r.fail("type", "missing; expected one of " + list);
   }
-  s.type = emitter_shape_type(r.string("type", "", emitter_shape_names()));
-  s.center = r.vec3("center", s.center);
-  switch (s.type) {
-    case ShapeType::sphere: s.radius = r.real("radius", s.radius, Range::above(0)); break;
-    case ShapeType::disc:
-      s.radius = r.real("radius", s.radius, Range::above(0));
-      s.normal = unit_normal(r, "normal", s.normal);
-      break;
-    case ShapeType::box: s.size = r.vec3("size", s.size, Range::above(0)); break;
-    default: break;  // a point has its center alone
-  }
+  const params::ShapeKind& kind = *params::find_shape(params::emitter_shapes(), r.string("type", "", names));
+  ShapeDef s;
+  s.type = kind.type;
+  read_params(r, *kind.keys, &s, [&](const params::Param& p) {
+    if (!is<&ShapeDef::normal>(p)) return false;
+    s.normal = unit_normal(r, p.key, s.normal);
+    return true;
+  });
   r.finish();
   return s;
 }

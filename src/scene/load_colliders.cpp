@@ -15,19 +15,10 @@ namespace {
 
 constexpr int kMaxShapeDepth = 12;  // combinations nested deeper than this are refused
 
-const std::vector<std::string>& collider_shape_names() {
-  static const std::vector<std::string> names = {"plane", "box", "sphere", "cylinder", "capsule", "cone", "torus",
-                                                 "mesh", "union", "intersection", "difference", "shell"};
+std::vector<std::string> collider_shape_names() {
+  std::vector<std::string> names;
+  for (const auto& k : params::collider_shapes()) names.emplace_back(k.name);
   return names;
-}
-
-ShapeType collider_shape_type(const std::string& s) {
-  static const ShapeType types[] = {ShapeType::plane, ShapeType::box, ShapeType::sphere, ShapeType::cylinder,
-                                    ShapeType::capsule, ShapeType::cone, ShapeType::torus, ShapeType::mesh,
-                                    ShapeType::csg_union, ShapeType::csg_intersection, ShapeType::csg_difference,
-                                    ShapeType::shell};
-  const auto& names = collider_shape_names();
-  return types[std::find(names.begin(), names.end(), s) - names.begin()];
 }
 
 Vec3 unit_direction(ObjectReader& r, std::string_view key, Vec3 def) {
@@ -76,62 +67,46 @@ std::vector<ShapeDef> read_children(ObjectReader& r, std::string_view origin, in
   return out;
 }
 
+// Its type, then the keys of its type's table.
 ShapeDef read_collider_shape(const Json& j, const std::string& ptr, std::string_view origin, int depth) {
   if (depth > kMaxShapeDepth) {
     throw SceneError{ptr, fmt::format("shapes nested more than {} deep", kMaxShapeDepth)};
   }
   ObjectReader r(j, ptr);
   if (!r.has("type")) r.fail("type", "missing; expected one of " + shape_choices());
+  const params::ShapeKind& kind = *params::find_shape(params::collider_shapes(), r.string("type", "", collider_shape_names()));
   ShapeDef s;
-  s.type = collider_shape_type(r.string("type", "", collider_shape_names()));
-  // A plane is placed by a point on it; every other shape by its center.
-  s.center = s.type == ShapeType::plane ? r.vec3("point", s.center) : r.vec3("center", s.center);
-  if (const Json* rot = r.child("rotation")) s.rotation = read_rotation(*rot, r.child_pointer("rotation"));
-  s.scale = r.real("scale", s.scale, Range::above(0));
-  const auto radius = [&](const char* key, float def) { return r.real(key, def, Range::above(0)); };
-  switch (s.type) {
-    case ShapeType::plane: s.normal = unit_direction(r, "normal", s.normal); break;
-    case ShapeType::box: s.size = r.vec3("size", s.size, Range::above(0)); break;
-    case ShapeType::sphere: s.radius = radius("radius", s.radius); break;
-    case ShapeType::cylinder:
-      s.radius = radius("radius", s.radius);
-      s.height = radius("height", s.height);
-      s.capped = r.boolean("capped", s.capped);
-      if (!s.capped) s.thickness = r.real("thickness", s.thickness, Range::at_least(0));
-      break;
-    case ShapeType::capsule:
-      s.radius = radius("radius", s.radius);
-      s.height = r.real("height", s.height, Range::at_least(0));
-      break;
-    case ShapeType::cone:
-      s.radius = radius("radius", s.radius);
-      s.top_radius = r.real("top_radius", s.top_radius, Range::at_least(0));
-      s.height = radius("height", s.height);
-      break;
-    case ShapeType::torus:
-      s.radius = radius("radius", s.radius);
-      s.tube_radius = radius("tube_radius", s.tube_radius);
-      if (s.tube_radius > s.radius) r.fail("tube_radius", fmt::format("{:g} m is larger than the ring's radius {:g} m", s.tube_radius, s.radius));
-      break;
-    case ShapeType::mesh: {
-      const std::string file = r.string("file", "");
-      if (file.empty()) r.fail("file", "missing; expected the path of a .obj or .stl file");
-      s.file = mesh_path(file, origin);
-      s.voxel = r.real("voxel", s.voxel, Range::at_least(0));
-      s.thickness = r.real("thickness", s.thickness, Range::at_least(0));
-      break;
+  s.type = kind.type;
+  read_params(r, *kind.keys, &s, [&](const params::Param& p) {
+    if (p.key == "rotation") {
+      if (const Json* rot = r.child(p.key)) s.rotation = read_rotation(*rot, r.child_pointer(p.key));
+      return true;
     }
-    case ShapeType::csg_union:
-    case ShapeType::csg_intersection:
-    case ShapeType::csg_difference: s.children = read_children(r, origin, depth, 2, 64); break;
-    case ShapeType::shell:
-      s.thickness = r.real("thickness", s.thickness, Range::at_least(0));
-      s.open = r.string("open", "", {"", "+x", "-x", "+y", "-y", "+z", "-z"});
-      s.children = read_children(r, origin, depth, 1, 1);
-      break;
-    case ShapeType::point:
-    case ShapeType::disc: break;  // not collider shapes; the name list excludes them
-  }
+    if (p.key == "children") {
+      const bool one = s.type == ShapeType::shell;
+      s.children = read_children(r, origin, depth, one ? 1 : 2, one ? 1 : 64);
+      return true;
+    }
+    if (is<&ShapeDef::normal>(p)) {
+      s.normal = unit_direction(r, p.key, s.normal);
+      return true;
+    }
+    if (is<&ShapeDef::file>(p)) {
+      const std::string file = r.string(p.key, "");
+      if (file.empty()) r.fail(p.key, "missing; expected the path of a .obj or .stl file");
+      s.file = mesh_path(file, origin);
+      return true;
+    }
+    if (is<&ShapeDef::thickness>(p) && s.type == ShapeType::cylinder) return s.capped;  // an open tube's wall only
+    if (is<&ShapeDef::tube_radius>(p)) {
+      read_param(r, p, &s);
+      if (s.tube_radius > s.radius) {
+        r.fail(p.key, fmt::format("{:g} m is larger than the ring's radius {:g} m", s.tube_radius, s.radius));
+      }
+      return true;
+    }
+    return false;
+  });
   r.finish();
   return s;
 }

@@ -68,6 +68,8 @@ void add_bounds(Json& s, const params::Bounds& b) {
 Json object_schema(const Table& t);
 
 Json entry(const Param& p);
+void add_properties(Json& props, Json& required, const Table& t);
+Json shape_schema(const Json& f);
 
 const Param& row_named(std::string_view path) {
   const auto dot = path.rfind('.');
@@ -78,7 +80,8 @@ const Param& row_named(std::string_view path) {
 }
 
 // Fills in a fragment: {"$key": "table.key"} is that row's entry,
-// {"$table": name} that table's object, "$names" the row's allowed values,
+// {"$table": name} that table's object, {"$shape": name} a shape type's
+// object (shape_schema), "$names" the row's allowed values,
 // "$resolved:/pointer" what the loader makes of a minimal scene there.
 void substitute(Json& f, const Param* owner) {
   if (f.is_object()) {
@@ -88,6 +91,10 @@ void substitute(Json& f, const Param* owner) {
         if (it.key() != "$key") e[it.key()] = it.value();
       }
       f = e;
+      return;
+    }
+    if (f.contains("$shape")) {
+      f = shape_schema(f);
       return;
     }
     if (f.contains("$table")) {
@@ -106,6 +113,22 @@ void substitute(Json& f, const Param* owner) {
     if (!scene) throw std::runtime_error(scene.error().text());
     f = Json::parse(scene_to_json(*scene)).at(Json::json_pointer(f.get<std::string>().substr(10)));
   }
+}
+
+// {"$shape": "collider_shape.cylinder", "$patch": {...}}: one shape type's
+// object, its "type" the table name's last part, then its table's keys; the
+// patch (a JSON merge patch) adds what the rows do not say.
+Json shape_schema(const Json& f) {
+  const std::string name = f["$shape"].get<std::string>();
+  const Table* t = params::find_table(name);
+  if (!t) throw std::runtime_error("the schema names no shape table " + name);
+  Json props = {{"type", {{"const", name.substr(name.rfind('.') + 1)}}}};
+  Json required = Json::array({"type"});
+  add_properties(props, required, *t);
+  Json s = {{"type", "object"}, {"description", t->doc}, {"properties", props}, {"required", required},
+            {"additionalProperties", false}};
+  if (f.contains("$patch")) s.merge_patch(f["$patch"]);
+  return s;
 }
 
 Json default_value(const Param& p, const Table& t) {

@@ -1,17 +1,22 @@
 // Finding tables and rows by name.
 #include "wisp/params.h"
 
-#include <array>
+#include <vector>
 #include <cstring>
 
 namespace wisp::params {
 
 std::span<const Table* const> all_tables() {
-  static const std::array<const Table*, 18> tables = {
-      &domain_table(),   &ambient_table(),  &solver_table(),   &turbulence_table(), &dfsph_table(),
-      &time_step_table(), &composition_table(), &aerosol_table(), &emitter_table(),  &collider_table(),
-      &material_table(), &motion_table(),   &output_table(),   &render_table(),     &camera_table(),
-      &light_table(),    &sky_table(),      &export_table()};
+  static const std::vector<const Table*> tables = [] {
+    std::vector<const Table*> t = {
+        &domain_table(),   &ambient_table(),  &solver_table(),   &turbulence_table(), &dfsph_table(),
+        &time_step_table(), &composition_table(), &aerosol_table(), &emitter_table(),  &collider_table(),
+        &material_table(), &motion_table(),   &output_table(),   &render_table(),     &camera_table(),
+        &light_table(),    &sky_table(),      &export_table()};
+    for (const ShapeKind& k : emitter_shapes()) t.push_back(k.keys);
+    for (const ShapeKind& k : collider_shapes()) t.push_back(k.keys);
+    return t;
+  }();
   return tables;
 }
 

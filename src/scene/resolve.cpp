@@ -12,68 +12,32 @@ Json vec(Vec3 v) { return vec3_json(v); }
 
 Json quat(Quat q) { return {{"quaternion", Json::array({num(q.w), num(q.x), num(q.y), num(q.z)})}}; }
 
-// An emitter's shape.
-Json shape_json(const ShapeDef& s) {
+// A shape: its type, then its type's keys. A type the list lacks (a scene
+// made in code) is written as the list's fallback.
+Json shape_json(const ShapeDef& s, std::span<const params::ShapeKind> kinds, ShapeType fallback) {
+  const params::ShapeKind* kind = params::find_shape(kinds, s.type);
+  if (!kind) kind = params::find_shape(kinds, fallback);
   Json j;
-  switch (s.type) {
-    case ShapeType::point: j["type"] = "point"; j["center"] = vec(s.center); break;
-    case ShapeType::sphere: j["type"] = "sphere"; j["center"] = vec(s.center); j["radius"] = num(s.radius); break;
-    case ShapeType::disc:
-      j["type"] = "disc"; j["center"] = vec(s.center); j["radius"] = num(s.radius); j["normal"] = vec(s.normal);
-      break;
-    default: j["type"] = "box"; j["center"] = vec(s.center); j["size"] = vec(s.size); break;
-  }
+  j["type"] = kind->name;
+  write_params(j, *kind->keys, &s, [&](const params::Param& p, Json& out) {
+    if (p.key == "rotation") out[std::string(p.key)] = quat(s.rotation);
+    else if (p.key == "children") {
+      if (s.children.empty()) return true;
+      Json c = Json::array();
+      for (const ShapeDef& k : s.children) c.push_back(shape_json(k, kinds, fallback));
+      out[std::string(p.key)] = c;
+    } else if (is<&ShapeDef::thickness>(p) && s.type == ShapeType::cylinder) {
+      return s.capped;  // an open tube's wall only
+    } else {
+      return false;
+    }
+    return true;
+  });
   return j;
 }
 
-const char* collider_shape_name(ShapeType t) {
-  switch (t) {
-    case ShapeType::plane: return "plane";
-    case ShapeType::box: return "box";
-    case ShapeType::sphere: return "sphere";
-    case ShapeType::cylinder: return "cylinder";
-    case ShapeType::capsule: return "capsule";
-    case ShapeType::cone: return "cone";
-    case ShapeType::torus: return "torus";
-    case ShapeType::mesh: return "mesh";
-    case ShapeType::csg_union: return "union";
-    case ShapeType::csg_intersection: return "intersection";
-    case ShapeType::csg_difference: return "difference";
-    case ShapeType::shell: return "shell";
-    case ShapeType::point:
-    case ShapeType::disc: break;
-  }
-  return "sphere";
-}
-
-Json collider_shape_json(const ShapeDef& s) {
-  Json j;
-  j["type"] = collider_shape_name(s.type);
-  j[s.type == ShapeType::plane ? "point" : "center"] = vec(s.center);
-  j["rotation"] = quat(s.rotation);
-  j["scale"] = num(s.scale);
-  switch (s.type) {
-    case ShapeType::plane: j["normal"] = vec(s.normal); break;
-    case ShapeType::box: j["size"] = vec(s.size); break;
-    case ShapeType::sphere: j["radius"] = num(s.radius); break;
-    case ShapeType::cylinder:
-      j["radius"] = num(s.radius); j["height"] = num(s.height); j["capped"] = s.capped;
-      if (!s.capped) j["thickness"] = num(s.thickness);
-      break;
-    case ShapeType::capsule: j["radius"] = num(s.radius); j["height"] = num(s.height); break;
-    case ShapeType::cone: j["radius"] = num(s.radius); j["top_radius"] = num(s.top_radius); j["height"] = num(s.height); break;
-    case ShapeType::torus: j["radius"] = num(s.radius); j["tube_radius"] = num(s.tube_radius); break;
-    case ShapeType::mesh: j["file"] = s.file; j["voxel"] = num(s.voxel); j["thickness"] = num(s.thickness); break;
-    case ShapeType::shell: j["thickness"] = num(s.thickness); j["open"] = s.open; break;
-    default: break;
-  }
-  if (!s.children.empty()) {
-    Json c = Json::array();
-    for (const ShapeDef& k : s.children) c.push_back(collider_shape_json(k));
-    j["children"] = c;
-  }
-  return j;
-}
+Json emitter_shape_json(const ShapeDef& s) { return shape_json(s, params::emitter_shapes(), ShapeType::box); }
+Json collider_shape_json(const ShapeDef& s) { return shape_json(s, params::collider_shapes(), ShapeType::sphere); }
 
 Json motion_json(const MotionDef& m) {
   Json j = Json::object();
@@ -143,7 +107,7 @@ Json emitter_json(const EmitterDef& e, const std::vector<CompositionDef>& compos
   Json j = Json::object();
   write_params(j, params::emitter_table(), &e, [&](const params::Param& p, Json& out) {
     if (p.key == "composition") out[std::string(p.key)] = compositions[static_cast<std::size_t>(e.composition)].name;
-    else if (p.key == "shape") out[std::string(p.key)] = shape_json(e.shape);
+    else if (p.key == "shape") out[std::string(p.key)] = emitter_shape_json(e.shape);
     else if (is<&EmitterDef::stop>(p)) out[std::string(p.key)] = std::isinf(e.stop) ? Json(nullptr) : Json(e.stop);
     else return false;
     return true;

@@ -1,8 +1,9 @@
 // The structure of schema/scene.schema.json that is not a table of keys: the
-// top level (load.cpp, read_scene), the shapes and rotations
-// (load_colliders.cpp, load.cpp) and the two forms of a motion. Every plain
-// key comes from its row: {"$table": name} is a whole section, {"$key":
-// "table.key"} one row (scene/param_docs.cpp fills them in).
+// top level (load.cpp, read_scene), the lists of shape types and the two
+// forms of a cylinder, rotations (load_colliders.cpp) and the two forms of a
+// motion. Every plain key comes from its row: {"$table": name} is a whole
+// section, {"$shape": name} one shape type, {"$key": "table.key"} one row
+// (scene/param_docs.cpp fills them in).
 namespace wisp {
 
 extern const char* const kSchemaStructure;
@@ -98,128 +99,16 @@ const char* const kSchemaStructure = R"json({
    ]
   },
   "point": {
-   "type": "object",
-   "description": "A single point (emitters only).",
-   "properties": {
-    "type": {
-     "const": "point"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m."
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "emitter_shape.point"
   },
   "sphere": {
-   "type": "object",
-   "description": "A solid ball (emitters).",
-   "properties": {
-    "type": {
-     "const": "sphere"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m."
-    },
-    "radius": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.1,
-     "description": "m."
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "emitter_shape.sphere"
   },
   "disc": {
-   "type": "object",
-   "description": "A flat disc (emitters only): particles appear in its plane.",
-   "properties": {
-    "type": {
-     "const": "disc"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m."
-    },
-    "radius": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.1,
-     "description": "m."
-    },
-    "normal": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      1,
-      0
-     ],
-     "description": "Direction perpendicular to the disc; not zero; normalised by the loader."
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "emitter_shape.disc"
   },
   "box": {
-   "type": "object",
-   "description": "An axis-aligned box (emitters).",
-   "properties": {
-    "type": {
-     "const": "box"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m."
-    },
-    "size": {
-     "type": "array",
-     "description": "m, full edge lengths [x, y, z], each > 0.",
-     "items": {
-      "type": "number",
-      "exclusiveMinimum": 0
-     },
-     "minItems": 3,
-     "maxItems": 3,
-     "default": [
-      0.1,
-      0.1,
-      0.1
-     ]
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "emitter_shape.box"
   },
   "collider_shape": {
    "description": "A collider shape: plane, box, sphere, cylinder (capped or open), capsule, cone, torus, mesh, or a combination of shapes (union, intersection, difference, shell). Each is given in its own frame (axis y, centred on its center), then scaled, rotated and placed; children are placed in their parent's frame.",
@@ -266,711 +155,67 @@ const char* const kSchemaStructure = R"json({
    ]
   },
   "plane": {
-   "type": "object",
-   "description": "An infinite plane; the solid is the half-space behind the normal.",
-   "properties": {
-    "type": {
-     "const": "plane"
-    },
-    "point": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, a point on the plane, in the parent's frame; the plane turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its point, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its point, applied to every length of the shape."
-    },
-    "normal": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      1,
-      0
-     ],
-     "description": "Unit direction pointing into the fluid, in the shape's frame (turned by rotation); not zero; normalised by the loader."
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.plane"
   },
   "collider_box": {
-   "type": "object",
-   "description": "A box, axis-aligned in its own frame.",
-   "properties": {
-    "type": {
-     "const": "box"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "size": {
-     "type": "array",
-     "description": "m, full edge lengths [x, y, z] in the shape's frame, each > 0.",
-     "items": {
-      "type": "number",
-      "exclusiveMinimum": 0
-     },
-     "minItems": 3,
-     "maxItems": 3,
-     "default": [
-      0.1,
-      0.1,
-      0.1
-     ]
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.box"
   },
   "collider_sphere": {
-   "type": "object",
-   "description": "A solid ball.",
-   "properties": {
-    "type": {
-     "const": "sphere"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "radius": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.1,
-     "description": "m."
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.sphere"
   },
   "cylinder": {
-   "type": "object",
-   "description": "A solid cylinder with flat ends, its axis along the shape's y.",
-   "properties": {
-    "type": {
-     "const": "cylinder"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
+   "$shape": "collider_shape.cylinder",
+   "$patch": {
+    "description": "A solid cylinder with flat ends, its axis along the shape's y.",
+    "properties": {
+     "capped": {
+      "const": true,
+      "description": "true (the default): a solid cylinder; false: an open tube (the open-cylinder form, which also takes a thickness)."
      },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "radius": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.1,
-     "description": "m, of the circular section, in the shape's xz plane."
-    },
-    "height": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.2,
-     "description": "m, along the shape's y axis, centred on its center."
-    },
-    "capped": {
-     "type": "boolean",
-     "const": true,
-     "default": true,
-     "description": "true (the default): a solid cylinder; false: an open tube (the open-cylinder form, which also takes a thickness)."
+     "thickness": null
     }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   }
   },
   "open_cylinder": {
-   "type": "object",
-   "description": "An open tube (capped false): a wall inside the radius, open at both ends, its axis along the shape's y.",
-   "properties": {
-    "type": {
-     "const": "cylinder"
+   "$shape": "collider_shape.cylinder",
+   "$patch": {
+    "description": "An open tube (capped false): a wall inside the radius, open at both ends, its axis along the shape's y.",
+    "properties": {
+     "capped": {
+      "const": false,
+      "default": null,
+      "description": "Required false for an open tube."
+     }
     },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "radius": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.1,
-     "description": "m, of the circular section, in the shape's xz plane."
-    },
-    "height": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.2,
-     "description": "m, along the shape's y axis, centred on its center."
-    },
-    "capped": {
-     "type": "boolean",
-     "const": false,
-     "description": "Required false for an open tube."
-    },
-    "thickness": {
-     "type": "number",
-     "minimum": 0,
-     "description": "m, of the tube's wall, inward from the radius; 0 or left out: one solver.particle_spacing (resolved at load)."
-    }
-   },
-   "required": [
-    "type",
-    "capped"
-   ],
-   "additionalProperties": false
+    "required": [
+     "type",
+     "capped"
+    ]
+   }
   },
   "capsule": {
-   "type": "object",
-   "description": "A cylinder with hemispherical ends, its axis along the shape's y.",
-   "properties": {
-    "type": {
-     "const": "capsule"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "radius": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.1,
-     "description": "m, of the section and of the end caps."
-    },
-    "height": {
-     "type": "number",
-     "minimum": 0,
-     "default": 0.2,
-     "description": "m, between the centres of the two end caps (0 = a sphere); the capsule is height + 2 radius long."
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.capsule"
   },
   "cone": {
-   "type": "object",
-   "description": "A solid cone or truncated cone, its axis along the shape's y.",
-   "properties": {
-    "type": {
-     "const": "cone"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "radius": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.1,
-     "description": "m, of the base, at y = -height/2."
-    },
-    "top_radius": {
-     "type": "number",
-     "minimum": 0,
-     "default": 0,
-     "description": "m, of the top, at y = +height/2; 0 = a pointed cone."
-    },
-    "height": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.2,
-     "description": "m, along the shape's y axis, centred on its center."
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.cone"
   },
   "torus": {
-   "type": "object",
-   "description": "A ring in the shape's xz plane, around its y axis.",
-   "properties": {
-    "type": {
-     "const": "torus"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "radius": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.1,
-     "description": "m, from the center to the middle of the tube."
-    },
-    "tube_radius": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 0.02,
-     "description": "m, of the tube's section; at most radius."
-    }
-   },
-   "required": [
-    "type"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.torus"
   },
   "mesh": {
-   "type": "object",
-   "description": "A triangle mesh read from a file (in metres, in the shape's frame), used through a signed distance field.",
-   "properties": {
-    "type": {
-     "const": "mesh"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "file": {
-     "type": "string",
-     "minLength": 1,
-     "description": "Required: the path of a .obj or .stl file, relative to the scene file's folder (to the current folder for a scene not read from a file); the resolved scene holds its absolute path."
-    },
-    "voxel": {
-     "type": "number",
-     "minimum": 0,
-     "description": "m, the distance field's cell size; 0 or left out: half the solver.particle_spacing (resolved at load)."
-    },
-    "thickness": {
-     "type": "number",
-     "minimum": 0,
-     "description": "m, the wall an open (not watertight) mesh is given; 0 or left out: one solver.particle_spacing (resolved at load)."
-    }
-   },
-   "required": [
-    "type",
-    "file"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.mesh"
   },
   "union": {
-   "type": "object",
-   "description": "The solid inside any of its children.",
-   "properties": {
-    "type": {
-     "const": "union"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "children": {
-     "type": "array",
-     "description": "The shapes combined, 2 to 64, placed in this shape's frame.",
-     "items": {
-      "$ref": "#/$defs/collider_shape"
-     },
-     "minItems": 2,
-     "maxItems": 64
-    }
-   },
-   "required": [
-    "type",
-    "children"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.union"
   },
   "intersection": {
-   "type": "object",
-   "description": "The solid inside all of its children.",
-   "properties": {
-    "type": {
-     "const": "intersection"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "children": {
-     "type": "array",
-     "description": "The shapes combined, 2 to 64, placed in this shape's frame.",
-     "items": {
-      "$ref": "#/$defs/collider_shape"
-     },
-     "minItems": 2,
-     "maxItems": 64
-    }
-   },
-   "required": [
-    "type",
-    "children"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.intersection"
   },
   "difference": {
-   "type": "object",
-   "description": "The first child less the others.",
-   "properties": {
-    "type": {
-     "const": "difference"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "children": {
-     "type": "array",
-     "description": "The first shape, then 1 to 63 shapes cut out of it, placed in this shape's frame.",
-     "items": {
-      "$ref": "#/$defs/collider_shape"
-     },
-     "minItems": 2,
-     "maxItems": 64
-    }
-   },
-   "required": [
-    "type",
-    "children"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.difference"
   },
   "shell": {
-   "type": "object",
-   "description": "A hollow wall inside the surface of its one child, optionally open on one side.",
-   "properties": {
-    "type": {
-     "const": "shell"
-    },
-    "center": {
-     "$ref": "#/$defs/vec3",
-     "default": [
-      0,
-      0,
-      0
-     ],
-     "description": "m, where the shape's own origin is placed, in the parent's frame (the world for a collider's shape); it turns and scales about it."
-    },
-    "rotation": {
-     "$ref": "#/$defs/rotation",
-     "default": {
-      "quaternion": [
-       1,
-       0,
-       0,
-       0
-      ]
-     },
-     "description": "The shape's orientation about its center, applied before it is placed; the identity if left out."
-    },
-    "scale": {
-     "type": "number",
-     "exclusiveMinimum": 0,
-     "default": 1,
-     "description": "Dimensionless uniform scale about its center, applied to every length of the shape and its children."
-    },
-    "thickness": {
-     "type": "number",
-     "minimum": 0,
-     "description": "m, of the wall, inward from the child's surface; 0 or left out: one solver.particle_spacing (resolved at load)."
-    },
-    "open": {
-     "enum": [
-      "",
-      "+x",
-      "-x",
-      "+y",
-      "-y",
-      "+z",
-      "-z"
-     ],
-     "default": "",
-     "description": "The side of the shell's frame left open (\"+y\": the top, ...); \"\" = closed."
-    },
-    "children": {
-     "type": "array",
-     "description": "Exactly one shape, whose surface the wall follows, placed in this shape's frame.",
-     "items": {
-      "$ref": "#/$defs/collider_shape"
-     },
-     "minItems": 1,
-     "maxItems": 1
-    }
-   },
-   "required": [
-    "type",
-    "children"
-   ],
-   "additionalProperties": false
+   "$shape": "collider_shape.shell"
   },
   "rotation": {
    "description": "A rotation, one of: {\"axis\": [x, y, z], \"angle\": degrees}, {\"euler\": [x, y, z]} or {\"quaternion\": [w, x, y, z]}. The resolved scene writes a quaternion.",
