@@ -73,7 +73,7 @@ struct Param {
   bool has(Flag f) const { return (flags & f) != 0; }
 
   // Builders, so that a table row reads as one line.
-  constexpr Param range(Bounds b) const { Param p = *this; p.valid = b; return p; }
+  constexpr Param range(const Bounds& b) const { Param p = *this; p.valid = b; return p; }
   constexpr Param slider(float lo, float hi, bool log = false) const {
     Param p = *this; p.ui_lo = lo; p.ui_hi = hi; p.ui_log = log; return p;
   }
