@@ -3,9 +3,9 @@
 // stay as loaded.
 #include <imgui.h>
 
-#include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,25 +37,28 @@ bool edit_composition(CompositionDef& c) {
 
 bool edit_shape(ShapeDef& s) {
   bool changed = false;
-  // Emitters take these four.
-  constexpr std::array<std::string_view, 4> names = {"point", "sphere", "disc", "box"};
-  int type = static_cast<int>(s.type);
-  if (type < static_cast<int>(names.size()) && widgets::choose("shape", type, names)) {
-    s.type = static_cast<ShapeType>(type);
+  const std::span<const params::ShapeKind> kinds = params::emitter_shapes();
+  std::vector<std::string_view> names;  // panel drawing, not the step
+  names.reserve(kinds.size());
+  for (const auto& k : kinds) names.push_back(k.name);
+  const params::ShapeKind* kind = params::find_shape(kinds, s.type);
+  int index = kind ? static_cast<int>(kind - kinds.data()) : 0;
+  if (kind && widgets::choose("shape", index, names)) {
+    kind = &kinds[static_cast<std::size_t>(index)];
+    s.type = kind->type;
     changed = true;
   }
-  changed |= edit("center (m)", s.center, -1e4f, 1e4f);
-  if (s.type == ShapeType::sphere || s.type == ShapeType::disc) {
-    changed |= edit("radius (m)", s.radius, 1e-4f, 1e4f, "%.4g", true);
-  }
-  if (s.type == ShapeType::disc) {
+  if (!kind) return changed;
+  changed |= edit_params(*kind->keys, &s, [&](const params::Param& p, bool& row_changed) {
+    if (!params::is<&ShapeDef::normal>(p)) return false;
+    // A disc's normal stays a unit vector, as the loader makes it.
     if (edit("normal", s.normal, -1.0f, 1.0f)) {
       const Vec3 n = normalized(s.normal);
       s.normal = length(n) > 0 ? n : Vec3{0, 1, 0};
-      changed = true;
+      row_changed = true;
     }
-  }
-  if (s.type == ShapeType::box) changed |= edit("size (m)", s.size, 1e-4f, 1e4f);
+    return true;
+  });
   return changed;
 }
 
