@@ -46,8 +46,9 @@ readonly TSAN_TESTS='^Determinism\.(ClosedBoxWithCollisions|DefaultSceneDfsph)'
 build() {  # preset, targets...
   local preset=$1; shift
   local dir=build-$preset
-  [ -f "$dir/CMakeCache.txt" ] || cmake --preset "$preset" >"$dir.configure.log" 2>&1 ||
-    { cat "$dir.configure.log" >&2; exit 1; }
+  # Configured every time (seconds), so that a folder from before a test module
+  # was added knows its target.
+  cmake --preset "$preset" >"$dir.configure.log" 2>&1 || { cat "$dir.configure.log" >&2; exit 1; }
   echo "wisp: building $dir/ ($*)" >&2
   if ! cmake --build "$dir" -j"$(nproc)" --target "$@" >"$dir/build.log" 2>&1; then
     tail -n 40 "$dir/build.log" >&2
