@@ -23,7 +23,10 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}" CCACHE_NOHASHDIR="${CCACHE_NOHAS
 # out: the scene, validation, determinism and signal suites, the tests that
 # took over 5 s under the sanitizers on the 2-core development machine, and
 # those that cap the address space (ulimit -v), which the sanitizers' shadow
-# memory cannot live under. The tests run side by side, one per core.
+# memory cannot live under, and one that writes VDB files (the volume library's
+# hash map, inlined from its headers, makes a misaligned downcast that the
+# undefined-behaviour check stops at; docs/reliability.md). The tests run side
+# by side, one per core.
 # ctest's regular expressions take at most 9 groups in parentheses: past that
 # the whole expression is refused and nothing is left out, so list names plainly.
 readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal|Bench)\.|^Checkpoint\.(Resume|ADamaged|AFlippedFrame)|'\
@@ -33,7 +36,8 @@ readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal|Bench)\.|^Checkpoi
 '^Containers\.(UnionBottle|ClosedCylinder|LatticeAtRest|UnionOfStackedBoxes)|^Materials\.(RoughPlate|DepositionConserves)|'\
 '^Schema\.(Ranges|Types|Required|Enums)AreTheLoaders|^CliRender\.|^RunRender\.|'\
 '^Frames\.OpenRun|^Settling\.LoneParticles|^Conduction\.TwoSlabs|^Vorticity\.Confinement|'\
-'^NotAFile\.AFifoIsRead|^NotAFile\.AMeshThatIsADevice|^NotAFile\.DevicesAreRefused|_NOT_BUILT$'
+'^NotAFile\.AFifoIsRead|^NotAFile\.AMeshThatIsADevice|^NotAFile\.DevicesAreRefused|'\
+'^InvisibleSmoke\.ValidateAndRun|_NOT_BUILT$'
 readonly ASAN_TARGETS=(test_cell_average test_checkpoint test_cli test_colliders test_compositions test_dfsph
   test_emitters test_estimate test_grid test_kernel test_mesh_io test_physics test_random_scenes
   test_shapes test_mesh_sdf test_containers test_materials test_pictures_api test_render
