@@ -14,7 +14,6 @@
 
 namespace wisp {
 namespace fs = std::filesystem;
-namespace {
 
 Status make_dir(const fs::path& p) {
   std::error_code ec;
@@ -22,6 +21,8 @@ Status make_dir(const fs::path& p) {
   if (ec) return Error{Error::Kind::io, p.string(), fmt::format("cannot create folder: {}", ec.message())};
   return std::nullopt;
 }
+
+namespace {
 
 // Files of frames after `after`: an earlier run into the same folder must not
 // leave any of them behind to mix with this run's.

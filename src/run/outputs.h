@@ -18,6 +18,9 @@
 
 namespace wisp {
 
+// Makes folder p and its parents; the error names p.
+Status make_dir(const std::filesystem::path& p);
+
 struct Output {
   std::string folder;        // in the run folder; the marker lists it as folder + "/"
   bool enabled = true;       // off: never written, and an earlier run's files there are removed

@@ -31,13 +31,6 @@ void set_threads(int threads) { omp_set_num_threads(threads > 0 ? threads : omp_
 
 namespace {
 
-Status make_dir(const fs::path& p) {
-  std::error_code ec;
-  fs::create_directories(p, ec);
-  if (ec) return Error{Error::Kind::io, p.string(), fmt::format("cannot create folder: {}", ec.message())};
-  return std::nullopt;
-}
-
 Expected<std::string> read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   if (!in) return Error{Error::Kind::io, p.string(), "cannot be read"};
