@@ -20,6 +20,7 @@ packages=(
   libgtest-dev libgmock-dev      # tests
   libbenchmark-dev               # benchmarks
   bsdutils                       # script(1): the progress-bar test runs wisp on a terminal
+  blender                        # the Blender add-on's tests (blender/wisp_import): import, render, install
 )
 for arg in "$@"; do
   case $arg in

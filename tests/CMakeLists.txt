@@ -32,3 +32,28 @@ if(TARGET wisp_viewer)
   target_link_libraries(test_viewer PRIVATE wisp_viewer)
   target_compile_definitions(test_viewer PRIVATE WISP_HAS_VIEWER=1)
 endif()
+
+# The Blender add-on (blender/wisp_import), headless: a small run made and
+# exported once, then imported as a volume (and rendered) and as particles;
+# and the packaged zip installed and enabled. scripts/install-deps.sh
+# installs Blender; without it these tests are not registered.
+find_program(BLENDER blender)
+if(BLENDER)
+  set(WISP_BLENDER_RUN ${CMAKE_CURRENT_BINARY_DIR}/blender_run)
+  add_test(NAME Blender.MakeRun
+    COMMAND ${CMAKE_COMMAND} -DWISP=$<TARGET_FILE:wisp_cli> -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/blender_smoke.json
+            -DOUT=${WISP_BLENDER_RUN} -P ${CMAKE_CURRENT_SOURCE_DIR}/blender/make_run.cmake)
+  set_tests_properties(Blender.MakeRun PROPERTIES FIXTURES_SETUP wisp_blender_run TIMEOUT 120)
+  foreach(case volume points)
+    add_test(NAME Blender.Import.${case}
+      COMMAND ${BLENDER} -b --factory-startup --python-exit-code 1
+              --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_import.py -- ${case} ${WISP_BLENDER_RUN} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(Blender.Import.${case} PROPERTIES FIXTURES_REQUIRED wisp_blender_run TIMEOUT 120)
+  endforeach()
+  add_test(NAME Blender.PackagedAddonInstalls
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBLENDER=${BLENDER}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/blender_package -P ${CMAKE_CURRENT_SOURCE_DIR}/blender/install_package.cmake)
+  set_tests_properties(Blender.PackagedAddonInstalls PROPERTIES TIMEOUT 120)
+else()
+  message(STATUS "wisp: blender not found; the Blender add-on's tests are left out (scripts/install-deps.sh installs it)")
+endif()
