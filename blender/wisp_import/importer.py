@@ -6,7 +6,8 @@ Blender's +z (axes.py):
     domain          an empty drawn as a cube, the simulated box
     smoke           the vdb/ sequence as a Volume object (or, without it or when
                     asked, `particles`: the frame files as a point cloud)
-    collider N      one mesh per collider, coloured by its material
+    collider N      one mesh per collider, coloured by its material, keyed
+                    at every frame where it moves
     camera          the render camera (the scene's output.render.camera, or
                     wisp's default framing), made the scene's camera
     light, ground   wisp's render light and floor
@@ -15,7 +16,7 @@ and the scene's frame rate, frame range and render size."""
 import bpy
 from mathutils import Vector
 
-from . import axes, framing, materials, points, shapes
+from . import axes, framing, materials, motion, points, shapes
 from .run_folder import Run
 
 
@@ -37,6 +38,18 @@ def _set_timeline(scene_bl, scene):
     w, h = out.get("render", {}).get("size", (640, 480))
     scene_bl.render.resolution_x, scene_bl.render.resolution_y = int(w), int(h)
     scene_bl.render.resolution_percentage = 100
+    _denoise_only_if_built(scene_bl)
+
+
+def _denoise_only_if_built(scene_bl):
+    """Cycles denoises final renders by default, and a Blender built without
+    OpenImageDenoise (Debian's) then refuses to render at all."""
+    try:
+        import _cycles
+    except ImportError:
+        return
+    if not getattr(_cycles, "with_openimagedenoise", True):
+        scene_bl.cycles.use_denoising = False
 
 
 def _smoke_volume(run, collection, root, emission_scale):
@@ -92,6 +105,8 @@ def _colliders(run, collection, root, context, warnings):
             obj = _link(bpy.data.objects.new(name, mesh), collection, root)
             obj["wisp_material"] = col.get("material", "default")
             obj["wisp_role"] = col.get("role", "obstacle")
+            out = run.scene.get("output", {})
+            motion.animate(obj, col, float(out.get("fps", 30)), int(out.get("frames", 150)))
             made.append(obj)
     finally:
         bpy.data.collections.remove(scratch)

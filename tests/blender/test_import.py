@@ -146,6 +146,16 @@ def test_volume():
         if centre is not None:
             check((got_centre - to_blender(centre)).length < 1e-3, f"{obj.name}: centre {tuple(got_centre)}")
     check(colliders[2].active_material.name.startswith("wisp glass"), "the glass cup has the glass material")
+    # The keyframed box: at rest at frame 0, at its last key (0.1 m up, a quarter turn about y) from frame 3.
+    box = colliders[3]
+    for frame, centre in ((0, (-0.3, 0.6, -0.3)), (3, (-0.3, 0.7, -0.3))):
+        scene.frame_set(frame)
+        _, got_centre = mesh_volume_and_centre(box)
+        check((got_centre - to_blender(centre)).length < 1e-4, f"the moving box at frame {frame}: centre {tuple(got_centre)}")
+    corner = box.matrix_world @ Vector(max(box.data.vertices, key=lambda v: sum(v.co)).co)  # wisp (+, +, +) at rest
+    check((corner - to_blender((-0.3 + 0.05, 0.7 + 0.025, -0.3 - 0.05))).length < 1e-4,
+          f"the moving box is turned a quarter about y at frame 3 (its corner at {tuple(corner)})")
+    scene.frame_set(FRAME)
 
     # The camera: where the scene puts it, looking at its target.
     cam = bpy.data.objects["camera"]
@@ -208,9 +218,20 @@ def test_points():
           f"the modifier makes a point cloud of {len(obj.data.vertices)} points")
 
 
+def test_axes():
+    """Whatever gravity's direction, the axis against it lands on Blender's +z, without a mirror."""
+    from wisp_import import axes
+    for g, up in (((0, -9.81, 0), (0, 1, 0)), ((0, 9.81, 0), (0, -1, 0)), ((0, 0, -9.81), (0, 0, 1)),
+                  ((0, 0, 9.81), (0, 0, -1)), ((-9.81, 0, 0), (1, 0, 0)), ((9.81, 0, 0), (-1, 0, 0)),
+                  ((0.3, -9.8, 0.2), (0, 1, 0)), ((0, 0, 0), (0, 1, 0))):
+        q = axes.wisp_to_blender(g)
+        check((q @ Vector(up) - Vector((0, 0, 1))).length < 1e-6, f"gravity {g}: wisp's up {up} is Blender's +z")
+        check(abs(q.to_matrix().determinant() - 1) < 1e-6, f"gravity {g}: a rotation, no mirror")
+
+
 clear_startup_scene()
 wisp_import.register()
-{"volume": test_volume, "points": test_points}[case]()
+{"volume": test_volume, "points": lambda: (test_points(), test_axes())}[case]()
 if failures:
     raise SystemExit(f"{len(failures)} check(s) failed: " + "; ".join(failures))
 print("all checks passed")
