@@ -142,13 +142,13 @@ def ground_material(colour):
 
 
 def points_material(name):
-    """A diffuse surface coloured by the points' `color` attribute."""
+    """A diffuse surface coloured by the points' `point_color` attribute."""
     mat = bpy.data.materials.new(name)
     mat.use_nodes = True
     nodes, links = mat.node_tree.nodes, mat.node_tree.links
     bsdf = _principled(nodes)
     attr = nodes.new("ShaderNodeAttribute")
-    attr.attribute_name = "color"
+    attr.attribute_name = "point_color"
     attr.location = (-400, 200)
     links.new(attr.outputs["Color"], bsdf.inputs["Base Color"])
     _set(bsdf, ["Roughness"], 0.8)

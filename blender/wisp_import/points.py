@@ -3,7 +3,8 @@ frames/frame_NNNNN.ply whenever the frame changes, with every property of
 the frame file as a point attribute of the same name, `velocity` (vx, vy,
 vz) as a vector and `color`, the aerosol's colour of each particle's
 composition. A Geometry Nodes modifier turns the vertices into points of
-half a particle spacing, so that Cycles renders them."""
+half a particle spacing, so that Cycles renders them, coloured by
+`point_color` (the `color` of the vertices, stored on the points)."""
 
 import os
 
@@ -82,7 +83,19 @@ def points_modifier(obj, radius, material):
     set_mat = nodes.new("GeometryNodeSetMaterial")
     set_mat.inputs["Material"].default_value = material
     links.new(gin.outputs[0], to_points.inputs["Mesh"])
-    links.new(to_points.outputs["Points"], set_mat.inputs["Geometry"])
+    # Blender 3.4's Cycles does not see the attributes Mesh to Points carries
+    # over from the vertices (the shader reads 0), nor one stored again under
+    # the same name; one stored under a new name it sees: `point_color`.
+    read = nodes.new("GeometryNodeInputNamedAttribute")
+    read.data_type = "FLOAT_COLOR"
+    read.inputs["Name"].default_value = "color"
+    store = nodes.new("GeometryNodeStoreNamedAttribute")
+    store.data_type = "FLOAT_COLOR"
+    store.domain = "POINT"
+    store.inputs["Name"].default_value = "point_color"
+    links.new(to_points.outputs["Points"], store.inputs["Geometry"])
+    links.new(next(o for o in read.outputs if o.type == "RGBA"), next(i for i in store.inputs if i.name == "Value" and i.type == "RGBA"))
+    links.new(store.outputs["Geometry"], set_mat.inputs["Geometry"])
     links.new(set_mat.outputs["Geometry"], gout.inputs[0])
     mod = obj.modifiers.new("wisp particles", "NODES")
     mod.node_group = group

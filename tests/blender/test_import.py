@@ -216,6 +216,10 @@ def test_points():
               if i.object.name == "particles" and isinstance(i.object.data, bpy.types.PointCloud)]
     check(len(clouds) == 1 and len(clouds[0].points) == len(obj.data.vertices),
           f"the modifier makes a point cloud of {len(obj.data.vertices)} points")
+    colour = tuple(clouds[0].attributes["point_color"].data[0].color)[:3] if clouds else None
+    want = tuple(json.load(open(os.path.join(run_dir, "scene.resolved.json")))["compositions"]["smoke"]["color"])
+    check(colour is not None and max(abs(a - b) for a, b in zip(colour, want)) < 1e-6,
+          f"the points carry their composition's colour for the shader ({colour}, {want})")
 
 
 def test_axes():
