@@ -130,8 +130,9 @@ def test_volume():
     dom = bpy.data.objects["domain"]
     dlo, dhi = Vector(resolved["domain"]["min"]), Vector(resolved["domain"]["max"])
     check((dom.matrix_world.translation - to_blender((dlo + dhi) / 2)).length < 1e-5, "the domain's centre")
-    check(dom.empty_display_type == "CUBE" and (Vector(dom.matrix_world.to_scale()) - Vector((1, 1, 1)) * 0 - Vector(
-        [abs(c) for c in to_blender((dhi - dlo) / 2)])).length < 1e-5, "the domain's half extents")
+    # The root turns the cube; its scale along each of its own axes is wisp's half extent there.
+    check(dom.empty_display_type == "CUBE" and (Vector(dom.matrix_world.to_scale()) - (dhi - dlo) / 2).length < 1e-5,
+          "the domain's half extents")
 
     # Colliders: same size (their volume) and placement (their centre) as in the scene.
     colliders = sorted((o for o in bpy.data.objects if o.name.startswith("collider")), key=lambda o: o.name)
