@@ -26,6 +26,9 @@ option(WISP_BUILD_VIEWER "Build the live viewer" ON)
 option(WISP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(WISP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WISP_TSAN "Build with ThreadSanitizer (clang and its OpenMP runtime)" OFF)
+# The `wisp` Python module (python/, docs/python.md): built when pybind11, the
+# Python headers and NumPy are found.
+option(WISP_PYTHON "Build the wisp Python module" ON)
 # Needs clang: instruments everything for coverage and builds fuzz/'s
 # fuzz_<name> programs (scripts/fuzz.sh).
 option(WISP_FUZZ "Build the libFuzzer targets" OFF)
@@ -77,6 +80,9 @@ endif()
 add_subdirectory(src)
 add_subdirectory(validation)
 add_subdirectory(apps)
+if(WISP_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(WISP_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
   enable_testing()

@@ -89,6 +89,7 @@ add_library(wisp
   scene/presets.cpp
   scene/resolve.cpp
   scene/schema_structure.cpp
+  scene/set_value.cpp
 )
 target_include_directories(wisp
   PUBLIC ${PROJECT_SOURCE_DIR}/include

@@ -31,6 +31,13 @@ Expected<SceneDef> parse_scene(std::string_view text, std::string_view origin = 
 // The scene as JSON with every default filled in (scene.resolved.json);
 // parse_scene() of it gives the same scene back.
 std::string scene_to_json(const SceneDef& scene);
+// The scene with the value at `pointer` ("/solver/viscosity") replaced by
+// `value_json` (JSON text), validated as a scene file holding it would be: a
+// value out of range, of the wrong type, or under an unknown key fails with
+// the error that file would give, where "origin: /json/pointer". For
+// programs that set parameters by key (the Python module).
+Expected<SceneDef> with_scene_value(const SceneDef& scene, std::string_view pointer, std::string_view value_json,
+                                    std::string_view origin = "<string>");
 // A name fit for a folder: lower case, letters, digits, '-' and '_'.
 std::string slug(std::string_view name);
 
