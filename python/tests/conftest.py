@@ -8,8 +8,8 @@ import pytest
 
 import wisp
 
-SOURCE_DIR = os.environ.get("WISP_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-WISP_CLI = os.environ.get("WISP_CLI", os.path.join(SOURCE_DIR, "build", "wisp"))
+SOURCE_DIR = os.path.abspath(os.environ.get("WISP_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", "..")))
+WISP_CLI = os.path.abspath(os.environ.get("WISP_CLI", os.path.join(SOURCE_DIR, "build", "wisp")))
 
 
 def small_scene_dict(**output):
