@@ -20,6 +20,8 @@ packages=(
   libgtest-dev libgmock-dev      # tests
   libbenchmark-dev               # benchmarks
   bsdutils                       # script(1): the progress-bar test runs wisp on a terminal
+  pybind11-dev python3-dev python3-numpy  # the wisp Python module (python/)
+  python3-pytest python3-matplotlib python3-pandas  # its tests and examples; read_run's DataFrame
 )
 for arg in "$@"; do
   case $arg in

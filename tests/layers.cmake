@@ -32,6 +32,9 @@ endforeach()
 foreach(d ${wisp_dirs})
   check(${d} "${above_wisp}")
 endforeach()
+# The Python module (python/src/) sits above the wisp library and uses only
+# its public headers (include/wisp/), none of src/'s.
+check(../python/src "scene/|io/|run/|render/|export/|sim/|core/|physics/|colliders/|viewer/|validation/|nlohmann/|CLI/")
 # The public headers are the engine's and the library's: none includes the viewer.
 check(../include "viewer/|validation/|nlohmann/|png\\.h|openvdb/")
 

@@ -48,7 +48,7 @@ def main():
     else:
         scene.solver.particle_spacing = 0.03
         scene.emitters[0].rate = 600
-        temperatures, t_end = [330, 400, 500, 600, 800, 1000], 1.5
+        temperatures, t_end = [310, 330, 360, 400, 500, 650, 800], 0.8
     heights = []
     for T in temperatures:
         heights.append(plume_height(scene, T, t_end, args.threads))
