@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Static checks: clang-tidy with the checks in .clang-tidy, and cppcheck's
-# warning, performance and portability checks, over wisp's own code (src/,
+# warning, performance and portability checks, over wisp's own code (src/, python/src/,
 # apps/, validation/, fuzz/). Any finding fails. docs/reliability.md lists the
 # checks and why. Needs the compile commands of a build (bash scripts/build.sh).
 set -euo pipefail
@@ -10,7 +10,7 @@ if [ ! -f "$build/compile_commands.json" ]; then
   echo "wisp: $build/compile_commands.json is missing; build first (bash scripts/build.sh)" >&2
   exit 1
 fi
-mapfile -t sources < <(git ls-files 'src/*.cpp' 'apps/*.cpp' 'validation/*.cpp' 'fuzz/*.cpp')
+mapfile -t sources < <(git ls-files 'src/*.cpp' 'apps/*.cpp' 'validation/*.cpp' 'fuzz/*.cpp' 'python/src/*.cpp')
 
 # Results are kept outside the clone, keyed by everything a file's findings
 # depend on: its text, every header it includes (from the build's dependency
@@ -40,7 +40,7 @@ echo "wisp: cppcheck" >&2
 cppcheck_log=$build/cppcheck.log
 # Reads the same compile commands, so it sees the same includes and macros.
 if ! cppcheck --project="$build/compile_commands.json" --file-filter='src/*' --file-filter='apps/*' \
-  --file-filter='validation/*' --file-filter='fuzz/*' \
+  --file-filter='validation/*' --file-filter='fuzz/*' --file-filter='python/src/*' \
   --enable=warning,performance,portability --inline-suppr --error-exitcode=1 --quiet -j "$(nproc)" \
   --cppcheck-build-dir="$cache/cppcheck" \
   --suppress=missingIncludeSystem --suppress='*:/usr/include/*' --std=c++20 --library=googletest >"$cppcheck_log" 2>&1; then
