@@ -30,7 +30,8 @@ endif()
 set_target_properties(wisp wisp_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(WISP_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/wisp)
-pybind11_add_module(wisp_python MODULE
+# NO_EXTRAS: no link-time optimisation (whose flags clang-tidy refuses) and no strip.
+pybind11_add_module(wisp_python MODULE NO_EXTRAS
   src/module.cpp
   src/errors.cpp
   src/scene.cpp
