@@ -106,6 +106,10 @@ struct FrameStats {
   CullingCount culling;
   double wall_seconds = 0;
   double dfsph_iterations = -1;     // mean corrections per step so far; < 0: not a dfsph scene (omitted)
+  // dfsph scenes, over the steps since the last frame (omitted, < 0, otherwise
+  // and in frame 0): mean corrections per step of each solve, and the mean
+  // compression the density solve left (fraction of rest density).
+  double dfsph_divergence_iterations = -1, dfsph_density_iterations = -1, dfsph_density_error = -1;
 };
 FrameStats measure(const Particles& particles, const SceneDef& scene);
 std::string stats_json_line(const FrameStats& s);

@@ -44,6 +44,14 @@ struct CullingCount {
   uint64_t tests = 0, unculled = 0;
 };
 
+// What the dfsph solves did over some steps (all zero for WCSPH).
+struct SolverStats {
+  uint64_t steps = 0;                  // steps the solves ran in
+  uint64_t divergence_iterations = 0;  // corrections, summed over those steps
+  uint64_t density_iterations = 0;
+  double density_error = 0;            // the mean compression each density solve left (fraction), summed over the steps
+};
+
 class World {
  public:
   // Fires the bursts that start at t = 0 and computes density and pressure, so
@@ -92,6 +100,9 @@ class World {
   uint32_t max_neighbours() const;
   // Corrections the dfsph solves made, both solves, over all steps so far.
   uint64_t pressure_iterations() const;
+  // What the dfsph solves did since the last call (or the start); then starts
+  // counting again. Kept in checkpoints, so a resumed run counts on.
+  SolverStats take_solver_stats();
   // Bytes held by the world: particle attributes, grid and step scratch.
   std::size_t memory_bytes() const;
   // What the world has warned of since the last call (reaching

@@ -89,6 +89,11 @@ std::string stats_json_line(const FrameStats& s) {
   }
   j["wall_seconds"] = s.wall_seconds;
   if (s.dfsph_iterations >= 0) j["dfsph_iterations"] = s.dfsph_iterations;
+  if (s.dfsph_divergence_iterations >= 0) {
+    j["dfsph_divergence_iterations"] = s.dfsph_divergence_iterations;
+    j["dfsph_density_iterations"] = s.dfsph_density_iterations;
+    j["dfsph_density_error"] = s.dfsph_density_error;
+  }
   return j.dump();
 }
 

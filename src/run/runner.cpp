@@ -72,8 +72,9 @@ Status keep_lines(const std::string& path, int lines) {
   return write_file_atomic(path, std::string_view(*text).substr(0, at));
 }
 
-// stats.jsonl's line of frame f.
-FrameStats frame_stats(const World& world, int f, double wall_seconds) {
+// stats.jsonl's line of frame f; `solves` is what the dfsph solves did since
+// the last frame.
+FrameStats frame_stats(const World& world, const SolverStats& solves, int f, double wall_seconds) {
   const SceneDef& scene = world.scene();
   FrameStats st = measure(world.particles(), scene);
   st.frame = f;
@@ -88,6 +89,12 @@ FrameStats frame_stats(const World& world, int f, double wall_seconds) {
   st.aerosol = world.aerosol_balance();
   if (scene.solver.pressure_solver == PressureSolver::dfsph && world.step_count() > 0) {
     st.dfsph_iterations = static_cast<double>(world.pressure_iterations()) / static_cast<double>(world.step_count());
+  }
+  if (solves.steps > 0) {
+    const auto steps = static_cast<double>(solves.steps);
+    st.dfsph_divergence_iterations = static_cast<double>(solves.divergence_iterations) / steps;
+    st.dfsph_density_iterations = static_cast<double>(solves.density_iterations) / steps;
+    st.dfsph_density_error = solves.density_error / steps;
   }
   return st;
 }
@@ -193,7 +200,8 @@ Expected<RunSummary> run_scene(std::shared_ptr<const CompiledScene> compiled, co
   // warnings and the progress.
   auto write_stats = [&](int f) -> Status {
     const Particles& P = world.particles();
-    const FrameStats st = frame_stats(world, f, std::chrono::duration<double>(clock::now() - t0).count());
+    const FrameStats st =
+        frame_stats(world, world.take_solver_stats(), f, std::chrono::duration<double>(clock::now() - t0).count());
     if (Status e = append_line(stats_path, stats_json_line(st))) return e;
     ++summary.frames_written;
     if (Status e = write_outputs(f, true)) return e;

@@ -16,7 +16,8 @@ constexpr UnitOf kUnits[] = {
     {"density", "kg/m^3"}, {"pressure", "Pa"}, {"temperature", "K"}, {"age", "s"}, {"composition", ""},
     {"id", ""}, {"lifetime", "s"}, {"mass", "kg"}, {"molar_mass", "kg/mol"}, {"loading", "kg/kg"},
     {"visibility", "1"}, {"settling_speed", "m/s"}, {"passage", ""}, {"carry_x", "m"}, {"carry_y", "m"},
-    {"carry_z", "m"}, {"Y_", "1"}, {"aerosol_", "1"},
+    {"carry_z", "m"}, {"kappa_divergence", "Pa s m^6"}, {"kappa_density", "Pa s^2 m^6"}, {"Y_", "1"},
+    {"aerosol_", "1"},
 };
 
 }  // namespace

@@ -1,12 +1,15 @@
 // Stage (pressure_solver "dfsph" only): the divergence and density solves of
 // physics/dfsph.h, each a loop of two passes over the neighbours until the
 // mean error is small enough.
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "physics/dfsph.h"
 #include "sim/pair_loop.h"
+#include "sim/solve_lists.h"
 #include "sim/stages.h"
 #include "sim/view.h"
 
@@ -32,17 +35,23 @@ double deterministic_sum(const std::vector<float>& err) {
   return total;
 }
 
+// The thread's kept neighbour lists (sim/solve_lists.h).
+SolveLists& thread_lists(WorldState& w) {
+  return w.scratch.dfsph.lists[static_cast<std::size_t>(omp_get_thread_num())];
+}
+
 // D delta / Dt of particles lo..hi-1, and from it beta and the error; the
-// first pass of a step also finds the diagonal D (physics/dfsph.h).
-WISP_VECTOR_CLONES NeighbourCount source_range(WorldState& w, Solve solve, float dt, bool with_diagonal, uint32_t lo,
-                                               uint32_t hi, std::vector<uint32_t>& nbr) {
+// first pass of a step without a warm start also finds the diagonal D
+// (physics/dfsph.h).
+template <bool with_diagonal>
+WISP_VECTOR_CLONES void source_range(WorldState& w, Solve solve, float dt, uint32_t lo, uint32_t hi,
+                                     std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
   const float delta0 = w.rest_number_density;
-  return for_range_and_neighbours(
-      w, P.x, P.y, P.z, lo, hi, nbr,
-      [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
+  for_solve_neighbours(
+      w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
         const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
         float div[kLanes] = {}, gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {}, g2[kLanes] = {};
@@ -55,12 +64,14 @@ WISP_VECTOR_CLONES NeighbourCount source_range(WorldState& w, Solve solve, float
             const float s = K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
             const float ax = s * dx, ay = s * dy, az = s * dz;
             div[l] += (vxi - P.vx[j]) * ax + (vyi - P.vy[j]) * ay + (vzi - P.vz[j]) * az;
-            gx[l] += ax; gy[l] += ay; gz[l] += az;
-            g2[l] += (ax * ax + ay * ay + az * az) / P.m[j];
+            if constexpr (with_diagonal) {
+              gx[l] += ax; gy[l] += ay; gz[l] += az;
+              g2[l] += (ax * ax + ay * ay + az * az) / P.m[j];
+            }
           }
         }
         const float delta = 1.0f / P.inv_delta[i];
-        if (with_diagonal) {
+        if constexpr (with_diagonal) {
           d.inv_d[i] = dfsph_inverse_diagonal(delta, P.m[i], sum_lanes(gx), sum_lanes(gy), sum_lanes(gz), sum_lanes(g2));
         }
         const float rate = sum_lanes(div);
@@ -78,59 +89,121 @@ WISP_VECTOR_CLONES NeighbourCount source_range(WorldState& w, Solve solve, float
 // Returns the mean error.
 double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
   on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-    return source_range(w, solve, dt, with_diagonal, lo, hi, nbr);
+    if (with_diagonal) {
+      source_range<true>(w, solve, dt, lo, hi, nbr);
+    } else {
+      source_range<false>(w, solve, dt, lo, hi, nbr);
+    }
+    return NeighbourCount{};
   });
   return deterministic_sum(w.scratch.dfsph.error) / static_cast<double>(std::max<std::size_t>(1, w.particles.size()));
 }
 
 // v_i -= (dt / m_i) sum_j (beta_i + beta_j) grad W_ij. It reads beta and
-// positions only, so velocities change in place. With add_pressure, the
-// pressure this correction applied, p = delta^2 beta, is added to the
-// output's pressure.
-WISP_VECTOR_CLONES NeighbourCount apply_range(WorldState& w, float dt, bool add_pressure, uint32_t lo, uint32_t hi,
-                                              std::vector<uint32_t>& nbr) {
+// positions only, so velocities change in place. Each particle's beta, times
+// kappa_scale (dt or dt^2), is added to its kappa, for the next step's warm
+// start. With add_pressure, the pressure this correction applied,
+// p = delta^2 beta, is added to the output's pressure. With with_diagonal
+// (the warm start of a step's first solve, which comes before any source
+// pass) it also finds the diagonal D.
+template <bool with_diagonal>
+WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure,
+                                    uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
   ParticleView P(w);
-  const DfsphScratch& d = w.scratch.dfsph;
+  DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
-  return for_range_and_neighbours(
-      w, P.x, P.y, P.z, lo, hi, nbr,
-      [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
+  for_solve_neighbours(
+      w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i], bi = d.beta[i];
         float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
+        float gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {}, g2[kLanes] = {};
         for (uint32_t b = 0; b < padded; b += kLanes) {
 #pragma omp simd
           for (uint32_t l = 0; l < kLanes; ++l) {
             const uint32_t j = list[b + l];
             const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-            const float s = (bi + d.beta[j]) * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+            const float g = K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+            const float s = (bi + d.beta[j]) * g;
             ax[l] += s * dx; ay[l] += s * dy; az[l] += s * dz;
+            if constexpr (with_diagonal) {
+              const float hx = g * dx, hy = g * dy, hz = g * dz;
+              gx[l] += hx; gy[l] += hy; gz[l] += hz;
+              g2[l] += (hx * hx + hy * hy + hz * hz) / P.m[j];
+            }
           }
+        }
+        if constexpr (with_diagonal) {
+          d.inv_d[i] = dfsph_inverse_diagonal(1.0f / P.inv_delta[i], P.m[i], sum_lanes(gx), sum_lanes(gy),
+                                              sum_lanes(gz), sum_lanes(g2));
         }
         const float k = dt / P.m[i];
         P.vx[i] -= k * sum_lanes(ax);
         P.vy[i] -= k * sum_lanes(ay);
         P.vz[i] -= k * sum_lanes(az);
+        kappa[i] += bi * kappa_scale;
         if (add_pressure) P.p[i] += bi / (P.inv_delta[i] * P.inv_delta[i]);
       });
 }
 
-void apply_pass(WorldState& w, float dt, bool add_pressure) {
+void apply_pass(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure, bool with_diagonal) {
   on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-    return apply_range(w, dt, add_pressure, lo, hi, nbr);
+    if (with_diagonal) {
+      apply_range<true>(w, dt, kappa, kappa_scale, add_pressure, lo, hi, nbr);
+    } else {
+      apply_range<false>(w, dt, kappa, kappa_scale, add_pressure, lo, hi, nbr);
+    }
+    return NeighbourCount{};
   });
 }
 
+// Warm start (Bender & Koschier 2017, "Divergence-free SPH for incompressible
+// and viscous fluids", sec. 4.4; Bender & Koschier 2015, sec. 4.3): each solve
+// begins by applying once what the same solve applied to the particle in the
+// last step, its stiffness summed over the corrections. It is kept with the
+// time step taken out (kappa = beta dt for the divergence solve, whose beta
+// goes as 1/dt, and beta dt^2 for the density solve, 1/dt^2), so a new step
+// of another length applies beta = kappa / dt or kappa / dt^2: the last
+// beta scaled by the ratio of the time steps. Only half is applied, as the
+// authors' implementation does: the solves correct compression only (beta >=
+// 0), so an overshoot would stay, while the half left is what a few
+// corrections restore. New particles have kappa 0.
+constexpr float kWarmStartShare = 0.5f;
+
 // At least two corrections, as in the paper, then until the mean error is
-// below the bound or the iterations run out. Returns the corrections made.
-int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max_error) {
+// below the bound or the iterations run out. with_diagonal: this is the
+// step's first solve, whose first pass finds the diagonal D. Returns the
+// corrections made (the warm start not counted) and sets the mean error left.
+int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max_error, AttrId kappa_attr,
+          double& error_left) {
   const auto dt = static_cast<float>(dt_d);
   const int most = w.scene.solver.dfsph.max_iterations;
+  const bool density = which == Solve::density;
+  float* kappa = w.particles.f32(kappa_attr).data();
+  const float scale = density ? dt * dt : dt;
+  DfsphScratch& d = w.scratch.dfsph;
+  bool diagonal_due = with_diagonal;
+  if (d.warm_start) {
+    float* beta = d.beta.data();
+    const auto n = static_cast<int64_t>(w.particles.size());
+    const float inv_scale = kWarmStartShare / scale;
+#pragma omp parallel for schedule(static)
+    for (int64_t i = 0; i < n; ++i) {
+      beta[i] = kappa[i] * inv_scale;
+      kappa[i] = 0;  // the apply pass adds back what it applies
+    }
+    apply_pass(w, dt, kappa, scale, density, diagonal_due);
+    diagonal_due = false;
+  } else {
+    std::fill(kappa, kappa + w.particles.size(), 0.0f);
+  }
   int iterations = 0;
   for (;;) {
-    const double err = source_pass(w, which, dt, with_diagonal && iterations == 0);
+    const double err = source_pass(w, which, dt, diagonal_due);
+    diagonal_due = false;
+    error_left = err;
     if ((iterations >= 2 && err <= max_error) || iterations >= most) break;
     // The density solve's corrections are the pressure the output shows.
-    apply_pass(w, dt, which == Solve::density);
+    apply_pass(w, dt, kappa, scale, density, false);
     ++iterations;
   }
   return iterations;
@@ -139,17 +212,26 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
 }  // namespace
 
 void solve_divergence(WorldState& w, double dt) {
-  w.scratch.dfsph.resize(w.particles.size());
-  w.dfsph_divergence_iterations += static_cast<uint64_t>(
-      solve(w, Solve::divergence, dt, true, w.scene.solver.dfsph.max_divergence_error));
+  w.scratch.dfsph.resize(w.particles.size(), omp_get_max_threads());
+  ++w.scratch.dfsph.epoch;  // the particles moved: the lists of the last step are stale
+  double left = 0;
+  const int iterations =
+      solve(w, Solve::divergence, dt, true, w.scene.solver.dfsph.max_divergence_error, w.kappa_divergence, left);
+  w.dfsph_divergence_iterations += static_cast<uint64_t>(iterations);
+  w.tally.divergence_iterations += static_cast<uint64_t>(iterations);
 }
 
 void solve_density(WorldState& w, double dt) {
   ParticleView P(w);
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) P.p[i] = 0;
-  w.dfsph_density_iterations +=
-      static_cast<uint64_t>(solve(w, Solve::density, dt, false, w.scene.solver.dfsph.max_density_error));
+  double left = 0;
+  const int iterations =
+      solve(w, Solve::density, dt, false, w.scene.solver.dfsph.max_density_error, w.kappa_density, left);
+  w.dfsph_density_iterations += static_cast<uint64_t>(iterations);
+  w.tally.density_iterations += static_cast<uint64_t>(iterations);
+  w.tally.density_error += left;
+  ++w.tally.steps;
 }
 
 }  // namespace wisp

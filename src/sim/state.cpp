@@ -112,6 +112,10 @@ std::string World::save_state() const {
   o.put(w.time); o.put(w.steps); o.put(w.last_dt); o.put(w.next_id); o.put(w.max_accel);
   o.put(w.neighbour_sum); o.put(w.neighbour_max); o.put(static_cast<uint64_t>(w.neighbour_particles));
   o.put(w.dfsph_divergence_iterations); o.put(w.dfsph_density_iterations);
+  if (w.scene.solver.pressure_solver == PressureSolver::dfsph) {
+    o.put(w.tally.steps); o.put(w.tally.divergence_iterations); o.put(w.tally.density_iterations);
+    o.put(w.tally.density_error);
+  }
   o.put(static_cast<uint8_t>(w.particle_limit_reached));
   o.put(static_cast<uint32_t>(w.emitters.size()));
   for (const EmitterState& e : w.emitters) {
@@ -152,6 +156,10 @@ Status World::load_state(std::string_view bytes) {
     next.neighbour_sum = in.get<uint64_t>(); next.neighbour_max = in.get<uint32_t>();
     next.neighbour_particles = static_cast<std::size_t>(in.get<uint64_t>());
     next.dfsph_divergence_iterations = in.get<uint64_t>(); next.dfsph_density_iterations = in.get<uint64_t>();
+    if (w.scene.solver.pressure_solver == PressureSolver::dfsph) {
+      next.tally.steps = in.get<uint64_t>(); next.tally.divergence_iterations = in.get<uint64_t>();
+      next.tally.density_iterations = in.get<uint64_t>(); next.tally.density_error = in.get<double>();
+    }
     next.particle_limit_reached = in.get<uint8_t>() != 0;
     if (in.get<uint32_t>() != w.emitters.size()) return refuse("a different number of emitters");
     std::vector<EmitterState> emitters = w.emitters;
@@ -204,6 +212,7 @@ Status World::load_state(std::string_view bytes) {
     w.neighbour_particles = next.neighbour_particles;
     w.dfsph_divergence_iterations = next.dfsph_divergence_iterations;
     w.dfsph_density_iterations = next.dfsph_density_iterations;
+    w.tally = next.tally;
     w.particle_limit_reached = next.particle_limit_reached;
     w.emitters = std::move(emitters);
     w.particles = std::move(loaded);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <utility>
 
 #include "colliders/outline.h"
@@ -11,6 +13,14 @@
 #include "sim/world_state.h"
 
 namespace wisp {
+namespace {
+
+bool env_is(const char* name, const char* value) {
+  const char* v = std::getenv(name);
+  return v != nullptr && std::strcmp(v, value) == 0;
+}
+
+}  // namespace
 
 World::World(std::shared_ptr<const CompiledScene> compiled) : s_(std::make_unique<WorldState>()) {
   WorldState& w = *s_;
@@ -39,6 +49,13 @@ World::World(std::shared_ptr<const CompiledScene> compiled) : s_(std::make_uniqu
   w.carry_x = w.particles.add("carry_x", AttrType::f32, false);
   w.carry_y = w.particles.add("carry_y", AttrType::f32, false);
   w.carry_z = w.particles.add("carry_z", AttrType::f32, false);
+  if (scene.solver.pressure_solver == PressureSolver::dfsph) {
+    // Per-particle, so they follow the particles through the sort, retirement and checkpoints.
+    w.kappa_divergence = w.particles.add("kappa_divergence", AttrType::f32, false);
+    w.kappa_density = w.particles.add("kappa_density", AttrType::f32, false);
+    w.scratch.dfsph.warm_start = !env_is("WISP_DFSPH_WARM_START", "off");
+    w.scratch.dfsph.reuse_lists = !env_is("WISP_DFSPH_LISTS", "search");
+  }
   // A copy of each compiled solid: its nodes are small, its mesh fields shared.
   for (std::size_t c = 0; c < scene.colliders.size(); ++c) {
     w.colliders.push_back(make_collider(scene.colliders[c], w.compiled->solid(c)));
@@ -147,6 +164,11 @@ uint64_t World::pressure_iterations() const {
   return s_->dfsph_divergence_iterations + s_->dfsph_density_iterations;
 }
 
+SolverStats World::take_solver_stats() {
+  const SolverTally t = std::exchange(s_->tally, {});
+  return {t.steps, t.divergence_iterations, t.density_iterations, t.density_error};
+}
+
 float World::collider_distance(std::size_t c, Vec3 p) const { return s_->colliders.at(c).distance(p); }
 
 std::vector<ColliderTake> World::collider_takes() const {
@@ -200,6 +222,9 @@ std::size_t World::memory_bytes() const {
   for (const auto& v : w.scratch.dfraction) add(v);
   for (const auto& v : w.scratch.neighbours) add(v);
   add(w.scratch.dfsph.inv_d); add(w.scratch.dfsph.beta); add(w.scratch.dfsph.error);
+  for (const SolveLists& l : w.scratch.dfsph.lists) {
+    add(l.list); add(l.padded);
+  }
   add(w.scratch.keep);
   for (const auto* v : {&w.cells.count, &w.cells.x, &w.cells.y, &w.cells.z, &w.cells.vx, &w.cells.vy,
                         &w.cells.vz, &w.cells.temperature, &w.cells.number_density, &w.cells.pressure,

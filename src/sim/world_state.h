@@ -65,12 +65,37 @@ struct CellAverages {
   std::vector<float> count, x, y, z, vx, vy, vz, temperature, number_density, pressure, omega_mag, mass, alpha;
 };
 
+// One thread's neighbour lists for the dfsph solves: particles lo..hi-1 in
+// order, each list padded to whole lanes, `padded` holding each one's length.
+// Positions do not change between the step's two solves, so the lists the
+// first pass gathers serve every later pass of both (sim/solve_lists.h).
+struct SolveLists {
+  std::vector<uint32_t> list, padded;
+  uint32_t lo = 0, hi = 0;
+  uint64_t epoch = 0;  // DfsphScratch::epoch they were gathered in; 0: never
+};
+
 // Per-particle state of the dfsph solves, sized only when the scene uses them.
 struct DfsphScratch {
   std::vector<float> inv_d, beta, error;  // 1 / (the solve's diagonal), the pressure factor, each particle's error
-  void resize(std::size_t n) {
+  std::vector<SolveLists> lists;          // one per thread
+  uint64_t epoch = 0;                     // counts the steps' divergence solves: lists of an older one are stale
+  // Both on unless the environment says otherwise (WISP_DFSPH_WARM_START=off,
+  // WISP_DFSPH_LISTS=search), for comparisons: the results are the same
+  // either way for the lists, and close for the warm start.
+  bool warm_start = true;
+  bool reuse_lists = true;
+  void resize(std::size_t n, int threads) {
     for (auto* v : {&inv_d, &beta, &error}) v->resize(n);
+    if (lists.size() < static_cast<std::size_t>(threads)) lists.resize(static_cast<std::size_t>(threads));
   }
+};
+
+// What the dfsph solves did since World::take_solver_stats last asked.
+struct SolverTally {
+  uint64_t steps = 0;
+  uint64_t divergence_iterations = 0, density_iterations = 0;
+  double density_error = 0;  // summed over the steps: the mean error each density solve left
 };
 
 // Aerosol one particle left on one collider in a step (kg): stuck to it, and
@@ -134,6 +159,11 @@ struct WorldState {
   // position, carried into the next step, so that a particle's position is
   // x + carry to far below a float's spacing (sim/integrate.cpp).
   AttrId carry_x = 0, carry_y = 0, carry_z = 0;
+  // f32, dfsph scenes only: the stiffness each solve applied to the particle
+  // last step, summed over its corrections, with the time step taken out
+  // (beta dt for the divergence solve, beta dt^2 for the density solve): the
+  // next step's warm start (sim/pressure_solve.cpp).
+  AttrId kappa_divergence = 0, kappa_density = 0;
 
   // kg of gas that one kg of particle mass stands for: the ambient air's
   // density (p M / R T) over solver.rest_density, 1 at the default rest density.
@@ -151,6 +181,7 @@ struct WorldState {
   std::vector<std::string> warnings;    // not yet taken by World::take_warnings
   uint64_t dfsph_divergence_iterations = 0;  // corrections made, over all steps
   uint64_t dfsph_density_iterations = 0;
+  SolverTally tally;  // since the last World::take_solver_stats
   Profile profile;
 };
 
