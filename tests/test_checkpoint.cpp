@@ -5,6 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "support.h"
 #include "wisp/io.h"
@@ -16,10 +21,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-SceneDef scene_with_checkpoints(const std::string& path, int every) {
+SceneDef scene_with_checkpoints(const std::string& path, int every,
+                                PressureSolver solver = PressureSolver::wcsph) {
   auto s = load_scene_file(test::source_path(path));
   EXPECT_TRUE(s) << s.error().text();
   SceneDef scene = s ? *s : SceneDef{};
+  if (solver == PressureSolver::dfsph) scene.solver.pressure_solver = solver;
   scene.output.checkpoint_every = every;
   scene.output.preview_every = 0;
   return scene;
@@ -44,9 +51,21 @@ void expect_same_frames(const fs::path& a, const fs::path& b, int frames) {
 
 // Runs `frames` frames whole, then the same run cut short at each of `stops`
 // and resumed on another thread count: every frame matches.
+// stats.jsonl's lines without wall_seconds, the one value a resume may change.
+std::vector<nlohmann::json> stats_lines(const fs::path& dir) {
+  std::vector<nlohmann::json> lines;
+  std::istringstream in(test::read_text(dir / "stats.jsonl"));
+  for (std::string line; std::getline(in, line);) {
+    nlohmann::json j = nlohmann::json::parse(line);
+    j.erase("wall_seconds");
+    lines.push_back(std::move(j));
+  }
+  return lines;
+}
+
 void expect_resume_matches(const std::string& path, int frames, int every, std::initializer_list<int> stops,
-                           const std::string& tag) {
-  const SceneDef scene = scene_with_checkpoints(path, every);
+                           const std::string& tag, PressureSolver solver = PressureSolver::wcsph) {
+  const SceneDef scene = scene_with_checkpoints(path, every, solver);
   const fs::path whole = test::temp_dir(tag + "-whole");
   ASSERT_TRUE(run(scene, whole, frames, 1));
   for (int stop : stops) {
@@ -60,12 +79,21 @@ void expect_resume_matches(const std::string& path, int frames, int every, std::
       // stats.jsonl has one line per frame, in order, after the resume too.
       const std::string stats = test::read_text(cut / "stats.jsonl");
       EXPECT_EQ(std::count(stats.begin(), stats.end(), '\n'), frames + 1);
+      EXPECT_EQ(stats_lines(whole), stats_lines(cut));
     }
   }
 }
 
 TEST(Checkpoint, ResumedRunsWriteTheFramesOfAnUninterruptedOne) {
   expect_resume_matches("scenes/default.json", 14, 3, {4, 7, 12}, "cp-default");
+}
+
+TEST(Checkpoint, ResumeKeepsTheDfsphWarmStartAndSolverFigures) {
+  // The solves start from each particle's stiffness of the step before
+  // (kappa_divergence, kappa_density), and stats.jsonl reports each frame's
+  // iterations: both must come back from the checkpoint for the frames and
+  // the stats to match.
+  expect_resume_matches("scenes/default.json", 8, 3, {4, 7}, "cp-dfsph", PressureSolver::dfsph);
 }
 
 TEST(Checkpoint, ResumeKeepsTheMixtureEntrainmentAndCondensation) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -94,13 +95,97 @@ TEST(Dfsph, StatsReportTheSolvesIterationsOnlyForDfsphScenes) {
     std::string line, last;
     while (std::getline(lines, line)) last = line;
     const auto stats = nlohmann::json::parse(last);
+    const char* per_frame[] = {"dfsph_divergence_iterations", "dfsph_density_iterations", "dfsph_density_error"};
     if (std::string(solver) == "dfsph") {
       ASSERT_TRUE(stats.contains("dfsph_iterations")) << last;
       EXPECT_GE(stats["dfsph_iterations"].get<double>(), 4.0);  // two solves of at least two corrections
+      for (const char* key : per_frame) ASSERT_TRUE(stats.contains(key)) << key << ": " << last;
+      EXPECT_GE(stats["dfsph_divergence_iterations"].get<double>(), 2.0);
+      EXPECT_GE(stats["dfsph_density_iterations"].get<double>(), 2.0);
+      EXPECT_GE(stats["dfsph_density_error"].get<double>(), 0.0);
+      EXPECT_LE(stats["dfsph_density_error"].get<double>(), SolverDef{}.dfsph.max_density_error);
     } else {
       EXPECT_FALSE(stats.contains("dfsph_iterations")) << last;
+      for (const char* key : per_frame) EXPECT_FALSE(stats.contains(key)) << key << ": " << last;
     }
   }
+}
+
+// Sets an environment variable for the life of one World's construction
+// (the solver reads its comparison switches there).
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) { setenv(name, value, 1); }
+  ~ScopedEnv() { unsetenv(name_); }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+};
+
+World world_with(const SceneDef& scene, const char* env, const char* value) {
+  const ScopedEnv set(env, value);
+  return World(test::compiled(scene));
+}
+
+// The cold layer once it has settled (0.4 s), then what the solves did over
+// the next 0.1 s.
+SolverStats settled_layer_solves(World w) {
+  EXPECT_FALSE(w.advance_to(0.4));
+  (void)w.take_solver_stats();
+  EXPECT_FALSE(w.advance_to(0.5));
+  return w.take_solver_stats();
+}
+
+TEST(Dfsph, WarmStartCutsTheIterationsOfASettledLayer) {
+  // Bounds tight enough that a cold start needs more than the two corrections
+  // every solve makes (at the default 0.1 % both starts need only those).
+  SceneDef scene = cold_layer("dfsph");
+  scene.solver.dfsph.max_density_error = 1e-5f;
+  scene.solver.dfsph.max_divergence_error = 1e-5f;
+  const SolverStats warm = settled_layer_solves(World(test::compiled(scene)));
+  const SolverStats cold = settled_layer_solves(world_with(scene, "WISP_DFSPH_WARM_START", "off"));
+  ASSERT_GT(warm.steps, 10u);
+  ASSERT_EQ(warm.steps, cold.steps);  // fixed by the flow's speed, which the solves keep small
+  const auto per_step = [](const SolverStats& s, uint64_t it) { return static_cast<double>(it) / static_cast<double>(s.steps); };
+  std::printf("iterations per step, warm / cold start: divergence %.2f / %.2f, density %.2f / %.2f\n",
+              per_step(warm, warm.divergence_iterations), per_step(cold, cold.divergence_iterations),
+              per_step(warm, warm.density_iterations), per_step(cold, cold.density_iterations));
+  // The pressure that holds up the layer's weight is about the same every
+  // step: starting from it leaves less to iterate for. (The density solve
+  // needs only its minimum of two corrections either way here.)
+  EXPECT_LT(per_step(warm, warm.divergence_iterations), 0.8 * per_step(cold, cold.divergence_iterations));
+  EXPECT_LE(warm.density_iterations, cold.density_iterations);
+  EXPECT_LT(warm.divergence_iterations + warm.density_iterations, cold.divergence_iterations + cold.density_iterations);
+}
+
+TEST(Dfsph, ASettledLayerKeepsItsMeanCompressionWithinTheBound) {
+  const SceneDef scene = cold_layer("dfsph");
+  const SolverStats s = settled_layer_solves(World(test::compiled(scene)));
+  ASSERT_GT(s.steps, 0u);
+  const double error = s.density_error / static_cast<double>(s.steps);
+  std::printf("mean compression the density solve left: %.2e (bound %.0e)\n", error,
+              static_cast<double>(scene.solver.dfsph.max_density_error));
+  EXPECT_GT(error, 0.0);  // the layer's weight compresses it: there is something to hold
+  EXPECT_LE(error, scene.solver.dfsph.max_density_error);
+  // Within the bound by converging, not by running out of iterations.
+  EXPECT_LT(s.density_iterations, s.steps * static_cast<uint64_t>(scene.solver.dfsph.max_iterations));
+}
+
+TEST(Dfsph, KeptNeighbourListsGiveTheSearchingPassesResultsBitForBit) {
+  // The lists are the search's own, padded the same way, so every sum is
+  // taken over the same terms in the same order.
+  SceneDef scene = cold_layer("dfsph");
+  World kept(test::compiled(scene));
+  World searched = world_with(scene, "WISP_DFSPH_LISTS", "search");
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_FALSE(kept.step(0.004));
+    ASSERT_FALSE(searched.step(0.004));
+  }
+  EXPECT_GE(kept.pressure_iterations(), 4u * 20u);  // the solves ran
+  EXPECT_EQ(kept.pressure_iterations(), searched.pressure_iterations());
+  EXPECT_TRUE(kept.save_state() == searched.save_state()) << "the states differ";
 }
 
 TEST(Dfsph, TimeStepFollowsTheFlowNotASoundSpeed) {

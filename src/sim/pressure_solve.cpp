@@ -41,8 +41,7 @@ SolveLists& thread_lists(WorldState& w) {
 }
 
 // D delta / Dt of particles lo..hi-1, and from it beta and the error; the
-// first pass of a step without a warm start also finds the diagonal D
-// (physics/dfsph.h).
+// first pass of a step also finds the diagonal D (physics/dfsph.h).
 template <bool with_diagonal>
 WISP_VECTOR_CLONES void source_range(WorldState& w, Solve solve, float dt, uint32_t lo, uint32_t hi,
                                      std::vector<uint32_t>& nbr) {
@@ -103,38 +102,24 @@ double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
 // positions only, so velocities change in place. Each particle's beta, times
 // kappa_scale (dt or dt^2), is added to its kappa, for the next step's warm
 // start. With add_pressure, the pressure this correction applied,
-// p = delta^2 beta, is added to the output's pressure. With with_diagonal
-// (the warm start of a step's first solve, which comes before any source
-// pass) it also finds the diagonal D.
-template <bool with_diagonal>
+// p = delta^2 beta, is added to the output's pressure.
 WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure,
                                     uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
   ParticleView P(w);
-  DfsphScratch& d = w.scratch.dfsph;
+  const DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i], bi = d.beta[i];
         float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
-        float gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {}, g2[kLanes] = {};
         for (uint32_t b = 0; b < padded; b += kLanes) {
 #pragma omp simd
           for (uint32_t l = 0; l < kLanes; ++l) {
             const uint32_t j = list[b + l];
             const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-            const float g = K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
-            const float s = (bi + d.beta[j]) * g;
+            const float s = (bi + d.beta[j]) * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
             ax[l] += s * dx; ay[l] += s * dy; az[l] += s * dz;
-            if constexpr (with_diagonal) {
-              const float hx = g * dx, hy = g * dy, hz = g * dz;
-              gx[l] += hx; gy[l] += hy; gz[l] += hz;
-              g2[l] += (hx * hx + hy * hy + hz * hz) / P.m[j];
-            }
           }
-        }
-        if constexpr (with_diagonal) {
-          d.inv_d[i] = dfsph_inverse_diagonal(1.0f / P.inv_delta[i], P.m[i], sum_lanes(gx), sum_lanes(gy),
-                                              sum_lanes(gz), sum_lanes(g2));
         }
         const float k = dt / P.m[i];
         P.vx[i] -= k * sum_lanes(ax);
@@ -145,29 +130,28 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
       });
 }
 
-void apply_pass(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure, bool with_diagonal) {
+void apply_pass(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure) {
   on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-    if (with_diagonal) {
-      apply_range<true>(w, dt, kappa, kappa_scale, add_pressure, lo, hi, nbr);
-    } else {
-      apply_range<false>(w, dt, kappa, kappa_scale, add_pressure, lo, hi, nbr);
-    }
+    apply_range(w, dt, kappa, kappa_scale, add_pressure, lo, hi, nbr);
     return NeighbourCount{};
   });
 }
 
 // Warm start (Bender & Koschier 2017, "Divergence-free SPH for incompressible
-// and viscous fluids", sec. 4.4; Bender & Koschier 2015, sec. 4.3): each solve
-// begins by applying once what the same solve applied to the particle in the
-// last step, its stiffness summed over the corrections. It is kept with the
-// time step taken out (kappa = beta dt for the divergence solve, whose beta
-// goes as 1/dt, and beta dt^2 for the density solve, 1/dt^2), so a new step
-// of another length applies beta = kappa / dt or kappa / dt^2: the last
-// beta scaled by the ratio of the time steps. Only half is applied, as the
-// authors' implementation does: the solves correct compression only (beta >=
-// 0), so an overshoot would stay, while the half left is what a few
-// corrections restore. New particles have kappa 0.
-constexpr float kWarmStartShare = 0.5f;
+// and viscous fluids", IEEE TVCG 23(3), sec. 4; Bender & Koschier 2015): each
+// solve begins by applying once what the same solve applied to the particle
+// in the last step, its stiffness summed over the corrections. It is kept
+// with the time step taken out (kappa = beta dt for the divergence solve,
+// whose beta goes as 1/dt, and beta dt^2 for the density solve, 1/dt^2), so a
+// step of another length applies beta = kappa / dt or kappa / dt^2: the last
+// beta scaled by the ratio of the time steps. It is applied only to particles
+// that are compressing at the start of the solve, as the authors'
+// implementation does: the corrections only push (beta >= 0), so a push
+// applied where none is needed would stay, and step by step the sums would
+// only grow (unconditionally, the settled layer of tests/test_dfsph.cpp
+// ended with no compression at all, blown apart). All of it, not half: with
+// half, the density solve there needed 2.2 corrections a step against 2.0.
+// New particles have kappa 0.
 
 // At least two corrections, as in the paper, then until the mean error is
 // below the bound or the iterations run out. with_diagonal: this is the
@@ -183,16 +167,20 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
   DfsphScratch& d = w.scratch.dfsph;
   bool diagonal_due = with_diagonal;
   if (d.warm_start) {
+    // Only where the particle is compressing now: elsewhere the last step's
+    // push would drive apart what nothing pulls back together.
+    (void)source_pass(w, which, dt, diagonal_due);
+    diagonal_due = false;
     float* beta = d.beta.data();
+    const float* error = d.error.data();
     const auto n = static_cast<int64_t>(w.particles.size());
-    const float inv_scale = kWarmStartShare / scale;
+    const float inv_scale = 1.0f / scale;
 #pragma omp parallel for schedule(static)
     for (int64_t i = 0; i < n; ++i) {
-      beta[i] = kappa[i] * inv_scale;
+      beta[i] = error[i] > 0 ? kappa[i] * inv_scale : 0.0f;
       kappa[i] = 0;  // the apply pass adds back what it applies
     }
-    apply_pass(w, dt, kappa, scale, density, diagonal_due);
-    diagonal_due = false;
+    apply_pass(w, dt, kappa, scale, density);
   } else {
     std::fill(kappa, kappa + w.particles.size(), 0.0f);
   }
@@ -203,7 +191,7 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
     error_left = err;
     if ((iterations >= 2 && err <= max_error) || iterations >= most) break;
     // The density solve's corrections are the pressure the output shows.
-    apply_pass(w, dt, kappa, scale, density, false);
+    apply_pass(w, dt, kappa, scale, density);
     ++iterations;
   }
   return iterations;
