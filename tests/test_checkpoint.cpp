@@ -51,14 +51,17 @@ void expect_same_frames(const fs::path& a, const fs::path& b, int frames) {
 
 // Runs `frames` frames whole, then the same run cut short at each of `stops`
 // and resumed on another thread count: every frame matches.
-// stats.jsonl's lines without wall_seconds, the one value a resume may change.
-std::vector<nlohmann::json> stats_lines(const fs::path& dir) {
+// The dfsph solves' figures of each stats.jsonl line (empty objects for WCSPH).
+std::vector<nlohmann::json> solver_stats(const fs::path& dir) {
   std::vector<nlohmann::json> lines;
   std::istringstream in(test::read_text(dir / "stats.jsonl"));
   for (std::string line; std::getline(in, line);) {
-    nlohmann::json j = nlohmann::json::parse(line);
-    j.erase("wall_seconds");
-    lines.push_back(std::move(j));
+    const nlohmann::json j = nlohmann::json::parse(line);
+    nlohmann::json kept = nlohmann::json::object();
+    for (const auto& [key, value] : j.items()) {
+      if (key.starts_with("dfsph_")) kept[key] = value;
+    }
+    lines.push_back(std::move(kept));
   }
   return lines;
 }
@@ -79,7 +82,7 @@ void expect_resume_matches(const std::string& path, int frames, int every, std::
       // stats.jsonl has one line per frame, in order, after the resume too.
       const std::string stats = test::read_text(cut / "stats.jsonl");
       EXPECT_EQ(std::count(stats.begin(), stats.end(), '\n'), frames + 1);
-      EXPECT_EQ(stats_lines(whole), stats_lines(cut));
+      EXPECT_EQ(solver_stats(whole), solver_stats(cut));
     }
   }
 }

@@ -1,5 +1,5 @@
 // wisp bench [--suite block|scaling|search|plume|all] [--particles N] [--steps K]
-//            [--threads T] [--repeats R] [--csv FILE] [--markdown FILE]
+//            [--solver wcsph|dfsph] [--threads T] [--repeats R] [--csv FILE] [--markdown FILE]
 //            [--plume-scene FILE]... [--steady-scene FILE]...
 // The benchmark suite (wisp/bench.h), each case with 1 and T threads.
 #include <fmt/format.h>
@@ -26,6 +26,7 @@ struct BenchArgs {
   int steps = 10;
   int threads = 0;
   int repeats = 5;
+  std::string solver = "wcsph";  // of the block and scaling suites
   std::string csv_path, markdown_path;
   std::vector<std::string> plume_scenes{"scenes/default.json"};
   std::vector<std::string> steady_scenes{"scenes/plume_100k.json"};
@@ -61,7 +62,7 @@ class Suite {
       for (const int t : threads_) {
         BenchResult r = run_block_bench(config(n, std::min(steps, 50), 1.0f, NeighbourMode::exact, t));
         r.suite = "scaling";
-        r.name = fmt::format("block {}k", n / 1000);
+        r.name = fmt::format("block {}k{}", n / 1000, a_.solver == "dfsph" ? " (dfsph)" : "");
         add(std::move(r));
       }
     }
@@ -128,6 +129,7 @@ class Suite {
     c.mode = mode;
     c.threads = threads;
     c.repeats = a_.repeats;
+    c.solver = a_.solver == "dfsph" ? PressureSolver::dfsph : PressureSolver::wcsph;
     return c;
   }
 
@@ -191,6 +193,8 @@ void add_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", args->threads, "Most threads to time (default: every core); 1 is always timed")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--repeats", args->repeats, "Repeats; figures are medians (default 5)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--solver", args->solver, "Pressure solver of the block and scaling suites: wcsph (default) or dfsph")
+      ->check(CLI::IsMember({"wcsph", "dfsph"}));
   cmd->add_option("--csv", args->csv_path, "Write the results as CSV to FILE");
   cmd->add_option("--markdown", args->markdown_path, "Write the results as Markdown tables to FILE");
   cmd->add_option("--plume-scene", args->plume_scenes, "Scene the plume suite runs whole (default scenes/default.json)");
@@ -201,6 +205,7 @@ void add_bench(CLI::App& app, int& exit_code) {
     args->command = fmt::format("wisp bench --suite {} --particles {} --steps {} --repeats {}", a.suite, a.particles,
                                 a.steps, a.repeats);
     if (a.threads > 0) args->command += fmt::format(" --threads {}", a.threads);
+    if (a.solver != "wcsph") args->command += " --solver " + a.solver;
     exit_code = bench(*args);
   });
 }

@@ -32,6 +32,7 @@ struct BenchConfig {
   int threads = 1;
   float smoothing_ratio = 1.5f;
   NeighbourMode mode = NeighbourMode::exact;
+  PressureSolver solver = PressureSolver::wcsph;  // dfsph: the block's case is named "block (dfsph)"
 };
 
 // One line of results. Fields a benchmark does not measure stay 0.

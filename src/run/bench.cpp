@@ -70,13 +70,15 @@ void reset_peak_rss() {
 BenchResult run_block_bench(const BenchConfig& cfg) {
   set_threads(cfg.threads);
   reset_peak_rss();
-  World world(*compile_scene(block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode)));  // no colliders: cannot fail
+  SceneDef scene = block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode);
+  scene.solver.pressure_solver = cfg.solver;
+  World world(*compile_scene(scene));  // no colliders: cannot fail
   const double dt = 1e-4;
   if (world.step(dt)) return {};  // warm-up: first-touch allocation of all scratch
 
   BenchResult r;
   r.suite = "block";
-  r.name = "block";
+  r.name = cfg.solver == PressureSolver::dfsph ? "block (dfsph)" : "block";
   r.mode = cfg.mode == NeighbourMode::exact ? "exact" : "cell_average";
   r.smoothing_ratio = cfg.smoothing_ratio;
   r.threads = cfg.threads;

@@ -166,33 +166,47 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
   const float scale = density ? dt * dt : dt;
   DfsphScratch& d = w.scratch.dfsph;
   bool diagonal_due = with_diagonal;
+  const auto n = static_cast<int64_t>(w.particles.size());
+  double err = -1;  // the mean error of the state as it is, once a source pass has measured it
+  int warm = 0;
   if (d.warm_start) {
+#pragma omp parallel for schedule(static) reduction(max : warm)
+    for (int64_t i = 0; i < n; ++i) warm = std::max(warm, kappa[i] > 0 ? 1 : 0);
+  }
+  if (warm != 0) {
     // Only where the particle is compressing now: elsewhere the last step's
     // push would drive apart what nothing pulls back together.
-    (void)source_pass(w, which, dt, diagonal_due);
+    err = source_pass(w, which, dt, diagonal_due);
     diagonal_due = false;
-    float* beta = d.beta.data();
     const float* error = d.error.data();
-    const auto n = static_cast<int64_t>(w.particles.size());
+    int applies = 0;
+#pragma omp parallel for schedule(static) reduction(max : applies)
+    for (int64_t i = 0; i < n; ++i) applies = std::max(applies, error[i] > 0 && kappa[i] > 0 ? 1 : 0);
+    float* beta = d.beta.data();
     const float inv_scale = 1.0f / scale;
 #pragma omp parallel for schedule(static)
     for (int64_t i = 0; i < n; ++i) {
-      beta[i] = error[i] > 0 ? kappa[i] * inv_scale : 0.0f;
+      if (applies != 0) beta[i] = error[i] > 0 ? kappa[i] * inv_scale : 0.0f;
       kappa[i] = 0;  // the apply pass adds back what it applies
     }
-    apply_pass(w, dt, kappa, scale, density);
+    if (applies != 0) {
+      apply_pass(w, dt, kappa, scale, density);
+      err = -1;
+    }
   } else {
-    std::fill(kappa, kappa + w.particles.size(), 0.0f);
+    std::fill(kappa, kappa + n, 0.0f);
   }
   int iterations = 0;
   for (;;) {
-    const double err = source_pass(w, which, dt, diagonal_due);
+    // Nothing to start from: the measurement above is the first iteration's.
+    if (err < 0) err = source_pass(w, which, dt, diagonal_due);
     diagonal_due = false;
     error_left = err;
     if ((iterations >= 2 && err <= max_error) || iterations >= most) break;
     // The density solve's corrections are the pressure the output shows.
     apply_pass(w, dt, kappa, scale, density);
     ++iterations;
+    err = -1;
   }
   return iterations;
 }
