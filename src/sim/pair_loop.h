@@ -7,6 +7,8 @@
 // on every thread. Each pass searches the grid again: keeping the density
 // pass's lists (2 bytes a neighbour) for the later passes measured slower and
 // took the world from 111 to 199 bytes per particle (docs/performance.md).
+// The dfsph solves, which make many passes over unmoved particles, do keep
+// theirs (sim/solve_lists.h).
 
 #include <omp.h>
 
