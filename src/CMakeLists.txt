@@ -15,6 +15,7 @@ add_library(wisp_engine
   colliders/quat.cpp
   colliders/solid.cpp
   physics/turbulence.cpp
+  sim/air.cpp
   sim/boundary.cpp
   sim/cell_average.cpp
   sim/collide.cpp
@@ -31,6 +32,7 @@ add_library(wisp_engine
   sim/integrate.cpp
   sim/mixture.cpp
   sim/neighbour_gather.cpp
+  sim/open_faces.cpp
   sim/particles.cpp
   sim/pressure_solve.cpp
   sim/retire.cpp
@@ -77,6 +79,7 @@ add_library(wisp
   scene/json_parse.cpp
   scene/json_reader.cpp
   scene/load.cpp
+  scene/load_air.cpp
   scene/load_colliders.cpp
   scene/load_pictures.cpp
   scene/param_docs.cpp

@@ -110,6 +110,10 @@ struct FrameStats {
   // and in frame 0): mean corrections per step of each solve, and the mean
   // compression the density solve left (fraction of rest density).
   double dfsph_divergence_iterations = -1, dfsph_density_iterations = -1, dfsph_density_error = -1;
+  // Air mode: kinetic_energy, centroid and temperature are the smoke's (every
+  // particle but the air's), and the air's kinetic energy is here (J).
+  bool air = false;
+  double air_kinetic_energy = 0;
 };
 FrameStats measure(const Particles& particles, const SceneDef& scene);
 std::string stats_json_line(const FrameStats& s);

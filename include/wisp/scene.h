@@ -4,6 +4,7 @@
 // which validates every value once; the engine trusts it afterwards.
 // docs/scene-format.md documents each key; the defaults live here only.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -28,14 +29,49 @@ enum class ColliderRole { obstacle, container };
 enum class Interpolation { linear, smooth };
 enum class PreviewColor { temperature, composition };
 
+// What one face of the domain's box does. A wall keeps particles in; an
+// outflow lets them leave (at the ambient pressure); an inflow lets air in at
+// its velocity (ambient.air only). In air mode an open face has a buffer layer
+// of particles beyond it (sim/open_faces.cpp).
+// `follow`: as domain.boundary says (a scene made in code need not set faces).
+enum class FaceType { follow, wall, outflow, inflow };
+struct FaceDef {
+  FaceType type = FaceType::follow;
+  Vec3 velocity{0, 0, 0};       // m/s, of the air an inflow face lets in
+};
+// The faces in the order x_min, x_max, y_min, y_max, z_min, z_max: face f
+// is on axis f / 2, at the axis' max when f is odd.
+constexpr int kFaceCount = 6;
+constexpr int face_axis(int f) { return f / 2; }
+constexpr bool face_is_max(int f) { return (f & 1) != 0; }
+
 // Where particles are simulated. Outside an "open" domain particles are removed;
-// a "closed" domain is a box of walls.
+// a "closed" domain is a box of walls. `faces` sets each face on its own;
+// faces a scene does not give follow `boundary` (resolved at load).
 struct DomainDef {
   Vec3 min{-1, 0, -1};          // m
   Vec3 max{1, 3, 1};            // m
   Boundary boundary = Boundary::open;
+  std::array<FaceDef, kFaceCount> faces{};
   float friction = 0.0f;        // Coulomb coefficient of the closed walls, 0 = slip
   float restitution = 0.0f;     // normal velocity kept after a wall hit, 0..1
+
+  FaceType face_type(int f) const {
+    const FaceType t = faces[static_cast<std::size_t>(f)].type;
+    if (t != FaceType::follow) return t;
+    return boundary == Boundary::closed ? FaceType::wall : FaceType::outflow;
+  }
+  bool is_wall(int f) const { return face_type(f) == FaceType::wall; }
+  bool any_wall() const {
+    for (int f = 0; f < kFaceCount; ++f) {
+      if (is_wall(f)) return true;
+    }
+    return false;
+  }
+  // Where the wall of face f is, +-inf where the face is open: along its
+  // axis, the walls on the low and high side.
+  float wall_lo(int axis) const { return is_wall(2 * axis) ? min[axis] : -std::numeric_limits<float>::infinity(); }
+  float wall_hi(int axis) const { return is_wall(2 * axis + 1) ? max[axis] : std::numeric_limits<float>::infinity(); }
 };
 
 // The still air the smoke lives in.
@@ -44,7 +80,16 @@ struct AmbientDef {
   float pressure = 101325.0f;   // Pa, sets the ideal-gas densities of air and smoke
   Vec3 gravity{0, -9.81f, 0};   // m/s^2
   Vec3 wind{0, 0, 0};           // m/s, the velocity drag relaxes toward
+  // Air mode: the domain's free volume is filled with particles of the
+  // composition "air" too, and the smoke moves through them (sim/air.cpp):
+  // buoyancy, added mass and the air's resistance come from the pressure
+  // field instead of the buoyancy, drag and entrainment models.
+  bool air = false;
 };
+
+// The composition air mode fills the domain with (a scene may define its own
+// "air"; otherwise one is added at load).
+inline constexpr const char* kAirComposition = "air";
 
 // Curl-noise turbulence (Bridson et al. 2007): divergence-free stirring.
 struct TurbulenceDef {
@@ -297,6 +342,16 @@ struct SceneDef {
   std::vector<EmitterDef> emitters;
   std::vector<ColliderDef> colliders;
   OutputDef output;
+
+  // The index of the composition air mode fills the domain with, or -1
+  // outside air mode.
+  int air_composition() const {
+    if (!ambient.air) return -1;
+    for (std::size_t k = 0; k < compositions.size(); ++k) {
+      if (compositions[k].name == kAirComposition) return static_cast<int>(k);
+    }
+    return -1;
+  }
 };
 
 }  // namespace wisp

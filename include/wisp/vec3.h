@@ -22,6 +22,7 @@ struct Vec3 {
   constexpr Vec3& operator*=(float s) { x *= s; y *= s; z *= s; return *this; }
   constexpr bool operator==(const Vec3&) const = default;
   constexpr float operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+  constexpr float& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
 constexpr Vec3 operator*(float s, Vec3 v) { return v * s; }

@@ -11,6 +11,7 @@
 // The original write-up's (1/(pi h^5)) {3q - 6; -3(2 - q)} is neither this nor
 // W''; it does not integrate to zero.
 
+#include <cmath>
 #include <algorithm>
 
 namespace wisp {
@@ -56,5 +57,22 @@ struct CubicSpline {
     return 0.0f;
   }
 };
+
+// sum_j W_ij at a point of an unbounded cubic lattice of spacing s: 1/s^3 up
+// to the kernel's lattice-sum error (+0.18% at h = 1.5 s). A solver that holds
+// every particle at 1/s^3 would squeeze a lattice at rest that much, which is
+// more than the 0.1% density error dfsph is asked for.
+inline float lattice_number_density(const CubicSpline& k, float s) {
+  const int n = static_cast<int>(std::ceil(k.support / s));
+  double sum = 0;
+  for (int a = -n; a <= n; ++a) {
+    for (int b = -n; b <= n; ++b) {
+      for (int c = -n; c <= n; ++c) {
+        sum += k.w(s * std::sqrt(static_cast<float>(a * a + b * b + c * c)));
+      }
+    }
+  }
+  return static_cast<float>(sum);
+}
 
 }  // namespace wisp

@@ -30,16 +30,25 @@ FrameStats measure(const Particles& P, const SceneDef& scene) {
   }
   s.particles = n;
   std::vector<std::size_t> counts(scene.compositions.size(), 0);
+  // In air mode the smoke's figures leave the air out; the air has its own.
+  const int air = scene.air_composition();
   double ke = 0, cx = 0, cy = 0, cz = 0, tsum = 0;
   double tmin = std::numeric_limits<double>::max(), tmax = std::numeric_limits<double>::lowest();
+  std::size_t smoke = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    ke += 0.5 * mass[i] * (double(vx[i]) * vx[i] + double(vy[i]) * vy[i] + double(vz[i]) * vz[i]);
+    const double e = 0.5 * mass[i] * (double(vx[i]) * vx[i] + double(vy[i]) * vy[i] + double(vz[i]) * vz[i]);
+    if (comp[i] < counts.size()) ++counts[comp[i]];
+    s.mass += mass[i];
+    if (comp[i] == air) {
+      s.air_kinetic_energy += e;
+      continue;
+    }
+    ++smoke;
+    ke += e;
     cx += x[i]; cy += y[i]; cz += z[i];
     tsum += T[i];
     tmin = std::min<double>(tmin, T[i]);
     tmax = std::max<double>(tmax, T[i]);
-    if (comp[i] < counts.size()) ++counts[comp[i]];
-    s.mass += mass[i];
   }
   for (const CompositionDef& cd : scene.compositions) {
     const AttrId a = P.find("aerosol_" + cd.name);
@@ -50,8 +59,9 @@ FrameStats measure(const Particles& P, const SceneDef& scene) {
     s.aerosol_mass.emplace_back(cd.name, sum);
   }
   s.kinetic_energy = ke;
-  if (n > 0) {
-    const auto dn = static_cast<double>(n);
+  s.air = air >= 0;
+  if (smoke > 0) {
+    const auto dn = static_cast<double>(smoke);
     s.centroid[0] = cx / dn; s.centroid[1] = cy / dn; s.centroid[2] = cz / dn;
     s.t_min = tmin; s.t_mean = tsum / dn; s.t_max = tmax;
   } else {
@@ -93,6 +103,13 @@ std::string stats_json_line(const FrameStats& s) {
     j["dfsph_divergence_iterations"] = s.dfsph_divergence_iterations;
     j["dfsph_density_iterations"] = s.dfsph_density_iterations;
     j["dfsph_density_error"] = s.dfsph_density_error;
+  }
+  if (s.air) {
+    std::size_t count = 0;
+    for (const auto& [name, n] : s.by_composition) {
+      if (name == kAirComposition) count = n;
+    }
+    j["air"] = {{"particles", count}, {"kinetic_energy", s.air_kinetic_energy}};
   }
   return j.dump();
 }

@@ -179,8 +179,11 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
     const Vec3 own = comp[i] < s.compositions.size() ? s.compositions[comp[i]].color : Vec3{0.8f, 0.8f, 0.8f};
     return total > 0 ? mix * (1.0f / total) : own;
   };
+  // Air mode's air is the medium, not the smoke: previews leave it out.
+  const int air = s.air_composition();
   for (std::size_t i = 0; i < P.size(); ++i) {
     float px, py, depth;
+    if (comp[i] == air) continue;
     if (!project(cam, {x[i], y[i], z[i]}, px, py, depth)) continue;
     const float rad = std::clamp(cam.focal * spacing / depth, 0.75f, 12.0f);
     const Vec3 col = color_of(i);

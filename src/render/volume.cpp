@@ -47,9 +47,14 @@ std::vector<Source> sources_of(const Particles& P, const SceneDef& scene, bool f
     if (a < P.attributes().size()) aerosols.push_back({P.f32(a), &cd});
   }
   const float default_mass = scene.solver.particle_mass();
+  // Air mode's air carries no aerosol, and the fields (temperature, velocity)
+  // are the smoke's: it is left out.
+  const int air = scene.air_composition();
+  const auto comp = P.u8(c.composition);
   std::vector<Source> out;
   out.reserve(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
+    if (comp[i] == air) continue;
     const float m = has_mass ? P.f32(mass_attr)[i] : default_mass;
     const float seen = m * (has_vis ? P.f32(vis_attr)[i] : 1.0f);
     Source s{{x[i], y[i], z[i]}, 0, 0, 0, 0, 0, 0, T[i], {vx[i], vy[i], vz[i]}};

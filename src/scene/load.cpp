@@ -2,6 +2,7 @@
 // emitters, whose temperature defaults to the ambient one), checks every
 // value, then checks what spans sections (an emitter's composition exists,
 // the spacing fits the domain).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -12,6 +13,7 @@
 #include "wisp/gas.h"
 #include "scene/json_parse.h"
 #include "scene/json_reader.h"
+#include "scene/load_air.h"
 #include "scene/load_colliders.h"
 #include "scene/load_pictures.h"
 #include "scene/param_walk.h"
@@ -60,12 +62,67 @@ ShapeDef read_emitter_shape(const Json& j, const std::string& ptr) {
   return s;
 }
 
+constexpr std::string_view kFaceNames[kFaceCount] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+
+// One face: "wall", "outflow", or {"type": "inflow", "velocity": [...]}
+// (the object form also takes "wall" and "outflow").
+FaceDef read_face(const Json& j, const std::string& ptr) {
+  const std::vector<std::string> words{"wall", "outflow", "inflow"};
+  auto type_of = [&](const std::string& word) {
+    return word == "wall" ? FaceType::wall : word == "outflow" ? FaceType::outflow : FaceType::inflow;
+  };
+  if (j.is_string()) {
+    const std::string word = j.get<std::string>();
+    if (word == "inflow") {
+      throw SceneError{ptr, "an inflow face needs its velocity: {\"type\": \"inflow\", \"velocity\": [vx, vy, vz]}"};
+    }
+    if (word != "wall" && word != "outflow") {
+      throw SceneError{ptr, fmt::format("expected \"wall\", \"outflow\" or {{\"type\": \"inflow\", \"velocity\": "
+                                        "[vx, vy, vz]}}, got \"{}\"", word)};
+    }
+    return {type_of(word), {}};
+  }
+  if (!j.is_object()) {
+    throw SceneError{ptr, fmt::format("expected \"wall\", \"outflow\" or {{\"type\": \"inflow\", \"velocity\": "
+                                      "[vx, vy, vz]}}, got {}", json_kind(j))};
+  }
+  ObjectReader r(j, ptr);
+  if (!r.has("type")) r.fail("type", "missing; expected \"wall\", \"outflow\" or \"inflow\"");
+  FaceDef f{type_of(r.string("type", "", words)), {}};
+  if (f.type == FaceType::inflow) {
+    if (!r.has("velocity")) r.fail("velocity", "missing; an inflow face needs the velocity [vx, vy, vz] of its air (m/s)");
+    f.velocity = r.vec3("velocity", {});
+  }
+  r.finish();
+  return f;
+}
+
+// The faces the scene gives; the others follow `boundary`.
+void read_faces(ObjectReader& r, DomainDef& d) {
+  const Json* j = r.child("faces");
+  if (!j) return;
+  const std::string ptr = r.child_pointer("faces");
+  if (!j->is_object()) {
+    throw SceneError{ptr, fmt::format("expected an object of faces (x_min, x_max, y_min, y_max, z_min, z_max), got {}",
+                                      json_kind(*j))};
+  }
+  ObjectReader faces(*j, ptr);
+  for (int f = 0; f < kFaceCount; ++f) {
+    if (const Json* face = faces.child(kFaceNames[f])) d.faces[f] = read_face(*face, faces.child_pointer(kFaceNames[f]));
+  }
+  faces.finish();
+}
+
 DomainDef read_domain(ObjectReader& root) {
   DomainDef d;
   const Json* j = root.child("domain");
   if (!j) return d;
   ObjectReader r(*j, root.child_pointer("domain"));
   read_params(r, params::domain_table(), &d, [&](const params::Param& p) {
+    if (p.key == "faces") {
+      read_faces(r, d);
+      return true;
+    }
     if (!is<&DomainDef::max>(p)) return false;
     read_param(r, p, &d);
     for (int a = 0; a < 3; ++a) {
@@ -176,7 +233,11 @@ std::vector<CompositionDef> read_compositions(ObjectReader& root, const AmbientD
     if (c.cooling_rate < 0) c.cooling_rate = solver.cooling_rate;
     return c;
   };
-  if (!j) return {resolve(find_composition_preset("smoke")->def)};
+  if (!j) {
+    std::vector<CompositionDef> out{resolve(find_composition_preset("smoke")->def)};
+    if (ambient.air) out.push_back(ambient_air_composition(ambient, solver));
+    return out;
+  }
   const std::string ptr = root.child_pointer("compositions");
   if (!j->is_object() || j->empty()) {
     throw SceneError{ptr, fmt::format("expected an object of named compositions, e.g. {{\"smoke\": {{}}}}, got {}",
@@ -221,6 +282,13 @@ std::vector<CompositionDef> read_compositions(ObjectReader& root, const AmbientD
     });
     r.finish();
     out.push_back(resolve(c));
+  }
+  const auto has_air = [&] {
+    return std::any_of(out.begin(), out.end(), [](const CompositionDef& c) { return c.name == kAirComposition; });
+  };
+  if (ambient.air && !has_air()) {
+    if (out.size() >= 255) throw SceneError{ptr, "at most 254 compositions in air mode, which adds \"air\""};
+    out.push_back(ambient_air_composition(ambient, solver));
   }
   return out;
 }
@@ -314,6 +382,7 @@ SceneDef read_scene(const Json& j, std::string_view origin) {
   s.colliders = read_colliders(root, s.solver, s.ambient, origin);
   s.output = read_output(root);
   root.finish();
+  resolve_air_mode(j, s);
 
   // Across sections.
   const Vec3 extent = s.domain.max - s.domain.min;

@@ -10,12 +10,28 @@ constexpr std::string_view kBoundary[] = {"open", "closed"};
 constexpr std::string_view kNeighbours[] = {"exact", "cell_average"};
 constexpr std::string_view kPressureSolvers[] = {"wcsph", "dfsph"};
 
+// The schema of domain.faces: six optional faces, each a word or an inflow.
+constexpr std::string_view kFacesSchema = R"({
+  "type": "object",
+  "additionalProperties": false,
+  "properties": {
+    "x_min": {"$ref": "#/$defs/face"}, "x_max": {"$ref": "#/$defs/face"},
+    "y_min": {"$ref": "#/$defs/face"}, "y_max": {"$ref": "#/$defs/face"},
+    "z_min": {"$ref": "#/$defs/face"}, "z_max": {"$ref": "#/$defs/face"}
+  }})";
+
 using D = DomainDef;
 constexpr Param kDomain[] = {
     param<&D::min>("min", "m", "lower corner").slider(-1e4f, 1e4f).with(kOnReset),
     param<&D::max>("max", "m", "upper corner").note("> `min` on every axis").slider(-1e4f, 1e4f).with(kOnReset),
     param<&D::boundary>("boundary", "", "`open`: a particle outside the box is removed. `closed`: the box's six faces are walls.")
         .choices(kBoundary).with(kOnReset),
+    custom("faces", "object", "",
+           "each face on its own: `x_min`, `x_max`, `y_min`, `y_max`, `z_min`, `z_max`, each `\"wall\"`, "
+           "`\"outflow\"` (particles leave at the ambient pressure) or `{\"type\": \"inflow\", \"velocity\": "
+           "[vx, vy, vz]}` (air enters at that velocity and the ambient temperature; `ambient.air` only). Faces "
+           "not given follow `boundary` (`open`: outflow, `closed`: wall)")
+        .fragment(kFacesSchema).with(kOnReset | kNoPanel).default_note("every face as `boundary` says"),
     param<&D::friction>("friction", "1", "Coulomb friction coefficient of the walls (0 = slip). Used only when `closed`.")
         .range(at_least(0)).slider(0, 10),
     param<&D::restitution>("restitution", "1", "fraction of the normal velocity kept after a wall hit. Used only when `closed`.")
@@ -29,7 +45,12 @@ constexpr Param kAmbient[] = {
     param<&A::pressure>("pressure", "Pa", "ambient pressure p; sets the ideal-gas densities of the air and of each composition's gas")
         .range(between(1000, 1e7)).slider(1000, 1e7f, true),
     param<&A::gravity>("gravity", "m/s²", "gravitational acceleration g").slider(-1000, 1000),
-    param<&A::wind>("wind", "m/s", "air velocity; drag and damping relax particles toward it").slider(-1000, 1000),
+    param<&A::wind>("wind", "m/s", "air velocity; drag and damping relax particles toward it (not in air mode: "
+                    "wind there enters through an inflow face)").slider(-1000, 1000),
+    param<&A::air>("air", "",
+                   "air mode: the domain's free volume is filled with particles of the composition `air` as well, "
+                   "and the smoke moves through them, see [Air mode](#air-mode)")
+        .with(kOnReset),
 };
 
 using T = TurbulenceDef;

@@ -144,6 +144,26 @@ Json output_json(const OutputDef& o) {
   return j;
 }
 
+Json domain_json(const DomainDef& d) {
+  static constexpr const char* kNames[kFaceCount] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+  Json j = Json::object();
+  write_params(j, params::domain_table(), &d, [&](const params::Param& p, Json& out) {
+    if (p.key != "faces") return false;
+    Json faces = Json::object();
+    for (int f = 0; f < kFaceCount; ++f) {
+      const FaceType type = d.face_type(f);
+      if (type == FaceType::inflow) {
+        faces[kNames[f]] = {{"type", "inflow"}, {"velocity", vec(d.faces[static_cast<std::size_t>(f)].velocity)}};
+      } else {
+        faces[kNames[f]] = type == FaceType::wall ? "wall" : "outflow";
+      }
+    }
+    out[std::string(p.key)] = faces;
+    return true;
+  });
+  return j;
+}
+
 template <class S>
 Json section_json(const params::Table& t, const S& owner) {
   Json j = Json::object();
@@ -156,7 +176,7 @@ Json section_json(const params::Table& t, const S& owner) {
 std::string scene_to_json(const SceneDef& s) {
   Json j;
   j["name"] = s.name;
-  j["domain"] = section_json(params::domain_table(), s.domain);
+  j["domain"] = domain_json(s.domain);
   j["ambient"] = section_json(params::ambient_table(), s.ambient);
   j["solver"] = solver_json(s.solver);
   Json comps = Json::object();

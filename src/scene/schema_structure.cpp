@@ -72,6 +72,23 @@ const char* const kSchemaStructure = R"json({
    "minItems": 3,
    "maxItems": 3
   },
+  "face": {
+   "description": "A face of the domain: a wall, an outflow (particles leave at the ambient pressure), or an inflow of air at a velocity (ambient.air only).",
+   "oneOf": [
+    {
+     "enum": ["wall", "outflow"]
+    },
+    {
+     "type": "object",
+     "properties": {
+      "type": {"const": "inflow"},
+      "velocity": {"$ref": "#/$defs/vec3", "description": "m/s, of the air entering"}
+     },
+     "required": ["type", "velocity"],
+     "additionalProperties": false
+    }
+   ]
+  },
   "composition": {
    "$table": "composition"
   },

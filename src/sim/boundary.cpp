@@ -1,5 +1,5 @@
 // Walls in the SPH sums (physics/boundary_density.h): before the density
-// pass, each particle near a collider or a closed domain wall gets the number
+// pass, each particle near a collider or a wall face of the domain gets the number
 // density the walls stand in for and its gradient; after the pair forces, the
 // walls' pressure push, -(p_i / delta_i^2) grad(wall density) (Akinci et al.
 // 2012, with the walls' density from the map instead of sampled particles).
@@ -62,7 +62,7 @@ void add_collider(const Collider& col, const BoundaryKernel& bk, Vec3 x, float e
 void boundary_density(WorldState& w) {
   // Without walls nothing ever writes the arrays, and they stay the zeros
   // they were sized with: no need to clear them every step.
-  if (w.colliders.empty() && w.scene.domain.boundary != Boundary::closed) return;
+  if (w.colliders.empty() && !w.scene.domain.any_wall()) return;
   StepScratch& s = w.scratch;
   const std::size_t n = w.particles.size();
   std::fill_n(s.bdelta.begin(), n, 0.0f);
@@ -85,7 +85,7 @@ void boundary_density(WorldState& w) {
     if ((mask >> kWallBit) & 1u) {
       for (int a = 0; a < 3; ++a) {
         const Vec3 e{a == 0 ? 1.0f : 0.0f, a == 1 ? 1.0f : 0.0f, a == 2 ? 1.0f : 0.0f};
-        const float lo = x[a] - dom.min[a], hi = dom.max[a] - x[a];
+        const float lo = x[a] - dom.wall_lo(a), hi = dom.wall_hi(a) - x[a];
         if (lo < reach) share.add(bk.phi(lo), e * bk.slope(lo));
         if (hi < reach) share.add(bk.phi(hi), e * -bk.slope(hi));
       }

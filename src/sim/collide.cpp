@@ -36,7 +36,7 @@ constexpr int kTraceSteps = 64;
 struct Context {
   const std::vector<Collider>& colliders;
   const DomainDef& domain;
-  bool closed;
+  bool walls;  // the domain has a wall face
   float margin, spacing, eps, dt;
 };
 
@@ -129,7 +129,7 @@ void sweep(const Context& ctx, uint64_t mask, Vec3 x_old, Contact& k) {
 // Returns true where the particle was in contact with anything.
 bool place_outside(const Context& ctx, uint64_t mask, Contact& k) {
   bool touched = false;
-  const bool walls = ctx.closed && ((mask >> kWallBit) & 1u);
+  const bool walls = ctx.walls && ((mask >> kWallBit) & 1u);
   const DomainDef& d = ctx.domain;
   for (int pass = 0; pass < kMarginPasses + kOutsidePasses; ++pass) {
     const bool to_margin = pass < kMarginPasses;
@@ -157,9 +157,9 @@ bool place_outside(const Context& ctx, uint64_t mask, Contact& k) {
     }
     if (walls) {
       const float m = ctx.margin;
-      moved |= wall(k.x.x, k.v.x, k.v.y, k.v.z, d.min.x + m, d.max.x - m, d.friction, d.restitution);
-      moved |= wall(k.x.y, k.v.y, k.v.z, k.v.x, d.min.y + m, d.max.y - m, d.friction, d.restitution);
-      moved |= wall(k.x.z, k.v.z, k.v.x, k.v.y, d.min.z + m, d.max.z - m, d.friction, d.restitution);
+      moved |= wall(k.x.x, k.v.x, k.v.y, k.v.z, d.wall_lo(0) + m, d.wall_hi(0) - m, d.friction, d.restitution);
+      moved |= wall(k.x.y, k.v.y, k.v.z, k.v.x, d.wall_lo(1) + m, d.wall_hi(1) - m, d.friction, d.restitution);
+      moved |= wall(k.x.z, k.v.z, k.v.x, k.v.y, d.wall_lo(2) + m, d.wall_hi(2) - m, d.friction, d.restitution);
     }
     touched |= moved;
     if (!moved) {
@@ -248,7 +248,7 @@ void collide(WorldState& w, double dt_d) {
   StepScratch& s = w.scratch;
   const float spacing = w.scene.solver.particle_spacing;
   const auto dt = static_cast<float>(dt_d);
-  const Context ctx{w.colliders, w.scene.domain, w.scene.domain.boundary == Boundary::closed, 0.5f * spacing,
+  const Context ctx{w.colliders, w.scene.domain, w.scene.domain.any_wall(), 0.5f * spacing,
                     spacing, 1e-3f * spacing, dt};
   const AerosolColumns aerosol = aerosol_columns(w);
   uint8_t* passage = w.particles.u8(w.passage).data();

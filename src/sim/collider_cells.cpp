@@ -54,7 +54,7 @@ uint64_t mark_one(WorldState& w, const Collider& c, uint64_t bit, float band) {
   return queries;
 }
 
-// The walls of a closed domain: cells within band of any face.
+// The domain's walls: cells within band of any wall face.
 void mark_walls(WorldState& w, float band) {
   const Grid& g = w.grid;
   const DomainDef& d = w.scene.domain;
@@ -68,7 +68,7 @@ void mark_walls(WorldState& w, float band) {
         bool near = false;
         for (int a = 0; a < 3; ++a) {
           const double lo = g.origin[a] + static_cast<double>(idx[a]) * g.cell, hi = lo + g.cell;
-          near = near || lo < static_cast<double>(d.min[a] + band) || hi > static_cast<double>(d.max[a] - band);
+          near = near || lo < static_cast<double>(d.wall_lo(a)) + band || hi > static_cast<double>(d.wall_hi(a)) - band;
         }
         if (near) mask[g.linear(i, j, k)] |= bit;
       }
@@ -81,7 +81,7 @@ void mark_walls(WorldState& w, float band) {
 void mark_collider_cells(WorldState& w) {
   ColliderCells& cc = w.collider_cells;
   cc.marked.clear();
-  const bool closed = w.scene.domain.boundary == Boundary::closed;
+  const bool closed = w.scene.domain.any_wall();
   if (w.colliders.empty() && !closed) return;
   const std::size_t cells = w.grid.cell_count();
   cc.mask.assign(cells, 0);

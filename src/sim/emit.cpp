@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/air.h"
 #include "sim/emitter_shapes.h"
 #include "sim/deposits.h"
 #include "sim/stages.h"
@@ -86,6 +87,8 @@ void append(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Ve
 }
 
 void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Vec3>& where) {
+  // In air mode the burst takes the place of the air in its shape.
+  clear_air_in(w, w.scene.emitters[emitter].shape);
   lattice_points(w.scene.emitters[emitter].shape, w.scene.solver.particle_spacing, where);
   // More than solver.max_particles allows: every (n / room)-th lattice point,
   // spread evenly through the shape, not its first rows (a slab at one end).

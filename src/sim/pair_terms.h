@@ -67,7 +67,7 @@ inline T sum_lanes(const T (&lane)[kLanes]) {
 // at least itself (in cell_average mode the mean of its own cell can lie
 // beyond the support).
 struct DensityConstants {
-  float rest_number_density;  // delta_0 = 1 / spacing^3
+  float rest_number_density;  // delta_0 (WorldState::rest_number_density)
   const float* diffusivity;   // per composition: the solver's effective value plus the composition's
 };
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "physics/dfsph.h"
+#include "sim/open_faces.h"
 #include "sim/pair_loop.h"
 #include "sim/solve_lists.h"
 #include "sim/stages.h"
@@ -49,6 +50,7 @@ WISP_VECTOR_CLONES void source_range(WorldState& w, Solve solve, float dt, uint3
   DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
   const float delta0 = w.rest_number_density;
+  const int8_t* buffer = w.open.active ? w.scratch.buffer_face.data() : nullptr;
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
@@ -70,10 +72,20 @@ WISP_VECTOR_CLONES void source_range(WorldState& w, Solve solve, float dt, uint3
           }
         }
         const float delta = 1.0f / P.inv_delta[i];
+        // The walls' share of the number density (sim/boundary.cpp) has
+        // gradient -bg: it grows as a particle nears a (resting) wall.
+        const float bx = w.scratch.bgx[i], by = w.scratch.bgy[i], bz = w.scratch.bgz[i];
         if constexpr (with_diagonal) {
-          d.inv_d[i] = dfsph_inverse_diagonal(delta, P.m[i], sum_lanes(gx), sum_lanes(gy), sum_lanes(gz), sum_lanes(g2));
+          d.inv_d[i] = dfsph_inverse_diagonal(delta, P.m[i], sum_lanes(gx) - bx, sum_lanes(gy) - by,
+                                              sum_lanes(gz) - bz, sum_lanes(g2));
         }
-        const float rate = sum_lanes(div);
+        const float rate = sum_lanes(div) - (vxi * bx + vyi * by + vzi * bz);
+        if (buffer && buffer[i] >= 0) {
+          // A buffer particle stands at the ambient pressure: it pushes on nothing.
+          d.beta[i] = 0;
+          d.error[i] = 0;
+          return;
+        }
         if (solve == Solve::divergence) {
           d.beta[i] = divergence_beta(rate, d.inv_d[i], dt);
           d.error[i] = std::max(rate, 0.0f) * dt / delta0;
@@ -108,6 +120,7 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
   ParticleView P(w);
   const DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
+  const float *bgx = w.scratch.bgx.data(), *bgy = w.scratch.bgy.data(), *bgz = w.scratch.bgz.data();
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i], bi = d.beta[i];
@@ -121,10 +134,12 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
             ax[l] += s * dx; ay[l] += s * dy; az[l] += s * dz;
           }
         }
+        // The walls push with the particle's own beta (mirrored pressure,
+        // Akinci et al. 2012) along -grad of their density, bg.
         const float k = dt / P.m[i];
-        P.vx[i] -= k * sum_lanes(ax);
-        P.vy[i] -= k * sum_lanes(ay);
-        P.vz[i] -= k * sum_lanes(az);
+        P.vx[i] -= k * (sum_lanes(ax) - bi * bgx[i]);
+        P.vy[i] -= k * (sum_lanes(ay) - bi * bgy[i]);
+        P.vz[i] -= k * (sum_lanes(az) - bi * bgz[i]);
         kappa[i] += bi * kappa_scale;
         if (add_pressure) P.p[i] += bi / (P.inv_delta[i] * P.inv_delta[i]);
       });
@@ -191,6 +206,7 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
     }
     if (applies != 0) {
       apply_pass(w, dt, kappa, scale, density);
+      hold_buffers(w);
       err = -1;
     }
   } else {
@@ -205,6 +221,7 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
     if ((iterations >= 2 && err <= max_error) || iterations >= most) break;
     // The density solve's corrections are the pressure the output shows.
     apply_pass(w, dt, kappa, scale, density);
+    hold_buffers(w);  // buffer particles move as their face says
     ++iterations;
     err = -1;
   }

@@ -8,6 +8,7 @@
 
 #include "colliders/outline.h"
 #include "wisp/gas.h"
+#include "sim/air.h"
 #include "sim/deposits.h"
 #include "sim/stages.h"
 #include "sim/world_state.h"
@@ -29,7 +30,10 @@ World::World(std::shared_ptr<const CompiledScene> compiled) : s_(std::make_uniqu
   const SceneDef& scene = w.scene;
   w.kernel = CubicSpline(scene.solver.h());
   const float s = scene.solver.particle_spacing;
-  w.rest_number_density = 1.0f / (s * s * s);
+  w.air = scene.air_composition();
+  // Air fills the domain as a lattice, which must be at rest at its own
+  // number density; smoke alone is never a full lattice.
+  w.rest_number_density = w.air >= 0 ? lattice_number_density(w.kernel, s) : 1.0f / (s * s * s);
   w.physical_mass = static_cast<float>(
       ideal_gas_density(scene.ambient.pressure, kMolarMassAir, scene.ambient.temperature, 0.0) /
       scene.solver.rest_density);
@@ -61,6 +65,11 @@ World::World(std::shared_ptr<const CompiledScene> compiled) : s_(std::make_uniqu
     w.colliders.push_back(make_collider(scene.colliders[c], w.compiled->solid(c)));
   }
   w.ledgers.resize(w.colliders.size());
+  w.open.active = false;
+  for (int f = 0; f < kFaceCount; ++f) w.open.active = w.open.active || (w.air >= 0 && !scene.domain.is_wall(f));
+  // Whole lattice layers, at least one kernel support deep.
+  w.open.depth = std::ceil(scene.solver.support() / s - 1e-4f) * s;
+  fill_air(w);
   emit_initial(w);
   update();
 }
@@ -72,6 +81,7 @@ World& World::operator=(World&&) noexcept = default;
 void World::update() {
   build_grid(*s_);
   mark_collider_cells(*s_);
+  update_buffers(*s_);
   boundary_density(*s_);
   compute_density(*s_);
 }
@@ -83,11 +93,13 @@ Status World::step(double dt) {
     StageTimer t(prof, Stage::emit);
     split_grown(w);
     emit(w, dt);
+    feed_inflow(w, dt);
   }
   {
     StageTimer t(prof, Stage::grid);
     build_grid(w);
     mark_collider_cells(w);
+    update_buffers(w);
   }
   {
     StageTimer t(prof, Stage::density);
@@ -101,7 +113,11 @@ Status World::step(double dt) {
     compute_forces(w);
     boundary_forces(w);
   }
-  { StageTimer t(prof, Stage::integrate); integrate_velocity(w, dt); }
+  {
+    StageTimer t(prof, Stage::integrate);
+    integrate_velocity(w, dt);
+    hold_buffers(w);
+  }
   if (dfsph) { StageTimer t(prof, Stage::pressure); solve_density(w, dt); }
   Status diverged;
   {
@@ -109,6 +125,7 @@ Status World::step(double dt) {
     update_settling(w);
     diverged = integrate_position(w, dt);
     integrate_composition(w, dt);
+    if (w.air >= 0) update_air_mass(w);
     entrain(w, dt);
   }
   if (diverged) return diverged;

@@ -14,6 +14,7 @@
 #include "physics/boundary_density.h"
 #include "sim/grid.h"
 #include "sim/mixture.h"
+#include "sim/open_faces.h"
 #include "wisp/particles.h"
 #include "wisp/profile.h"
 #include "wisp/scene.h"
@@ -121,6 +122,7 @@ struct StepScratch {
   std::vector<Take> takes;
   std::vector<std::vector<float>> dfraction;  // d(mass fraction)/dt, per fraction, when they change
   std::vector<uint8_t> keep;
+  std::vector<int8_t> buffer_face;  // air mode with open faces: the face whose buffer each particle is in, or -1
   std::vector<std::vector<uint32_t>> neighbours;  // one query buffer per thread
   DfsphScratch dfsph;
   static constexpr std::size_t bytes_per_particle = 15 * sizeof(float) + sizeof(uint8_t) + kTakeSlots * sizeof(Take);
@@ -140,7 +142,7 @@ struct WorldState {
   std::shared_ptr<const CompiledScene> compiled;  // what the world was built from (the colliders' solids)
   SceneDef scene;                                 // compiled->def()
   CubicSpline kernel;
-  float rest_number_density = 0;  // 1/m^3, 1 / spacing^3: a particle's rest density is its mass times this
+  float rest_number_density = 0;  // 1/m^3, 1 / spacing^3 (air mode: the lattice's, sim/world.cpp); a particle's rest density is its mass times this
   Particles particles;
   Mixture mixture;
   Grid grid;
@@ -164,6 +166,8 @@ struct WorldState {
   // (beta dt for the divergence solve, beta dt^2 for the density solve): the
   // next step's warm start (sim/pressure_solve.cpp).
   AttrId kappa_divergence = 0, kappa_density = 0;
+  int air = -1;          // air mode: the composition the domain is filled with (sim/air.h), else -1
+  OpenFaces open;        // air mode: the buffer layers of the open faces (sim/open_faces.h)
 
   // kg of gas that one kg of particle mass stands for: the ambient air's
   // density (p M / R T) over solver.rest_density, 1 at the default rest density.

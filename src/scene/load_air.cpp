@@ -1,0 +1,97 @@
+#include "scene/load_air.h"
+
+#include <algorithm>
+#include <string>
+
+#include <fmt/format.h>
+
+namespace wisp {
+namespace {
+
+constexpr const char* kFaceNames[kFaceCount] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+
+const Json* member(const Json& j, std::string_view key) {
+  if (!j.is_object()) return nullptr;
+  const auto it = j.find(std::string(key));
+  return it == j.end() ? nullptr : &*it;
+}
+
+bool given(const Json& scene, std::string_view section, std::string_view key) {
+  const Json* s = member(scene, section);
+  return s && member(*s, key);
+}
+
+// A key air mode does not take: refused where it is, with the reason.
+void refuse(const std::string& pointer, std::string_view why) {
+  throw SceneError{pointer, fmt::format("not used in air mode (ambient.air): {}; remove the key", why)};
+}
+
+}  // namespace
+
+CompositionDef ambient_air_composition(const AmbientDef& ambient, const SolverDef& solver) {
+  CompositionDef c;
+  c.name = kAirComposition;
+  c.species = {{"air", 1.0f}};
+  c.temperature = ambient.temperature;
+  c.cooling_rate = solver.cooling_rate;
+  c.aerosol.loading = 0;
+  c.color = {1, 1, 1};
+  return c;
+}
+
+void resolve_air_mode(const Json& scene, SceneDef& s) {
+  DomainDef& d = s.domain;
+  bool open = false;
+  for (int f = 0; f < kFaceCount; ++f) open = open || d.face_type(f) == FaceType::outflow;
+  for (int f = 0; f < kFaceCount; ++f) {
+    if (d.face_type(f) != FaceType::inflow) continue;
+    const std::string ptr = fmt::format("/domain/faces/{}", kFaceNames[f]);
+    if (!s.ambient.air) {
+      throw SceneError{ptr, "an inflow face blows in air, which only air mode simulates; set ambient.air to true, or "
+                            "make the face \"wall\" or \"outflow\""};
+    }
+    const Vec3 v = d.faces[static_cast<std::size_t>(f)].velocity;
+    const float inward = face_is_max(f) ? -v[face_axis(f)] : v[face_axis(f)];
+    if (!(inward > 0)) {
+      throw SceneError{ptr + "/velocity", fmt::format("the inflow's velocity must point into the domain (its {} "
+                                                      "component {} 0)", "xyz"[face_axis(f)], face_is_max(f) ? "<" : ">")};
+    }
+    if (!open) {
+      throw SceneError{ptr, "air blown into a domain with no outflow face has nowhere to go (the air is "
+                            "incompressible); make another face \"outflow\""};
+    }
+  }
+  if (!s.ambient.air) return;
+
+  if (given(scene, "ambient", "wind")) {
+    refuse("/ambient/wind", "the air's own particles move, and wind enters through an inflow face (domain.faces)");
+  }
+  if (given(scene, "solver", "drag")) {
+    refuse("/solver/drag", "the smoke's resistance comes from the air's particles it pushes aside");
+  }
+  if (given(scene, "solver", "buoyancy_scale")) {
+    refuse("/solver/buoyancy_scale", "buoyancy comes from gravity on every particle and the air's pressure");
+  }
+  if (const Json* comps = member(scene, "compositions"); comps && comps->is_object()) {
+    for (auto it = comps->begin(); it != comps->end(); ++it) {
+      if (member(it.value(), "entrainment")) {
+        refuse(fmt::format("/compositions/{}/entrainment", it.key()),
+               "the smoke mixes with the air's particles around it (solver.mixing_diffusivity)");
+      }
+    }
+  }
+  s.solver.drag = 0;
+  for (CompositionDef& c : s.compositions) c.entrainment = 0;
+  if (!given(scene, "solver", "pressure_solver")) s.solver.pressure_solver = PressureSolver::dfsph;
+
+  if (open) return;
+  for (std::size_t k = 0; k < s.emitters.size(); ++k) {
+    const EmitterDef& e = s.emitters[k];
+    if (e.mode != EmitMode::continuous || e.rate <= 0) continue;
+    throw SceneError{fmt::format("/emitters/{}", k),
+                     "a continuous emitter adds gas, and a closed domain of incompressible air has no room for it; "
+                     "make a face of the domain \"outflow\" (domain.faces), or make the emitter a burst"};
+  }
+}
+
+}  // namespace wisp

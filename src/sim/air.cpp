@@ -1,0 +1,144 @@
+#include "sim/air.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/deposits.h"
+#include "sim/open_faces.h"
+#include "sim/stages.h"
+#include "sim/view.h"
+
+namespace wisp {
+namespace {
+
+// Whether x is in the volume a burst of `shape` fills: each lattice point
+// stands for a cube one spacing wide, so the shape grows by half a spacing.
+bool in_burst_volume(const ShapeDef& s, Vec3 x, float spacing) {
+  const Vec3 d = x - s.center;
+  const float half = 0.5f * spacing;
+  switch (s.type) {
+    case ShapeType::sphere: return length(d) < s.radius + half;
+    case ShapeType::box:
+      return std::abs(d.x) < 0.5f * s.size.x + half && std::abs(d.y) < 0.5f * s.size.y + half &&
+             std::abs(d.z) < 0.5f * s.size.z + half;
+    case ShapeType::disc: {
+      const float along = dot(d, s.normal);
+      return std::abs(along) < half && length(d - s.normal * along) < s.radius + half;
+    }
+    default: return length(d) < half;  // a point
+  }
+}
+
+}  // namespace
+
+void fill_air(WorldState& w) {
+  if (w.air < 0) return;
+  const DomainDef& d = w.scene.domain;
+  const float s = w.scene.solver.particle_spacing;
+  // Lattice indices on each axis, from the first point half a spacing inside
+  // the min face; open faces add the buffer's layers beyond them.
+  int lo[3], hi[3];
+  const int buffer = w.open.active ? static_cast<int>(std::ceil(w.open.depth / s - 1e-4f)) : 0;
+  for (int a = 0; a < 3; ++a) {
+    const int n = std::max(1, static_cast<int>(std::floor((d.max[a] - d.min[a]) / s + 1e-3f)));
+    const bool open_lo = !d.is_wall(2 * a), open_hi = !d.is_wall(2 * a + 1);
+    lo[a] = open_lo ? -buffer : 0;
+    hi[a] = n + (open_hi ? buffer : 0);
+  }
+  const float margin = 0.5f * s;
+  std::vector<Vec3> points;
+  for (int k = lo[2]; k < hi[2]; ++k) {
+    for (int j = lo[1]; j < hi[1]; ++j) {
+      for (int i = lo[0]; i < hi[0]; ++i) {
+        const Vec3 x{d.min.x + (static_cast<float>(i) + 0.5f) * s, d.min.y + (static_cast<float>(j) + 0.5f) * s,
+                     d.min.z + (static_cast<float>(k) + 0.5f) * s};
+        // The corner beyond two open faces belongs to no buffer: left empty.
+        int beyond = 0;
+        for (int a = 0; a < 3; ++a) beyond += (x[a] < d.min[a] || x[a] > d.max[a]) ? 1 : 0;
+        if (beyond > 1) continue;
+        const bool in_solid = std::any_of(w.colliders.begin(), w.colliders.end(),
+                                          [&](const Collider& c) { return c.distance(x) < margin; });
+        if (!in_solid) points.push_back(x);
+      }
+    }
+  }
+  add_air(w, points, {0, 0, 0});
+}
+
+void add_air(WorldState& w, const std::vector<Vec3>& points, Vec3 v) {
+  const std::size_t room = room_for(w, points.size(), "filling with air");
+  if (room == 0) return;
+  Particles& P = w.particles;
+  const std::size_t first = P.size();
+  P.resize(first + room);
+  ParticleView V(w);
+  const Mixture& mx = w.mixture;
+  const auto air = static_cast<std::size_t>(w.air);
+  const Mixture::Start& start = mx.start[air];
+  const float T = w.scene.ambient.temperature;
+  const float mass = w.scene.solver.particle_mass() * parcel_density_ratio(start, T, T);
+  std::vector<float*> fraction;
+  for (std::size_t k = 0; k < mx.fraction_count(); ++k) fraction.push_back(P.f32(mx.fraction(k)).data());
+  for (std::size_t k = 0; k < room; ++k) {
+    const std::size_t i = first + k;
+    V.x[i] = points[k].x; V.y[i] = points[k].y; V.z[i] = points[k].z;
+    V.vx[i] = v.x; V.vy[i] = v.y; V.vz[i] = v.z;
+    V.m[i] = mass;
+    V.rho[i] = mass * w.rest_number_density;
+    V.p[i] = 0;
+    V.T[i] = T;
+    V.age[i] = 0;
+    V.lifetime[i] = kAirLifetime;
+    V.comp[i] = static_cast<uint8_t>(air);
+    V.id[i] = w.next_id++;
+    for (std::size_t f = 0; f < fraction.size(); ++f) fraction[f][i] = start.fractions[f];
+    V.molar_mass[i] = start.molar_mass;
+    V.loading[i] = 0;
+    V.settling[i] = 0;
+    V.visibility[i] = 1;
+  }
+}
+
+void clear_air_in(WorldState& w, const ShapeDef& shape) {
+  if (w.air < 0) return;
+  ParticleView P(w);
+  const float s = w.scene.solver.particle_spacing;
+  std::vector<uint8_t> keep(P.n, 1);
+  bool any = false;
+  for (uint32_t i = 0; i < P.n; ++i) {
+    if (P.comp[i] == w.air && in_burst_volume(shape, {P.x[i], P.y[i], P.z[i]}, s)) {
+      keep[i] = 0;
+      any = true;
+    }
+  }
+  if (any) w.particles.compact(keep);
+}
+
+void update_air_mass(WorldState& w) {
+  ParticleView P(w);
+  const float m0 = w.scene.solver.particle_mass(), T0 = w.scene.ambient.temperature;
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    P.m[i] = m0 / ambient_over_parcel_density(P.molar_mass[i], P.T[i], P.loading[i], T0);
+  }
+}
+
+void turn_into_air(WorldState& w, uint32_t i) {
+  const Mixture& mx = w.mixture;
+  Particles& P = w.particles;
+  if (!mx.aerosols.empty()) w.aerosol.retired += aerosol_mass(w, i);
+  for (const Mixture::Aerosol& a : mx.aerosols) P.f32(a.attr)[i] = 0;
+  float gas = 0;
+  for (const Mixture::Species& s : mx.species) gas += std::max(P.f32(s.attr)[i], 0.0f);
+  const Mixture::Start& air = mx.start[static_cast<std::size_t>(w.air)];
+  for (std::size_t k = 0; k < mx.species.size(); ++k) {
+    float& y = P.f32(mx.species[k].attr)[i];
+    y = gas > 1e-12f ? std::max(y, 0.0f) / gas : air.fractions[k];
+  }
+  const auto& c = P.core();
+  P.u8(c.composition)[i] = static_cast<uint8_t>(w.air);
+  P.f32(c.lifetime)[i] = kAirLifetime;
+  P.f32(mx.settling)[i] = 0;
+}
+
+}  // namespace wisp

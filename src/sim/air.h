@@ -1,0 +1,38 @@
+#pragma once
+// Air mode (ambient.air): the domain's free volume is filled with particles of
+// the composition "air" at the solver's spacing, and smoke and air are one
+// fluid of several compositions. Gravity acts on every particle, and so does
+// the still ambient's hydrostatic pressure gradient, applied as an exact
+// background field (physics/buoyancy.h) rather than through the particles'
+// sums; the pressure solver finds the pressure the flow adds to it. A
+// particle's volume is fixed (incompressible, number-density SPH), so its
+// mass follows its gas's density at its temperature.
+
+#include <cstdint>
+#include <vector>
+
+#include "wisp/scene.h"
+#include "wisp/vec3.h"
+
+namespace wisp {
+
+struct WorldState;
+
+// Fills the domain (and the buffer layers beyond its open faces) with air
+// particles at rest, leaving out the colliders' solids.
+void fill_air(WorldState& w);
+// Air particles at `points` moving at v (inflow layers).
+void add_air(WorldState& w, const std::vector<Vec3>& points, Vec3 v);
+// Removes the air particles inside an emitter's shape, before a burst fills it.
+void clear_air_in(WorldState& w, const ShapeDef& shape);
+// Each particle's mass from its gas at its temperature (part of the integrate stage).
+void update_air_mass(WorldState& w);
+// A smoke particle at the end of its lifetime becomes air: it drops its
+// aerosol (counted as retired) and keeps its gas and heat. Its molar mass and
+// loading are left to update_mixture_state().
+void turn_into_air(WorldState& w, uint32_t i);
+
+// Air particles live as long as the run.
+constexpr float kAirLifetime = 3.0e38f;
+
+}  // namespace wisp

@@ -1,0 +1,123 @@
+#include "sim/open_faces.h"
+
+#include <omp.h>
+
+#include <cmath>
+
+#include "sim/air.h"
+#include "sim/neighbour_gather.h"
+#include "sim/view.h"
+
+namespace wisp {
+
+int buffer_face(const DomainDef& d, Vec3 x) {
+  for (int a = 0; a < 3; ++a) {
+    if (x[a] < d.min[a]) return d.is_wall(2 * a) ? -1 : 2 * a;
+    if (x[a] > d.max[a]) return d.is_wall(2 * a + 1) ? -1 : 2 * a + 1;
+  }
+  return -1;
+}
+
+bool past_buffers(const DomainDef& d, float depth, Vec3 x) {
+  for (int f = 0; f < kFaceCount; ++f) {
+    const int a = face_axis(f);
+    const float reach = d.is_wall(f) ? 0.0f : depth;
+    if (face_is_max(f) ? x[a] > d.max[a] + reach : x[a] < d.min[a] - reach) return true;
+  }
+  return false;
+}
+
+void update_buffers(WorldState& w) {
+  OpenFaces& open = w.open;
+  if (!open.active) return;
+  ParticleView P(w);
+  const DomainDef& d = w.scene.domain;
+  open.index.clear();
+  std::vector<int8_t>& face = w.scratch.buffer_face;
+  face.assign(P.n, -1);
+  for (uint32_t i = 0; i < P.n; ++i) {
+    face[i] = static_cast<int8_t>(buffer_face(d, {P.x[i], P.y[i], P.z[i]}));
+    if (face[i] >= 0) open.index.push_back(i);
+  }
+  open.velocity.resize(open.index.size());
+  const CubicSpline K = w.kernel;
+  // An outflow's particle takes the kernel-weighted mean velocity of the
+  // fluid next to it (none: it keeps its own); an inflow's, the face's.
+#pragma omp parallel
+  {
+    std::vector<uint32_t>& nbr = w.scratch.neighbours[static_cast<std::size_t>(omp_get_thread_num())];
+    NeighbourQuery query(w.grid, w.grid_scratch, P.x, P.y, P.z, K.support2);
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < open.index.size(); ++b) {
+      const uint32_t i = open.index[b];
+      if (d.face_type(face[i]) == FaceType::inflow) {
+        open.velocity[b] = d.faces[static_cast<std::size_t>(face[i])].velocity;
+        continue;
+      }
+      const uint32_t count = query.gather(i, nbr);
+      double sw = 0, vx = 0, vy = 0, vz = 0;
+      for (uint32_t k = 0; k < count; ++k) {
+        const uint32_t j = nbr[k];
+        if (face[j] >= 0) continue;
+        const float dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j], dz = P.z[i] - P.z[j];
+        const double wij = K.w(std::sqrt(dx * dx + dy * dy + dz * dz));
+        sw += wij; vx += wij * P.vx[j]; vy += wij * P.vy[j]; vz += wij * P.vz[j];
+      }
+      open.velocity[b] = sw > 0 ? Vec3{static_cast<float>(vx / sw), static_cast<float>(vy / sw), static_cast<float>(vz / sw)}
+                                : Vec3{P.vx[i], P.vy[i], P.vz[i]};
+    }
+  }
+  hold_buffers(w);
+}
+
+void hold_buffers(WorldState& w) {
+  const OpenFaces& open = w.open;
+  if (!open.active) return;
+  ParticleView P(w);
+  for (std::size_t b = 0; b < open.index.size(); ++b) {
+    const uint32_t i = open.index[b];
+    P.vx[i] = open.velocity[b].x; P.vy[i] = open.velocity[b].y; P.vz[i] = open.velocity[b].z;
+  }
+}
+
+void feed_inflow(WorldState& w, double dt) {
+  if (!w.open.active) return;
+  const DomainDef& d = w.scene.domain;
+  const float s = w.scene.solver.particle_spacing;
+  const int buffer = static_cast<int>(std::ceil(w.open.depth / s - 1e-4f));
+  std::vector<Vec3> points;
+  for (int f = 0; f < kFaceCount; ++f) {
+    const FaceDef& face = d.faces[static_cast<std::size_t>(f)];
+    if (d.face_type(f) != FaceType::inflow) continue;
+    const int a = face_axis(f), b = (a + 1) % 3, c = (a + 2) % 3;
+    const float inward = face_is_max(f) ? -face.velocity[a] : face.velocity[a];
+    if (inward <= 0) continue;
+    // The buffer's lattice moves `inward` per second: a new layer enters at
+    // its far side each time it has moved one spacing, so how many have
+    // entered follows from the time alone.
+    const double t0 = w.time, t1 = w.time + dt;
+    const auto before = static_cast<int64_t>(std::floor(t0 * inward / s));
+    const auto after = static_cast<int64_t>(std::floor(t1 * inward / s));
+    const int nb = std::max(1, static_cast<int>(std::floor((d.max[b] - d.min[b]) / s + 1e-3f)));
+    const int nc = std::max(1, static_cast<int>(std::floor((d.max[c] - d.min[c]) / s + 1e-3f)));
+    for (int64_t layer = before + 1; layer <= after; ++layer) {
+      // Where the layer that entered at t = layer s / inward is at t1.
+      const double moved = t1 * inward - static_cast<double>(layer) * s;
+      const double depth = (static_cast<double>(buffer) - 0.5) * s - moved;
+      const float along = face_is_max(f) ? d.max[a] + static_cast<float>(depth) : d.min[a] - static_cast<float>(depth);
+      for (int k = 0; k < nc; ++k) {
+        for (int j = 0; j < nb; ++j) {
+          Vec3 x;
+          x[a] = along;
+          x[b] = d.min[b] + (static_cast<float>(j) + 0.5f) * s;
+          x[c] = d.min[c] + (static_cast<float>(k) + 0.5f) * s;
+          points.push_back(x);
+        }
+      }
+    }
+    add_air(w, points, face.velocity);
+    points.clear();
+  }
+}
+
+}  // namespace wisp
