@@ -153,10 +153,11 @@ TEST(Dfsph, WarmStartCutsTheIterationsOfASettledLayer) {
               per_step(warm, warm.divergence_iterations), per_step(cold, cold.divergence_iterations),
               per_step(warm, warm.density_iterations), per_step(cold, cold.density_iterations));
   // The pressure that holds up the layer's weight is about the same every
-  // step: starting from it leaves less to iterate for. (The density solve
-  // needs only its minimum of two corrections either way here.)
-  EXPECT_LT(per_step(warm, warm.divergence_iterations), 0.8 * per_step(cold, cold.divergence_iterations));
-  EXPECT_LE(warm.density_iterations, cold.density_iterations);
+  // step: starting from half of it (sim/pressure_solve.cpp says why half)
+  // leaves less to iterate for in the divergence solve. The density solve
+  // needs about its minimum of two corrections either way here.
+  EXPECT_LT(per_step(warm, warm.divergence_iterations), 0.9 * per_step(cold, cold.divergence_iterations));
+  EXPECT_LT(per_step(warm, warm.density_iterations), 1.1 * per_step(cold, cold.density_iterations));
   EXPECT_LT(warm.divergence_iterations + warm.density_iterations, cold.divergence_iterations + cold.density_iterations);
 }
 

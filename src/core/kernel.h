@@ -11,8 +11,8 @@
 // The original write-up's (1/(pi h^5)) {3q - 6; -3(2 - q)} is neither this nor
 // W''; it does not integrate to zero.
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 
 namespace wisp {
 

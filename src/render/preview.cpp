@@ -179,11 +179,12 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
     const Vec3 own = comp[i] < s.compositions.size() ? s.compositions[comp[i]].color : Vec3{0.8f, 0.8f, 0.8f};
     return total > 0 ? mix * (1.0f / total) : own;
   };
-  // Air mode's air is the medium, not the smoke: previews leave it out.
+  // Air mode's air is the medium, not the smoke: previews leave it out but
+  // for the aerosol the smoke has mixed into it.
   const int air = s.air_composition();
   for (std::size_t i = 0; i < P.size(); ++i) {
     float px, py, depth;
-    if (comp[i] == air) continue;
+    if (comp[i] == air && aerosol_of(i) <= 0) continue;
     if (!project(cam, {x[i], y[i], z[i]}, px, py, depth)) continue;
     const float rad = std::clamp(cam.focal * spacing / depth, 0.75f, 12.0f);
     const Vec3 col = color_of(i);

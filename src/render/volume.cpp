@@ -47,14 +47,13 @@ std::vector<Source> sources_of(const Particles& P, const SceneDef& scene, bool f
     if (a < P.attributes().size()) aerosols.push_back({P.f32(a), &cd});
   }
   const float default_mass = scene.solver.particle_mass();
-  // Air mode's air carries no aerosol, and the fields (temperature, velocity)
-  // are the smoke's: it is left out.
+  // Air mode's air is the medium: only where smoke has mixed aerosol into it
+  // is it drawn, and its fields (temperature, velocity) are left out elsewhere.
   const int air = scene.air_composition();
   const auto comp = P.u8(c.composition);
   std::vector<Source> out;
   out.reserve(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (comp[i] == air) continue;
     const float m = has_mass ? P.f32(mass_attr)[i] : default_mass;
     const float seen = m * (has_vis ? P.f32(vis_attr)[i] : 1.0f);
     Source s{{x[i], y[i], z[i]}, 0, 0, 0, 0, 0, 0, T[i], {vx[i], vy[i], vz[i]}};
@@ -69,7 +68,8 @@ std::vector<Source> sources_of(const Particles& P, const SceneDef& scene, bool f
       s.b += sca * a.def->color.z;
     }
     s.volume = rho[i] > 0 ? m / rho[i] : 0.0f;
-    if (fields ? s.volume > 0 || s.mass > 0 : s.mass > 0) out.push_back(s);
+    const bool medium = comp[i] == air;
+    if (fields && !medium ? s.volume > 0 || s.mass > 0 : s.mass > 0) out.push_back(s);
   }
   return out;
 }

@@ -80,7 +80,7 @@ void overlapping_streams(const SceneDef& s, double duration, std::vector<std::st
 
 std::vector<std::string> scene_warnings(const SceneDef& s, double duration) {
   std::vector<std::string> out;
-  if (s.emitters.empty()) out.push_back("/emitters: the scene has no emitters, so every frame is empty");
+  if (s.emitters.empty() && !s.ambient.air) out.push_back("/emitters: the scene has no emitters, so every frame is empty");
   for (std::size_t k = 0; k < s.emitters.size(); ++k) {
     const EmitterDef& e = s.emitters[k];
     const std::string at = fmt::format("/emitters/{}", k);
@@ -208,6 +208,19 @@ SceneEstimate estimate(const SceneDef& s) {
         est.peak_time = std::max(tt, 0.0);
       }
     }
+  }
+  // Air mode fills the domain (colliders' solids left out, so this is an
+  // upper bound) and the buffer layers of its open faces, about one support
+  // deep, and keeps it full.
+  if (s.ambient.air) {
+    const double sp = s.solver.particle_spacing, depth = 2.0 * s.solver.smoothing_ratio * sp + sp;
+    double volume = 1;
+    for (int a = 0; a < 3; ++a) {
+      double extent = double{s.domain.max[a]} - s.domain.min[a];
+      for (int f : {2 * a, 2 * a + 1}) extent += s.domain.is_wall(f) ? 0.0 : depth;
+      volume *= extent;
+    }
+    peak += volume / (sp * sp * sp);
   }
   // Emission stops at solver.max_particles, whatever the emitters ask for.
   peak = std::min(peak, static_cast<double>(s.solver.max_particles));

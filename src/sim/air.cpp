@@ -11,16 +11,17 @@
 namespace wisp {
 namespace {
 
-// Whether x is in the volume a burst of `shape` fills: each lattice point
-// stands for a cube one spacing wide, so the shape grows by half a spacing.
+// Whether x is in the volume a burst of `shape` fills. Its lattice points
+// lie inside the shape and each stands for a cube one spacing wide, so
+// their cubes fill the shape itself; a disc is one layer of them, half a
+// spacing to each side of its plane.
 bool in_burst_volume(const ShapeDef& s, Vec3 x, float spacing) {
   const Vec3 d = x - s.center;
   const float half = 0.5f * spacing;
   switch (s.type) {
-    case ShapeType::sphere: return length(d) < s.radius + half;
+    case ShapeType::sphere: return length(d) < s.radius;
     case ShapeType::box:
-      return std::abs(d.x) < 0.5f * s.size.x + half && std::abs(d.y) < 0.5f * s.size.y + half &&
-             std::abs(d.z) < 0.5f * s.size.z + half;
+      return std::abs(d.x) < 0.5f * s.size.x && std::abs(d.y) < 0.5f * s.size.y && std::abs(d.z) < 0.5f * s.size.z;
     case ShapeType::disc: {
       const float along = dot(d, s.normal);
       return std::abs(along) < half && length(d - s.normal * along) < s.radius + half;
@@ -45,7 +46,10 @@ void fill_air(WorldState& w) {
     lo[a] = open_lo ? -buffer : 0;
     hi[a] = n + (open_hi ? buffer : 0);
   }
-  const float margin = 0.5f * s;
+  // The colliders keep particles half a spacing out of their solids; a point
+  // that far out, as the first layer off a face aligned with the lattice
+  // is, belongs to the air (the factor absorbs the distance's rounding).
+  const float margin = 0.499f * s;
   std::vector<Vec3> points;
   for (int k = lo[2]; k < hi[2]; ++k) {
     for (int j = lo[1]; j < hi[1]; ++j) {
@@ -117,9 +121,16 @@ void clear_air_in(WorldState& w, const ShapeDef& shape) {
 void update_air_mass(WorldState& w) {
   ParticleView P(w);
   const float m0 = w.scene.solver.particle_mass(), T0 = w.scene.ambient.temperature;
+  std::vector<float*> aerosol;
+  for (const Mixture::Aerosol& a : w.mixture.aerosols) aerosol.push_back(w.particles.f32(a.attr).data());
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) {
-    P.m[i] = m0 / ambient_over_parcel_density(P.molar_mass[i], P.T[i], P.loading[i], T0);
+    const float m = m0 / ambient_over_parcel_density(P.molar_mass[i], P.T[i], P.loading[i], T0);
+    // The gas the particle's volume holds changes with its temperature; the
+    // aerosol it carries does not, so its fraction of the new mass changes.
+    const float keep = P.m[i] / m;
+    for (float* x : aerosol) x[i] *= keep;
+    P.m[i] = m;
   }
 }
 

@@ -50,6 +50,8 @@ WISP_VECTOR_CLONES void source_range(WorldState& w, Solve solve, float dt, uint3
   DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
   const float delta0 = w.rest_number_density;
+  const float omega = d.relaxation;
+  const bool walls = d.wall_terms;
   const int8_t* buffer = w.open.active ? w.scratch.buffer_face.data() : nullptr;
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
@@ -74,7 +76,8 @@ WISP_VECTOR_CLONES void source_range(WorldState& w, Solve solve, float dt, uint3
         const float delta = 1.0f / P.inv_delta[i];
         // The walls' share of the number density (sim/boundary.cpp) has
         // gradient -bg: it grows as a particle nears a (resting) wall.
-        const float bx = w.scratch.bgx[i], by = w.scratch.bgy[i], bz = w.scratch.bgz[i];
+        const float bx = walls ? w.scratch.bgx[i] : 0.0f, by = walls ? w.scratch.bgy[i] : 0.0f,
+                    bz = walls ? w.scratch.bgz[i] : 0.0f;
         if constexpr (with_diagonal) {
           d.inv_d[i] = dfsph_inverse_diagonal(delta, P.m[i], sum_lanes(gx) - bx, sum_lanes(gy) - by,
                                               sum_lanes(gz) - bz, sum_lanes(g2));
@@ -87,11 +90,11 @@ WISP_VECTOR_CLONES void source_range(WorldState& w, Solve solve, float dt, uint3
           return;
         }
         if (solve == Solve::divergence) {
-          d.beta[i] = divergence_beta(rate, d.inv_d[i], dt);
+          d.beta[i] = omega * divergence_beta(rate, d.inv_d[i], dt);
           d.error[i] = std::max(rate, 0.0f) * dt / delta0;
         } else {
           const float delta_star = delta + dt * rate;
-          d.beta[i] = density_beta(delta_star, delta0, d.inv_d[i], dt);
+          d.beta[i] = omega * density_beta(delta_star, delta0, d.inv_d[i], dt);
           d.error[i] = std::max(delta_star - delta0, 0.0f) / delta0;
         }
       });
@@ -121,6 +124,7 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
   const DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
   const float *bgx = w.scratch.bgx.data(), *bgy = w.scratch.bgy.data(), *bgz = w.scratch.bgz.data();
+  const float wall_share = d.wall_terms ? 1.0f : 0.0f;
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i], bi = d.beta[i];
@@ -137,9 +141,10 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
         // The walls push with the particle's own beta (mirrored pressure,
         // Akinci et al. 2012) along -grad of their density, bg.
         const float k = dt / P.m[i];
-        P.vx[i] -= k * (sum_lanes(ax) - bi * bgx[i]);
-        P.vy[i] -= k * (sum_lanes(ay) - bi * bgy[i]);
-        P.vz[i] -= k * (sum_lanes(az) - bi * bgz[i]);
+        const float bw = bi * wall_share;
+        P.vx[i] -= k * (sum_lanes(ax) - bw * bgx[i]);
+        P.vy[i] -= k * (sum_lanes(ay) - bw * bgy[i]);
+        P.vz[i] -= k * (sum_lanes(az) - bw * bgz[i]);
         kappa[i] += bi * kappa_scale;
         if (add_pressure) P.p[i] += bi / (P.inv_delta[i] * P.inv_delta[i]);
       });
@@ -164,9 +169,35 @@ void apply_pass(WorldState& w, float dt, float* kappa, float kappa_scale, bool a
 // implementation does: the corrections only push (beta >= 0), so a push
 // applied where none is needed would stay, and step by step the sums would
 // only grow (unconditionally, the settled layer of tests/test_dfsph.cpp
-// ended with no compression at all, blown apart). All of it, not half: with
-// half, the density solve there needed 2.2 corrections a step against 2.0.
-// New particles have kappa 0.
+// ended with no compression at all, blown apart). New particles have kappa 0.
+
+// The share of the last step's stiffness a warm start applies. Whole, the
+// start overshot where the flow changed from one step to the next: 1 in 25 of
+// the random scenes of tests/test_random_scenes.cpp blew up with it (none
+// without a warm start), and with half and the undo below none did; on the
+// settled layer of tests/test_dfsph.cpp half cost 2.2 density corrections a
+// step against 2.0 whole. Half is also what the authors' implementation
+// applies in its divergence solve.
+constexpr float kWarmShare = 0.5f;
+
+void keep_velocities(WorldState& w, DfsphScratch& d) {
+  const Particles& P = w.particles;
+  const auto& c = P.core();
+  const std::size_t n = P.size();
+  d.kept_v.resize(3 * n);
+  std::copy_n(P.f32(c.vx).data(), n, d.kept_v.data());
+  std::copy_n(P.f32(c.vy).data(), n, d.kept_v.data() + n);
+  std::copy_n(P.f32(c.vz).data(), n, d.kept_v.data() + 2 * n);
+}
+
+void restore_velocities(WorldState& w, const DfsphScratch& d) {
+  Particles& P = w.particles;
+  const auto& c = P.core();
+  const std::size_t n = P.size();
+  std::copy_n(d.kept_v.data(), n, P.f32(c.vx).data());
+  std::copy_n(d.kept_v.data() + n, n, P.f32(c.vy).data());
+  std::copy_n(d.kept_v.data() + 2 * n, n, P.f32(c.vz).data());
+}
 
 // At least two corrections, as in the paper, then until the mean error is
 // below the bound or the iterations run out. with_diagonal: this is the
@@ -198,16 +229,29 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
 #pragma omp parallel for schedule(static) reduction(max : applies)
     for (int64_t i = 0; i < n; ++i) applies = std::max(applies, error[i] > 0 && kappa[i] > 0 ? 1 : 0);
     float* beta = d.beta.data();
-    const float inv_scale = 1.0f / scale;
+    const float inv_scale = kWarmShare / scale;
 #pragma omp parallel for schedule(static)
     for (int64_t i = 0; i < n; ++i) {
       if (applies != 0) beta[i] = error[i] > 0 ? kappa[i] * inv_scale : 0.0f;
       kappa[i] = 0;  // the apply pass adds back what it applies
     }
     if (applies != 0) {
+      // Undone if it leaves the state further from the goal than it found
+      // it: a push that fit the last step can overshoot this one (after a
+      // jump in the time step, or where the flow turned), and kept it would
+      // feed the next step's warm start with more of the same.
+      const double before = err;
+      keep_velocities(w, d);
       apply_pass(w, dt, kappa, scale, density);
       hold_buffers(w);
-      err = -1;
+      err = source_pass(w, which, dt, false);
+      if (err > before) {
+        restore_velocities(w, d);
+        std::fill(kappa, kappa + n, 0.0f);
+        if (density) std::fill(w.particles.f32(w.particles.core().pressure).begin(), w.particles.f32(w.particles.core().pressure).end(), 0.0f);
+        err = -1;
+        ++d.warm_starts_undone;
+      }
     }
   } else {
     std::fill(kappa, kappa + n, 0.0f);

@@ -79,6 +79,8 @@ struct SolveLists {
 // Per-particle state of the dfsph solves, sized only when the scene uses them.
 struct DfsphScratch {
   std::vector<float> inv_d, beta, error;  // 1 / (the solve's diagonal), the pressure factor, each particle's error
+  std::vector<float> kept_v;              // the velocities (vx, then vy, then vz) before a warm start
+  uint64_t warm_starts_undone = 0;        // warm starts that raised the error, and were taken back
   std::vector<SolveLists> lists;          // one per thread
   uint64_t epoch = 0;                     // counts the steps' divergence solves: lists of an older one are stale
   // Both on unless the environment says otherwise (WISP_DFSPH_WARM_START=off,
@@ -86,6 +88,16 @@ struct DfsphScratch {
   // either way for the lists, and close for the warm start.
   bool warm_start = true;
   bool reuse_lists = true;
+  // Each correction applies this share of the beta its particle asks for. A
+  // smoke with a free surface converges unrelaxed; air fills the domain, and
+  // a fluid confined on every side makes the unrelaxed (Jacobi) iteration
+  // overshoot and grow (a still air box blew up in its second step). Half,
+  // as IISPH relaxes its Jacobi iteration (Ihmsen et al. 2014).
+  float relaxation = 1.0f;
+  // Whether the walls' density (sim/boundary.cpp) takes part in the solves:
+  // in air mode, where the fluid fills the domain and must rest against its
+  // walls. Smoke alone keeps off them by the collision stage, as it always has.
+  bool wall_terms = false;
   void resize(std::size_t n, int threads) {
     for (auto* v : {&inv_d, &beta, &error}) v->resize(n);
     if (lists.size() < static_cast<std::size_t>(threads)) lists.resize(static_cast<std::size_t>(threads));

@@ -1,0 +1,362 @@
+// Air mode (ambient.air): the domain filled with air particles, smoke moving
+// through them, open faces with buffer layers. Checks the loader's refusals,
+// the fill, still air staying still, bursts replacing the air they fill, the
+// smoke's end as air, an inflow's wind through the domain, and the added
+// mass that the air gives a light parcel, which smoke-only mode lacks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support.h"
+#include "wisp/io.h"
+#include "wisp/world.h"
+
+namespace wisp {
+namespace {
+
+using Json = nlohmann::json;
+using test::scene_from;
+
+// A closed box of still air, 0.3 m a side at 2 cm spacing (3375 particles).
+Json closed_box() {
+  return Json::parse(R"({
+    "domain": {"min": [0, 0, 0], "max": [0.3, 0.3, 0.3], "boundary": "closed"},
+    "ambient": {"air": true, "temperature": 293.15},
+    "solver": {"particle_spacing": 0.02, "viscosity": 0.0, "cooling_rate": 0, "thermal_diffusivity": 0,
+               "vorticity_confinement": 0, "turbulence": {"amplitude": 0}, "time_step": {"max": 0.004}},
+    "compositions": {"smoke": {"color": [0.8, 0.8, 0.8]}},
+    "emitters": []
+  })");
+}
+
+// The pointer an error names (its `where` is "<string>: /pointer" for scene text).
+std::string pointer_of(const Error& e) {
+  const auto at = e.where.find(": ");
+  return at == std::string::npos ? e.where : e.where.substr(at + 2);
+}
+
+Error error_of(const Json& scene) {
+  auto s = parse_scene(scene.dump());
+  if (s) {
+    ADD_FAILURE() << "expected the scene to be rejected:\n" << scene.dump();
+    return Error{};
+  }
+  return s.error();
+}
+
+int composition_index(const SceneDef& s, const std::string& name) {
+  for (std::size_t c = 0; c < s.compositions.size(); ++c) {
+    if (s.compositions[c].name == name) return static_cast<int>(c);
+  }
+  return -1;
+}
+
+std::size_t count_of(const Particles& P, int composition) {
+  const auto comp = P.u8(P.core().composition);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) n += comp[i] == composition ? 1 : 0;
+  return n;
+}
+
+double max_speed(const Particles& P) {
+  const auto& c = P.core();
+  double v = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double vx = P.f32(c.vx)[i], vy = P.f32(c.vy)[i], vz = P.f32(c.vz)[i];
+    v = std::max(v, std::sqrt(vx * vx + vy * vy + vz * vz));
+  }
+  return v;
+}
+
+// ---------------------------------------------------------------------------
+// The loader
+
+TEST(AirLoad, RefusesTheKeysTheAirReplacesNamingWhereAndWhy) {
+  struct Case {
+    const char* pointer;
+    Json value;
+  };
+  const Case cases[] = {{"/ambient/wind", Json::array({1, 0, 0})},
+                        {"/solver/drag", 0.5},
+                        {"/solver/buoyancy_scale", 1.0},
+                        {"/compositions/smoke/entrainment", 0.1}};
+  for (const Case& c : cases) {
+    Json j = closed_box();
+    j[Json::json_pointer(c.pointer)] = c.value;
+    const Error e = error_of(j);
+    EXPECT_EQ(e.kind, Error::Kind::invalid_input) << c.pointer;
+    EXPECT_EQ(pointer_of(e), c.pointer);
+    EXPECT_NE(e.message.find("air mode"), std::string::npos) << e.message;
+  }
+  // The same keys are fine without air.
+  Json j = closed_box();
+  j["ambient"]["air"] = false;
+  j["solver"]["drag"] = 0.5;
+  j["ambient"]["wind"] = {1, 0, 0};
+  EXPECT_TRUE(static_cast<bool>(parse_scene(j.dump())));
+}
+
+TEST(AirLoad, RefusesAContinuousEmitterInAClosedDomain) {
+  Json j = closed_box();
+  j["emitters"] = Json::parse(R"([{"composition": "smoke", "mode": "continuous", "rate": 100,
+      "shape": {"type": "disc", "center": [0.15, 0.05, 0.15], "radius": 0.05, "normal": [0, 1, 0]}}])");
+  const Error e = error_of(j);
+  EXPECT_EQ(pointer_of(e), "/emitters/0");
+  EXPECT_NE(e.message.find("outflow"), std::string::npos) << e.message;
+  // With an outflow face the air it displaces has somewhere to go.
+  j["domain"]["faces"] = {{"y_max", "outflow"}};
+  EXPECT_TRUE(static_cast<bool>(parse_scene(j.dump()))) << parse_scene(j.dump()).error().text();
+}
+
+TEST(AirLoad, InflowFacesNeedAirAnInwardVelocityAndAnOutflow) {
+  Json j = closed_box();
+  j["domain"]["faces"] = Json::parse(R"({"x_min": {"type": "inflow", "velocity": [0.5, 0, 0]}, "x_max": "outflow"})");
+  ASSERT_TRUE(static_cast<bool>(parse_scene(j.dump()))) << parse_scene(j.dump()).error().text();
+
+  Json no_air = j;
+  no_air["ambient"]["air"] = false;
+  EXPECT_EQ(pointer_of(error_of(no_air)), "/domain/faces/x_min");
+
+  Json outward = j;
+  outward["domain"]["faces"]["x_min"]["velocity"] = {-0.5, 0, 0};
+  EXPECT_EQ(pointer_of(error_of(outward)), "/domain/faces/x_min/velocity");
+
+  Json no_outflow = j;
+  no_outflow["domain"]["faces"]["x_max"] = "wall";
+  const Error e = error_of(no_outflow);
+  EXPECT_EQ(pointer_of(e), "/domain/faces/x_min");
+  EXPECT_NE(e.message.find("outflow"), std::string::npos) << e.message;
+
+  Json bad_type = j;
+  bad_type["domain"]["faces"]["x_max"] = "door";
+  EXPECT_EQ(pointer_of(error_of(bad_type)), "/domain/faces/x_max");
+
+  Json bad_face = j;
+  bad_face["domain"]["faces"]["w_max"] = "wall";
+  EXPECT_EQ(pointer_of(error_of(bad_face)), "/domain/faces/w_max");
+}
+
+TEST(AirLoad, AddsTheAirCompositionAndTurnsOffTheModelsItReplaces) {
+  const SceneDef s = scene_from(closed_box().dump());
+  EXPECT_TRUE(s.ambient.air);
+  const int air = s.air_composition();
+  ASSERT_GE(air, 0);
+  EXPECT_EQ(s.compositions[static_cast<std::size_t>(air)].name, kAirComposition);
+  EXPECT_FLOAT_EQ(s.compositions[static_cast<std::size_t>(air)].aerosol.loading, 0.0f);
+  EXPECT_EQ(s.solver.drag, 0.0f);
+  EXPECT_EQ(s.solver.pressure_solver, PressureSolver::dfsph);
+}
+
+// ---------------------------------------------------------------------------
+// The engine
+
+TEST(Air, FillsTheFreeVolumeAtTheSolversSpacing) {
+  Json j = closed_box();
+  j["colliders"] = Json::parse(R"([{"shape": {"type": "box", "center": [0.15, 0.1, 0.15], "size": [0.1, 0.2, 0.1]}}])");
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  const double s3 = std::pow(0.02, 3.0);
+  const double free_volume = 0.3 * 0.3 * 0.3 - 0.1 * 0.2 * 0.1;
+  const auto n = static_cast<double>(count_of(w.particles(), s.air_composition()));
+  // One particle per spacing cube; the solid's surface cells are left out
+  // within half a spacing, so the count is a little under.
+  EXPECT_NEAR(n, free_volume / s3, 0.03 * free_volume / s3);
+  EXPECT_EQ(n, static_cast<double>(w.particles().size()));
+}
+
+TEST(Air, StillAirInAClosedBoxStaysStill) {
+  const SceneDef s = scene_from(closed_box().dump());
+  World w(test::compiled(s));
+  ASSERT_FALSE(w.advance_to(1.0));
+  const Particles& P = w.particles();
+  EXPECT_LT(max_speed(P), 1e-3) << "m/s";
+  // Density at rest throughout, walls, floor and ceiling included.
+  const auto rho = P.f32(P.core().density);
+  const auto m = P.f32(P.find("mass"));
+  const auto y = P.f32(P.core().y);
+  const double s3 = std::pow(0.02, 3.0);
+  double err = 0, floor = 0, ceiling = 0;
+  int nf = 0, nc = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double r = rho[i] * s3 / m[i] - 1.0;
+    err += std::abs(r);
+    if (y[i] < 0.02) floor += r, ++nf;
+    if (y[i] > 0.28) ceiling += r, ++nc;
+  }
+  err /= static_cast<double>(P.size());
+  std::printf("still air after 1 s: max speed %.2e m/s, mean |density error| %.2e, floor %.2e, ceiling %.2e\n",
+              max_speed(P), err, floor / nf, ceiling / nc);
+  EXPECT_LT(err, 0.01);
+  EXPECT_LT(std::abs(floor / nf), 0.01);
+  EXPECT_LT(std::abs(ceiling / nc), 0.01);
+}
+
+TEST(Air, ABurstReplacesTheAirInsideItsShape) {
+  Json j = closed_box();
+  const std::size_t before = World(test::compiled(scene_from(j.dump()))).particles().size();
+  j["emitters"] = Json::parse(R"([{"composition": "smoke", "mode": "burst", "temperature": 293.15, "lifetime": 100,
+      "shape": {"type": "box", "center": [0.15, 0.15, 0.15], "size": [0.1, 0.1, 0.1]}}])");
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  ASSERT_FALSE(w.step(0.002));
+  const Particles& P = w.particles();
+  const std::size_t smoke = count_of(P, composition_index(s, "smoke"));
+  EXPECT_NEAR(static_cast<double>(smoke), 125.0, 30.0);  // (0.1 / 0.02)^3
+  // As many particles as before, give or take the shape's edge: no overlap.
+  EXPECT_NEAR(static_cast<double>(P.size()), static_cast<double>(before), 0.25 * static_cast<double>(smoke));
+}
+
+TEST(Air, SmokeAtTheEndOfItsLifetimeBecomesAir) {
+  Json j = closed_box();
+  j["emitters"] = Json::parse(R"([{"composition": "smoke", "mode": "burst", "temperature": 293.15, "lifetime": 0.05,
+      "shape": {"type": "box", "center": [0.15, 0.15, 0.15], "size": [0.1, 0.1, 0.1]}}])");
+  j["compositions"]["smoke"]["aerosol"] = {{"loading", 0.005}};
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  ASSERT_FALSE(w.step(0.002));
+  const std::size_t total = w.particles().size();
+  ASSERT_GT(count_of(w.particles(), composition_index(s, "smoke")), 0u);
+  ASSERT_FALSE(w.advance_to(0.1));
+  EXPECT_EQ(count_of(w.particles(), composition_index(s, "smoke")), 0u);
+  // It stays as air: the volume it filled is not left empty.
+  EXPECT_EQ(w.particles().size(), total);
+  // Its aerosol is dropped (counted as retired); what had mixed into the air
+  // around it before stays airborne, and none is lost.
+  const AerosolBalance a = w.aerosol_balance();
+  EXPECT_GT(a.retired, 0.5 * a.emitted);
+  EXPECT_NEAR(a.airborne + a.retired, a.emitted, 1e-4 * a.emitted);
+}
+
+TEST(Air, WindFromAnInflowFaceCrossesTheDomainAndLeavesByTheOutflow) {
+  Json j = closed_box();
+  j["domain"]["max"] = {0.6, 0.2, 0.2};
+  j["domain"]["faces"] = Json::parse(R"({"x_min": {"type": "inflow", "velocity": [0.5, 0, 0]}, "x_max": "outflow"})");
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  auto inside = [](const Particles& P, double& mean_vx) {
+    const auto x = P.f32(P.core().x);
+    const auto vx = P.f32(P.core().vx);
+    std::size_t n = 0;
+    mean_vx = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (x[i] < 0 || x[i] > 0.6f) continue;
+      ++n;
+      mean_vx += vx[i];
+    }
+    mean_vx /= static_cast<double>(std::max<std::size_t>(n, 1));
+    return n;
+  };
+  double vx0 = 0;
+  const std::size_t n0 = inside(w.particles(), vx0);
+  ASSERT_FALSE(w.advance_to(1.5));  // the wind crosses the domain 1.25 times
+  double vx1 = 0;
+  const std::size_t n1 = inside(w.particles(), vx1);
+  std::printf("inside the domain: %zu particles at start, %zu after 1.5 s; mean vx %.3f m/s\n", n0, n1, vx1);
+  // Mass conserved: as many enter as leave, so the domain neither empties nor packs.
+  EXPECT_NEAR(static_cast<double>(n1), static_cast<double>(n0), 0.03 * static_cast<double>(n0));
+  // The incompressible air inside moves as the inflow does.
+  EXPECT_NEAR(vx1, 0.5, 0.05);
+}
+
+TEST(Air, StatsCountTheAirApartFromTheSmoke) {
+  Json j = closed_box();
+  j["emitters"] = Json::parse(R"([{"composition": "smoke", "mode": "burst", "temperature": 400, "lifetime": 100,
+      "shape": {"type": "sphere", "center": [0.15, 0.1, 0.15], "radius": 0.05}}])");
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  ASSERT_FALSE(w.advance_to(0.1));
+  const FrameStats st = measure(w.particles(), s);
+  const Json line = Json::parse(stats_json_line(st));
+  ASSERT_TRUE(line.contains("air")) << line.dump();
+  EXPECT_EQ(line["air"]["particles"].get<std::size_t>(), count_of(w.particles(), s.air_composition()));
+  EXPECT_GT(line["air"]["kinetic_energy"].get<double>(), 0.0);
+  // The centroid is the smoke's, not the box's middle.
+  EXPECT_LT(line["centroid"][1].get<double>(), 0.14);
+}
+
+// A sphere of gas lighter than the air, released from rest: the air around
+// it must be pushed aside, so it starts up at g (rho_a - rho_p) / (rho_p +
+// C_a rho_a) with C_a = 0.5, well below smoke-only mode's g (rho_a / rho_p - 1).
+double initial_rise_acceleration(bool air) {
+  Json j = closed_box();
+  j["domain"]["max"] = {0.4, 0.6, 0.4};
+  j["ambient"]["air"] = air;
+  if (!air) j["solver"]["drag"] = 0;
+  const double t_light = 293.15 * 1.3;  // 30 % lighter at the same pressure
+  j["emitters"] = Json::parse(R"([{"composition": "smoke", "mode": "burst", "lifetime": 100,
+      "shape": {"type": "sphere", "center": [0.2, 0.25, 0.2], "radius": 0.07}}])");
+  j["emitters"][0]["temperature"] = t_light;
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  const int smoke = composition_index(s, "smoke");
+  auto mean_vy = [&] {
+    const Particles& P = w.particles();
+    const auto comp = P.u8(P.core().composition);
+    const auto vy = P.f32(P.core().vy);
+    double v = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (comp[i] != smoke) continue;
+      v += vy[i];
+      ++n;
+    }
+    return v / static_cast<double>(std::max<std::size_t>(n, 1));
+  };
+  EXPECT_FALSE(w.advance_to(0.05));
+  return mean_vy() / 0.05;
+}
+
+TEST(Air, ALightParcelAcceleratesWithTheAirsAddedMass) {
+  const double g = 9.81, ratio = 1.0 / 1.3;  // rho_p / rho_a
+  const double expected = g * (1 - ratio) / (ratio + 0.5);
+  const double with_air = initial_rise_acceleration(true);
+  const double smoke_only = initial_rise_acceleration(false);
+  std::printf("initial acceleration: air mode %.2f, smoke only %.2f, theory with added mass %.2f m/s^2\n", with_air,
+              smoke_only, expected);
+  EXPECT_NEAR(smoke_only, g * (1 / ratio - 1), 0.1 * g * (1 / ratio - 1));
+  EXPECT_NEAR(with_air, expected, 0.15 * expected);
+}
+
+}  // namespace
+}  // namespace wisp
+
+namespace wisp {
+TEST(AirDebug, Steps) {
+  if (!std::getenv("WISP_AIR_DEBUG")) GTEST_SKIP();
+  SceneDef s = test::scene_from(test::read_text(std::getenv("WISP_AIR_DEBUG")));
+  World w(test::compiled(s));
+  const Particles& P = w.particles();
+  for (int k = 0; k < 20; ++k) {
+    const auto st = w.step(0.002);
+    if (k == 0) {
+      const auto& c = P.core();
+      const double s3 = std::pow(s.solver.particle_spacing, 3.0);
+      const auto m = P.f32(P.find("mass"));
+      std::vector<double> sum(40, 0), sumc(40, 0); std::vector<int> n(40, 0), nc(40, 0);
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        const double x = P.f32(c.x)[i], y = P.f32(c.y)[i], z = P.f32(c.z)[i];
+        const int b = static_cast<int>(y / s.solver.particle_spacing);
+        if (b < 0 || b >= 40) continue;
+        const double r = P.f32(c.density)[i] * s3 / m[i] - 1;
+        if (std::abs(x - 0.21) < 0.02 && std::abs(z - 0.21) < 0.02) sum[b] += r, n[b]++;
+        if (x < 0.02 && z < 0.02) sumc[b] += r, nc[b]++;
+      }
+      for (int b = 0; b < 40; ++b) if (n[b]) std::printf("layer %d: mid %.4f edge %.4f\n", b, sum[b] / n[b], nc[b] ? sumc[b] / nc[b] : 0.0);
+    }
+    const auto& c = P.core();
+    double vmax = 0; std::size_t at = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const double v = std::hypot(P.f32(c.vx)[i], P.f32(c.vy)[i], P.f32(c.vz)[i]);
+      if (v > vmax) vmax = v, at = i;
+    }
+    std::printf("step %d: vmax %.3e at (%.3f %.3f %.3f) rho %.4f p %.4e\n", k, vmax, P.f32(c.x)[at], P.f32(c.y)[at],
+                P.f32(c.z)[at], P.f32(c.density)[at], P.f32(c.pressure)[at]);
+    if (st) break;
+  }
+}
+}  // namespace wisp
