@@ -84,7 +84,7 @@ TEST(AirLoad, RefusesTheKeysTheAirReplacesNamingWhereAndWhy) {
   };
   const Case cases[] = {{"/ambient/wind", Json::array({1, 0, 0})},
                         {"/solver/drag", 0.5},
-                        {"/solver/buoyancy_scale", 1.0},
+                        {"/solver/buoyancy_scale", 2.0},
                         {"/compositions/smoke/entrainment", 0.1}};
   for (const Case& c : cases) {
     Json j = closed_box();
@@ -93,6 +93,19 @@ TEST(AirLoad, RefusesTheKeysTheAirReplacesNamingWhereAndWhy) {
     EXPECT_EQ(e.kind, Error::Kind::invalid_input) << c.pointer;
     EXPECT_EQ(pointer_of(e), c.pointer);
     EXPECT_NE(e.message.find("air mode"), std::string::npos) << e.message;
+  }
+  // At their neutral values, as scene.resolved.json writes them, they are
+  // accepted: a resolved air scene loads again, unchanged.
+  {
+    Json j = closed_box();
+    j["ambient"]["wind"] = {0, 0, 0};
+    j["solver"]["drag"] = 0;
+    j["solver"]["buoyancy_scale"] = 1;
+    j["compositions"]["smoke"]["entrainment"] = 0;
+    const SceneDef s = scene_from(j.dump());
+    const std::string resolved = scene_to_json(s);
+    const SceneDef again = scene_from(resolved);
+    EXPECT_EQ(scene_to_json(again), resolved);
   }
   // The same keys are fine without air.
   Json j = closed_box();

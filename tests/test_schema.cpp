@@ -184,12 +184,13 @@ void walk(const json& v, const std::string& iptr, const std::string& sptr, std::
     for (std::size_t b = 0; b < s["oneOf"].size(); ++b) {
       const std::string bp = S.deref(d + "/oneOf/" + std::to_string(b));
       const json& br = S.at(bp);
-      bool ok = v.is_object();
-      for (auto it = v.begin(); ok && it != v.end(); ++it) {
+      // A plain value (a face's "wall") fits the branch that accepts it.
+      bool ok = v.is_object() || (!br.contains("properties") && S.valid(v, bp));
+      for (auto it = v.begin(); ok && v.is_object() && it != v.end(); ++it) {
         ok = br.contains("properties") && br["properties"].contains(it.key());
         if (ok && br["properties"][it.key()].contains("const")) ok = br["properties"][it.key()]["const"] == *it;
       }
-      if (ok && br.contains("required")) {
+      if (ok && v.is_object() && br.contains("required")) {
         for (const auto& k : br["required"]) ok = ok && v.contains(k.get<std::string>());
       }
       if (ok) fits.push_back(d + "/oneOf/" + std::to_string(b));
@@ -385,6 +386,16 @@ TEST(Schema, DeclaresExactlyTheKeysOfTheFormat) {
     const auto read = walk_all(in, note);
     EXPECT_TRUE(read.empty()) << json(read).dump(1);
     EXPECT_TRUE(load(in).loads);
+  }
+  {
+    // What air mode alone takes (an inflow face), which the full scene's
+    // smoke-only keys (wind, drag, entrainment) rule out.
+    const json air = json::parse(R"({"domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "closed",
+        "faces": {"x_min": {"type": "inflow", "velocity": [0.5, 0, 0]}, "x_max": "outflow"}},
+        "ambient": {"air": true}, "solver": {"particle_spacing": 0.02}, "emitters": []})");
+    EXPECT_TRUE(walk_all(air, note).empty());
+    EXPECT_TRUE(walk_all(resolved(air), note).empty());
+    EXPECT_TRUE(load(air).loads);
   }
   for_each_subschema(schema().root(), "", [&](const json& n, const std::string& ptr) {
     if (!n.contains("properties")) return;

@@ -470,6 +470,24 @@ TEST(ViewerSnapshots, TheReaderKeepsItsSnapshotWhileNewOnesArePublished) {
   EXPECT_GT(channel.latest()->serial, held->serial);
 }
 
+TEST(ViewerSnapshots, AirModesAirIsMarkedSoThePanelCanHideIt) {
+  const SceneDef scene = test::scene_from(R"({
+    "domain": {"min": [0, 0, 0], "max": [0.1, 0.1, 0.1], "boundary": "closed"},
+    "ambient": {"air": true}, "solver": {"particle_spacing": 0.02}, "compositions": {"smoke": {}}, "emitters": []
+  })");
+  const int air = scene.air_composition();
+  ASSERT_GE(air, 0);
+  Particles P;
+  P.resize(3);
+  P.u8(P.core().composition)[1] = static_cast<uint8_t>(air);
+  viewer::Snapshot s;
+  viewer::fill_particles(P, scene, s);
+  EXPECT_EQ(s.air, (std::vector<uint8_t>{0, 1, 0}));
+  // Smoke-only scenes mark nothing.
+  viewer::fill_particles(P, test::scene_from(blob_scene(0)), s);
+  EXPECT_TRUE(s.air.empty());
+}
+
 TEST(ViewerSnapshots, ParticlesAreCopiedWithTheirSpeedsAndBounds) {
   const SceneDef scene = test::scene_from(blob_scene(0));
   Particles P;

@@ -64,35 +64,28 @@ ShapeDef read_emitter_shape(const Json& j, const std::string& ptr) {
 
 constexpr std::string_view kFaceNames[kFaceCount] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
 
-// One face: "wall", "outflow", or {"type": "inflow", "velocity": [...]}
-// (the object form also takes "wall" and "outflow").
+// One face: "wall", "outflow", or {"type": "inflow", "velocity": [...]}.
 FaceDef read_face(const Json& j, const std::string& ptr) {
-  const std::vector<std::string> words{"wall", "outflow", "inflow"};
-  auto type_of = [&](const std::string& word) {
-    return word == "wall" ? FaceType::wall : word == "outflow" ? FaceType::outflow : FaceType::inflow;
-  };
   if (j.is_string()) {
     const std::string word = j.get<std::string>();
     if (word == "inflow") {
       throw SceneError{ptr, "an inflow face needs its velocity: {\"type\": \"inflow\", \"velocity\": [vx, vy, vz]}"};
     }
     if (word != "wall" && word != "outflow") {
-      throw SceneError{ptr, fmt::format("expected \"wall\", \"outflow\" or {{\"type\": \"inflow\", \"velocity\": "
-                                        "[vx, vy, vz]}}, got \"{}\"", word)};
+      throw SceneError{ptr, fmt::format("expected one of \"wall\", \"outflow\", got \"{}\" (an inflow face is "
+                                        "{{\"type\": \"inflow\", \"velocity\": [vx, vy, vz]}})", excerpt(word))};
     }
-    return {type_of(word), {}};
+    return {word == "wall" ? FaceType::wall : FaceType::outflow, {}};
   }
   if (!j.is_object()) {
     throw SceneError{ptr, fmt::format("expected \"wall\", \"outflow\" or {{\"type\": \"inflow\", \"velocity\": "
                                       "[vx, vy, vz]}}, got {}", json_kind(j))};
   }
   ObjectReader r(j, ptr);
-  if (!r.has("type")) r.fail("type", "missing; expected \"wall\", \"outflow\" or \"inflow\"");
-  FaceDef f{type_of(r.string("type", "", words)), {}};
-  if (f.type == FaceType::inflow) {
-    if (!r.has("velocity")) r.fail("velocity", "missing; an inflow face needs the velocity [vx, vy, vz] of its air (m/s)");
-    f.velocity = r.vec3("velocity", {});
-  }
+  if (!r.has("type")) r.fail("type", "missing; an inflow face is {\"type\": \"inflow\", \"velocity\": [vx, vy, vz]}");
+  r.string("type", "", {"inflow"});
+  if (!r.has("velocity")) r.fail("velocity", "missing; an inflow face needs the velocity [vx, vy, vz] of its air (m/s)");
+  FaceDef f{FaceType::inflow, r.vec3("velocity", {})};
   r.finish();
   return f;
 }

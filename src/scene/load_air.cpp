@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "scene/json_reader.h"
+
 namespace wisp {
 namespace {
 
@@ -63,19 +65,24 @@ void resolve_air_mode(const Json& scene, SceneDef& s) {
   }
   if (!s.ambient.air) return;
 
-  if (given(scene, "ambient", "wind")) {
+  // Each refused where it is given with a value that would do something; its
+  // neutral value (what scene.resolved.json writes) is accepted.
+  const bool still = s.ambient.wind.x == 0 && s.ambient.wind.y == 0 && s.ambient.wind.z == 0;
+  if (given(scene, "ambient", "wind") && !still) {
     refuse("/ambient/wind", "the air's own particles move, and wind enters through an inflow face (domain.faces)");
   }
-  if (given(scene, "solver", "drag")) {
+  if (given(scene, "solver", "drag") && s.solver.drag != 0) {
     refuse("/solver/drag", "the smoke's resistance comes from the air's particles it pushes aside");
   }
-  if (given(scene, "solver", "buoyancy_scale")) {
+  if (given(scene, "solver", "buoyancy_scale") && s.solver.buoyancy_scale != 1) {
     refuse("/solver/buoyancy_scale", "buoyancy comes from gravity on every particle and the air's pressure");
   }
+  // A preset's own entrainment is dropped; one the scene writes is refused.
   if (const Json* comps = member(scene, "compositions"); comps && comps->is_object()) {
     for (auto it = comps->begin(); it != comps->end(); ++it) {
-      if (member(it.value(), "entrainment")) {
-        refuse(fmt::format("/compositions/{}/entrainment", it.key()),
+      const Json* e = member(it.value(), "entrainment");
+      if (e && !(e->is_number() && e->get<double>() == 0)) {
+        refuse(pointer_join("/compositions", it.key()) + "/entrainment",
                "the smoke mixes with the air's particles around it (solver.mixing_diffusivity)");
       }
     }

@@ -83,10 +83,17 @@ bool App::take_snapshot() {
   auto latest = channel_.latest();
   const bool fresh = latest != nullptr && (shown_ == nullptr || latest->serial != shown_->serial);
   if (fresh) shown_ = std::move(latest);
-  if (shown_ != nullptr && (fresh || colored_as_ != view_.color)) {
+  if (shown_ != nullptr && (fresh || colored_as_ != view_.color || colored_air_ != view_.show_air)) {
     particle_colors(*shown_, view_.color, rgba_, legend_);
+    // Air mode's air is the medium: drawn only when asked for (fully transparent otherwise).
+    if (!view_.show_air) {
+      for (std::size_t i = 0; i < shown_->air.size() && i < rgba_.size(); ++i) {
+        if (shown_->air[i] != 0) rgba_[i] &= 0x00ffffffu;
+      }
+    }
     gfx_.particles->upload(shown_->position, rgba_);
     colored_as_ = view_.color;
+    colored_air_ = view_.show_air;
     order_stale_ = true;
   }
   return fresh;

@@ -79,6 +79,7 @@ class App {
   std::vector<uint32_t> rgba_;
   Legend legend_;
   std::optional<ColorMode> colored_as_;
+  bool colored_air_ = false;  // the show_air the colours were made for
   DepthSorter sorter_;
   bool order_stale_ = true;
   Vec3 sorted_eye_, sorted_forward_;

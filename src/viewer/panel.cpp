@@ -137,6 +137,7 @@ void Panel::draw_view(const PanelInput& in, ViewSettings& view, PanelActions& ac
   int color = at == modes.end() ? -1 : static_cast<int>(at - modes.begin());
   if (widgets::choose("color by", color, modes)) view.color = std::string(modes[static_cast<std::size_t>(color)]);
   if (in.snapshot != nullptr && in.snapshot->count > 0) draw_legend(in.legend);
+  if (in.snapshot != nullptr && !in.snapshot->air.empty()) ImGui::Checkbox("show air", &view.show_air);
   constexpr std::array<std::string_view, 2> blends = {"additive", "alpha (sorted)"};
   int blend = static_cast<int>(view.blend);
   if (widgets::choose("blending", blend, blends)) view.blend = static_cast<Blend>(blend);

@@ -22,6 +22,7 @@ struct ViewSettings {
   Blend blend = Blend::alpha;
   float size = 1.5f;      // sprite diameter, in particle spacings
   float opacity = 0.35f;  // multiplies each particle's own
+  bool show_air = false;  // air mode: draw the air's particles too (coloured by speed they show the flow)
 };
 
 // What the panel shows this frame.

@@ -138,6 +138,14 @@ void fill_particles(const Particles& P, const SceneDef& scene, Snapshot& out) {
   out.scalars.resize(used);
   for (ScalarField& f : out.scalars) f.range = range_over(f.values);
   fill_composition(P, scene, out.composition_rgba);
+  out.air.clear();
+  const AttrId c = P.find("composition");
+  const bool has_comp = c < P.attributes().size() && P.attributes()[c].type == AttrType::u8;
+  if (const int air = scene.air_composition(); air >= 0 && has_comp) {
+    const auto comp = P.u8(c);
+    out.air.resize(n);
+    for (std::size_t i = 0; i < n; ++i) out.air[i] = comp[i] == air ? 1 : 0;
+  }
 }
 
 const ScalarField* Snapshot::scalar(std::string_view name) const {

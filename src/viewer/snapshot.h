@@ -45,6 +45,9 @@ struct Snapshot {
   // Per particle, RGBA8 (r in the low byte): the colour of the aerosol it
   // carries, or of its composition, and how visible it is (render/preview.cpp's rule).
   std::vector<uint32_t> composition_rgba;
+  // Air mode: per particle, 1 for the air the domain is filled with (hidden
+  // unless the panel asks for it); empty in smoke-only scenes.
+  std::vector<uint8_t> air;
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};                       // m, bounds of the particles
   std::vector<ColliderPlacement> placements;           // per collider, at `time`
   Profile profile;             // accumulated since the world was built
