@@ -23,7 +23,8 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}" CCACHE_NOHASHDIR="${CCACHE_NOHAS
 # out: the scene, validation, determinism and signal suites, the tests that
 # took over 5 s under the sanitizers on the 2-core development machine, and
 # those that cap the address space (ulimit -v), which the sanitizers' shadow
-# memory cannot live under, and one that writes VDB files (the volume library's
+# memory cannot live under, and those that write VDB files (one hostile-input
+# test, and the Blender add-on's, whose run is exported as volumes: the volume library's
 # hash map, inlined from its headers, makes a misaligned downcast that the
 # undefined-behaviour check stops at; docs/reliability.md). The tests run side
 # by side, one per core.
@@ -37,7 +38,7 @@ readonly ASAN_SKIP='^(Scenes|Validation|Determinism|CliSignal|Bench)\.|^Checkpoi
 '^Schema\.(Ranges|Types|Required|Enums)AreTheLoaders|^CliRender\.|^RunRender\.|'\
 '^Frames\.OpenRun|^Settling\.LoneParticles|^Conduction\.TwoSlabs|^Vorticity\.Confinement|'\
 '^NotAFile\.AFifoIsRead|^NotAFile\.AMeshThatIsADevice|^NotAFile\.DevicesAreRefused|'\
-'^InvisibleSmoke\.ValidateAndRun|_NOT_BUILT$'
+'^InvisibleSmoke\.ValidateAndRun|^Blender\.|_NOT_BUILT$'
 readonly ASAN_TARGETS=(test_cell_average test_checkpoint test_cli test_colliders test_compositions test_dfsph
   test_emitters test_estimate test_grid test_kernel test_mesh_io test_physics test_random_scenes
   test_shapes test_mesh_sdf test_containers test_materials test_pictures_api test_render
