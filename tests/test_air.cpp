@@ -251,15 +251,18 @@ TEST(Air, SmokeAtTheEndOfItsLifetimeBecomesAir) {
   EXPECT_NEAR(a.airborne + a.retired, a.emitted, 1e-4 * a.emitted);
 }
 
-TEST(Air, WindFromAnInflowFaceEntersAtItsVelocityAndTheAirLeavesByTheOutflow) {
+TEST(Air, WindFromAnInflowFaceCrossesTheDomainWithItsMassKept) {
   Json j = closed_box();
   j["domain"]["max"] = {0.6, 0.2, 0.2};
   j["domain"]["faces"] = Json::parse(R"({"x_min": {"type": "inflow", "velocity": [0.5, 0, 0]}, "x_max": "outflow"})");
   const SceneDef s = scene_from(j.dump());
   World w(test::compiled(s));
   uint32_t first_new = 0;
+  std::size_t inside0 = 0;
   for (std::size_t i = 0; i < w.particles().size(); ++i) {
     first_new = std::max(first_new, w.particles().u32(w.particles().core().id)[i] + 1);
+    const float x0 = w.particles().f32(w.particles().core().x)[i];
+    inside0 += x0 >= 0 && x0 <= 0.6f ? 1 : 0;
   }
   ASSERT_FALSE(w.advance_to(1.5));  // the wind crosses the domain 1.25 times
   const Particles& P = w.particles();
@@ -277,6 +280,8 @@ TEST(Air, WindFromAnInflowFaceEntersAtItsVelocityAndTheAirLeavesByTheOutflow) {
   std::printf("after 1.5 s: %zu particles inside, %zu of them there at the start; vx by the inflow %.3f m/s\n",
               inside, original, v_in);
   EXPECT_NEAR(v_in, 0.5, 0.05);
+  // As much enters as leaves: the domain neither empties nor packs.
+  EXPECT_NEAR(static_cast<double>(inside), static_cast<double>(inside0), 0.03 * static_cast<double>(inside0));
   // The air that filled the domain has been blown out through the far face.
   EXPECT_LT(original, inside / 4);
 }

@@ -91,11 +91,15 @@ void resolve_air_mode(const Json& scene, SceneDef& s) {
   for (CompositionDef& c : s.compositions) c.entrainment = 0;
   if (!given(scene, "solver", "pressure_solver")) s.solver.pressure_solver = PressureSolver::dfsph;
   // The buoyant contrasts the air's pressure must carry are small (1 % for
-  // warm air): a light parcel's start, which the added mass sets, came out
-  // 30 % slow at the 0.1 % smoke-only bound and within 2 % of theory at 0.01 %.
+  // warm air): in a closed domain a light parcel's start, which the added
+  // mass sets, came out 30 % slow at the 0.1 % smoke-only bound and within 2 %
+  // of theory at 0.01 %. With open faces the two-signed solve
+  // (sim/pressure_solve.cpp) gave it within 1 % at 0.1 %.
+  bool any_open = false;
+  for (int f = 0; f < kFaceCount; ++f) any_open = any_open || !d.is_wall(f);
   const Json* solver = member(scene, "solver");
   const Json* dfsph = solver ? member(*solver, "dfsph") : nullptr;
-  if (!dfsph || !member(*dfsph, "max_density_error")) s.solver.dfsph.max_density_error = 1e-4f;
+  if (!dfsph || !member(*dfsph, "max_density_error")) s.solver.dfsph.max_density_error = any_open ? 1e-3f : 1e-4f;
 
   if (open) return;
   for (std::size_t k = 0; k < s.emitters.size(); ++k) {

@@ -69,6 +69,9 @@ World::World(std::shared_ptr<const CompiledScene> compiled) : s_(std::make_uniqu
   w.ledgers.resize(w.colliders.size());
   w.open.active = false;
   for (int f = 0; f < kFaceCount; ++f) w.open.active = w.open.active || (w.air >= 0 && !scene.domain.is_wall(f));
+  // Air that can leave and enter needs a pressure below the ambient's too, or
+  // it opens voids that the push-only solve never closes (docs/validation.md).
+  w.scratch.dfsph.two_signed = w.open.active && scene.solver.pressure_solver == PressureSolver::dfsph;
   // Whole lattice layers, at least one kernel support deep.
   w.open.depth = std::ceil(scene.solver.support() / s - 1e-4f) * s;
   fill_air(w);

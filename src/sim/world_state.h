@@ -94,6 +94,17 @@ struct DfsphScratch {
   // overshoot and grow (a still air box blew up in its second step). Half,
   // as IISPH relaxes its Jacobi iteration (Ihmsen et al. 2014).
   float relaxation = 1.0f;
+  // Whether beta may be negative: air mode with open faces. Smoke with a free
+  // surface is only pushed apart, never pulled together where it is sparse,
+  // and the solves' Jacobi iteration serves it. Air's pressure is its
+  // departure from the ambient's, either way: clamped, air blown through the
+  // domain opened voids in wakes that were never closed (a third of it lost);
+  // unclamped, the Jacobi iteration grew without bound. These solves are
+  // conjugate gradients instead (sim/pressure_solve.cpp), with their vectors
+  // here. In a closed box, where the operator is nearly singular, they did
+  // not converge, and the clamped solve is kept there.
+  bool two_signed = false;
+  std::vector<float> cg_x, cg_r, cg_z, cg_p, cg_q, cg_rate;
   // Whether the walls' density (sim/boundary.cpp) takes part in the solves:
   // in air mode, where the fluid fills the domain and must rest against its
   // walls. Smoke alone keeps off them by the collision stage, as it always has.
