@@ -15,6 +15,7 @@
 #include "core/kernel.h"
 #include "support.h"
 #include "wisp/io.h"
+#include "wisp/render.h"
 #include "wisp/world.h"
 
 namespace wisp {
@@ -300,6 +301,34 @@ TEST(Air, StatsCountTheAirApartFromTheSmoke) {
   EXPECT_GT(line["air"]["kinetic_energy"].get<double>(), 0.0);
   // The centroid is the smoke's, not the box's middle.
   EXPECT_LT(line["centroid"][1].get<double>(), 0.14);
+}
+
+// Previews draw the aerosol, not the medium: air carrying mixed-in traces
+// looks like clear air, and air that took up real smoke shows.
+TEST(Air, PreviewsDrawTheAerosolNotTheAir) {
+  Json j = closed_box();
+  j["compositions"]["smoke"]["aerosol"] = {{"loading", 0.005}};
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  Particles P = w.particles();
+  const AttrId a = P.find("aerosol_smoke");
+  ASSERT_LT(a, P.attributes().size());
+  const PreviewRange range = preview_range(s);
+  auto largest_difference = [](const Image& x, const Image& y) {
+    float d = 0;
+    for (std::size_t i = 0; i < x.rgb.size(); ++i) d = std::max(d, std::abs(x.rgb[i] - y.rgb[i]));
+    return d;
+  };
+  for (float& x : P.f32(a)) x = 0;
+  const Image clear = render_preview(P, s, range);
+  for (float& x : P.f32(a)) x = 1e-9f;
+  P.f32(a)[0] = 0.005f;  // one particle has taken up smoke
+  const Image traces = render_preview(P, s, range);
+  for (float& x : P.f32(a)) x = 0;
+  P.f32(a)[0] = 0.005f;
+  const Image one = render_preview(P, s, range);
+  EXPECT_LT(largest_difference(traces, one), 1e-3f);
+  EXPECT_GT(largest_difference(one, clear), 1e-2f);
 }
 
 // A sphere of gas lighter than the air, released from rest: the air around

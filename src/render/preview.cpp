@@ -158,11 +158,16 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
     for (const auto& af : aerosols) a += std::max(af.first[i], 0.0f);
     return a;
   };
+  // Air mode's air is the medium, not the smoke: previews leave it out but
+  // for the aerosol the smoke has mixed into it, drawn as its share of the
+  // densest whatever colours the particles (mixing leaves traces everywhere).
+  const int air = s.air_composition();
   float most = 0;
-  if (by_composition) {
+  if (by_composition || air >= 0) {
     for (std::size_t i = 0; i < P.size(); ++i) most = std::max(most, aerosol_of(i));
   }
   auto opacity = [&](std::size_t i) {
+    if (air >= 0 && comp[i] == air) return most > 0 ? aerosol_of(i) / most : 0.0f;
     if (!by_composition) return 1.0f;
     const float fade = has_vis ? P.f32(vis_attr)[i] : 1.0f;
     return most > 0 ? fade * aerosol_of(i) / most : fade;
@@ -179,9 +184,6 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
     const Vec3 own = comp[i] < s.compositions.size() ? s.compositions[comp[i]].color : Vec3{0.8f, 0.8f, 0.8f};
     return total > 0 ? mix * (1.0f / total) : own;
   };
-  // Air mode's air is the medium, not the smoke: previews leave it out but
-  // for the aerosol the smoke has mixed into it.
-  const int air = s.air_composition();
   for (std::size_t i = 0; i < P.size(); ++i) {
     float px, py, depth;
     if (comp[i] == air && aerosol_of(i) <= 0) continue;
