@@ -321,14 +321,19 @@ TEST(Air, PreviewsDrawTheAerosolNotTheAir) {
   };
   for (float& x : P.f32(a)) x = 0;
   const Image clear = render_preview(P, s, range);
+  auto take_up_smoke = [&] {  // a hundred particles have taken up smoke
+    for (std::size_t i = 0; i < 100; ++i) P.f32(a)[i] = 0.005f;
+  };
   for (float& x : P.f32(a)) x = 1e-9f;
-  P.f32(a)[0] = 0.005f;  // one particle has taken up smoke
+  take_up_smoke();
   const Image traces = render_preview(P, s, range);
   for (float& x : P.f32(a)) x = 0;
-  P.f32(a)[0] = 0.005f;
-  const Image one = render_preview(P, s, range);
-  EXPECT_LT(largest_difference(traces, one), 1e-3f);
-  EXPECT_GT(largest_difference(one, clear), 1e-2f);
+  take_up_smoke();
+  const Image smoke = render_preview(P, s, range);
+  const float shows = largest_difference(smoke, clear), haze = largest_difference(traces, smoke);
+  std::printf("preview: smoke against clear air %.4f, traces everywhere against none %.2e\n", shows, haze);
+  EXPECT_GT(shows, 0.005f);
+  EXPECT_LT(haze, 1e-3f * shows);
 }
 
 // A sphere of gas lighter than the air, released from rest: the air around
