@@ -121,7 +121,7 @@ double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
 
 // v_i -= (dt / m_i) sum_j (beta_i + beta_j) grad W_ij. It reads beta and
 // positions only, so velocities change in place. Each particle's beta, times
-// kappa_scale (dt or dt^2), is added to its kappa, for the next step's warm
+// kappa_scale (dt or dt^2), is added to its kappa (unless null), for the next step's warm
 // start. With add_pressure, the pressure this correction applied,
 // p = delta^2 beta, is added to the output's pressure.
 WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure,
@@ -151,7 +151,7 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
         P.vx[i] -= k * (sum_lanes(ax) - bw * bgx[i]);
         P.vy[i] -= k * (sum_lanes(ay) - bw * bgy[i]);
         P.vz[i] -= k * (sum_lanes(az) - bw * bgz[i]);
-        kappa[i] += bi * kappa_scale;
+        if (kappa != nullptr) kappa[i] += bi * kappa_scale;
         if (add_pressure) P.p[i] += bi / (P.inv_delta[i] * P.inv_delta[i]);
       });
 }
@@ -308,7 +308,7 @@ void multiply(WorldState& w, float dt, const std::vector<float>& x, std::vector<
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) P.vx[i] = P.vy[i] = P.vz[i] = 0;
   std::copy(x.begin(), x.end(), d.beta.begin());
-  apply_pass(w, dt, d.cg_x.data(), 0.0f, false);  // adds x * 0 to cg_x: leaves it as it is
+  apply_pass(w, dt, nullptr, 0.0f, false);  // a trial: no warm start or pressure kept
   for (const uint32_t i : w.open.index) P.vx[i] = P.vy[i] = P.vz[i] = 0;
   source_pass(w, Solve::measure, dt, false);
 #pragma omp parallel for schedule(static)
