@@ -161,7 +161,7 @@ py::dict open_run(const std::string& dir) {
 }  // namespace
 
 void bind_run(py::module_& m) {
-  py::class_<FrameParticles>(m, "_FrameParticles");
+  const py::class_<FrameParticles> frame_particles(m, "_FrameParticles");  // registered: read_frame returns it
   m.def("run", &run, py::arg("scene"), py::arg("out"), py::arg("frames") = py::none(),
         py::arg("checkpoint_every") = py::none(), py::arg("threads") = py::none(),
         py::arg("progress") = py::none(), py::arg("resume") = false, py::arg("force") = false);

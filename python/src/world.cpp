@@ -94,7 +94,8 @@ void bind_world(py::module_& m) {
   py::class_<PyWorld>(m, "World")
       .def(py::init([](const py::object& scene, std::optional<int> threads) {
              const int n = thread_count(threads);
-             return PyWorld{make_world(scene_handle(scene).compile(), n), n, {}};
+             // The analyzer loses the World's unique_ptr in pybind11's holder, which owns it.
+             return PyWorld{make_world(scene_handle(scene).compile(), n), n, {}};  // NOLINT(clang-analyzer-cplusplus.NewDeleteLeaks)
            }),
            py::arg("scene"), py::arg("threads") = py::none())
       .def("step", &step, py::arg("dt"))

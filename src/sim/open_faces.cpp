@@ -50,8 +50,9 @@ void update_buffers(WorldState& w) {
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < open.index.size(); ++b) {
       const uint32_t i = open.index[b];
-      if (d.face_type(face[i]) == FaceType::inflow) {
-        open.velocity[b] = d.faces[static_cast<std::size_t>(face[i])].velocity;
+      const int f = face[i];  // 0..5 here
+      if (d.face_type(f) == FaceType::inflow) {
+        open.velocity[b] = d.faces[static_cast<std::size_t>(f)].velocity;
         continue;
       }
       const uint32_t count = query.gather(i, nbr);

@@ -45,9 +45,11 @@ SolveLists& thread_lists(WorldState& w) {
 
 // D delta / Dt of particles lo..hi-1, and from it beta and the error; the
 // first pass of a step also finds the diagonal D (physics/dfsph.h).
+// A template inlined into the two vector-cloned entries below, one per value
+// of with_diagonal (function templates cannot be cloned themselves).
 template <bool with_diagonal>
-WISP_VECTOR_CLONES void source_range(WorldState& w, Solve solve, float dt, uint32_t lo, uint32_t hi,
-                                     std::vector<uint32_t>& nbr) {
+inline __attribute__((always_inline)) void source_range(WorldState& w, Solve solve, float dt, uint32_t lo,
+                                                        uint32_t hi, std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
@@ -106,13 +108,23 @@ WISP_VECTOR_CLONES void source_range(WorldState& w, Solve solve, float dt, uint3
       });
 }
 
+WISP_VECTOR_CLONES void source_range_with_diagonal(WorldState& w, Solve solve, float dt, uint32_t lo, uint32_t hi,
+                                                   std::vector<uint32_t>& nbr) {
+  source_range<true>(w, solve, dt, lo, hi, nbr);
+}
+
+WISP_VECTOR_CLONES void source_range_without_diagonal(WorldState& w, Solve solve, float dt, uint32_t lo, uint32_t hi,
+                                                      std::vector<uint32_t>& nbr) {
+  source_range<false>(w, solve, dt, lo, hi, nbr);
+}
+
 // Returns the mean error.
 double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
   on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
     if (with_diagonal) {
-      source_range<true>(w, solve, dt, lo, hi, nbr);
+      source_range_with_diagonal(w, solve, dt, lo, hi, nbr);
     } else {
-      source_range<false>(w, solve, dt, lo, hi, nbr);
+      source_range_without_diagonal(w, solve, dt, lo, hi, nbr);
     }
     return NeighbourCount{};
   });
