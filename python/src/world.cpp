@@ -92,11 +92,13 @@ py::dict profile_dict(const Profile& p) {
 
 void bind_world(py::module_& m) {
   py::class_<PyWorld>(m, "World")
+      // The analyzer loses the World's unique_ptr in pybind11's holder, which owns it.
+      // NOLINTBEGIN(clang-analyzer-cplusplus.NewDeleteLeaks)
       .def(py::init([](const py::object& scene, std::optional<int> threads) {
              const int n = thread_count(threads);
-             // The analyzer loses the World's unique_ptr in pybind11's holder, which owns it.
-             return PyWorld{make_world(scene_handle(scene).compile(), n), n, {}};  // NOLINT(clang-analyzer-cplusplus.NewDeleteLeaks)
+             return PyWorld{make_world(scene_handle(scene).compile(), n), n, {}};
            }),
+      // NOLINTEND(clang-analyzer-cplusplus.NewDeleteLeaks)
            py::arg("scene"), py::arg("threads") = py::none())
       .def("step", &step, py::arg("dt"))
       .def("advance_to", &advance_to, py::arg("t"))

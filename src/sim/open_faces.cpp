@@ -50,7 +50,7 @@ void update_buffers(WorldState& w) {
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < open.index.size(); ++b) {
       const uint32_t i = open.index[b];
-      const int f = face[i];  // 0..5 here
+      const int f = static_cast<uint8_t>(face[i]);  // 0..5: i is in a buffer
       if (d.face_type(f) == FaceType::inflow) {
         open.velocity[b] = d.faces[static_cast<std::size_t>(f)].velocity;
         continue;
