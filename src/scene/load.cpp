@@ -11,6 +11,7 @@
 
 #include "io/input_file.h"
 #include "wisp/gas.h"
+#include "scene/face_names.h"
 #include "scene/json_parse.h"
 #include "scene/json_reader.h"
 #include "scene/load_air.h"
@@ -61,8 +62,6 @@ ShapeDef read_emitter_shape(const Json& j, const std::string& ptr) {
   r.finish();
   return s;
 }
-
-constexpr std::string_view kFaceNames[kFaceCount] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
 
 // One face: "wall", "outflow", or {"type": "inflow", "velocity": [...]}.
 FaceDef read_face(const Json& j, const std::string& ptr) {

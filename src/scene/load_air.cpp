@@ -5,12 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "scene/face_names.h"
 #include "scene/json_reader.h"
 
 namespace wisp {
 namespace {
-
-constexpr const char* kFaceNames[kFaceCount] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
 
 const Json* member(const Json& j, std::string_view key) {
   if (!j.is_object()) return nullptr;

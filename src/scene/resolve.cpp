@@ -1,6 +1,7 @@
 // SceneDef -> JSON with every default written out (scene.resolved.json).
 #include <cmath>
 
+#include "scene/face_names.h"
 #include "scene/param_walk.h"
 #include "wisp/scene_load.h"
 
@@ -145,7 +146,6 @@ Json output_json(const OutputDef& o) {
 }
 
 Json domain_json(const DomainDef& d) {
-  static constexpr const char* kNames[kFaceCount] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
   Json j = Json::object();
   write_params(j, params::domain_table(), &d, [&](const params::Param& p, Json& out) {
     if (p.key != "faces") return false;
@@ -153,9 +153,9 @@ Json domain_json(const DomainDef& d) {
     for (int f = 0; f < kFaceCount; ++f) {
       const FaceType type = d.face_type(f);
       if (type == FaceType::inflow) {
-        faces[kNames[f]] = {{"type", "inflow"}, {"velocity", vec(d.faces[static_cast<std::size_t>(f)].velocity)}};
+        faces[std::string(kFaceNames[f])] = {{"type", "inflow"}, {"velocity", vec(d.faces[static_cast<std::size_t>(f)].velocity)}};
       } else {
-        faces[kNames[f]] = type == FaceType::wall ? "wall" : "outflow";
+        faces[std::string(kFaceNames[f])] = type == FaceType::wall ? "wall" : "outflow";
       }
     }
     out[std::string(p.key)] = faces;
