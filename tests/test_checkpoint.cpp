@@ -3,6 +3,7 @@
 // count; damaged checkpoints are passed over, foreign ones refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -276,6 +277,39 @@ TEST(Checkpoint, AStateNoRunCouldHaveWrittenIsRefused) {
   World fine(test::compiled(scene));
   EXPECT_FALSE(fine.load_state(good));
   EXPECT_EQ(fine.particles().size(), P.size());
+}
+
+// A continuous emitter keeps the fraction of a particle it still owes; a state
+// that says it owes more (or less than none) is refused, since the next step
+// would ask for that many particles at once.
+TEST(Checkpoint, AnEmitterOwingAWholeParticleOrMoreIsRefused) {
+  const SceneDef scene = test::scene_from(R"({
+    "domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "closed"},
+    "solver": {"particle_spacing": 0.02},
+    "compositions": {"fog": {"preset": "dry_ice_fog"}},
+    "emitters": [{"composition": "fog", "rate": 333,
+                  "shape": {"type": "sphere", "center": [0.1, 0.15, 0.1], "radius": 0.02}}]
+  })");
+  World world(test::compiled(scene));
+  const double dt = world.stable_dt();
+  ASSERT_FALSE(world.step(dt));
+  // What emit() leaves owed after one step from t = 0, the same arithmetic.
+  double owed = 333.0 * dt;
+  owed -= std::floor(owed);
+  ASSERT_GT(owed, 0.0);
+  const std::string good = world.save_state();
+  const auto at = good.find(std::string(reinterpret_cast<const char*>(&owed), 8));
+  ASSERT_NE(at, std::string::npos);
+  for (const double bad : {1.0, 1e300, -0.5}) {
+    std::string bytes = good;
+    bytes.replace(at, 8, reinterpret_cast<const char*>(&bad), 8);
+    World w(test::compiled(scene));
+    const Status s = w.load_state(bytes);
+    ASSERT_TRUE(s) << bad;
+    EXPECT_NE(s->message.find("owes a fraction of a particle"), std::string::npos) << s->message;
+  }
+  World fine(test::compiled(scene));
+  EXPECT_FALSE(fine.load_state(good));
 }
 
 // A disk that fills during a run: the run stops before the frame that would

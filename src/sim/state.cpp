@@ -169,6 +169,9 @@ Status World::load_state(std::string_view bytes) {
     }
     for (const EmitterState& e : emitters) {
       if (!std::isfinite(e.carry) || !std::isfinite(e.mass) || e.mass <= 0) return refuse("an emitter's state is not finite");
+      // emit() keeps only the fraction of a particle still owed; anything else
+      // would ask it for a count no size_t holds.
+      if (e.carry < 0 || e.carry >= 1) return refuse("an emitter owes a fraction of a particle outside [0, 1)");
     }
     if (!std::isfinite(next.time) || next.time < 0 || !std::isfinite(next.last_dt) || next.last_dt < 0 ||
         !std::isfinite(next.max_accel) || next.max_accel < 0) {
