@@ -111,5 +111,23 @@ set xlabel "height of the centroid (m)"
 set ylabel "radius (m)"
 plot "$out/thermal.csv" using 2:3 with linespoints pt 7 ps 0.6 title "wisp", \
      "$out/thermal_theory.csv" using 1:2 with lines lw 2 dt 2 title "r = 0.25 (z - z0)"
+
+set output "docs/images/validation_gravity_current_air.png"
+set title "Air mode: a lock of air 20 K colder, front position"
+set xlabel "time (s)"
+set ylabel "front (m)"
+set key top left
+plot "$out/gravity_current_air.csv" using 1:2 with linespoints pt 7 ps 0.6 title "wisp", \
+     "$out/gravity_current_air_theory.csv" using 1:2 with lines lw 2 dt 2 title "Fr_H = 0.42", \
+     "" using 1:3 with lines lw 2 dt 2 title "Fr_H = 0.52"
+
+set output "docs/images/validation_thermal_air.png"
+set title "Air mode: a thermal's rise (log-log)"
+set xlabel "time (s)"
+set ylabel "rise of the centroid z - z0 (m)"
+set logscale xy
+plot "$out/thermal_air.csv" every ::1 using 1:(\$2 - $(sed -n 2p "$out/thermal_air.csv" | cut -d, -f2)) with linespoints pt 7 ps 0.6 title "wisp", \
+     "$out/thermal_air_theory.csv" using 1:2 with lines lw 2 dt 2 title "t^(1/2) (Turner 1973)"
+unset logscale
 GNUPLOT
 echo "wisp: wrote $out/ and docs/images/validation_*.png" >&2

@@ -75,6 +75,39 @@ TEST(Bench, BlockCountsTheLatticeNeighboursAndMemory) {
   EXPECT_GT(r.rss_bytes_per_particle, r.world_bytes_per_particle);
 }
 
+// The air suite's box is the block's, filled by air mode instead of a burst:
+// as many particles, all of them air, solved by dfsph; and the suite writes
+// the two cases side by side at each thread count.
+TEST(Bench, AirSuiteTimesTheBlockBesideTheSameBoxOfAir) {
+  const SceneDef block = block_scene(8000, 1.5f, NeighbourMode::exact);
+  const SceneDef air = air_block_scene(8000, 1.5f, NeighbourMode::exact);
+  EXPECT_TRUE(air.ambient.air);
+  EXPECT_EQ(air.solver.pressure_solver, PressureSolver::dfsph);
+  EXPECT_EQ(air.domain.max.x, block.domain.max.x);
+  EXPECT_EQ(air.domain.max.z, block.domain.max.z);
+  EXPECT_GE(air.air_composition(), 0);
+  BenchConfig c;
+  c.particles = 8000;
+  c.steps = 1;
+  c.repeats = 1;
+  const BenchResult smoke = run_block_bench(c);
+  c.air = true;
+  const BenchResult filled = run_block_bench(c);
+  EXPECT_EQ(filled.name, "block (air)");
+  EXPECT_EQ(filled.particles, smoke.particles);
+
+  const auto dir = test::temp_dir("bench-air");
+  const auto csv = dir / "r.csv";
+  const auto r = test::run_cli("bench --suite air --particles 2000 --steps 1 --repeats 1 --threads 2 --csv " +
+                               csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("air mode per particle-step over smoke-only wcsph, 2 threads: "), std::string::npos) << r.out;
+  const auto rows = data_lines(test::read_text(csv));
+  ASSERT_EQ(rows.size(), 1u + 2 * 2);  // header; (block, block (air)) x (1 and 2 threads)
+  EXPECT_EQ(rows[1].rfind("air,block,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("air,block (air),", 0), 0u) << rows[2];
+}
+
 TEST(Bench, SearchFindsTheLatticeNeighboursAfterTheParticlesMove) {
   const BenchResult r = run_search_bench(20000, false, 1, 2);
   EXPECT_EQ(r.particles, 20000u);

@@ -39,6 +39,40 @@ TEST(Validation, HeavyFogRunsAlongTheFloorNoFasterThanADamBreakIntoVacuum) {
   EXPECT_LT(r.froude_lock, 2.0 * 1.2);
 }
 
+// Air mode: a full-depth lock of air 20 K colder than the ambient, in a
+// channel 0.1 m deep at 1 cm (tests/scenes/gravity_current_air_small.json;
+// the full-size run is scenes/validation/gravity_current_air.json). The band
+// is validation/checks.cpp's, Shin, Dalziel & Linden's (2004) 0.42-0.52,
+// and the air above the current flows back toward the lock.
+TEST(Validation, AColdLockInAirRunsAtTheFroudeNumberOfExperiments) {
+  auto s = load_scene_file(test::source_path("tests/scenes/gravity_current_air_small.json"));
+  ASSERT_TRUE(s) << s.error().text();
+  const auto r = validation::gravity_current(*s, 4.0);
+  std::printf("gravity current in air: g' %.3f m/s^2, speed %.3f m/s, Fr %.3f (0.42-0.52), return flow %.3f m/s\n",
+              r.reduced_gravity, r.speed, r.froude_lock, r.return_flow);
+  EXPECT_GE(r.froude_lock, 0.42);
+  EXPECT_LE(r.froude_lock, 0.52);
+  EXPECT_LT(r.return_flow, -0.2 * r.speed);
+}
+
+// Air mode: a sphere 30 % lighter than the air, from rest, 6 cm at 2 cm
+// (tests/scenes/thermal_air_small.json; full size in
+// scenes/validation/thermal_air.json). Its spreading is held to
+// validation/checks.cpp's band; its rise fails its exponent at full size
+// (docs/validation.md), so what is held here is that it rises: six initial
+// radii in 1.2 s (the small box's ceiling stops it short of the window's 8).
+TEST(Validation, AWarmSphereInAirRisesAndSpreadsAsAThermal) {
+  auto s = load_scene_file(test::source_path("tests/scenes/thermal_air_small.json"));
+  ASSERT_TRUE(s) << s.error().text();
+  const auto r = validation::thermal(*s, 1.2);
+  const double r0 = s->emitters.at(0).shape.radius;
+  std::printf("thermal in air: dr/dz %.3f (0.17-0.33), z ~ t^%.2f (0.4-0.6), rise %.3f m\n", r.radius_over_height,
+              r.height_exponent, r.path.rows.back()[1] - r.path.rows.front()[1]);
+  EXPECT_GT(r.path.rows.back()[1] - r.path.rows.front()[1], 6 * r0);
+  EXPECT_GE(r.radius_over_height, 0.17);
+  EXPECT_LE(r.radius_over_height, 0.33);
+}
+
 TEST(Validation, AHotSourceMakesAPlumeThatWidensWithHeight) {
   const auto r = validation::plume(validation_scene("plume.json"), 5.0, 3.0);
   std::printf("plume: db/dz %.3f, alpha %.3f, virtual origin %.2f m (Morton, Taylor & Turner: 0.12)\n",

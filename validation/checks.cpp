@@ -56,6 +56,17 @@ std::vector<Check> declared_checks() {
        "", 0.25, 0.2, 0.3, "Scorer (1957); Turner (1973): r about 0.25 z", "0.2-0.3, the spread of the experiments"},
       {"thermal_rise", K::validation, "Thermal, as above: n in z - z0 ~ t^n", "", 0.5, 0.4, 0.6,
        "a thermal of fixed buoyancy, z ~ (B t^2)^(1/4) (Turner 1973)", "0.1"},
+      {"gravity_current_air", K::validation,
+       "Air mode: a full-depth lock of air 20 K colder, 0.15 m deep, drag and turbulence 0: front speed over "
+       "sqrt(g' H)", "", 0.47, 0.42, 0.52,
+       "Shin, Dalziel & Linden (2004); Huppert & Simpson (1980): Fr_H about 0.5 for a full-depth lock, 0.42-0.52 "
+       "measured", "the spread of the experiments, fixed by the ambient-air issue"},
+      {"thermal_air_spreading", K::validation,
+       "Air mode: a thermal (a sphere 30 % lighter than the air) from rest: dr/dz over its rise from 2 to 8 initial "
+       "radii", "", 0.25, 0.17, 0.33, "Scorer (1957); Turner (1973)",
+       "the spread of the experiments, fixed by the ambient-air issue"},
+      {"thermal_air_rise", K::validation, "Air mode: the thermal, as above: n in z - z0 ~ t^n", "", 0.5, 0.4, 0.6,
+       "a thermal of fixed buoyancy, z ~ (B t^2)^(1/4) (Turner 1973)", "0.1, fixed by the ambient-air issue"},
       {"mixing_drift", K::invariant,
        "Fog and wood smoke stirred in a closed box for 3 s: largest relative drift of any species' or aerosol's total",
        "", 0, 0, 1e-6, "conservation: the exchange is antisymmetric", "1e-6: float round-off over the run"},

@@ -44,6 +44,16 @@ double percentile(std::vector<double> v, double q) {
   return v[k];
 }
 
+// Whether particle i is what the experiment follows: in air mode the air
+// particles are the ambient, not the released fluid.
+struct Released {
+  std::span<const uint8_t> composition;
+  int air = -1;
+  Released(const Particles& P, const SceneDef& scene)
+      : composition(P.u8(P.core().composition)), air(scene.air_composition()) {}
+  bool operator()(std::size_t i) const { return composition[i] != air; }
+};
+
 // Least-squares line y = a + b x.
 struct Line {
   double a = 0, b = 0;
@@ -216,8 +226,12 @@ GravityCurrent gravity_current(const SceneDef& scene, double seconds) {
     // g' as the model applies it to the released fog (physics/buoyancy.h):
     // g (1 - rho_a / rho_p), rho_p / rho_a = M T_a (1 + phi) / (M_air T).
     const Particles& P = w.particles();
-    const double M = column(P, "molar_mass")[0], phi = column(P, "loading")[0];
-    const double T = P.f32(P.core().temperature)[0];
+    const Released released(P, scene);
+    std::size_t first = 0;
+    while (first < P.size() && !released(first)) ++first;
+    if (first == P.size()) throw std::runtime_error("the gravity current's lock released nothing");
+    const double M = column(P, "molar_mass")[first], phi = column(P, "loading")[first];
+    const double T = P.f32(P.core().temperature)[first];
     const double ratio = M * scene.ambient.temperature * (1 + phi) / (kMolarMassAir * T);
     g.reduced_gravity = length(scene.ambient.gravity) * (1 - 1 / ratio) * scene.solver.buoyancy_scale;
   }
@@ -228,22 +242,36 @@ GravityCurrent gravity_current(const SceneDef& scene, double seconds) {
   const double run_to = scene.domain.max.x - 0.1, resolved = 3 * scene.solver.particle_spacing;
   g.front.columns = {"time_s", "front_m", "depth_m"};
   std::vector<double> ts, xs, depths;
+  double return_flow_sum = 0, return_flow_samples = 0;
   for (double t : sample_times(0, seconds, 0.05)) {
     advance(w, t);
     const Particles& P = w.particles();
     const auto x = P.f32(P.core().x), y = P.f32(P.core().y);
-    std::vector<double> xv(x.begin(), x.end());
+    const Released released(P, scene);
+    std::vector<double> xv;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (released(i)) xv.push_back(x[i]);
+    }
     const double front = percentile(xv, 0.995);
     // The depth behind the head: the top of the fog between half and four fifths of the way to the front.
     std::vector<double> ys;
     for (std::size_t i = 0; i < P.size(); ++i) {
-      if (x[i] > 0.5 * front && x[i] < 0.8 * front) ys.push_back(y[i]);
+      if (released(i) && x[i] > 0.5 * front && x[i] < 0.8 * front) ys.push_back(y[i]);
     }
     const double depth = percentile(ys, 0.95) - scene.domain.min.y;
     g.front.rows.push_back({t, front, depth});
     if (front > run_from && front < run_to) {
       ts.push_back(t); xs.push_back(front);
       if (depth >= resolved) depths.push_back(depth);
+      if (scene.ambient.air) {
+        const auto vx = P.f32(P.core().vx);
+        const double upper = 0.5 * (scene.domain.min.y + scene.domain.max.y);
+        double sum = 0, n = 0;
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          if (!released(i) && y[i] > upper && x[i] < front) { sum += vx[i]; n += 1; }
+        }
+        if (n > 0) { return_flow_sum += sum / n; return_flow_samples += 1; }
+      }
     }
   }
   const Line l = fit(ts, xs);
@@ -252,6 +280,7 @@ GravityCurrent gravity_current(const SceneDef& scene, double seconds) {
   for (double d : depths) g.depth += d / static_cast<double>(depths.size());
   if (g.depth > 0) g.froude = g.speed / std::sqrt(g.reduced_gravity * g.depth);
   g.froude_lock = g.speed / std::sqrt(g.reduced_gravity * g.lock_height);
+  if (return_flow_samples > 0) g.return_flow = return_flow_sum / return_flow_samples;
   return g;
 }
 
@@ -309,22 +338,33 @@ Thermal thermal(const SceneDef& scene, double seconds) {
   th.path.columns = {"time_s", "height_m", "radius_m"};
   std::vector<double> zs, rs, logt, logz;
   double z0 = 0;
+  // The fit's window, fixed before the runs: in air mode the ambient-air
+  // issue's rise from 2 to 8 initial radii; smoke-only mode keeps its first
+  // one, from 0.3 s to 0.5 m below the top.
+  const double r0 = scene.emitters.at(0).shape.radius;
   for (double t : sample_times(0, seconds, 0.05)) {
     advance(w, t);
     const Particles& P = w.particles();
-    if (P.size() == 0) break;
+    const Released released(P, scene);
     const auto x = P.f32(P.core().x), y = P.f32(P.core().y), z = P.f32(P.core().z);
-    double mx = 0, my = 0, mz = 0;
-    const auto n = static_cast<double>(P.size());
-    for (std::size_t i = 0; i < P.size(); ++i) { mx += x[i]; my += y[i]; mz += z[i]; }
+    double mx = 0, my = 0, mz = 0, n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!released(i)) continue;
+      mx += x[i]; my += y[i]; mz += z[i]; n += 1;
+    }
+    if (n == 0) break;
     mx /= n; my /= n; mz /= n;
     double s = 0;
-    for (std::size_t i = 0; i < P.size(); ++i) s += (x[i] - mx) * (x[i] - mx) + (z[i] - mz) * (z[i] - mz);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (released(i)) s += (x[i] - mx) * (x[i] - mx) + (z[i] - mz) * (z[i] - mz);
+    }
     // The radius of a uniform sphere with this horizontal spread: <x^2 + z^2> = 2 R^2 / 5.
     const double radius = std::sqrt(2.5 * s / n);
     th.path.rows.push_back({t, my, radius});
     if (t == 0) z0 = my;
-    if (t >= 0.3 && my < scene.domain.max.y - 0.5) {
+    const bool in_window = scene.ambient.air ? (my - z0 >= 2 * r0 && my - z0 <= 8 * r0)
+                                             : (t >= 0.3 && my < scene.domain.max.y - 0.5);
+    if (in_window) {
       zs.push_back(my); rs.push_back(radius);
       logt.push_back(std::log(t)); logz.push_back(std::log(my - z0));
     }

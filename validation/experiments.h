@@ -48,7 +48,8 @@ struct Mixing {
 };
 Mixing mixing(const SceneDef& scene, double seconds);
 
-// Heavy fog released from a lock on a floor (Benjamin 1968; Huppert & Simpson 1980).
+// Heavy fog released from a lock on a floor (Benjamin 1968; Huppert & Simpson 1980);
+// in air mode, under the air it displaces (Shin, Dalziel & Linden 2004).
 struct GravityCurrent {
   double reduced_gravity = 0;  // m/s^2, g' = g (1 - rho_a / rho_p), as the model applies it
   double lock_height = 0;      // m
@@ -58,6 +59,10 @@ struct GravityCurrent {
   double intercept = 0;        // m, the fitted front position at t = 0
   double froude = 0;           // speed / sqrt(g' depth)
   double froude_lock = 0;      // speed / sqrt(g' lock_height)
+  // Air mode: the air's mean horizontal velocity above half the channel's
+  // height and behind the front, over the fit's window (negative: back
+  // toward the lock, the return flow over the current). 0 in smoke-only mode.
+  double return_flow = 0;      // m/s
   Series front;                // time, front position, depth
 };
 GravityCurrent gravity_current(const SceneDef& scene, double seconds);

@@ -184,6 +184,44 @@ int run(const fs::path& scenes, const fs::path& out, bool quick) {
   check("thermal_spreading").set(th.radius_over_height);
   check("thermal_rise").set(th.height_exponent);
 
+  std::printf("gravity current in air...\n");
+  const auto gca = wisp::validation::gravity_current(load(scenes, "gravity_current_air.json"), 6.0 * scale);
+  write(out / "gravity_current_air.csv", gca.front.csv());
+  check("gravity_current_air").set(gca.froude_lock);
+  {
+    // The band's two ends, Fr_H = 0.42 and 0.52, through the fitted line's origin.
+    wisp::validation::Series theory{{"time_s", "front_low_m", "front_high_m"}, {}};
+    const double u = std::sqrt(gca.reduced_gravity * gca.lock_height);
+    for (const auto& row : gca.front.rows) {
+      theory.rows.push_back({row[0], gca.intercept + 0.42 * u * row[0], gca.intercept + 0.52 * u * row[0]});
+    }
+    write(out / "gravity_current_air_theory.csv", theory.csv());
+  }
+  summary["gravity_current_air"] = {{"reduced_gravity", gca.reduced_gravity}, {"lock_height", gca.lock_height},
+                                    {"depth", gca.depth}, {"speed", gca.speed}, {"froude_lock", gca.froude_lock},
+                                    {"return_flow", gca.return_flow}};
+
+  std::printf("thermal in air...\n");
+  const auto tha = wisp::validation::thermal(load(scenes, "thermal_air.json"), 2.0 * scale);
+  write(out / "thermal_air.csv", tha.path.csv());
+  summary["thermal_air"] = {{"radius_over_height", tha.radius_over_height},
+                            {"height_exponent", tha.height_exponent}};
+  {
+    // z - z0 = c t^(1/2) through the first sample of the fit's window (2 initial radii up).
+    const double z0 = tha.path.rows.front()[1], r0 = tha.path.rows.front()[2];
+    double c = 0;
+    for (const auto& row : tha.path.rows) {
+      if (row[0] > 0 && row[1] - z0 >= 2 * r0) { c = (row[1] - z0) / std::sqrt(row[0]); break; }
+    }
+    wisp::validation::Series theory{{"time_s", "rise_m"}, {}};
+    for (const auto& row : tha.path.rows) {
+      if (row[0] > 0) theory.rows.push_back({row[0], c * std::sqrt(row[0])});
+    }
+    write(out / "thermal_air_theory.csv", theory.csv());
+  }
+  check("thermal_air_spreading").set(tha.radius_over_height);
+  check("thermal_air_rise").set(tha.height_exponent);
+
   for (const auto& c : checks) {
     summary["checks"].push_back({{"id", c.id}, {"reference", c.reference}, {"low", c.low}, {"high", c.high},
                                  {"measured", c.measured}, {"passed", c.passed()}});

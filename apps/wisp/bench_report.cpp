@@ -120,6 +120,7 @@ std::string markdown(const std::vector<BenchResult>& rows, const BenchMeta& meta
   };
   section("block", "Block");
   section("scaling", "Scaling (block, ratio 1.0, exact)");
+  section("air", "Air mode (the block beside the same box of air, ratio 1.5, exact)");
   section("search", "Neighbour search alone (support 2 x spacing)");
   section("plume", "Plumes (adaptive time step)");
   return out;

@@ -1,4 +1,4 @@
-// wisp bench [--suite block|scaling|search|plume|all] [--particles N] [--steps K]
+// wisp bench [--suite block|scaling|air|search|plume|all] [--particles N] [--steps K]
 //            [--solver wcsph|dfsph] [--threads T] [--repeats R] [--csv FILE] [--markdown FILE]
 //            [--plume-scene FILE]... [--steady-scene FILE]...
 // The benchmark suite (wisp/bench.h), each case with 1 and T threads.
@@ -65,6 +65,25 @@ class Suite {
         r.name = fmt::format("block {}k{}", n / 1000, a_.solver == "dfsph" ? " (dfsph)" : "");
         add(std::move(r));
       }
+    }
+  }
+
+  // The block smoke-only (wcsph) and in air mode, one after the other at
+  // each thread count, so that their ratio is measured side by side.
+  void air() {
+    for (const int t : threads_) {
+      BenchConfig c = config(a_.particles, a_.steps, 1.5f, NeighbourMode::exact, t);
+      c.solver = PressureSolver::wcsph;
+      BenchResult smoke = run_block_bench(c);
+      c.air = true;
+      BenchResult air = run_block_bench(c);
+      smoke.suite = air.suite = "air";
+      const double ratio = air.step_ms / static_cast<double>(air.particles) /
+                           (smoke.step_ms / static_cast<double>(smoke.particles));
+      add(std::move(smoke));
+      add(std::move(air));
+      std::printf("  air mode per particle-step over smoke-only wcsph, %d thread%s: %.2f\n", t, t > 1 ? "s" : "",
+                  ratio);
     }
   }
 
@@ -163,6 +182,7 @@ int bench(const BenchArgs& a) {
   Suite suite(a);
   if (all || a.suite == "block") suite.block();
   if (all || a.suite == "scaling") suite.scaling();
+  if (all || a.suite == "air") suite.air();
   if (all || a.suite == "search") suite.search();
   if (all || a.suite == "plume") {
     if (Status e = suite.plume()) return report(*e);
@@ -183,9 +203,9 @@ int bench(const BenchArgs& a) {
 
 void add_bench(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "Time the solver: block, scaling, search and plume benchmarks");
-  cmd->add_option("--suite", args->suite, "block (default), scaling, search, plume or all")
-      ->check(CLI::IsMember({"block", "scaling", "search", "plume", "all"}));
+  CLI::App* cmd = app.add_subcommand("bench", "Time the solver: block, scaling, air, search and plume benchmarks");
+  cmd->add_option("--suite", args->suite, "block (default), scaling, air, search, plume or all")
+      ->check(CLI::IsMember({"block", "scaling", "air", "search", "plume", "all"}));
   cmd->add_option("--particles", args->particles, "Particles in the block suite's block (default 100000)")
       ->check(CLI::Range(std::size_t{8}, std::size_t{50000000}));
   cmd->add_option("--steps", args->steps, "Timed steps per repeat at 100 000 particles (default 10)")

@@ -3,6 +3,8 @@
 //   block    a closed box filled with a lattice at rest, no gravity, every pair
 //            term on (pressure, viscosity, heat, vorticity and confinement);
 //   scaling  the block from 10 000 to 2 000 000 particles;
+//   air      the block beside the same box filled with air at rest (air
+//            mode, its dfsph solves), timed in turn;
 //   plume    a scene run as a user runs it, with its adaptive time step;
 //   search   the neighbour search alone (grid build, sort, and one query per
 //            particle), on uniform and clustered particles.
@@ -25,6 +27,11 @@ namespace wisp {
 // A cube-ish lattice of about `particles` particles at 1 cm spacing.
 SceneDef block_scene(std::size_t particles, float smoothing_ratio, NeighbourMode mode);
 
+// The same box in air mode: filled with the ambient air instead of a burst of
+// smoke, read through the loader so that air mode's rules apply to it as to a
+// user's scene (dfsph, and its closed-box density bound).
+SceneDef air_block_scene(std::size_t particles, float smoothing_ratio, NeighbourMode mode);
+
 struct BenchConfig {
   std::size_t particles = 100000;
   int steps = 10;          // timed steps per repeat
@@ -33,6 +40,7 @@ struct BenchConfig {
   float smoothing_ratio = 1.5f;
   NeighbourMode mode = NeighbourMode::exact;
   PressureSolver solver = PressureSolver::wcsph;  // dfsph: the block's case is named "block (dfsph)"
+  bool air = false;  // air_block_scene, named "block (air)"; its solver is air mode's
 };
 
 // One line of results. Fields a benchmark does not measure stay 0.

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "run/bench_support.h"
 #include "sim/neighbour_gather.h"
@@ -43,6 +46,26 @@ SceneDef block_scene(std::size_t particles, float smoothing_ratio, NeighbourMode
   return scene;
 }
 
+SceneDef air_block_scene(std::size_t particles, float smoothing_ratio, NeighbourMode mode) {
+  const SceneDef block = block_scene(particles, smoothing_ratio, mode);
+  const Vec3 hi = block.domain.max;
+  nlohmann::json j = {
+      {"name", "block in air"},
+      {"domain", {{"min", {0, 0, 0}}, {"max", {hi.x, hi.y, hi.z}}, {"boundary", "closed"}}},
+      {"ambient", {{"air", true}, {"gravity", {0, 0, 0}}, {"temperature", block.ambient.temperature}}},
+      {"solver",
+       {{"particle_spacing", block.solver.particle_spacing},
+        {"smoothing_ratio", smoothing_ratio},
+        {"neighbours", mode == NeighbourMode::exact ? "exact" : "cell_average"},
+        {"turbulence", {{"amplitude", 0}}}}},
+      {"compositions", {{"smoke", nlohmann::json::object()}}},
+      {"emitters", nlohmann::json::array()},
+  };
+  Expected<SceneDef> s = parse_scene(j.dump(), "the air block");
+  if (!s) throw std::logic_error("the air block is not a valid scene: " + s.error().text());
+  return *s;
+}
+
 std::string build_kind() {
 #ifdef WISP_NATIVE_BUILD
   return "native";
@@ -70,15 +93,16 @@ void reset_peak_rss() {
 BenchResult run_block_bench(const BenchConfig& cfg) {
   set_threads(cfg.threads);
   reset_peak_rss();
-  SceneDef scene = block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode);
-  scene.solver.pressure_solver = cfg.solver;
+  SceneDef scene = cfg.air ? air_block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode)
+                           : block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode);
+  if (!cfg.air) scene.solver.pressure_solver = cfg.solver;
   World world(*compile_scene(scene));  // no colliders: cannot fail
   const double dt = 1e-4;
   if (world.step(dt)) return {};  // warm-up: first-touch allocation of all scratch
 
   BenchResult r;
   r.suite = "block";
-  r.name = cfg.solver == PressureSolver::dfsph ? "block (dfsph)" : "block";
+  r.name = cfg.air ? "block (air)" : cfg.solver == PressureSolver::dfsph ? "block (dfsph)" : "block";
   r.mode = cfg.mode == NeighbourMode::exact ? "exact" : "cell_average";
   r.smoothing_ratio = cfg.smoothing_ratio;
   r.threads = cfg.threads;
