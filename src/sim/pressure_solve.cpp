@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "physics/dfsph.h"
-#include "sim/coarse_level.h"
 #include "sim/open_faces.h"
 #include "sim/pair_loop.h"
 #include "sim/solve_lists.h"
@@ -348,10 +347,6 @@ int solve_two_signed(WorldState& w, Solve which, double dt_d, bool with_diagonal
   float* kappa = w.particles.f32(kappa_attr).data();
   for (auto* v : {&d.cg_x, &d.cg_r, &d.cg_z, &d.cg_p, &d.cg_q, &d.cg_rate}) v->assign(n, 0.0f);
   source_pass(w, Solve::measure, dt, with_diagonal);
-  // The step's first solve assembles the coarse level; the second, on the
-  // same positions and time step, reuses it.
-  const bool coarse = d.coarse_level;
-  if (coarse && with_diagonal) build_coarse_level(w, dt);
   const float* inv_d = d.inv_d.data();
   const bool open = w.open.active;
   const int8_t* buffer = open ? w.scratch.buffer_face.data() : nullptr;
@@ -382,14 +377,8 @@ int solve_two_signed(WorldState& w, Solve which, double dt_d, bool with_diagonal
     for (std::size_t i = 0; i < n; ++i) d.cg_q[i] = std::abs(d.cg_r[i]);
     return deterministic_sum(d.cg_q) / (static_cast<double>(std::max<std::size_t>(n, 1)) * delta0);
   };
-  // z = M^-1 r: the diagonal, and with the coarse level its correction.
-  auto apply_preconditioner = [&] {
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) d.cg_z[i] = d.cg_r[i] * inv_d[i] * precondition;
-    if (coarse) add_coarse_correction(w, d.cg_r, d.cg_z);
-  };
-  apply_preconditioner();
-  std::copy(d.cg_z.begin(), d.cg_z.end(), d.cg_p.begin());
+  for (std::size_t i = 0; i < n; ++i) d.cg_p[i] = d.cg_z[i] = d.cg_r[i] * inv_d[i] * precondition;
   double rz = deterministic_dot(d.cg_r, d.cg_z);
   const int most = w.scene.solver.dfsph.max_iterations;
   int iterations = 0;
@@ -403,14 +392,10 @@ int solve_two_signed(WorldState& w, Solve which, double dt_d, bool with_diagonal
     for (std::size_t i = 0; i < n; ++i) {
       d.cg_x[i] += alpha * d.cg_p[i];
       d.cg_r[i] -= alpha * d.cg_q[i];
+      d.cg_z[i] = d.cg_r[i] * inv_d[i] * precondition;
     }
-    apply_preconditioner();
     const double rz_next = deterministic_dot(d.cg_r, d.cg_z);
-    // Polak-Ribiere, z_new . (r_new - r_old) / rz with r_new - r_old = -alpha q:
-    // the same as Fletcher-Reeves for a fixed preconditioner, and robust to
-    // what the float coarse correction leaves of a linear one.
-    const double zq = deterministic_dot(d.cg_z, d.cg_q);
-    const auto beta = static_cast<float>(std::max(0.0, -static_cast<double>(alpha) * zq / rz));
+    const auto beta = static_cast<float>(rz_next / rz);
     rz = rz_next;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) d.cg_p[i] = d.cg_z[i] + beta * d.cg_p[i];

@@ -77,20 +77,6 @@ struct SolveLists {
 };
 
 // Per-particle state of the dfsph solves, sized only when the scene uses them.
-// sim/coarse_level.h's aggregates and their operator, for one step.
-struct CoarseScratch {
-  static constexpr int kSlots = 8;  // aggregates a particle's neighbours can touch (two a side)
-  float origin[3] = {0, 0, 0};
-  float inv_width = 1;
-  int dims[3] = {1, 1, 1};
-  bool singular = false;                  // no open face: A_c is singular along a uniform beta
-  std::vector<int32_t> of;                // each particle's aggregate, -1 in a buffer
-  std::vector<int32_t> slot_of;           // kSlots per particle: the aggregates of c_{j,a}, -1 unused
-  std::vector<float> slot_c;              // 3 kSlots per particle: c_{j,a}
-  std::vector<double> a;                  // 27 per aggregate: A_c(I, I + offset), offsets (dx, dy, dz) in -1..1
-  std::vector<double> b, x, r, p, q, z;   // the coarse solve's vectors
-};
-
 struct DfsphScratch {
   std::vector<float> inv_d, beta, error;  // 1 / (the solve's diagonal), the pressure factor, each particle's error
   std::vector<float> kept_v;              // the velocities (vx, then vy, then vz) before a warm start
@@ -102,10 +88,6 @@ struct DfsphScratch {
   // either way for the lists, and close for the warm start.
   bool warm_start = true;
   bool reuse_lists = true;
-  // The two-signed solves' coarse level (sim/coarse_level.h), on unless
-  // WISP_DFSPH_COARSE=off: the same answer to the solves' tolerance, in
-  // fewer iterations.
-  bool coarse_level = true;
   // Each correction applies this share of the beta its particle asks for. A
   // smoke with a free surface converges unrelaxed; air fills the domain, and
   // a fluid confined on every side makes the unrelaxed (Jacobi) iteration
@@ -123,7 +105,6 @@ struct DfsphScratch {
   // not converge, and the clamped solve is kept there.
   bool two_signed = false;
   std::vector<float> cg_x, cg_r, cg_z, cg_p, cg_q, cg_rate;
-  CoarseScratch coarse;  // the two-signed solves' coarse level (sim/coarse_level.h)
   // Whether the walls' density (sim/boundary.cpp) takes part in the solves:
   // in air mode, where the fluid fills the domain and must rest against its
   // walls. Smoke alone keeps off them by the collision stage, as it always has.
