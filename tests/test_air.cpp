@@ -216,6 +216,32 @@ TEST(Air, StillAirInAClosedBoxStaysStill) {
   EXPECT_LT(std::abs(ceiling / nc), 0.01);
 }
 
+// The same box open at its top (an outflow face): nothing holds the air in
+// but its own pressure. Conjugate gradients at the particles' scale made a
+// box like it reach 1.2 m/s in 0.5 s; the push-only solve alone let it drift
+// out of the top at 4.6 mm/s (1.5 % of it in 1 s). With the coarse
+// correction all of it stays, and it stirs at a few cm/s (3.4 cm/s at most
+// after 1 s, its corners; the closed box's stay below 1 cm/s).
+TEST(Air, StillAirInABoxOpenAtItsTopStaysStillAndStays) {
+  Json j = closed_box();
+  j["domain"]["faces"] = {{"y_max", "outflow"}};
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  const auto inside = [&] {
+    const Particles& P = w.particles();
+    const auto y = P.f32(P.core().y);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) n += y[i] <= 0.3f ? 1 : 0;
+    return n;
+  };
+  const std::size_t before = inside();
+  ASSERT_FALSE(w.advance_to(1.0));
+  std::printf("open at the top, after 1 s: max speed %.2e m/s, %zu particles inside of %zu\n", max_speed(w.particles()),
+              inside(), before);
+  EXPECT_LT(max_speed(w.particles()), 0.05) << "m/s";
+  EXPECT_NEAR(static_cast<double>(inside()), static_cast<double>(before), 0.005 * static_cast<double>(before));
+}
+
 TEST(Air, ABurstReplacesTheAirInsideItsShape) {
   Json j = closed_box();
   const std::size_t before = World(test::compiled(scene_from(j.dump()))).particles().size();

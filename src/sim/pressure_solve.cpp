@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "physics/dfsph.h"
+#include "sim/coarse_level.h"
 #include "sim/open_faces.h"
 #include "sim/pair_loop.h"
 #include "sim/solve_lists.h"
@@ -17,8 +18,8 @@
 namespace wisp {
 namespace {
 
-// measure: only D delta / Dt into DfsphScratch::cg_rate (0 in the buffers),
-// for the conjugate-gradient solve below.
+// measure: only D delta / Dt into DfsphScratch::rate (0 in the buffers), for
+// the coarse correction below.
 enum class Solve { divergence, density, measure };
 
 // Sum of err[] in fixed blocks added in order: the same for any thread count,
@@ -88,7 +89,7 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
         }
         const float rate = sum_lanes(div) - (vxi * bx + vyi * by + vzi * bz);
         if (solve == Solve::measure) {
-          d.cg_rate[i] = buffer && buffer[i] >= 0 ? 0.0f : rate;
+          d.rate[i] = buffer && buffer[i] >= 0 ? 0.0f : rate;
           return;
         }
         if (buffer && buffer[i] >= 0) {
@@ -291,123 +292,39 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
 }
 
 
-// sum a_i b_i in fixed blocks added in order, as deterministic_sum.
-double deterministic_dot(const std::vector<float>& a, const std::vector<float>& b) {
-  constexpr std::size_t kBlock = 4096;
-  const std::size_t n = a.size(), blocks = (n + kBlock - 1) / kBlock;
-  std::vector<double> part(blocks);
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < blocks; ++k) {
-    double sum = 0;
-    for (std::size_t i = k * kBlock; i < std::min(n, (k + 1) * kBlock); ++i) sum += double{a[i]} * b[i];
-    part[k] = sum;
-  }
-  double total = 0;
-  for (double v : part) total += v;
-  return total;
-}
-
-// q = A x, A = dt^2 G^T M^-1 G: the change of number density over the step
-// that a correction beta = x makes, with its sign turned, -dt D delta / Dt of
-// the velocities v = -dt M^-1 G x alone. G (the symmetric pressure sum with
-// its wall term) and the divergence D are each other's transpose, so A is
-// symmetric and positive semi-definite. Buffer particles neither push nor
-// move (their rows and columns are zero). The velocities are kept and put back.
-void multiply(WorldState& w, float dt, const std::vector<float>& x, std::vector<float>& q) {
-  DfsphScratch& d = w.scratch.dfsph;
-  ParticleView P(w);
-  keep_velocities(w, d);
-#pragma omp parallel for schedule(static)
-  for (uint32_t i = 0; i < P.n; ++i) P.vx[i] = P.vy[i] = P.vz[i] = 0;
-  std::copy(x.begin(), x.end(), d.beta.begin());
-  apply_pass(w, dt, nullptr, 0.0f, false);  // a trial: no warm start or pressure kept
-  for (const uint32_t i : w.open.index) P.vx[i] = P.vy[i] = P.vz[i] = 0;
-  source_pass(w, Solve::measure, dt, false);
-#pragma omp parallel for schedule(static)
-  for (uint32_t i = 0; i < P.n; ++i) q[i] = -dt * d.cg_rate[i];
-  restore_velocities(w, d);
-}
-
-// Air mode's solves (DfsphScratch::two_signed): A beta = e, for the beta that
-// takes the whole predicted error e away, positive or negative, by
-// preconditioned conjugate gradients (Jacobi preconditioner, the diagonal D
-// of physics/dfsph.h), from the last step's beta where the warm start is on.
-// The error is e = dt D delta / Dt (divergence) or delta + dt D delta / Dt -
-// delta_0 (density); iterations stop once its mean magnitude over delta_0 is
-// below the bound, after one at least. The beta found is applied once. Returns
-// the iterations and sets the mean error left.
-int solve_two_signed(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max_error, AttrId kappa_attr,
-                     double& error_left) {
-  const auto dt = static_cast<float>(dt_d);
-  const bool density = which == Solve::density;
+// Air mode's coarse correction (sim/coarse_level.h), after each push-only
+// solve: the error the solve leaves predicted (divergence: dt D delta / Dt;
+// density: delta + dt D delta / Dt - delta_0), summed over each aggregate, is
+// taken away by one beta per aggregate, of either sign, applied once. The
+// push-only solve alone cannot pull air together where it spreads apart: air
+// blown through the domain opened voids in wakes that were never closed (a
+// third of it lost), and a box of still air open at its top drifted out of it
+// at 4.6 mm/s. A two-signed solve at the particles' scale (conjugate
+// gradients on the same operator) closed them but took 20 to 60 iterations a
+// solve, and grew: the particle-scale part of the error is in the operator's
+// near-null space (a pressure alternating from particle to particle moves
+// none), and what it asks for is a large, alternating beta that stirs the
+// particles and makes more of it. At the aggregates' scale there is no such
+// part. Last rather than first, so that what the push-only solve's pushing
+// adds at the aggregates' scale is taken away too: the open box drifted at
+// 2.4 mm/s with the correction first, 1.5 mm/s with it last.
+void coarse_correction(WorldState& w, Solve which, float dt, bool add_pressure) {
   DfsphScratch& d = w.scratch.dfsph;
   ParticleView P(w);
   const std::size_t n = P.n;
-  const float delta0 = w.rest_number_density, scale = density ? dt * dt : dt;
-  float* kappa = w.particles.f32(kappa_attr).data();
-  for (auto* v : {&d.cg_x, &d.cg_r, &d.cg_z, &d.cg_p, &d.cg_q, &d.cg_rate}) v->assign(n, 0.0f);
-  source_pass(w, Solve::measure, dt, with_diagonal);
-  const float* inv_d = d.inv_d.data();
-  const bool open = w.open.active;
-  const int8_t* buffer = open ? w.scratch.buffer_face.data() : nullptr;
+  const float delta0 = w.rest_number_density;
+  d.rate.resize(n);
+  source_pass(w, Solve::measure, dt, false);
+  d.predicted.resize(n);
+  const bool density = which == Solve::density;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const float e = density ? 1.0f / P.inv_delta[i] + dt * d.cg_rate[i] - delta0 : dt * d.cg_rate[i];
-    d.cg_r[i] = buffer && buffer[i] >= 0 ? 0.0f : e;
-    d.cg_x[i] = d.warm_start && !(buffer && buffer[i] >= 0) ? kappa[i] / scale : 0.0f;
+    d.predicted[i] = density ? 1.0f / P.inv_delta[i] + dt * d.rate[i] - delta0 : dt * d.rate[i];
   }
-  if (!open) {
-    // In a closed domain the air's particles cannot change its mean density
-    // (their volume and number are fixed), and A is nearly singular along a
-    // uniform beta: what the walls' density model leaves of a mean error is
-    // taken out, or the solve would push on the walls with a growing uniform
-    // pressure to remove it.
-    const double mean = deterministic_sum(d.cg_r) / static_cast<double>(std::max<std::size_t>(n, 1));
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) d.cg_r[i] -= static_cast<float>(mean);
-  }
-  if (d.warm_start) {
-    multiply(w, dt, d.cg_x, d.cg_q);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) d.cg_r[i] -= d.cg_q[i];
-  }
-  const float precondition = 1.0f / (dt * dt);
-  auto mean_error = [&] {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) d.cg_q[i] = std::abs(d.cg_r[i]);
-    return deterministic_sum(d.cg_q) / (static_cast<double>(std::max<std::size_t>(n, 1)) * delta0);
-  };
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) d.cg_p[i] = d.cg_z[i] = d.cg_r[i] * inv_d[i] * precondition;
-  double rz = deterministic_dot(d.cg_r, d.cg_z);
-  const int most = w.scene.solver.dfsph.max_iterations;
-  int iterations = 0;
-  double err = mean_error();
-  while ((iterations < 1 || err > max_error) && iterations < most && rz > 0) {
-    multiply(w, dt, d.cg_p, d.cg_q);
-    const double pq = deterministic_dot(d.cg_p, d.cg_q);
-    if (!(pq > 0)) break;  // p in A's null space: nothing more to take away
-    const auto alpha = static_cast<float>(rz / pq);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      d.cg_x[i] += alpha * d.cg_p[i];
-      d.cg_r[i] -= alpha * d.cg_q[i];
-      d.cg_z[i] = d.cg_r[i] * inv_d[i] * precondition;
-    }
-    const double rz_next = deterministic_dot(d.cg_r, d.cg_z);
-    const auto beta = static_cast<float>(rz_next / rz);
-    rz = rz_next;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) d.cg_p[i] = d.cg_z[i] + beta * d.cg_p[i];
-    ++iterations;
-    err = mean_error();
-  }
-  std::copy(d.cg_x.begin(), d.cg_x.end(), d.beta.begin());
-  std::fill(kappa, kappa + n, 0.0f);
-  apply_pass(w, dt, kappa, scale, density);
+  std::fill(d.beta.begin(), d.beta.end(), 0.0f);
+  add_coarse_correction(w, d.predicted, d.beta);
+  apply_pass(w, dt, nullptr, 0.0f, add_pressure);
   hold_buffers(w);
-  error_left = err;
-  return iterations;
 }
 
 }  // namespace
@@ -416,9 +333,12 @@ void solve_divergence(WorldState& w, double dt) {
   w.scratch.dfsph.resize(w.particles.size(), omp_get_max_threads());
   ++w.scratch.dfsph.epoch;  // the particles moved: the lists of the last step are stale
   double left = 0;
-  const auto pick = w.scratch.dfsph.two_signed ? solve_two_signed : solve;
   const int iterations =
-      pick(w, Solve::divergence, dt, true, w.scene.solver.dfsph.max_divergence_error, w.kappa_divergence, left);
+      solve(w, Solve::divergence, dt, true, w.scene.solver.dfsph.max_divergence_error, w.kappa_divergence, left);
+  if (w.scratch.dfsph.coarse_level) {
+    build_coarse_level(w, static_cast<float>(dt));  // for both solves: the positions and dt are the step's
+    coarse_correction(w, Solve::divergence, static_cast<float>(dt), false);
+  }
   w.dfsph_divergence_iterations += static_cast<uint64_t>(iterations);
   w.tally.divergence_iterations += static_cast<uint64_t>(iterations);
 }
@@ -428,9 +348,9 @@ void solve_density(WorldState& w, double dt) {
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) P.p[i] = 0;
   double left = 0;
-  const auto pick = w.scratch.dfsph.two_signed ? solve_two_signed : solve;
   const int iterations =
-      pick(w, Solve::density, dt, false, w.scene.solver.dfsph.max_density_error, w.kappa_density, left);
+      solve(w, Solve::density, dt, false, w.scene.solver.dfsph.max_density_error, w.kappa_density, left);
+  if (w.scratch.dfsph.coarse_level) coarse_correction(w, Solve::density, static_cast<float>(dt), true);
   w.dfsph_density_iterations += static_cast<uint64_t>(iterations);
   w.tally.density_iterations += static_cast<uint64_t>(iterations);
   w.tally.density_error += left;

@@ -69,11 +69,15 @@ World::World(std::shared_ptr<const CompiledScene> compiled) : s_(std::make_uniqu
   w.ledgers.resize(w.colliders.size());
   w.open.active = false;
   for (int f = 0; f < kFaceCount; ++f) w.open.active = w.open.active || (w.air >= 0 && !scene.domain.is_wall(f));
-  // Air that can leave and enter needs a pressure below the ambient's too, or
-  // it opens voids that the push-only solve never closes (docs/validation.md).
-  w.scratch.dfsph.two_signed = w.open.active && scene.solver.pressure_solver == PressureSolver::dfsph;
-  // Whole lattice layers, at least one kernel support deep.
+  // The buffers: whole lattice layers, at least one kernel support deep.
   w.open.depth = std::ceil(scene.solver.support() / s - 1e-4f) * s;
+  // Air that can leave and enter needs pulling together as well as pushing
+  // apart (sim/coarse_level.h). In a closed box it is not used: there its
+  // operator is singular along a pressure uniform over the box, and what is
+  // nearly so, a pressure rising into the corners, grew until a 1 m box of
+  // still air blew up at its corner within 2 s.
+  w.scratch.dfsph.coarse_level = w.open.active && scene.solver.pressure_solver == PressureSolver::dfsph &&
+                                 !env_is("WISP_DFSPH_COARSE", "off");
   fill_air(w);
   emit_initial(w);
   update();

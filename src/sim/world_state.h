@@ -76,6 +76,20 @@ struct SolveLists {
   uint64_t epoch = 0;  // DfsphScratch::epoch they were gathered in; 0: never
 };
 
+// sim/coarse_level.h's aggregates and their operator, for one step.
+struct CoarseScratch {
+  static constexpr int kSlots = 8;  // aggregates a particle's neighbours can touch (two a side)
+  float origin[3] = {0, 0, 0};
+  float inv_width[3] = {1, 1, 1};        // aggregates per metre along each axis
+  int dims[3] = {1, 1, 1};
+  bool singular = false;                  // no open face: A_c is singular along a uniform beta
+  std::vector<int32_t> of;                // each particle's aggregate, -1 in a buffer
+  std::vector<int32_t> slot_of;           // kSlots per particle: the aggregates of c_{j,a}, -1 unused
+  std::vector<float> slot_c;              // 3 kSlots per particle: c_{j,a}
+  std::vector<double> a;                  // 27 per aggregate: A_c(I, I + offset), offsets (dx, dy, dz) in -1..1
+  std::vector<double> b, x, r, p, q, z;   // the coarse solve's vectors
+};
+
 // Per-particle state of the dfsph solves, sized only when the scene uses them.
 struct DfsphScratch {
   std::vector<float> inv_d, beta, error;  // 1 / (the solve's diagonal), the pressure factor, each particle's error
@@ -94,17 +108,11 @@ struct DfsphScratch {
   // overshoot and grow (a still air box blew up in its second step). Half,
   // as IISPH relaxes its Jacobi iteration (Ihmsen et al. 2014).
   float relaxation = 1.0f;
-  // Whether beta may be negative: air mode with open faces. Smoke with a free
-  // surface is only pushed apart, never pulled together where it is sparse,
-  // and the solves' Jacobi iteration serves it. Air's pressure is its
-  // departure from the ambient's, either way: clamped, air blown through the
-  // domain opened voids in wakes that were never closed (a third of it lost);
-  // unclamped, the Jacobi iteration grew without bound. These solves are
-  // conjugate gradients instead (sim/pressure_solve.cpp), with their vectors
-  // here. In a closed box, where the operator is nearly singular, they did
-  // not converge, and the clamped solve is kept there.
-  bool two_signed = false;
-  std::vector<float> cg_x, cg_r, cg_z, cg_p, cg_q, cg_rate;
+  // Air mode's coarse level (sim/coarse_level.h, sim/pressure_solve.cpp):
+  // on in air mode unless WISP_DFSPH_COARSE=off, with what it needs.
+  bool coarse_level = false;
+  std::vector<float> rate, predicted;  // D delta / Dt, and the error it predicts
+  CoarseScratch coarse;
   // Whether the walls' density (sim/boundary.cpp) takes part in the solves:
   // in air mode, where the fluid fills the domain and must rest against its
   // walls. Smoke alone keeps off them by the collision stage, as it always has.
