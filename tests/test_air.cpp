@@ -242,6 +242,32 @@ TEST(Air, StillAirInABoxOpenAtItsTopStaysStillAndStays) {
   EXPECT_NEAR(static_cast<double>(inside()), static_cast<double>(before), 0.005 * static_cast<double>(before));
 }
 
+// Air crossing a domain through two outflow faces: the upstream face lets it
+// in. Each buffer particle that enters the domain is replaced a buffer's
+// depth further out, so the buffer stays full; without that, it emptied in
+// depth / speed (0.3 s here) and a void followed the air in.
+TEST(Air, AnOutflowFaceLetsAirInWhereTheFlowEnters) {
+  Json j = closed_box();
+  j["domain"]["faces"] = {{"x_min", "outflow"}, {"x_max", "outflow"}};
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  {
+    Particles& P = w.edit_particles();
+    for (float& v : P.f32(P.core().vx)) v = 0.2f;
+  }
+  const auto inside = [&] {
+    const Particles& P = w.particles();
+    const auto x = P.f32(P.core().x);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) n += x[i] >= 0 && x[i] <= 0.3f ? 1 : 0;
+    return n;
+  };
+  const std::size_t before = inside();
+  ASSERT_FALSE(w.advance_to(0.6));
+  std::printf("air crossing at 0.2 m/s, after 0.6 s: %zu particles inside of %zu\n", inside(), before);
+  EXPECT_NEAR(static_cast<double>(inside()), static_cast<double>(before), 0.02 * static_cast<double>(before));
+}
+
 TEST(Air, ABurstReplacesTheAirInsideItsShape) {
   Json j = closed_box();
   const std::size_t before = World(test::compiled(scene_from(j.dump()))).particles().size();

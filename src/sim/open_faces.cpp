@@ -122,3 +122,52 @@ void feed_inflow(WorldState& w, double dt) {
 }
 
 }  // namespace wisp
+
+namespace wisp {
+
+void note_buffer_crossings(WorldState& w) {
+  OpenFaces& open = w.open;
+  open.refill_at.clear();
+  open.refill_velocity.clear();
+  if (!open.active) return;
+  const DomainDef& d = w.scene.domain;
+  ParticleView P(w);
+  const std::vector<int8_t>& face = w.scratch.buffer_face;
+  // Per face, what left the domain into its buffer this step: only the net
+  // inflow is replaced, or particles jittering across the face would each
+  // leave a copy behind and pile the buffer up.
+  int left[kFaceCount] = {};
+  for (uint32_t i = 0; i < P.n; ++i) {
+    if (face[i] >= 0) continue;
+    const int f = buffer_face(d, {P.x[i], P.y[i], P.z[i]});
+    if (f >= 0) ++left[f];
+  }
+  for (std::size_t b = 0; b < open.index.size(); ++b) {
+    const uint32_t i = open.index[b];
+    const int f = face[i];
+    if (f < 0 || d.face_type(f) != FaceType::outflow) continue;
+    Vec3 x{P.x[i], P.y[i], P.z[i]};
+    if (buffer_face(d, x) >= 0 || past_buffers(d, 0.0f, x)) continue;  // still in a buffer, or out
+    if (left[f] > 0) {
+      --left[f];  // one that went out stands in for it
+      continue;
+    }
+    const int a = face_axis(f);
+    x[a] += face_is_max(f) ? open.depth : -open.depth;
+    open.refill_at.push_back(x);
+    open.refill_velocity.push_back({P.vx[i], P.vy[i], P.vz[i]});
+  }
+}
+
+void refill_buffers(WorldState& w) {
+  OpenFaces& open = w.open;
+  std::vector<Vec3> one(1);
+  for (std::size_t k = 0; k < open.refill_at.size(); ++k) {
+    one[0] = open.refill_at[k];
+    add_air(w, one, open.refill_velocity[k]);
+  }
+  open.refill_at.clear();
+  open.refill_velocity.clear();
+}
+
+}  // namespace wisp

@@ -133,13 +133,18 @@ Status World::step(double dt) {
     StageTimer t(prof, Stage::integrate);
     update_settling(w);
     diverged = integrate_position(w, dt);
+    note_buffer_crossings(w);
     integrate_composition(w, dt);
     if (w.air >= 0) update_air_mass(w);
     entrain(w, dt);
   }
   if (diverged) return diverged;
   { StageTimer t(prof, Stage::collide); collide(w, dt); }
-  { StageTimer t(prof, Stage::retire); retire(w); }
+  {
+    StageTimer t(prof, Stage::retire);
+    retire(w);
+    refill_buffers(w);
+  }
   w.time += dt;
   w.last_dt = dt;
   ++w.steps;
