@@ -144,8 +144,8 @@ void note_buffer_crossings(WorldState& w) {
   }
   for (std::size_t b = 0; b < open.index.size(); ++b) {
     const uint32_t i = open.index[b];
-    const int f = face[i];
-    if (f < 0 || d.face_type(f) != FaceType::outflow) continue;
+    const int f = static_cast<uint8_t>(face[i]);  // 0..5: i is in a buffer
+    if (d.face_type(f) != FaceType::outflow) continue;
     Vec3 x{P.x[i], P.y[i], P.z[i]};
     if (buffer_face(d, x) >= 0 || past_buffers(d, 0.0f, x)) continue;  // still in a buffer, or out
     if (left[f] > 0) {
