@@ -67,6 +67,13 @@ std::vector<Check> declared_checks() {
        "the spread of the experiments, fixed by the ambient-air issue"},
       {"thermal_air_rise", K::validation, "Air mode: the thermal, as above: n in z - z0 ~ t^n", "", 0.5, 0.4, 0.6,
        "a thermal of fixed buoyancy, z ~ (B t^2)^(1/4) (Turner 1973)", "0.1, fixed by the ambient-air issue"},
+      {"plume_air_entrainment", K::validation,
+       "Air mode: plume from a 360 K disc 0.1 m across, turbulence 0: top-hat entrainment coefficient 5/6 db/dz "
+       "from 5 source diameters to 80 % of the domain's height", "", 0.1, 0.08, 0.12,
+       "Morton, Taylor & Turner (1956)", "alpha 0.08-0.12 in experiments, fixed by the ambient-air issue"},
+      {"plume_air_velocity", K::validation,
+       "Air mode: the plume, as above: m in centreline velocity ~ (z - z_v)^m", "", -1.0 / 3, -0.42, -0.25,
+       "Morton, Taylor & Turner (1956): w ~ z^(-1/3)", "fixed by the ambient-air issue"},
       {"mixing_drift", K::invariant,
        "Fog and wood smoke stirred in a closed box for 3 s: largest relative drift of any species' or aerosol's total",
        "", 0, 0, 1e-6, "conservation: the exchange is antisymmetric", "1e-6: float round-off over the run"},

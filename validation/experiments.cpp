@@ -289,46 +289,72 @@ Plume plume(const SceneDef& scene, double seconds, double average_from) {
   Plume p;
   const double source = scene.emitters.at(0).shape.center.y, dz = 0.1;
   const auto bins = static_cast<std::size_t>(std::ceil((scene.domain.max.y - source) / dz));
-  std::vector<double> count(bins, 0), r2(bins, 0);
+  std::vector<double> count(bins, 0), r2(bins, 0), w_sum(bins, 0), w_count(bins, 0);
   for (double t : sample_times(average_from, seconds, 0.1)) {
     advance(w, t);
     const Particles& P = w.particles();
-    const auto x = P.f32(P.core().x), y = P.f32(P.core().y), z = P.f32(P.core().z);
+    const Released released(P, scene);
+    const auto x = P.f32(P.core().x), y = P.f32(P.core().y), z = P.f32(P.core().z), vy = P.f32(P.core().vy);
     std::vector<double> n(bins, 0), sx(bins, 0), sz(bins, 0), sr(bins, 0);
+    auto slab = [&](std::size_t i) { return std::min(bins - 1, static_cast<std::size_t>((y[i] - source) / dz)); };
     for (std::size_t i = 0; i < P.size(); ++i) {
-      const double h = y[i] - source;
-      if (h < 0) continue;
-      const auto b = std::min(bins - 1, static_cast<std::size_t>(h / dz));
+      if (!released(i) || y[i] < source) continue;
+      const auto b = slab(i);
       n[b] += 1; sx[b] += x[i]; sz[b] += z[i]; sr[b] += double(x[i]) * x[i] + double(z[i]) * z[i];
     }
     // <r^2> about this sample's own axis in each slab, weighted by its particles.
+    std::vector<double> mx(bins, 0), mz(bins, 0), half_b2(bins, 0);
     for (std::size_t b = 0; b < bins; ++b) {
       if (n[b] < 2) continue;
-      const double mx = sx[b] / n[b], mz = sz[b] / n[b];
+      mx[b] = sx[b] / n[b]; mz[b] = sz[b] / n[b];
+      const double spread = sr[b] - n[b] * (mx[b] * mx[b] + mz[b] * mz[b]);
       count[b] += n[b];
-      r2[b] += sr[b] - n[b] * (mx * mx + mz * mz);
+      r2[b] += spread;
+      half_b2[b] = 0.25 * 2 * spread / n[b];  // (b / 2)^2, b = sqrt(2 <r^2>)
+    }
+    // The centreline velocity: the mean upward speed within half the top-hat radius of the axis.
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!released(i) || y[i] < source) continue;
+      const auto b = slab(i);
+      if (n[b] < 2) continue;
+      const double ex = x[i] - mx[b], ez = z[i] - mz[b];
+      if (ex * ex + ez * ez <= half_b2[b]) { w_sum[b] += vy[i]; w_count[b] += 1; }
     }
   }
-  p.profile.columns = {"height_m", "tophat_radius_m", "particles"};
+  p.profile.columns = {"height_m", "tophat_radius_m", "particles", "centreline_velocity_m_per_s"};
   const double peak = *std::max_element(count.begin(), count.end());
-  // The far field the theory covers, fixed before any run: from five source
-  // radii above the source to 0.4 m below the top of the domain.
-  const double fit_from = 5 * scene.emitters.at(0).shape.radius, fit_to = scene.domain.max.y - source - 0.4;
-  std::vector<double> zs, bs;
+  // The far field the theory covers, fixed before any run. Smoke-only mode:
+  // from five source radii above the source to 0.4 m below the top of the
+  // domain. Air mode (the ambient-air issue): from five source diameters to
+  // 80 % of the domain's height.
+  const double r_source = scene.emitters.at(0).shape.radius;
+  const double fit_from = scene.ambient.air ? 10 * r_source : 5 * r_source;
+  const double fit_to = scene.ambient.air
+                            ? scene.domain.min.y + 0.8 * (scene.domain.max.y - scene.domain.min.y) - source
+                            : scene.domain.max.y - source - 0.4;
+  std::vector<double> zs, bs, ws;
   for (std::size_t b = 0; b < bins; ++b) {
     if (count[b] <= 0) continue;
     const double z = (static_cast<double>(b) + 0.5) * dz, radius = std::sqrt(2 * r2[b] / count[b]);
-    p.profile.rows.push_back({z, radius, count[b]});
+    const double wc = w_count[b] > 0 ? w_sum[b] / w_count[b] : 0;
+    p.profile.rows.push_back({z, radius, count[b], wc});
     if (count[b] < 0.02 * peak) continue;  // too few particles to measure
     if (z >= fit_from && z <= fit_to) {
       zs.push_back(z);
       bs.push_back(radius);
+      ws.push_back(wc);
     }
   }
   const Line l = fit(zs, bs);
   p.spreading_rate = l.b;
   p.origin = l.b != 0 ? -l.a / l.b : 0;
   p.alpha = 5.0 / 6.0 * l.b;
+  // w_c ~ (z - z_v)^m about the fitted virtual origin (Morton, Taylor & Turner: m = -1/3).
+  std::vector<double> logz, logw;
+  for (std::size_t k = 0; k < zs.size(); ++k) {
+    if (zs[k] - p.origin > 0 && ws[k] > 0) { logz.push_back(std::log(zs[k] - p.origin)); logw.push_back(std::log(ws[k])); }
+  }
+  p.velocity_exponent = fit(logz, logw).b;
   return p;
 }
 

@@ -69,12 +69,15 @@ GravityCurrent gravity_current(const SceneDef& scene, double seconds);
 
 // A continuous hot source (Morton, Taylor & Turner 1956).
 struct Plume {
-  // Fitted from five source radii above the source to 0.4 m below the top of
-  // the domain: the far field, chosen before any run.
-  double spreading_rate = 0;   // db/dz of the top-hat radius b = sqrt(2 <r^2>)
-  double origin = 0;           // m, the height where the fitted b is zero (virtual origin)
-  double alpha = 0;            // entrainment coefficient, 5/6 db/dz
-  Series profile;              // height, top-hat radius, particles sampled
+  // Fitted over the far field, chosen before any run: from five source radii
+  // above the source to 0.4 m below the top of the domain (air mode: from
+  // five source diameters to 80 % of the domain's height). In air mode only
+  // the released fluid counts, not the air.
+  double spreading_rate = 0;     // db/dz of the top-hat radius b = sqrt(2 <r^2>)
+  double origin = 0;             // m, the height where the fitted b is zero (virtual origin)
+  double alpha = 0;              // entrainment coefficient, 5/6 db/dz
+  double velocity_exponent = 0;  // m in w_c ~ (z - origin)^m, w_c the mean within half the radius of the axis
+  Series profile;                // height, top-hat radius, particles sampled, centreline velocity
 };
 // Averages over [average_from, seconds].
 Plume plume(const SceneDef& scene, double seconds, double average_from);

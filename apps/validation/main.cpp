@@ -222,6 +222,14 @@ int run(const fs::path& scenes, const fs::path& out, bool quick) {
   check("thermal_air_spreading").set(tha.radius_over_height);
   check("thermal_air_rise").set(tha.height_exponent);
 
+  std::printf("plume in air...\n");
+  const auto pla = wisp::validation::plume(load(scenes, "plume_air.json"), 6.0 * scale, 3.0 * scale);
+  write(out / "plume_air.csv", pla.profile.csv());
+  summary["plume_air"] = {{"spreading_rate", pla.spreading_rate}, {"virtual_origin", pla.origin},
+                          {"alpha", pla.alpha}, {"velocity_exponent", pla.velocity_exponent}};
+  check("plume_air_entrainment").set(pla.alpha);
+  check("plume_air_velocity").set(pla.velocity_exponent);
+
   for (const auto& c : checks) {
     summary["checks"].push_back({{"id", c.id}, {"reference", c.reference}, {"low", c.low}, {"high", c.high},
                                  {"measured", c.measured}, {"passed", c.passed()}});
