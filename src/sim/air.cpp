@@ -69,9 +69,9 @@ void fill_air(WorldState& w) {
   add_air(w, points, {0, 0, 0});
 }
 
-void add_air(WorldState& w, const std::vector<Vec3>& points, Vec3 v) {
+std::size_t add_air(WorldState& w, const std::vector<Vec3>& points, Vec3 v) {
   const std::size_t room = room_for(w, points.size(), "filling with air");
-  if (room == 0) return;
+  if (room == 0) return 0;
   Particles& P = w.particles;
   const std::size_t first = P.size();
   P.resize(first + room);
@@ -101,6 +101,7 @@ void add_air(WorldState& w, const std::vector<Vec3>& points, Vec3 v) {
     V.settling[i] = 0;
     V.visibility[i] = 1;
   }
+  return room;
 }
 
 void clear_air_in(WorldState& w, const ShapeDef& shape) {

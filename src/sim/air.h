@@ -21,8 +21,9 @@ struct WorldState;
 // Fills the domain (and the buffer layers beyond its open faces) with air
 // particles at rest, leaving out the colliders' solids.
 void fill_air(WorldState& w);
-// Air particles at `points` moving at v (inflow layers).
-void add_air(WorldState& w, const std::vector<Vec3>& points, Vec3 v);
+// Air particles at `points` moving at v (inflow layers), appended after the
+// particles there were; returns how many (fewer at solver.max_particles).
+std::size_t add_air(WorldState& w, const std::vector<Vec3>& points, Vec3 v);
 // Removes the air particles inside an emitter's shape, before a burst fills it.
 void clear_air_in(WorldState& w, const ShapeDef& shape);
 // Each particle's mass from its gas at its temperature (part of the integrate stage).

@@ -145,20 +145,6 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return s;
 }
 
-// Takes out v's mean over the aggregates that hold particles (the others
-// have a zero row and stay 0).
-void remove_mean(const CoarseScratch& c, std::vector<double>& v) {
-  double m = 0, count = 0;
-  for (std::size_t a = 0; a < v.size(); ++a) {
-    if (c.a[a * 27 + static_cast<std::size_t>(offset_index(0, 0, 0))] > 0) { m += v[a]; count += 1; }
-  }
-  if (count == 0) return;
-  m /= count;
-  for (std::size_t a = 0; a < v.size(); ++a) {
-    if (c.a[a * 27 + static_cast<std::size_t>(offset_index(0, 0, 0))] > 0) v[a] -= m;
-  }
-}
-
 // A_c x = b by conjugate gradients with A_c's diagonal, to a relative
 // residual of 1e-10. Aggregates with no particle have a zero row and are
 // left at 0.
@@ -166,7 +152,6 @@ void coarse_solve(CoarseScratch& c) {
   const std::size_t n = c.b.size();
   c.x.assign(n, 0.0);
   c.r = c.b;
-  if (c.singular) remove_mean(c, c.r);
   c.z.resize(n);
   c.q.resize(n);
   auto precondition = [&] {
@@ -194,14 +179,12 @@ void coarse_solve(CoarseScratch& c) {
     rz = rz_next;
     for (std::size_t a = 0; a < n; ++a) c.p[a] = c.z[a] + beta * c.p[a];
   }
-  if (c.singular) remove_mean(c, c.x);
 }
 
 }  // namespace
 
 void build_coarse_level(WorldState& w, float dt) {
   CoarseScratch& c = w.scratch.dfsph.coarse;
-  c.singular = !w.open.active;
   assign_aggregates(w);
   const std::size_t n = w.particles.size();
   c.slot_of.resize(n * kSlots);

@@ -29,10 +29,8 @@ namespace wisp {
 void build_coarse_level(WorldState& w, float dt);
 
 // z += P A_c^-1 P^T r: the beta that takes away the aggregates' summed error
-// r. In a domain with no open face A_c is singular along a
-// uniform beta (it cannot change the mean density of air that fills a closed
-// box): the coarse right-hand side's mean is taken out and the coarse
-// solution found with zero mean.
+// r. Only with an open face, whose buffers fix the pressure: in a domain of
+// walls A_c is singular along a uniform beta (sim/world.cpp).
 void add_coarse_correction(WorldState& w, const std::vector<float>& r, std::vector<float>& z);
 
 }  // namespace wisp

@@ -161,10 +161,13 @@ void note_buffer_crossings(WorldState& w) {
 
 void refill_buffers(WorldState& w) {
   OpenFaces& open = w.open;
-  std::vector<Vec3> one(1);
-  for (std::size_t k = 0; k < open.refill_at.size(); ++k) {
-    one[0] = open.refill_at[k];
-    add_air(w, one, open.refill_velocity[k]);
+  if (open.refill_at.empty()) return;
+  const std::size_t first = w.particles.size();
+  const std::size_t added = add_air(w, open.refill_at, {0, 0, 0});
+  ParticleView P(w);
+  for (std::size_t k = 0; k < added; ++k) {
+    const Vec3 v = open.refill_velocity[k];
+    P.vx[first + k] = v.x; P.vy[first + k] = v.y; P.vz[first + k] = v.z;
   }
   open.refill_at.clear();
   open.refill_velocity.clear();

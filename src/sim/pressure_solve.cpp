@@ -291,7 +291,6 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
   return iterations;
 }
 
-
 // Air mode's coarse correction (sim/coarse_level.h), after each push-only
 // solve: the error the solve leaves predicted (divergence: dt D delta / Dt;
 // density: delta + dt D delta / Dt - delta_0), summed over each aggregate, is

@@ -82,7 +82,6 @@ struct CoarseScratch {
   float origin[3] = {0, 0, 0};
   float inv_width[3] = {1, 1, 1};        // aggregates per metre along each axis
   int dims[3] = {1, 1, 1};
-  bool singular = false;                  // no open face: A_c is singular along a uniform beta
   std::vector<int32_t> of;                // each particle's aggregate, -1 in a buffer
   std::vector<int32_t> slot_of;           // kSlots per particle: the aggregates of c_{j,a}, -1 unused
   std::vector<float> slot_c;              // 3 kSlots per particle: c_{j,a}
@@ -108,8 +107,8 @@ struct DfsphScratch {
   // overshoot and grow (a still air box blew up in its second step). Half,
   // as IISPH relaxes its Jacobi iteration (Ihmsen et al. 2014).
   float relaxation = 1.0f;
-  // Air mode's coarse level (sim/coarse_level.h, sim/pressure_solve.cpp):
-  // on in air mode unless WISP_DFSPH_COARSE=off, with what it needs.
+  // Air mode's coarse level (sim/coarse_level.h, sim/pressure_solve.cpp): on
+  // with an open face unless WISP_DFSPH_COARSE=off, with what it needs.
   bool coarse_level = false;
   std::vector<float> rate, predicted;  // D delta / Dt, and the error it predicts
   CoarseScratch coarse;
