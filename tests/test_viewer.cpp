@@ -295,6 +295,7 @@ shot() { xdotool key --window "$w" p; sleep 1.5; }
 shot
 xdotool mousemove --window "$w" 600 300 mousedown 1 mousemove --window "$w" 640 330 mouseup 1; sleep 1; shot
 xdotool key --window "$w" space; sleep 2; xdotool key --window "$w" space; sleep 0.5; shot
+xdotool mousemove --window "$w" 600 300 click --repeat 4 --delay 100 5; sleep 0.5; shot
 xdotool key --window "$w" f; sleep 0.5; shot
 xdotool key --window "$w" r; sleep 1; shot
 kill $pid
@@ -305,8 +306,8 @@ exit 0
   const auto r = run_shell("xvfb-run -a -n " + std::to_string(server) + " -s '-screen 0 1280x800x24' sh " +
                            shell_word(dir / "drive.sh"));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  std::vector<Image> shots(5);
-  for (int k = 0; k < 5; ++k) {
+  std::vector<Image> shots(6);
+  for (int k = 0; k < 6; ++k) {
     const fs::path png = dir / fmt::format("wisp_screenshot_{:03d}.png", k);
     ASSERT_TRUE(fs::exists(png)) << "P did not save " << png << "\n" << r.err;
     ASSERT_TRUE(read_png(png, shots[k]));
@@ -322,8 +323,13 @@ exit 0
   };
   EXPECT_TRUE(view_differs(shots[0], shots[1])) << "the left drag did not turn the view";
   EXPECT_TRUE(view_differs(shots[1], shots[2])) << "space (play, then pause) did not move the smoke";
-  EXPECT_TRUE(view_differs(shots[2], shots[3])) << "F did not frame the smoke";
-  EXPECT_TRUE(view_differs(shots[3], shots[4])) << "R did not put the smoke back where it started";
+  // The wheel moves the camera off the smoke first, so that F has a view to
+  // change however far the smoke moved while it played: on a loaded machine
+  // it hardly moved, F framed it as it was framed at the start, and the
+  // screenshots matched.
+  EXPECT_TRUE(view_differs(shots[2], shots[3])) << "the wheel did not zoom";
+  EXPECT_TRUE(view_differs(shots[3], shots[4])) << "F did not frame the smoke";
+  EXPECT_TRUE(view_differs(shots[4], shots[5])) << "R did not put the smoke back where it started";
 }
 
 TEST(Viewer, AdditiveBlendingDrawsTheSmokeToo) {
