@@ -32,6 +32,10 @@ option(WISP_PYTHON "Build the wisp Python module" ON)
 # Needs clang: instruments everything for coverage and builds fuzz/'s
 # fuzz_<name> programs (scripts/fuzz.sh).
 option(WISP_FUZZ "Build the libFuzzer targets" OFF)
+# One run spread over processes and machines (`mpirun -np N wisp run`;
+# src/mpi/, include/wisp/spread.h): built when Open MPI is found. Not in the
+# sanitizer and fuzzing builds, which check the simulation in one process.
+option(WISP_MPI "Build runs spread over processes with MPI" ON)
 # Off by default: the default build runs on any x86-64 machine and gives the
 # same frames on every run. With it, results still do not depend on the thread
 # count (FMA contraction is turned off so that vectorised and scalar loop
@@ -53,6 +57,15 @@ find_package(PNG REQUIRED)
 # Debian ships OpenVDB's find module, not a package configuration file.
 list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED COMPONENTS openvdb)
+set(WISP_HAS_MPI OFF)
+if(WISP_MPI AND NOT WISP_SANITIZE AND NOT WISP_TSAN AND NOT WISP_FUZZ)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(WISP_HAS_MPI ON)
+  else()
+    message(STATUS "wisp: Open MPI not found (libopenmpi-dev): runs are not spread over processes")
+  endif()
+endif()
 
 add_library(wisp_warnings INTERFACE)
 target_compile_options(wisp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -24,6 +24,11 @@ add_executable(wisp_validation_cli validation/main.cpp)
 set_target_properties(wisp_validation_cli PROPERTIES OUTPUT_NAME wisp-validation RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(wisp_validation_cli PRIVATE wisp_source_tree wisp_validation wisp_warnings CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
+# mpirun -np N wisp run, when Open MPI is found.
+if(TARGET wisp_mpi)
+  target_link_libraries(wisp_cli PRIVATE wisp_mpi)
+endif()
+
 # wisp view, when the viewer is built (without it the command says so).
 if(TARGET wisp_viewer)
   target_link_libraries(wisp_cli PRIVATE wisp_viewer)

@@ -23,6 +23,7 @@ packages=(
   blender                        # the Blender add-on's tests (blender/wisp_import): import, render, install
   pybind11-dev python3-dev python3-numpy  # the wisp Python module (python/)
   python3-pytest python3-matplotlib python3-pandas  # its tests and examples; read_run's DataFrame
+  libopenmpi-dev openmpi-bin     # one run spread over processes and machines (mpirun; src/mpi/)
 )
 for arg in "$@"; do
   case $arg in

@@ -113,3 +113,18 @@ target_link_libraries(wisp_internal INTERFACE wisp nlohmann_json::nlohmann_json 
 if(WISP_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()
+
+# Runs spread over processes (mpi/, include/wisp/spread.h), with Open MPI.
+if(WISP_HAS_MPI)
+  add_library(wisp_mpi
+    mpi/mpi_partition.cpp
+    mpi/mpi_run.cpp
+  )
+  target_include_directories(wisp_mpi
+    PUBLIC ${PROJECT_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(wisp_mpi
+    PUBLIC wisp MPI::MPI_CXX
+    PRIVATE wisp_warnings fmt::fmt)
+  target_compile_definitions(wisp_mpi PUBLIC WISP_HAS_MPI=1)
+endif()

@@ -2,12 +2,12 @@
 # from its own layer and those below, never from above. Run by ctest as
 # Layers.NoFileIncludesALayerAboveItsOwn: cmake -DSOURCE_DIR=... -P layers.cmake
 set(engine_dirs core physics colliders sim)
-set(wisp_dirs scene io run render export)
+set(wisp_dirs scene io run render export mpi)
 # What a folder's files must not include: the layers above it, and for the
 # engine the file-format libraries.
 # The public headers of the wisp layer (include/wisp/ holds both layers').
 set(wisp_headers "wisp/(scene_load|run|run_folder|io|frames|render|export|volume|presets|params|param_docs|estimate|bench|folder_lock|threads)\\.h")
-set(above_engine "scene/|io/|run/|render/|export/|viewer/|validation/|nlohmann/|png\\.h|openvdb/|CLI/|${wisp_headers}")
+set(above_engine "scene/|io/|run/|render/|export/|mpi/|mpi\\.h|viewer/|validation/|nlohmann/|png\\.h|openvdb/|CLI/|${wisp_headers}")
 set(above_wisp "viewer/|validation/|CLI/")
 
 set(failures "")

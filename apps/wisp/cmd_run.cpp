@@ -16,6 +16,9 @@
 #include "wisp/run.h"
 #include "wisp/scene_load.h"
 #include "wisp/threads.h"
+#ifdef WISP_HAS_MPI
+#include "wisp/spread.h"
+#endif
 
 namespace wisp::cli {
 namespace {
@@ -68,8 +71,24 @@ int run(const RunArgs& a) {
     return report(Error{Error::Kind::invalid_input, "--out",
                         "is empty; give a folder, or leave --out out to write to out/<scene name>"});
   }
+  const bool first = process_rank() == 0;
   auto compiled = load_compiled_scene(a.scene);
+#ifdef WISP_HAS_MPI
+  const MpiSession& session = *mpi_session();
+  // Each step that one process alone could fail is agreed on, so that none
+  // waits for one that stopped.
+  auto agreed = [&session](const Status& s) -> Status {
+    if (session.all(!s)) return std::nullopt;
+    return s ? s : Status(Error{Error::Kind::invalid_input, "mpirun", "another process of the run stopped here"});
+  };
+  if (Status e = agreed(compiled ? Status() : Status(compiled.error()))) return report(*e);
+  if (session.active()) {
+    if (Status e = check_spreadable((*compiled)->def())) return report(*e);
+  }
+#else
+  auto agreed = [](const Status& s) { return s; };
   if (!compiled) return report(compiled.error());
+#endif
   if (a.frames >= 0 || a.checkpoint_every >= 0) {
     OutputDef output = (*compiled)->def().output;
     if (a.frames >= 0) output.frames = a.frames;
@@ -78,7 +97,7 @@ int run(const RunArgs& a) {
   }
   const SceneDef* scene = &(*compiled)->def();
   for (const auto& w : estimate(*scene).warnings) {
-    std::fprintf(stderr, "wisp: warning: %s: %s\n", a.scene.c_str(), w.c_str());
+    if (first) std::fprintf(stderr, "wisp: warning: %s: %s\n", a.scene.c_str(), w.c_str());
   }
   RunOptions opt;
   opt.out_dir = a.out.empty() ? "out/" + slug(scene->name) : a.out;
@@ -92,12 +111,13 @@ int run(const RunArgs& a) {
   }
   // Refused before anything is written, unless the user knows better.
   if (!a.force && !opt.resume) {
-    if (Status e = check_resources(a.scene, *scene, estimate(*scene), opt.out_dir)) return report(*e);
+    const Status refused = first ? check_resources(a.scene, *scene, estimate(*scene), opt.out_dir) : Status();
+    if (Status e = agreed(refused)) return report(*e);
   }
   opt.threads = a.threads;
   opt.force = a.force;
-  if (Status e = start_threads(a.threads)) return report(*e);
-  ProgressReporter progress(a.quiet, ::isatty(STDERR_FILENO) != 0);
+  if (Status e = agreed(start_threads(a.threads))) return report(*e);
+  ProgressReporter progress(a.quiet || !first, ::isatty(STDERR_FILENO) != 0);
   catch_stop_signals();
   opt.stop_requested = [] { return static_cast<int>(g_stop_signal); };
   opt.on_frame = [&](const RunProgress& p) { progress.update(p); };
@@ -105,15 +125,20 @@ int run(const RunArgs& a) {
     progress.finish();  // ends a progress bar's line first
     std::fprintf(stderr, "wisp: warning: %s: %s\n", a.scene.c_str(), w.c_str());
   };
+#ifdef WISP_HAS_MPI
+  auto result = run_scene_spread(*compiled, opt, session);
+#else
   auto result = run_scene(*compiled, opt);
+#endif
   progress.finish();
   if (!result) {
     const int code = report(result.error());
-    if (result.error().kind == Error::Kind::diverged) {
+    if (result.error().kind == Error::Kind::diverged && first) {
       std::fprintf(stderr, "wisp: the frames written before it in %s/frames are complete\n", opt.out_dir.c_str());
     }
     return code;
   }
+  if (!first) return result->stopped_by != 0 ? 128 + result->stopped_by : exit_ok;
   if (result->stopped_by != 0) {
     std::fprintf(stderr,
                  "wisp: stopped by %s at t = %.4f s, with a checkpoint in %s/checkpoints; continue with:\n"

@@ -26,6 +26,17 @@ int report(const Error& e);
 // aerosol ("the images show" nothing, ...).
 std::string empty_frames_warning(const std::string& dir, const std::string& what);
 
+// This process's rank and the number of processes of a run spread over
+// several by mpirun (0 and 1 otherwise).
+int process_rank();
+int process_count();
+#ifdef WISP_HAS_MPI
+}  // namespace wisp::cli
+namespace wisp { class MpiSession; }
+namespace wisp::cli {
+const MpiSession* mpi_session();
+#endif
+
 void add_run(CLI::App& app, int& exit_code);
 void add_validate(CLI::App& app, int& exit_code);
 void add_presets(CLI::App& app, int& exit_code);

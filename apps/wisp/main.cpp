@@ -9,11 +9,15 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#ifdef WISP_HAS_MPI
+#include "wisp/spread.h"
+#endif
 
 namespace wisp::cli {
 
 int report(const Error& e) {
-  std::fprintf(stderr, "wisp: error: %s\n", e.text().c_str());
+  // In a run spread over processes the first speaks for all of them.
+  if (process_rank() == 0) std::fprintf(stderr, "wisp: error: %s\n", e.text().c_str());
   switch (e.kind) {
     case Error::Kind::invalid_input: return exit_invalid;
     case Error::Kind::diverged: return exit_diverged;
@@ -28,10 +32,25 @@ std::string empty_frames_warning(const std::string& dir, const std::string& what
                      "without one)", dir, what);
 }
 
+#ifdef WISP_HAS_MPI
+const wisp::MpiSession* g_session = nullptr;
+const wisp::MpiSession* mpi_session() { return g_session; }
+int process_rank() { return g_session ? g_session->rank() : 0; }
+int process_count() { return g_session ? g_session->size() : 1; }
+#else
+int process_rank() { return 0; }
+int process_count() { return 1; }
+#endif
+
 }  // namespace wisp::cli
 
 int main(int argc, char** argv) {
   using namespace wisp::cli;
+#ifdef WISP_HAS_MPI
+  // Started only under mpirun with other processes (wisp/spread.h).
+  const wisp::MpiSession session(argc, argv);
+  g_session = &session;
+#endif
   // A closed stderr or stdout (piped into `head`) must not end a run: the
   // write fails and its text is dropped, and the run goes on.
   std::signal(SIGPIPE, SIG_IGN);

@@ -71,6 +71,14 @@ class Particles {
   void compact(std::span<const uint8_t> keep);
   // Appends a copy of each listed particle, in list order.
   void append_copies(std::span<const uint32_t> rows);
+  // The listed particles as bytes, appended to `out`, attribute by attribute
+  // (rows.size() values of each, in registry order), and such bytes of
+  // `count` particles appended as particles: how particles move between the
+  // processes of a spread run (src/mpi/), which register the same attributes.
+  void pack_rows(std::span<const uint32_t> rows, std::vector<std::byte>& out) const;
+  void append_packed(const std::byte* data, std::size_t count);
+  // Bytes of one particle's attributes, all of them: a packed row.
+  std::size_t row_bytes() const;
 
   // Bytes of one particle's exported attributes: a row of a frame file.
   std::size_t exported_bytes() const;

@@ -31,6 +31,27 @@ struct RunProgress {
 // run finishes with, and the run stops (a diverged error) rather than loop.
 constexpr double kMinTimeStep = 1e-9;
 
+class World;
+
+// The other processes of a run spread over several (src/mpi/, `mpirun -np N
+// wisp run`): the first process runs run_scene and writes every file; the
+// others step beside it and hear from it here, so that none is left waiting
+// when it stops.
+class RunPeers {
+ public:
+  virtual ~RunPeers() = default;
+  // Spreads the world just built over the processes (World::set_partition).
+  virtual void attach(World& world) = 0;
+  // Once, before the first step: the folder is ready and frame 0 written, or
+  // the run failed before (the others then stop with the same error). When
+  // resuming, `resumed` is the state every process continues from.
+  virtual void started(const Status& status, int first_frame, const World* resumed) = 0;
+  // After each frame's files: whether they were written.
+  virtual void frame_written(const Status& status) = 0;
+  // The signal any process was asked to stop by (0: none), the same on all.
+  virtual int stop_signal(int local) = 0;
+};
+
 struct RunOptions {
   std::string out_dir;                 // created if missing
   std::optional<int> frames;           // overrides output.frames
@@ -54,6 +75,8 @@ struct RunOptions {
   // (an io error) while there is still room for a checkpoint, rather than
   // when a write fails.
   std::function<std::size_t(const std::string&)> free_disk;
+  // A run spread over processes: the others (null: this is the only one).
+  RunPeers* peers = nullptr;
 };
 
 struct RunSummary {

@@ -17,6 +17,7 @@
 namespace wisp {
 
 struct WorldState;
+class Partition;
 
 // What one collider has taken, since the start.
 struct ColliderTake {
@@ -130,6 +131,19 @@ class World {
   // Replaces this world's state with one save_state() made for the same
   // scene; fails (invalid_input) when the bytes do not fit the scene.
   Status load_state(std::string_view bytes);
+
+  // Spreads this world over processes (sim/partition.h; src/mpi/): every
+  // process builds the same world, then sets its part here, before the
+  // first step. Null: the whole simulation (the default).
+  void set_partition(std::unique_ptr<Partition> part);
+  Partition* partition();
+  // Spread over processes: before a frame's outputs the first process takes
+  // a copy of every particle, in the order one process keeps them, and the
+  // ledgers and counts of the whole simulation, so that it writes what one
+  // process would (every process calls it); afterwards it lets them go.
+  // Without a partition, neither does anything.
+  void collect_parts();
+  void release_parts();
 
  private:
   std::unique_ptr<WorldState> s_;

@@ -19,6 +19,7 @@
 #include "wisp/world.h"
 #include "run/outputs.h"
 #include "run/resume_check.h"
+#include "run/stall_watch.h"
 
 namespace wisp {
 namespace fs = std::filesystem;
@@ -99,36 +100,44 @@ FrameStats frame_stats(const World& world, const SolverStats& solves, int f, dou
   return st;
 }
 
-// A run whose time no longer advances would loop for ever: t + dt == t once
-// dt is below t's precision, or a step so short no run finishes. Checked
-// after every step.
-struct StallWatch {
-  double last_time = -1;
-  std::string why;
-  bool stalled(double time, double dt) {
-    if (time == last_time) {
-      why = fmt::format("the time stopped advancing: t + dt == t at t = {:.6g} s with dt = {:.3g} s", time, dt);
-    } else if (dt < kMinTimeStep) {
-      why = fmt::format("the time step fell to {:.3g} s at t = {:.6g} s, below the {:.0e} s under which no run "
-                        "finishes", dt, time, kMinTimeStep);
-    }
-    last_time = time;
-    return !why.empty();
-  }
-};
+}  // namespace
 
-Error stall_error(const SceneDef& scene, const World& world, int frame, const std::string& why) {
+Error stall_error(const SceneDef& scene, double time, int frame, const std::string& why) {
   const TimeStepDef& ts = scene.solver.time_step;
-  return Error{Error::Kind::diverged, fmt::format("t = {:.6g} s", world.time()),
+  return Error{Error::Kind::diverged, fmt::format("t = {:.6g} s", time),
                fmt::format("the run cannot reach frame {}: {}; {}", frame, why,
                            ts.adaptive ? "something moves far too fast (an emitter's velocity, a collider's motion, or "
                                          "particles thrown apart: lower solver.time_step.max or stiffness)"
                                        : "raise solver.time_step.fixed")};
 }
 
+namespace {
+
+// A spread run's other processes wait for the first to start: they are told
+// once, whether it started or failed before.
+struct StartGate {
+  RunPeers* peers = nullptr;
+  bool told = false;
+  void tell(const Status& status, int first_frame, const World* resumed) {
+    if (peers && !told) peers->started(status, first_frame, resumed);
+    told = true;
+  }
+};
+
+Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, const RunOptions& opt, StartGate& gate);
+
 }  // namespace
 
 Expected<RunSummary> run_scene(std::shared_ptr<const CompiledScene> compiled, const RunOptions& opt) {
+  StartGate gate{opt.peers};
+  auto result = run_here(std::move(compiled), opt, gate);
+  if (!result) gate.tell(result.error(), 0, nullptr);
+  return result;
+}
+
+namespace {
+
+Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, const RunOptions& opt, StartGate& gate) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   if (opt.frames) {
@@ -151,6 +160,7 @@ Expected<RunSummary> run_scene(std::shared_ptr<const CompiledScene> compiled, co
   SceneGeometry geometry;
   if (scene.output.render.enabled) geometry = SceneGeometry(*compiled);
   World world(compiled);
+  if (opt.peers) opt.peers->attach(world);
   OutputContext out{scene, world, geometry, dir};
   const std::vector<Output> outputs = scene_outputs(out);
   // What this run writes, listed in the folder's marker before it is written.
@@ -259,26 +269,37 @@ Expected<RunSummary> run_scene(std::shared_ptr<const CompiledScene> compiled, co
   const std::function<bool()> should_stop = [&] {
     if (stall.stalled(world.time(), world.last_dt())) return true;
     signal = opt.stop_requested ? opt.stop_requested() : 0;
+    if (opt.peers) signal = opt.peers->stop_signal(signal);
     return signal != 0;
   };
+  // Frame f's files; when stopped before it, a checkpoint of where the run is.
+  auto write_frame = [&](int f, bool stopped) -> Status {
+    if (stopped) return write_checkpoint(out, f - 1);
+    if (Status e = check_disk(f)) {
+      // A checkpoint of this moment, when there is one to continue from.
+      if (scene.output.checkpoint_every > 0) (void)write_checkpoint(out, f - 1);
+      return e;
+    }
+    if (Status e = write_outputs(f, false)) return e;
+    return write_stats(f);
+  };
+  gate.tell(std::nullopt, first, opt.resume ? &world : nullptr);
   for (int f = first; f <= last; ++f) {
     // Frame times from the frame number, not by adding 1/fps, so they are exact.
     const double t = f / static_cast<double>(scene.output.fps);
     if (Status e = world.advance_to(t, should_stop)) return *e;
-    if (!stall.why.empty()) return stall_error(scene, world, f, stall.why);
-    if (world.time() < t) {
-      if (Status e = write_checkpoint(out, f - 1)) return *e;
+    if (!stall.why.empty()) return stall_error(scene, world.time(), f, stall.why);
+    const bool stopped = world.time() < t;
+    world.collect_parts();
+    const Status written = write_frame(f, stopped);
+    world.release_parts();
+    if (opt.peers) opt.peers->frame_written(written);
+    if (written) return *written;
+    if (stopped) {
       summary.stopped_by = signal;
       summary.stopped_at = world.time();
       break;
     }
-    if (Status e = check_disk(f)) {
-      // A checkpoint of this moment, when there is one to continue from.
-      if (scene.output.checkpoint_every > 0) (void)write_checkpoint(out, f - 1);
-      return *e;
-    }
-    if (Status e = write_outputs(f, false)) return *e;
-    if (Status e = write_stats(f)) return *e;
   }
   if (summary.stopped_by == 0) {
     for (const Output& o : outputs) {
@@ -292,4 +313,5 @@ Expected<RunSummary> run_scene(std::shared_ptr<const CompiledScene> compiled, co
   return summary;
 }
 
+}  // namespace
 }  // namespace wisp

@@ -85,6 +85,7 @@ void cell_average_density(WorldState& w) {
                          ++count;
                        });
     finish_density(P, i, sum, K, sv, dc);
+    if (i < w.own_begin || i >= w.own_end) continue;  // a ghost: another process counts it
     nsum += count;
     nmax = std::max(nmax, count);
   }

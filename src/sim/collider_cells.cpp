@@ -16,8 +16,8 @@ struct CellBox {
 CellBox cells_of(const Grid& g, const Aabb& b) {
   CellBox r;
   for (int a = 0; a < 3; ++a) {
-    const double lo = (static_cast<double>(b.lo[a]) - g.origin[a]) * g.inv_cell;
-    const double hi = (static_cast<double>(b.hi[a]) - g.origin[a]) * g.inv_cell;
+    const double lo = (static_cast<double>(b.lo[a]) - g.origin[a]) * g.inv_cell - g.base[a];
+    const double hi = (static_cast<double>(b.hi[a]) - g.origin[a]) * g.inv_cell - g.base[a];
     if (hi < 0 || lo >= g.dims[a]) r.empty = true;
     r.lo[a] = static_cast<int32_t>(std::clamp(std::floor(lo), 0.0, static_cast<double>(g.dims[a] - 1)));
     r.hi[a] = static_cast<int32_t>(std::clamp(std::floor(hi), 0.0, static_cast<double>(g.dims[a] - 1)));
@@ -26,8 +26,9 @@ CellBox cells_of(const Grid& g, const Aabb& b) {
 }
 
 Vec3 cell_center(const Grid& g, int32_t i, int32_t j, int32_t k) {
-  return {static_cast<float>(g.origin[0] + (i + 0.5) * g.cell), static_cast<float>(g.origin[1] + (j + 0.5) * g.cell),
-          static_cast<float>(g.origin[2] + (k + 0.5) * g.cell)};
+  return {static_cast<float>(g.origin[0] + (i + g.base[0] + 0.5) * g.cell),
+          static_cast<float>(g.origin[1] + (j + g.base[1] + 0.5) * g.cell),
+          static_cast<float>(g.origin[2] + (k + g.base[2] + 0.5) * g.cell)};
 }
 
 // One query per occupied cell of the collider's bounds: the cell can hold a
@@ -46,7 +47,7 @@ uint64_t mark_one(WorldState& w, const Collider& c, uint64_t bit, float band) {
       for (int32_t i = r.lo[0]; i <= r.hi[0]; ++i) {
         const std::size_t cell = g.linear(i, j, k);
         if (g.begin[cell] == g.end[cell]) continue;
-        ++queries;
+        if (owns_cell(w, i, j, k)) ++queries;
         if (c.distance(cell_center(g, i, j, k)) < reach) mask[cell] |= bit;
       }
     }
@@ -67,7 +68,7 @@ void mark_walls(WorldState& w, float band) {
         const int32_t idx[3] = {i, j, k};
         bool near = false;
         for (int a = 0; a < 3; ++a) {
-          const double lo = g.origin[a] + static_cast<double>(idx[a]) * g.cell, hi = lo + g.cell;
+          const double lo = g.origin[a] + static_cast<double>(idx[a] + g.base[a]) * g.cell, hi = lo + g.cell;
           near = near || lo < static_cast<double>(d.wall_lo(a)) + band || hi > static_cast<double>(d.wall_hi(a)) - band;
         }
         if (near) mask[g.linear(i, j, k)] |= bit;
@@ -95,11 +96,12 @@ void mark_collider_cells(WorldState& w) {
   for (std::size_t c = 0; c < cells; ++c) {
     if (cc.mask[c] == 0 || w.grid.begin[c] == w.grid.end[c]) continue;
     cc.marked.push_back(static_cast<uint32_t>(c));
+    if (!owns_cell(w, c)) continue;
     tested += static_cast<uint64_t>(w.grid.end[c] - w.grid.begin[c]) *
               static_cast<uint64_t>(std::popcount(cc.mask[c] & ~(uint64_t{1} << kWallBit)));
   }
   cc.tests += queries + tested;
-  cc.unculled += static_cast<uint64_t>(w.particles.size()) * w.colliders.size();
+  cc.unculled += static_cast<uint64_t>(w.own_end - w.own_begin) * w.colliders.size();
 }
 
 }  // namespace wisp

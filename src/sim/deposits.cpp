@@ -19,6 +19,17 @@ int64_t bin_key(Vec3 rest, float spacing) {
 
 }  // namespace
 
+void add_deposit(ColliderLedger& ledger, float deposit, float filtered, Vec3 rest, float spacing) {
+  ledger.deposited += deposit;
+  ledger.filtered += filtered;
+  DepositBin& bin = ledger.bins[bin_key(rest, spacing)];
+  const double m = static_cast<double>(deposit) + filtered;
+  bin.mass += m;
+  bin.x += m * rest.x;
+  bin.y += m * rest.y;
+  bin.z += m * rest.z;
+}
+
 AerosolColumns aerosol_columns(WorldState& w) {
   AerosolColumns a{w.particles.f32(w.mixture.mass).data(), {}, {}};
   for (const auto& ae : w.mixture.aerosols) a.aerosol.push_back(w.particles.f32(ae.attr).data());
@@ -51,16 +62,13 @@ void record_deposits(WorldState& w) {
         if (take.collider == 0 || (take.deposit <= 0 && take.filtered <= 0)) continue;
         any = true;
         const std::size_t k = take.collider - 1u;
-        ColliderLedger& ledger = w.ledgers[k];
-        ledger.deposited += take.deposit;
-        ledger.filtered += take.filtered;
         const Vec3 rest = w.colliders[k].to_rest({P.f32(c.x)[i], P.f32(c.y)[i], P.f32(c.z)[i]});
-        DepositBin& bin = ledger.bins[bin_key(rest, spacing)];
-        const double m = static_cast<double>(take.deposit) + take.filtered;
-        bin.mass += m;
-        bin.x += m * rest.x;
-        bin.y += m * rest.y;
-        bin.z += m * rest.z;
+        if (w.part) {
+          w.deposit_events.push_back(
+              {w.steps, w.grid.frame_linear(cell), take.collider, take.deposit, take.filtered, {rest.x, rest.y, rest.z}});
+        } else {
+          add_deposit(w.ledgers[k], take.deposit, take.filtered, rest, spacing);
+        }
       }
     }
   }

@@ -25,6 +25,9 @@ double airborne_aerosol(const WorldState& w);
 // Adds what the collide pass took this step to the colliders' ledgers and
 // deposition maps, in cell order (the same on any number of threads), and
 // brings the particles' derived mixture values up to date.
+// Spread over processes, it keeps them as events instead (sim/partition.h),
+// which the first process adds with add_deposit.
 void record_deposits(WorldState& w);
+void add_deposit(ColliderLedger& ledger, float deposit, float filtered, Vec3 rest, float spacing);
 
 }  // namespace wisp

@@ -92,7 +92,7 @@ void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vecto
   lattice_points(w.scene.emitters[emitter].shape, w.scene.solver.particle_spacing, where);
   // More than solver.max_particles allows: every (n / room)-th lattice point,
   // spread evenly through the shape, not its first rows (a slab at one end).
-  const std::size_t limit = w.scene.solver.max_particles, alive = w.particles.size();
+  const std::size_t limit = w.scene.solver.max_particles, alive = w.particles.size() + w.alive_elsewhere;
   const std::size_t room = alive >= limit ? 0 : std::min(where.size(), limit - alive);
   if (room < where.size()) {
     const std::size_t n = where.size();

@@ -83,7 +83,21 @@ void split_grown(WorldState& w) {
       if (P.m[i] >= 2.0f * nominal_mass(w, P, i)) grown.push_back(i);
     }
   }
-  grown.resize(room_for(w, grown.size(), "splitting of particles that entrained air"));
+  // Spread over processes, the children take their ids in the order one
+  // process would give them: the processes in order, each's in order.
+  uint32_t next_id = w.next_id;
+  if (w.part && !w.replicated_all) {
+    const uint64_t mine = grown.size(), before = w.part->prefix(mine);
+    const uint64_t fits = room_for(w, w.part->sum(mine), "splitting of particles that entrained air");
+    const uint64_t kept = before >= fits ? 0 : std::min(mine, fits - before);
+    grown.resize(kept);
+    next_id += static_cast<uint32_t>(std::min(before, fits));
+    w.next_id += static_cast<uint32_t>(fits);
+    w.alive_elsewhere += fits - kept;
+  } else {
+    grown.resize(room_for(w, grown.size(), "splitting of particles that entrained air"));
+    w.next_id += static_cast<uint32_t>(grown.size());
+  }
   if (grown.empty()) return;
   const auto first = static_cast<uint32_t>(w.particles.size());
   w.particles.append_copies(grown);
@@ -102,7 +116,7 @@ void split_grown(WorldState& w) {
     P.m[j] = P.m[i];
     P.x[j] = P.x[i] - u.x; P.y[j] = P.y[i] - u.y; P.z[j] = P.z[i] - u.z;
     P.x[i] += u.x; P.y[i] += u.y; P.z[i] += u.z;
-    P.id[j] = w.next_id++;
+    P.id[j] = next_id++;
   }
 }
 

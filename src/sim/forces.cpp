@@ -77,7 +77,7 @@ void body_forces(WorldState& w) {
     a += vorticity_damping(v, amb.wind, P.wmag[i], sv.damping);
     P.ax[i] = a.x; P.ay[i] = a.y; P.az[i] = a.z;
     P.dT[i] += cooling_rate(P.T[i], amb.temperature, start[P.comp[i]].cooling_rate);
-    amax = std::max(amax, dot(a, a));
+    if (i >= w.own_begin && i < w.own_end) amax = std::max(amax, dot(a, a));
   }
   w.max_accel = std::sqrt(amax);
 }

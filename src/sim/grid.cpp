@@ -63,7 +63,37 @@ void radix_sort(std::vector<uint32_t>& keys, std::vector<uint32_t>& order,
 
 }  // namespace
 
-void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch) {
+GridFrame grid_frame(const float lo[3], const float hi[3], std::size_t n, float min_cell) {
+  GridFrame f;
+  // A hair wider than the support, so that float rounding of a distance just
+  // under the support can never put a neighbour two cells away. Wider still
+  // when the box would need more than 1024 cells on an axis (the Morton key's
+  // range) or far more cells than particles.
+  // A validated scene always has a positive support; a hand-made one might not,
+  // and a zero cell would never grow into a grid that fits.
+  f.cell = (min_cell > 0 && std::isfinite(min_cell) ? min_cell : 1.0f) * 1.0001f;
+  const double max_cells = std::max<double>(1 << 20, 8.0 * static_cast<double>(n));
+  // The origin snaps to a multiple of the cell size, so cell faces stay fixed
+  // in space as particles move: the cell_average mode then sees no partition
+  // that follows the edge of the smoke (which would bias it toward -x, -y, -z).
+  double dims[3];
+  for (;;) {
+    double total = 1;
+    bool fits = true;
+    for (int a = 0; a < 3; ++a) {
+      f.origin[a] = std::floor(static_cast<double>(lo[a]) / f.cell) * f.cell;
+      dims[a] = std::floor((static_cast<double>(hi[a]) - f.origin[a]) / f.cell) + 1;
+      fits = fits && dims[a] <= 1024;
+      total *= dims[a];
+    }
+    if (fits && total <= max_cells) break;
+    f.cell *= 1.25f;
+  }
+  for (int a = 0; a < 3; ++a) f.dims[a] = static_cast<int32_t>(dims[a]);
+  return f;
+}
+
+void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch, const GridFrame* frame) {
   const std::size_t n = particles.size();
   const auto& core = particles.core();
   const float* x = particles.f32(core.x).data();
@@ -84,44 +114,49 @@ void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& s
   if (n == 0) {
     for (int a = 0; a < 3; ++a) lo[a] = hi[a] = 0;
   }
-
-  // A hair wider than the support, so that float rounding of a distance just
-  // under the support can never put a neighbour two cells away. Wider still
-  // when the box would need more than 1024 cells on an axis (the Morton key's
-  // range) or far more cells than particles.
-  // A validated scene always has a positive support; a hand-made one might not,
-  // and a zero cell would never grow into a grid that fits.
-  grid.cell = (min_cell > 0 && std::isfinite(min_cell) ? min_cell : 1.0f) * 1.0001f;
-  const double max_cells = std::max<double>(1 << 20, 8.0 * static_cast<double>(n));
-  // The origin snaps to a multiple of the cell size, so cell faces stay fixed
-  // in space as particles move: the cell_average mode then sees no partition
-  // that follows the edge of the smoke (which would bias it toward -x, -y, -z).
-  double dims[3];
-  for (;;) {
-    double total = 1;
-    bool fits = true;
-    for (int a = 0; a < 3; ++a) {
-      grid.origin[a] = std::floor(static_cast<double>(lo[a]) / grid.cell) * grid.cell;
-      dims[a] = std::floor((static_cast<double>(hi[a]) - grid.origin[a]) / grid.cell) + 1;
-      fits = fits && dims[a] <= 1024;
-      total *= dims[a];
-    }
-    if (fits && total <= max_cells) break;
-    grid.cell *= 1.25f;
-  }
-  for (int a = 0; a < 3; ++a) grid.dims[a] = static_cast<int32_t>(dims[a]);
+  const GridFrame f = frame ? *frame : grid_frame(lo, hi, n, min_cell);
+  grid.cell = f.cell;
   grid.inv_cell = 1.0 / static_cast<double>(grid.cell);
+  for (int a = 0; a < 3; ++a) {
+    grid.origin[a] = f.origin[a];
+    grid.frame_dims[a] = f.dims[a];
+    grid.base[a] = 0;
+    grid.dims[a] = f.dims[a];
+  }
+  if (frame && n > 0) {
+    // The window of the frame's cells that holds the particles.
+    for (int a = 0; a < 3; ++a) {
+      const int32_t c0 = grid.frame_coord(lo[a], a), c1 = grid.frame_coord(hi[a], a);
+      grid.base[a] = c0;
+      grid.dims[a] = c1 - c0 + 1;
+    }
+  }
 
   scratch.keys.resize(n);
   scratch.order.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    scratch.keys[i] = (morton2(static_cast<uint32_t>(grid.coord(y[i], 1)), static_cast<uint32_t>(grid.coord(z[i], 2)))
-                       << 10) |
-                      static_cast<uint32_t>(grid.coord(x[i], 0));
+    scratch.keys[i] = frame_key(grid.frame_coord(x[i], 0), grid.frame_coord(y[i], 1), grid.frame_coord(z[i], 2));
     scratch.order[i] = static_cast<uint32_t>(i);
   }
   radix_sort(scratch.keys, scratch.order, scratch.keys_tmp, scratch.order_tmp);
+  // Within a cell, by id: an order that depends only on which particles the
+  // cell holds, not on where each came from, so that a part of a simulation
+  // spread over processes sorts its cells as one process does.
+  const uint32_t* id = particles.u32(core.id).data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0 && scratch.keys[i] == scratch.keys[i - 1]) continue;
+    std::size_t e = i + 1;
+    while (e < n && scratch.keys[e] == scratch.keys[i]) ++e;
+    uint32_t* o = scratch.order.data();
+    for (std::size_t a = i + 1; a < e; ++a) {
+      const uint32_t v = o[a];
+      std::size_t b = a;
+      for (; b > i && id[o[b - 1]] > id[v]; --b) o[b] = o[b - 1];
+      o[b] = v;
+    }
+  }
   // Particles at rest, or slow against the cell size, are often in order
   // already: then there is nothing to move.
   bool sorted = true;
@@ -137,7 +172,8 @@ void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& s
   auto cell_of = [&grid](uint32_t k) {
     uint32_t j = 0, kk = 0;
     morton2_decode(k >> 10, j, kk);
-    return grid.linear(static_cast<int32_t>(k & 1023u), static_cast<int32_t>(j), static_cast<int32_t>(kk));
+    return grid.linear(static_cast<int32_t>(k & 1023u) - grid.base[0], static_cast<int32_t>(j) - grid.base[1],
+                       static_cast<int32_t>(kk) - grid.base[2]);
   };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {

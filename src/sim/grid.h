@@ -12,17 +12,36 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/morton.h"
 #include "wisp/vec3.h"
 
 namespace wisp {
 
 class Particles;
 
+// Where the cells lie: the same for every part of a simulation spread over
+// processes (sim/partition.h), so that each part sorts its particles as one
+// process would sort them all.
+struct GridFrame {
+  float cell = 1;  // m, edge length
+  double origin[3] = {0, 0, 0};
+  int32_t dims[3] = {1, 1, 1};
+};
+
+// The frame of a grid over particles in the box [lo, hi] (n of them) with
+// cells at least `min_cell` wide.
+GridFrame grid_frame(const float lo[3], const float hi[3], std::size_t n, float min_cell);
+
 struct Grid {
   float cell = 1;            // m, edge length
   double inv_cell = 1;       // 1 / cell
   double origin[3] = {0, 0, 0};
+  // The cells this grid holds: dims of them along each axis from cell
+  // `base` of its frame (all of the frame in a single process; a part
+  // spread over processes holds the window round its own particles).
   int32_t dims[3] = {1, 1, 1};
+  int32_t base[3] = {0, 0, 0};
+  int32_t frame_dims[3] = {1, 1, 1};
   // Per cell (x fastest), the particle range [begin, end). An empty cell
   // holds an empty range at the place its particles would be, so cells a..b
   // of one row are the single range [begin[a], end[b]).
@@ -32,14 +51,33 @@ struct Grid {
   std::size_t cell_count() const {
     return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
   }
-  int32_t coord(float p, int axis) const {
+  // The frame's cell of p along an axis, and this grid's.
+  int32_t frame_coord(float p, int axis) const {
     const auto c = static_cast<int32_t>(std::floor((static_cast<double>(p) - origin[axis]) * inv_cell));
+    return c < 0 ? 0 : (c >= frame_dims[axis] ? frame_dims[axis] - 1 : c);
+  }
+  int32_t coord(float p, int axis) const {
+    const int32_t c = frame_coord(p, axis) - base[axis];
     return c < 0 ? 0 : (c >= dims[axis] ? dims[axis] - 1 : c);
   }
   std::size_t linear(int32_t i, int32_t j, int32_t k) const {
     return (static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + i;
   }
+  // The frame's index of this grid's cell `linear`: the order one process
+  // would keep cells in.
+  uint64_t frame_linear(std::size_t linear) const {
+    const auto d0 = static_cast<std::size_t>(dims[0]), d1 = static_cast<std::size_t>(dims[1]);
+    const auto i = static_cast<uint64_t>(linear % d0) + base[0];
+    const auto j = static_cast<uint64_t>(linear / d0 % d1) + base[1];
+    const auto k = static_cast<uint64_t>(linear / (d0 * d1)) + base[2];
+    return (k * static_cast<uint64_t>(frame_dims[1]) + j) * static_cast<uint64_t>(frame_dims[0]) + i;
+  }
 };
+
+// A particle's sort key in a frame: its cell's (y, z) in Z-order, then x.
+inline uint32_t frame_key(int32_t i, int32_t j, int32_t k) {
+  return (morton2(static_cast<uint32_t>(j), static_cast<uint32_t>(k)) << 10) | static_cast<uint32_t>(i);
+}
 
 // Scratch the build reuses between steps, so a steady state allocates nothing.
 struct GridScratch {
@@ -48,8 +86,12 @@ struct GridScratch {
   static constexpr std::size_t bytes_per_particle = 4 * sizeof(uint32_t) + 4;
 };
 
-// Sorts `particles` by cell and fills `grid`. `min_cell` is the kernel support.
-void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch);
+// Sorts `particles` by cell, and within a cell by id, and fills `grid`.
+// `min_cell` is the kernel support. With `frame`, the cells are the frame's
+// (which must hold every particle) and the grid the window of them round
+// the particles; without, the frame is grid_frame() of the particles.
+void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch,
+                const GridFrame* frame = nullptr);
 
 // The particle ranges that can hold neighbours of the point (x, y, z): one
 // per row of the 3 x 3 rows of cells around its cell.

@@ -41,6 +41,7 @@ template <class Body>
   for (uint32_t i = lo; i < hi; ++i) {
     const uint32_t count = query.gather(i, nbr);
     body(i, nbr.data(), count, pad_to_lanes(nbr.data(), count, i));
+    if (i < w.own_begin || i >= w.own_end) continue;  // a ghost: another process counts it
     counted.sum += count;
     counted.max = std::max(counted.max, count);
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 
 namespace wisp {
 namespace {
@@ -120,6 +121,42 @@ void Particles::append_copies(std::span<const uint32_t> rows) {
         },
         c);
   }
+}
+
+void Particles::pack_rows(std::span<const uint32_t> rows, std::vector<std::byte>& out) const {
+  std::size_t at = out.size();
+  out.resize(at + rows.size() * row_bytes());
+  for (const auto& c : cols_) {
+    std::visit(
+        [&](const auto& v) {
+          using T = typename std::decay_t<decltype(v)>::value_type;
+          for (uint32_t r : rows) {
+            std::memcpy(out.data() + at, &v[r], sizeof(T));
+            at += sizeof(T);
+          }
+        },
+        c);
+  }
+}
+
+void Particles::append_packed(const std::byte* data, std::size_t count) {
+  const std::size_t first = size_;
+  resize(size_ + count);
+  for (auto& c : cols_) {
+    std::visit(
+        [&](auto& v) {
+          using T = typename std::decay_t<decltype(v)>::value_type;
+          if (count > 0) std::memcpy(&v[first], data, count * sizeof(T));
+          data += count * sizeof(T);
+        },
+        c);
+  }
+}
+
+std::size_t Particles::row_bytes() const {
+  std::size_t n = 0;
+  for (const AttrInfo& a : info_) n += a.bytes();
+  return n;
 }
 
 std::size_t Particles::exported_bytes() const {

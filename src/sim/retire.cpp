@@ -36,7 +36,12 @@ void retire(WorldState& w) {
   if (removed == 0) return;
   if (!w.mixture.aerosols.empty()) {
     for (uint32_t i = 0; i < P.n; ++i) {
-      if (!w.scratch.keep[i]) w.aerosol.retired += aerosol_mass(w, i);
+      if (w.scratch.keep[i]) continue;
+      if (w.part) {
+        w.retire_events.push_back({w.steps, aerosol_mass(w, i)});
+      } else {
+        w.aerosol.retired += aerosol_mass(w, i);
+      }
     }
   }
   w.particles.compact(w.scratch.keep);

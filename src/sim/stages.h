@@ -18,6 +18,9 @@ void emit(WorldState& w, double dt);
 void emit_initial(WorldState& w);
 // Sorts particles by cell and rebuilds the grid.
 void build_grid(WorldState& w);
+// A part of a simulation spread over processes (sim/partition.h): after the
+// last neighbour pass, the ghosts are dropped, with their step scratch.
+void drop_ghosts(WorldState& w);
 // Marks the cells near colliders and closed walls (sim/collider_cells.h;
 // part of the grid stage).
 void mark_collider_cells(WorldState& w);

@@ -225,6 +225,10 @@ Status World::load_state(std::string_view bytes) {
       move_collider(c, w.time);
       c.before = c.now;
     }
+    // Every process of a spread simulation loads the whole state.
+    w.replicated_all = w.part != nullptr;
+    w.deposit_events.clear();
+    w.retire_events.clear();
   } catch (const std::string& why) {
     return refuse(why);
   }

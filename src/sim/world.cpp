@@ -100,12 +100,21 @@ Status World::step(double dt) {
   Profile& prof = w.profile;
   {
     StageTimer t(prof, Stage::emit);
+    if (w.part && !w.replicated_all) {
+      const uint64_t mine = w.particles.size();
+      w.alive_elsewhere = w.part->sum(mine) - mine;
+    }
     split_grown(w);
+    w.replicated_from = w.replicated_all ? 0 : w.particles.size();
     emit(w, dt);
     feed_inflow(w, dt);
   }
   {
     StageTimer t(prof, Stage::grid);
+    if (w.part) {
+      w.part->exchange(w);
+      w.replicated_all = false;
+    }
     build_grid(w);
     mark_collider_cells(w);
     update_buffers(w);
@@ -122,6 +131,7 @@ Status World::step(double dt) {
     compute_forces(w);
     boundary_forces(w);
   }
+  if (w.part) drop_ghosts(w);
   {
     StageTimer t(prof, Stage::integrate);
     integrate_velocity(w, dt);
@@ -138,6 +148,7 @@ Status World::step(double dt) {
     if (w.air >= 0) update_air_mass(w);
     entrain(w, dt);
   }
+  if (w.part) diverged = w.part->agree(std::move(diverged));
   if (diverged) return diverged;
   { StageTimer t(prof, Stage::collide); collide(w, dt); }
   {
@@ -158,7 +169,7 @@ Status World::advance_to(double t_end, const std::function<bool()>& should_stop)
     // Split what is left into equal steps no longer than the stable one, so
     // the last step lands on t_end exactly instead of leaving a sliver.
     const double remaining = t_end - w.time;
-    const double limit = wisp::stable_dt(w);
+    const double limit = w.part ? w.part->min(wisp::stable_dt(w)) : wisp::stable_dt(w);
     const double steps = std::max(1.0, std::ceil(remaining / limit - 1e-9));
     const double dt = steps <= 1.0 ? remaining : remaining / steps;
     if (Status e = step(dt)) return e;
@@ -169,6 +180,23 @@ Status World::advance_to(double t_end, const std::function<bool()>& should_stop)
 }
 
 double World::stable_dt() const { return wisp::stable_dt(*s_); }
+
+void World::set_partition(std::unique_ptr<Partition> part) {
+  s_->part = std::move(part);
+  // Every process built the same world: the first step's exchange keeps of
+  // it only what each owns.
+  s_->replicated_all = s_->part != nullptr;
+}
+
+Partition* World::partition() { return s_->part.get(); }
+
+void World::collect_parts() {
+  if (s_->part) s_->part->collect(*s_);
+}
+
+void World::release_parts() {
+  if (s_->part) s_->part->release(*s_);
+}
 const SceneDef& World::scene() const { return s_->scene; }
 const std::shared_ptr<const CompiledScene>& World::compiled() const { return s_->compiled; }
 const Particles& World::particles() const { return s_->particles; }

@@ -15,6 +15,7 @@
 #include "sim/grid.h"
 #include "sim/mixture.h"
 #include "sim/open_faces.h"
+#include "sim/partition.h"
 #include "wisp/particles.h"
 #include "wisp/profile.h"
 #include "wisp/scene.h"
@@ -217,6 +218,33 @@ struct WorldState {
   uint64_t dfsph_density_iterations = 0;
   SolverTally tally;  // since the last World::take_solver_stats
   Profile profile;
+
+  // Spread over processes (sim/partition.h), or null: the whole simulation.
+  std::unique_ptr<Partition> part;
+  bool replicated_all = false;  // every particle here is on every process (at the start, after a load)
+  std::size_t replicated_from = 0;  // the particles the emit stage added, the same on every process
+  std::size_t alive_elsewhere = 0;  // particles other processes own
+  GridFrame frame;                  // the grid frame of the whole simulation (set by exchange)
+  // The particles this process owns after the grid stage, [own_begin,
+  // own_end) of the sorted ones (all of them in a single process), and the
+  // keys of their cells, [own_key_lo, own_key_hi).
+  uint32_t own_begin = 0, own_end = 0;
+  uint64_t own_key_lo = 0, own_key_hi = UINT64_MAX;
+  std::vector<DepositEvent> deposit_events;  // kept for the first process until the frame is written
+  std::vector<RetireEvent> retire_events;
 };
+
+// Whether this process owns cell (i, j, k) of its grid.
+inline bool owns_cell(const WorldState& w, int32_t i, int32_t j, int32_t k) {
+  const Grid& g = w.grid;
+  const uint64_t key = frame_key(i + g.base[0], j + g.base[1], k + g.base[2]);
+  return key >= w.own_key_lo && key < w.own_key_hi;
+}
+inline bool owns_cell(const WorldState& w, std::size_t linear) {
+  const Grid& g = w.grid;
+  const auto d0 = static_cast<std::size_t>(g.dims[0]), d1 = static_cast<std::size_t>(g.dims[1]);
+  return owns_cell(w, static_cast<int32_t>(linear % d0), static_cast<int32_t>(linear / d0 % d1),
+                   static_cast<int32_t>(linear / (d0 * d1)));
+}
 
 }  // namespace wisp

@@ -1,0 +1,329 @@
+#include "mpi/mpi_partition.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "sim/deposits.h"
+#include "sim/world_state.h"
+
+namespace wisp {
+namespace {
+
+// Keys are counted in buckets of 2^shift keys to choose the ranges: at most
+// 2^14 buckets, so a step's count is one 128 kB sum.
+constexpr int kBucketBits = 14;
+
+// The frame's cell of a point, as the grid stage computes it.
+struct FrameCells {
+  Grid g;
+  explicit FrameCells(const GridFrame& f) {
+    g.cell = f.cell;
+    g.inv_cell = 1.0 / static_cast<double>(f.cell);
+    for (int a = 0; a < 3; ++a) {
+      g.origin[a] = f.origin[a];
+      g.frame_dims[a] = g.dims[a] = f.dims[a];
+    }
+  }
+  void cell(float x, float y, float z, int32_t c[3]) const {
+    c[0] = g.frame_coord(x, 0);
+    c[1] = g.frame_coord(y, 1);
+    c[2] = g.frame_coord(z, 2);
+  }
+};
+
+std::string take_string(const std::string& s, int root, MPI_Comm comm) {
+  auto n = static_cast<int>(s.size());
+  MPI_Bcast(&n, 1, MPI_INT, root, comm);
+  std::string out = s;
+  out.resize(static_cast<std::size_t>(n));
+  if (n > 0) MPI_Bcast(out.data(), n, MPI_CHAR, root, comm);
+  return out;
+}
+
+// Every process's values on the first, in rank order; `counts` (when given)
+// gets each one's byte count there.
+template <class T>
+std::vector<T> gather_pod(const std::vector<T>& mine, int rank, int size, MPI_Comm comm,
+                          std::vector<int>* byte_counts = nullptr) {
+  const auto bytes = static_cast<int>(mine.size() * sizeof(T));
+  std::vector<int> counts(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size));
+  MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  std::vector<T> all;
+  if (rank == 0) {
+    int total = 0;
+    for (int r = 0; r < size; ++r) {
+      displs[static_cast<std::size_t>(r)] = total;
+      total += counts[static_cast<std::size_t>(r)];
+    }
+    all.resize(static_cast<std::size_t>(total) / sizeof(T));
+  }
+  MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, 0, comm);
+  if (byte_counts) *byte_counts = std::move(counts);
+  return all;
+}
+
+}  // namespace
+
+MpiPartition::MpiPartition(MPI_Comm comm) : comm_(comm) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &size_);
+}
+
+int MpiPartition::owner(uint64_t key) const {
+  // splits_[r] <= key < splits_[r + 1]
+  const auto it = std::upper_bound(splits_.begin(), splits_.end(), key);
+  return static_cast<int>(it - splits_.begin()) - 1;
+}
+
+void MpiPartition::all_to_all(std::vector<std::vector<std::byte>>& out, std::vector<std::byte>& in,
+                              std::vector<int>& in_counts) {
+  const auto n = static_cast<std::size_t>(size_);
+  std::vector<int> out_counts(n), out_displs(n), in_displs(n);
+  in_counts.assign(n, 0);
+  std::vector<std::byte> flat;
+  for (std::size_t r = 0; r < n; ++r) {
+    out_counts[r] = static_cast<int>(out[r].size());
+    out_displs[r] = static_cast<int>(flat.size());
+    flat.insert(flat.end(), out[r].begin(), out[r].end());
+    if (r != static_cast<std::size_t>(rank_) && !out[r].empty()) {
+      tally_.bytes_sent += out[r].size();
+      ++tally_.messages_sent;
+    }
+  }
+  MPI_Alltoall(out_counts.data(), 1, MPI_INT, in_counts.data(), 1, MPI_INT, comm_);
+  int total = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    in_displs[r] = total;
+    total += in_counts[r];
+  }
+  in.resize(static_cast<std::size_t>(total));
+  MPI_Alltoallv(flat.data(), out_counts.data(), out_displs.data(), MPI_BYTE, in.data(), in_counts.data(),
+                in_displs.data(), MPI_BYTE, comm_);
+}
+
+void MpiPartition::exchange(WorldState& w) {
+  Particles& P = w.particles;
+  const std::size_t n = P.size(), shared = std::min(w.replicated_from, n);
+  const auto& core = P.core();
+  const float* x = P.f32(core.x).data();
+  const float* y = P.f32(core.y).data();
+  const float* z = P.f32(core.z).data();
+
+  // The frame one process would build over all the particles: their box
+  // (min and max are exact in any order) and their count.
+  float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+                 std::numeric_limits<float>::max()};
+  float hi[3] = {std::numeric_limits<float>::lowest(), std::numeric_limits<float>::lowest(),
+                 std::numeric_limits<float>::lowest()};
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[0] = std::min(lo[0], x[i]); hi[0] = std::max(hi[0], x[i]);
+    lo[1] = std::min(lo[1], y[i]); hi[1] = std::max(hi[1], y[i]);
+    lo[2] = std::min(lo[2], z[i]); hi[2] = std::max(hi[2], z[i]);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, lo, 3, MPI_FLOAT, MPI_MIN, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, hi, 3, MPI_FLOAT, MPI_MAX, comm_);
+  const uint64_t total = sum(shared) + (n - shared);
+  if (total == 0) {
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = 0;
+  }
+  w.frame = grid_frame(lo, hi, static_cast<std::size_t>(total), w.kernel.support);
+  const FrameCells cells(w.frame);
+  const GridFrame& f = w.frame;
+
+  // Each particle's key; the keys counted in buckets (the shared particles
+  // once, by the first process).
+  std::vector<uint32_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int32_t c[3];
+    cells.cell(x[i], y[i], z[i], c);
+    key[i] = frame_key(c[0], c[1], c[2]);
+  }
+  const uint32_t key_max = frame_key(f.dims[0] - 1, static_cast<int32_t>(std::bit_ceil(uint32_t(f.dims[1])) - 1),
+                                     static_cast<int32_t>(std::bit_ceil(uint32_t(f.dims[2])) - 1));
+  const int shift = std::max(0, static_cast<int>(std::bit_width(key_max)) - kBucketBits);
+  const std::size_t buckets = (std::size_t{key_max} >> shift) + 1;
+  std::vector<uint64_t> count(buckets, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i < shared || rank_ == 0) ++count[key[i] >> shift];
+  }
+  MPI_Allreduce(MPI_IN_PLACE, count.data(), static_cast<int>(buckets), MPI_UINT64_T, MPI_SUM, comm_);
+  // Process r's range starts at the first bucket with r / size of the
+  // particles before it.
+  splits_.assign(static_cast<std::size_t>(size_) + 1, 0);
+  splits_.back() = std::numeric_limits<uint64_t>::max();
+  {
+    uint64_t before = 0;
+    std::size_t b = 0;
+    for (int r = 1; r < size_; ++r) {
+      while (b < buckets && before * static_cast<uint64_t>(size_) < static_cast<uint64_t>(r) * total) before += count[b++];
+      splits_[static_cast<std::size_t>(r)] = static_cast<uint64_t>(b) << shift;
+    }
+  }
+  w.own_key_lo = splits_[static_cast<std::size_t>(rank_)];
+  w.own_key_hi = splits_[static_cast<std::size_t>(rank_) + 1];
+
+  // The processes that hold each particle: the owners of the cells within
+  // kHaloCells of its own. A row of cells along x is one run of keys, so
+  // its owners are one run of ranks.
+  std::vector<int> holders;
+  uint32_t holders_of = std::numeric_limits<uint32_t>::max();
+  auto find_holders = [&](std::size_t i) {
+    if (key[i] == holders_of) return;
+    holders_of = key[i];
+    holders.clear();
+    int32_t c[3];
+    cells.cell(x[i], y[i], z[i], c);
+    const int32_t x0 = std::max(0, c[0] - kHaloCells), x1 = std::min(f.dims[0] - 1, c[0] + kHaloCells);
+    for (int32_t k = std::max(0, c[2] - kHaloCells); k <= std::min(f.dims[2] - 1, c[2] + kHaloCells); ++k) {
+      for (int32_t j = std::max(0, c[1] - kHaloCells); j <= std::min(f.dims[1] - 1, c[1] + kHaloCells); ++j) {
+        const int r0 = owner(frame_key(x0, j, k)), r1 = owner(frame_key(x1, j, k));
+        for (int r = r0; r <= r1; ++r) holders.push_back(r);
+      }
+    }
+    std::sort(holders.begin(), holders.end());
+    holders.erase(std::unique(holders.begin(), holders.end()), holders.end());
+  };
+
+  std::vector<std::vector<uint32_t>> rows(static_cast<std::size_t>(size_));
+  std::vector<uint8_t> keep(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    find_holders(i);
+    for (int r : holders) {
+      if (r == rank_) {
+        keep[i] = 1;
+      } else if (i < shared) {
+        rows[static_cast<std::size_t>(r)].push_back(static_cast<uint32_t>(i));
+        if (r == owner(key[i])) ++tally_.migrated;
+      }
+    }
+  }
+  std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(size_));
+  for (int r = 0; r < size_; ++r) P.pack_rows(rows[static_cast<std::size_t>(r)], out[static_cast<std::size_t>(r)]);
+  std::vector<std::byte> in;
+  std::vector<int> in_counts;
+  all_to_all(out, in, in_counts);
+  P.compact(keep);
+  const std::size_t row = P.row_bytes();
+  std::size_t at = 0;
+  for (int r = 0; r < size_; ++r) {
+    const auto bytes = static_cast<std::size_t>(in_counts[static_cast<std::size_t>(r)]);
+    P.append_packed(in.data() + at, row > 0 ? bytes / row : 0);
+    at += bytes;
+  }
+  ++tally_.steps;
+}
+
+uint64_t MpiPartition::sum(uint64_t local) {
+  uint64_t s = 0;
+  MPI_Allreduce(&local, &s, 1, MPI_UINT64_T, MPI_SUM, comm_);
+  return s;
+}
+
+uint64_t MpiPartition::prefix(uint64_t local) {
+  uint64_t s = 0;
+  MPI_Exscan(&local, &s, 1, MPI_UINT64_T, MPI_SUM, comm_);
+  return rank_ == 0 ? 0 : s;
+}
+
+double MpiPartition::min(double local) {
+  double m = 0;
+  MPI_Allreduce(&local, &m, 1, MPI_DOUBLE, MPI_MIN, comm_);
+  return m;
+}
+
+float MpiPartition::max(float local) {
+  float m = 0;
+  MPI_Allreduce(&local, &m, 1, MPI_FLOAT, MPI_MAX, comm_);
+  return m;
+}
+
+Status MpiPartition::agree(Status local) {
+  int first = local ? rank_ : size_;
+  MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_INT, MPI_MIN, comm_);
+  if (first == size_) return std::nullopt;
+  Error e = local ? *local : Error{};
+  auto kind = static_cast<int>(e.kind);
+  MPI_Bcast(&kind, 1, MPI_INT, first, comm_);
+  e.kind = static_cast<Error::Kind>(kind);
+  e.where = take_string(e.where, first, comm_);
+  e.message = take_string(e.message, first, comm_);
+  return e;
+}
+
+void MpiPartition::collect(WorldState& w) {
+  // Before the first step every process holds every particle already.
+  if (w.replicated_all) return;
+  Particles& P = w.particles;
+  own_count_ = P.size();
+  // Every particle, in rank order: the order one process keeps them in.
+  std::vector<std::byte> mine;
+  std::vector<uint32_t> all_rows(P.size());
+  for (std::size_t i = 0; i < all_rows.size(); ++i) all_rows[i] = static_cast<uint32_t>(i);
+  P.pack_rows(all_rows, mine);
+  std::vector<int> piece;
+  const std::vector<std::byte> all = gather_pod(mine, rank_, size_, comm_, &piece);
+  // The aerosol events, replayed by the first process in the order one
+  // process would have met them: deposits by step, then cell (a cell is one
+  // process's), retirements by step, then process.
+  std::vector<DepositEvent> deposits = gather_pod(w.deposit_events, rank_, size_, comm_);
+  std::vector<RetireEvent> retired = gather_pod(w.retire_events, rank_, size_, comm_);
+  w.deposit_events.clear();
+  w.retire_events.clear();
+  // The counts of the whole simulation.
+  uint64_t counts[4] = {w.neighbour_sum, static_cast<uint64_t>(w.neighbour_particles), w.collider_cells.tests,
+                        w.collider_cells.unculled};
+  MPI_Allreduce(MPI_IN_PLACE, counts, 4, MPI_UINT64_T, MPI_SUM, comm_);
+  uint32_t most = w.neighbour_max;
+  MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_UINT32_T, MPI_MAX, comm_);
+  const float accel = max(w.max_accel);
+  if (rank_ != 0) return;
+
+  collected_ = true;
+  // Each process's piece holds its particles attribute by attribute.
+  const std::size_t row = P.row_bytes();
+  std::size_t at = mine.size();
+  for (int r = 1; r < size_ && row > 0; ++r) {
+    const auto bytes = static_cast<std::size_t>(piece[static_cast<std::size_t>(r)]);
+    P.append_packed(all.data() + at, bytes / row);
+    at += bytes;
+  }
+  std::stable_sort(deposits.begin(), deposits.end(), [](const DepositEvent& a, const DepositEvent& b) {
+    return a.step != b.step ? a.step < b.step : a.cell < b.cell;
+  });
+  const float spacing = w.scene.solver.particle_spacing;
+  for (const DepositEvent& d : deposits) {
+    add_deposit(w.ledgers[d.collider - 1u], d.deposit, d.filtered, {d.rest[0], d.rest[1], d.rest[2]}, spacing);
+  }
+  std::stable_sort(retired.begin(), retired.end(),
+                   [](const RetireEvent& a, const RetireEvent& b) { return a.step < b.step; });
+  for (const RetireEvent& r : retired) w.aerosol.retired += r.aerosol;
+  own_neighbour_sum_ = w.neighbour_sum;
+  own_neighbour_particles_ = w.neighbour_particles;
+  own_neighbour_max_ = w.neighbour_max;
+  own_tests_ = w.collider_cells.tests;
+  own_unculled_ = w.collider_cells.unculled;
+  own_max_accel_ = w.max_accel;
+  w.neighbour_sum = counts[0];
+  w.neighbour_particles = static_cast<std::size_t>(counts[1]);
+  w.collider_cells.tests = counts[2];
+  w.collider_cells.unculled = counts[3];
+  w.neighbour_max = most;
+  w.max_accel = accel;
+}
+
+void MpiPartition::release(WorldState& w) {
+  if (!collected_) return;
+  collected_ = false;
+  w.particles.resize(own_count_);
+  w.neighbour_sum = own_neighbour_sum_;
+  w.neighbour_particles = own_neighbour_particles_;
+  w.neighbour_max = own_neighbour_max_;
+  w.collider_cells.tests = own_tests_;
+  w.collider_cells.unculled = own_unculled_;
+  w.max_accel = own_max_accel_;
+}
+
+}  // namespace wisp

@@ -1,0 +1,66 @@
+#pragma once
+// sim/partition.h over MPI: the particles of one simulation spread over the
+// processes of a communicator by ranges of their cells' sort keys, balanced
+// by particle count at every step.
+
+#include <mpi.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sim/partition.h"
+
+namespace wisp {
+
+// Bytes and messages one process sent in its exchanges, since the start.
+struct ExchangeTally {
+  uint64_t steps = 0;
+  uint64_t bytes_sent = 0;
+  uint64_t messages_sent = 0;
+  uint64_t ghosts = 0;     // ghost copies held, summed over steps
+  uint64_t migrated = 0;   // particles sent to a new owner
+};
+
+class MpiPartition final : public Partition {
+ public:
+  explicit MpiPartition(MPI_Comm comm);
+
+  void exchange(WorldState& w) override;
+  uint64_t sum(uint64_t local) override;
+  uint64_t prefix(uint64_t local) override;
+  double min(double local) override;
+  float max(float local) override;
+  Status agree(Status local) override;
+  void collect(WorldState& w) override;
+  void release(WorldState& w) override;
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+
+  const ExchangeTally& tally() const { return tally_; }
+  // The first key of each process's range, and one past the last's.
+  const std::vector<uint64_t>& splits() const { return splits_; }
+
+  // Cells of other processes' particles each process holds copies of, round
+  // its own: a neighbour's neighbours are within two cells.
+  static constexpr int kHaloCells = 2;
+
+ private:
+  int owner(uint64_t key) const;
+  // Sends each process its bytes; returns what each sent this one, in rank order.
+  void all_to_all(std::vector<std::vector<std::byte>>& out, std::vector<std::byte>& in, std::vector<int>& in_counts);
+
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  std::vector<uint64_t> splits_;
+  ExchangeTally tally_;
+  // What collect() replaced on the first process, put back by release().
+  std::size_t own_count_ = 0;
+  bool collected_ = false;
+  uint64_t own_neighbour_sum_ = 0, own_tests_ = 0, own_unculled_ = 0;
+  uint32_t own_neighbour_max_ = 0;
+  std::size_t own_neighbour_particles_ = 0;
+  float own_max_accel_ = 0;
+};
+
+}  // namespace wisp

@@ -1,0 +1,177 @@
+// A run spread over processes (wisp/spread.h): the first process runs
+// run_scene with MpiPeers as its RunPeers; the others step beside it here,
+// calling the world's collective steps in the same order, and hear from it
+// at the start and after each frame.
+#include <mpi.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "mpi/mpi_partition.h"
+#include "run/stall_watch.h"
+#include "wisp/spread.h"
+#include "wisp/world.h"
+
+namespace wisp {
+namespace {
+
+// A Status from one process to all: -1 for none, else the kind, then its texts.
+void send_string(std::string& s, MPI_Comm comm) {
+  auto n = static_cast<uint64_t>(s.size());
+  MPI_Bcast(&n, 1, MPI_UINT64_T, 0, comm);
+  s.resize(static_cast<std::size_t>(n));
+  // In pieces a count of int can give.
+  constexpr uint64_t kPiece = 1u << 30;
+  for (uint64_t at = 0; at < n; at += kPiece) {
+    MPI_Bcast(s.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_CHAR, 0, comm);
+  }
+}
+
+Status send_status(Status s, MPI_Comm comm) {
+  int kind = s ? static_cast<int>(s->kind) : -1;
+  MPI_Bcast(&kind, 1, MPI_INT, 0, comm);
+  if (kind < 0) return std::nullopt;
+  Error e = s ? *s : Error{};
+  e.kind = static_cast<Error::Kind>(kind);
+  send_string(e.where, comm);
+  send_string(e.message, comm);
+  return e;
+}
+
+class MpiPeers final : public RunPeers {
+ public:
+  explicit MpiPeers(MPI_Comm comm) : comm_(comm) {}
+
+  void attach(World& world) override { world.set_partition(std::make_unique<MpiPartition>(comm_)); }
+
+  void started(const Status& status, int first_frame, const World* resumed) override {
+    (void)exchange_start(status, first_frame, resumed, nullptr);
+  }
+  // The others' side of started(): the outcome, and the state to continue from.
+  Expected<int> wait_start(World& world) {
+    int first = 0;
+    return exchange_start(std::nullopt, first, nullptr, &world);
+  }
+
+  void frame_written(const Status& status) override { (void)send_status(status, comm_); }
+  Status wait_frame() { return send_status(std::nullopt, comm_); }
+
+  int stop_signal(int local) override {
+    int any = local;
+    MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_MAX, comm_);
+    return any;
+  }
+
+ private:
+  Expected<int> exchange_start(const Status& status, int first_frame, const World* resumed, World* into) {
+    if (Status e = send_status(status, comm_)) return *e;
+    int head[2] = {first_frame, resumed != nullptr ? 1 : 0};
+    MPI_Bcast(head, 2, MPI_INT, 0, comm_);
+    if (head[1] != 0) {
+      std::string state = resumed ? resumed->save_state() : std::string();
+      send_string(state, comm_);
+      if (into) {
+        if (Status e = into->load_state(state)) return *e;
+      }
+    }
+    return head[0];
+  }
+
+  MPI_Comm comm_;
+};
+
+// The frame loop of run_scene, less its files.
+Expected<RunSummary> follow(std::shared_ptr<const CompiledScene> compiled, const RunOptions& opt, MpiPeers& peers) {
+  if (opt.frames) {
+    OutputDef output = compiled->def().output;
+    output.frames = *opt.frames;
+    compiled = compiled->with_output(output);
+  }
+  const SceneDef& scene = compiled->def();
+  set_threads(opt.threads);
+  World world(compiled);
+  peers.attach(world);
+  auto first = peers.wait_start(world);
+  if (!first) return first.error();
+  RunSummary summary;
+  int signal = 0;
+  StallWatch stall;
+  const std::function<bool()> should_stop = [&] {
+    if (stall.stalled(world.time(), world.last_dt())) return true;
+    signal = peers.stop_signal(opt.stop_requested ? opt.stop_requested() : 0);
+    return signal != 0;
+  };
+  for (int f = *first; f <= scene.output.frames; ++f) {
+    const double t = f / static_cast<double>(scene.output.fps);
+    if (Status e = world.advance_to(t, should_stop)) return *e;
+    if (!stall.why.empty()) return stall_error(scene, world.time(), f, stall.why);
+    const bool stopped = world.time() < t;
+    world.collect_parts();
+    world.release_parts();
+    if (Status e = peers.wait_frame()) return *e;
+    if (stopped) {
+      summary.stopped_by = signal;
+      summary.stopped_at = world.time();
+      break;
+    }
+  }
+  summary.steps = world.step_count();
+  return summary;
+}
+
+int env_int(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? std::atoi(v) : 0;
+}
+
+}  // namespace
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  // Open MPI's launcher says how many it started; PMI's for others.
+  const int launched = std::max(env_int("OMPI_COMM_WORLD_SIZE"), env_int("PMI_SIZE"));
+  if (launched <= 1) return;
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  started_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+bool MpiSession::all(bool ok) const {
+  if (!started_) return ok;
+  int v = ok ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  return v != 0;
+}
+
+MpiSession::~MpiSession() {
+  if (started_) MPI_Finalize();
+}
+
+Status check_spreadable(const SceneDef& scene) {
+  auto refuse = [](const char* where, const char* why) {
+    return Error{Error::Kind::invalid_input, where,
+                 std::string(why) + "; run it in one process (without mpirun), where every mode works"};
+  };
+  if (scene.solver.pressure_solver == PressureSolver::dfsph) {
+    return refuse("/solver/pressure_solver",
+                  "\"dfsph\" is not spread over processes yet (its iterations need the ghosts' values after every "
+                  "correction)");
+  }
+  if (scene.ambient.air) {
+    return refuse("/ambient/air", "air mode is not spread over processes yet (it solves with dfsph)");
+  }
+  return std::nullopt;
+}
+
+Expected<RunSummary> run_scene_spread(std::shared_ptr<const CompiledScene> scene, const RunOptions& options,
+                                      const MpiSession& session) {
+  if (!session.active()) return run_scene(std::move(scene), options);
+  MpiPeers peers(MPI_COMM_WORLD);
+  if (session.rank() != 0) return follow(std::move(scene), options, peers);
+  RunOptions opt = options;
+  opt.peers = &peers;
+  return run_scene(std::move(scene), opt);
+}
+
+}  // namespace wisp

@@ -1,0 +1,61 @@
+#pragma once
+// One part of a simulation spread over processes (src/mpi/): what the time
+// step asks of the other parts. A World without one is the whole simulation,
+// and none of this is called.
+//
+// Each process owns the particles whose cells' sort keys (sim/grid.h) lie in
+// its range of them, so that the owned particles of all processes, taken in
+// process order, are the order one process would sort them in. For the
+// neighbour passes it also holds ghosts, copies of the particles of other
+// processes within two cells of its own (a neighbour's neighbours), so that
+// every pass over its own particles sees what one process would see, in the
+// same order, and gives the same bits.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "wisp/error.h"
+
+namespace wisp {
+
+struct WorldState;
+
+class Partition {
+ public:
+  virtual ~Partition() = default;
+  // After the emit stage: the global grid frame; particles this process no
+  // longer owns sent to their owners, of those from w.replicated_from on
+  // (the same on every process) only its own kept; then the ghosts. Sets
+  // w.frame and the owned key range.
+  virtual void exchange(WorldState& w) = 0;
+  // Sums over all processes, and over the processes before this one.
+  virtual uint64_t sum(uint64_t local) = 0;
+  virtual uint64_t prefix(uint64_t local) = 0;
+  virtual double min(double local) = 0;
+  virtual float max(float local) = 0;
+  // The first failure of any process (the lowest rank's), the same on all.
+  virtual Status agree(Status local) = 0;
+  // World::collect_parts and release_parts.
+  virtual void collect(WorldState& w) = 0;
+  virtual void release(WorldState& w) = 0;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+};
+
+// Aerosol events a part of a spread simulation keeps until its frame is
+// written, when the first process adds all of them to its ledgers in the
+// order one process would have (sim/deposits.h).
+struct DepositEvent {
+  uint64_t step = 0;
+  uint64_t cell = 0;  // in the grid frame's order
+  uint8_t collider = 0;
+  float deposit = 0, filtered = 0;
+  float rest[3] = {0, 0, 0};
+};
+struct RetireEvent {
+  uint64_t step = 0;
+  float aerosol = 0;  // kg
+};
+
+}  // namespace wisp
