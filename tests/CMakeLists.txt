@@ -57,3 +57,25 @@ if(BLENDER)
 else()
   message(STATUS "wisp: blender not found; the Blender add-on's tests are left out (scripts/install-deps.sh installs it)")
 endif()
+
+# Runs spread over processes (src/mpi/), when Open MPI was found: the
+# command's tests spawn mpirun themselves; the partition's run under mpirun
+# with 2 and 3 processes (oversubscribed on 2 cores; as root, allowed).
+if(TARGET wisp_mpi)
+  add_executable(test_spread_cli spread/test_spread_cli.cpp)
+  target_link_libraries(test_spread_cli PRIVATE wisp wisp_internal wisp_test_paths wisp_warnings
+    GTest::gtest GTest::gtest_main)
+  add_dependencies(test_spread_cli wisp_cli)
+  gtest_discover_tests(test_spread_cli DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+  add_executable(test_spread_mpi spread/test_spread_mpi.cpp)
+  target_link_libraries(test_spread_mpi PRIVATE wisp_mpi wisp_internal wisp_test_paths wisp_warnings GTest::gtest)
+  foreach(n 2 3)
+    add_test(NAME SpreadMpi.Processes${n}
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root ${MPIEXEC_NUMPROC_FLAG} ${n}
+              $<TARGET_FILE:test_spread_mpi>)
+    set_tests_properties(SpreadMpi.Processes${n} PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
+  endforeach()
+else()
+  message(STATUS "wisp: Open MPI not found; runs spread over processes and their tests are left out")
+endif()

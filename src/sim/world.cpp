@@ -186,6 +186,8 @@ void World::set_partition(std::unique_ptr<Partition> part) {
   // Every process built the same world: the first step's exchange keeps of
   // it only what each owns.
   s_->replicated_all = s_->part != nullptr;
+  // The first process's counts so far stand for the whole simulation's.
+  if (s_->part && s_->part->rank() != 0) s_->collider_cells.tests = s_->collider_cells.unculled = 0;
 }
 
 Partition* World::partition() { return s_->part.get(); }

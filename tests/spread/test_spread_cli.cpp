@@ -1,0 +1,154 @@
+// `mpirun -np N wisp run`: a run spread over processes writes what one
+// process writes, byte for byte, resumes onto another process count, and
+// stops whole when a process dies (include/wisp/spread.h, src/mpi/).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "cli_process.h"
+#include "support.h"
+
+namespace fs = std::filesystem;
+using namespace wisp::test;
+
+namespace {
+
+// mpirun with n processes of one thread each; as root it must be told that
+// root may run it, and on two cores that three processes may share them.
+std::string mpirun(int n) {
+  std::string s = "mpirun --oversubscribe -np " + std::to_string(n);
+  if (::geteuid() == 0) s += " --allow-run-as-root";
+  return s + " {wisp}";
+}
+
+std::string scene() { return shell_word(source_path("tests/scenes/spread_mixed.json")); }
+
+// stats.jsonl less each line's wall time, the one field that is the machine's.
+std::string stats_without_wall_time(const fs::path& dir) {
+  std::string out;
+  for (std::string line : lines_of(read_text(dir / "stats.jsonl"))) {
+    const auto at = line.find("\"wall_seconds\":");
+    if (at != std::string::npos) line.erase(at, line.find_first_of(",}", at) - at);
+    out += line + "\n";
+  }
+  return out;
+}
+
+// Every frame file of a and b, compared byte for byte.
+void expect_same_frames(const fs::path& a, const fs::path& b, int frames) {
+  for (int f = 0; f <= frames; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frames/frame_%05d.ply", f);
+    const std::string fa = read_text(a / name), fb = read_text(b / name);
+    ASSERT_FALSE(fa.empty()) << a / name;
+    EXPECT_TRUE(fa == fb) << name << " differs between " << a << " and " << b;
+  }
+}
+
+// Whether a binary PLY holds as many bytes as its header says.
+bool whole_ply(const std::string& bytes) {
+  const auto end = bytes.find("end_header\n");
+  if (end == std::string::npos) return false;
+  std::istringstream header(bytes.substr(0, end));
+  std::string word;
+  std::size_t count = 0, row = 0;
+  while (header >> word) {
+    if (word == "vertex") header >> count;
+    if (word != "property") continue;
+    header >> word;
+    row += word == "uchar" ? 1 : 4;
+  }
+  return bytes.size() == end + 11 + count * row;
+}
+
+}  // namespace
+
+TEST(Spread, OneTwoAndThreeProcessesWriteTheSameFramesAndStats) {
+  const fs::path dir = temp_dir("spread-same");
+  const auto one = run_cli("run " + scene() + " --out " + shell_word(dir / "one") + " --quiet --threads 2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  for (int n : {2, 3}) {
+    const fs::path out = dir / (n == 2 ? "two" : "three");
+    const auto r = run_shell(mpirun(n) + " run " + scene() + " --out " + shell_word(out) + " --threads 1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // The first process alone speaks: one summary.
+    EXPECT_EQ(r.out.find("frames,"), r.out.rfind("frames,")) << r.out;
+    expect_same_frames(dir / "one", out, 15);
+    EXPECT_EQ(stats_without_wall_time(dir / "one"), stats_without_wall_time(out)) << n << " processes";
+  }
+}
+
+TEST(Spread, ARunOfTwoProcessesResumesOnThreeAsItWouldHaveGoneOn) {
+  const fs::path dir = temp_dir("spread-resume");
+  const auto straight = run_cli("run " + scene() + " --out " + shell_word(dir / "straight") + " --quiet --threads 2");
+  ASSERT_EQ(straight.exit_code, 0) << straight.err;
+  const fs::path out = dir / "spread";
+  const auto first = run_shell(mpirun(2) + " run " + scene() + " --out " + shell_word(out) +
+                               " --frames 8 --checkpoint-every 4 --quiet --threads 1");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const auto rest = run_shell(mpirun(3) + " run " + scene() + " --resume " + shell_word(out) + " --frames 15 --quiet --threads 1");
+  ASSERT_EQ(rest.exit_code, 0) << rest.err;
+  EXPECT_NE(rest.out.find("resumed from the checkpoint of frame 8"), std::string::npos) << rest.out;
+  expect_same_frames(dir / "straight", out, 15);
+}
+
+TEST(Spread, AProcessKilledMidRunEndsEveryProcessAndLeavesWholeFrames) {
+  const fs::path dir = temp_dir("spread-killed"), out = dir / "run";
+  write_text(dir / "long.json", long_scene());
+  const std::string line = mpirun(2) + " run " + shell_word(dir / "long.json") + " --out " + shell_word(out) +
+                           " --quiet --threads 1";
+  std::string cmd = line;
+  cmd.replace(cmd.find("{wisp}"), 6, cli_path());
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>" + shell_word(dir / "err")).c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ASSERT_TRUE(wait_for_frames(out, 3));
+  // One of the processes (the newest wisp started; mpirun's and the shell's
+  // own command lines do not begin with the program).
+  const std::string mine = "^" + std::string(cli_path()) + " run " + (dir / "long.json").string();
+  const auto who = run_shell("pgrep -n -f " + shell_word(mine));
+  ASSERT_FALSE(who.out.empty());
+  ASSERT_EQ(::kill(std::stoi(who.out), SIGKILL), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  const int code = wait_exit_code(pid);
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_NE(code, 0);
+  EXPECT_LT(waited, 30.0) << "a process left waiting for the killed one";
+  const auto left = run_shell("pgrep -f " + shell_word(mine));
+  EXPECT_TRUE(left.out.empty()) << "still running: " << left.out;
+  // Every frame file there is whole: none half-written, no temporary left.
+  for (const auto& e : fs::directory_iterator(out / "frames")) EXPECT_EQ(e.path().extension(), ".ply") << e.path();
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(out / "frames")) {
+    EXPECT_TRUE(whole_ply(read_text(e.path()))) << e.path();
+    ++frames;
+  }
+  EXPECT_GE(frames, 3);
+}
+
+TEST(Spread, ASceneOfAModeNotYetSpreadIsRefusedNamingItsKey) {
+  const fs::path dir = temp_dir("spread-refused");
+  write_text(dir / "dfsph.json", R"({"solver": {"particle_spacing": 0.05, "pressure_solver": "dfsph"},
+    "emitters": [{"rate": 100, "shape": {"type": "disc", "center": [0, 0.1, 0], "radius": 0.1}}],
+    "output": {"frames": 2, "preview_every": 0}})");
+  const auto r = run_shell(mpirun(2) + " run " + shell_word(dir / "dfsph.json") + " --out " + shell_word(dir / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("wisp: error: /solver/pressure_solver: \"dfsph\" is not spread over processes yet"),
+            std::string::npos) << r.err;
+  // Said once, by the first process.
+  EXPECT_EQ(r.err.find("wisp: error:"), r.err.rfind("wisp: error:")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "stats.jsonl"));
+  // One process runs it as ever.
+  const auto one = run_cli("run " + shell_word(dir / "dfsph.json") + " --out " + shell_word(dir / "one") + " --quiet");
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+}

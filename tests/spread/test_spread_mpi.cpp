@@ -1,0 +1,220 @@
+// The partition itself, in processes mpirun started (ctest runs this with 2
+// and with 3): every process steps a spread world and, beside it, the whole
+// simulation in one world of its own; after every frame the first process
+// holds both and compares every particle's every attribute, bit for bit.
+// Density and pressure are neighbour sums, so this is also the check that
+// the ghosts give each process the neighbours one process sees.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+
+#include "mpi/mpi_partition.h"
+#include "sim/world_state.h"
+#include "support.h"
+#include "wisp/world.h"
+
+using namespace wisp;
+using namespace wisp::test;
+
+namespace {
+
+int rank_here() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+std::shared_ptr<const CompiledScene> scene_file(const std::string& rel) {
+  auto s = load_compiled_scene(source_path(rel));
+  EXPECT_TRUE(s.ok()) << (s ? "" : s.error().text());
+  return s ? *s : compiled(SceneDef{});
+}
+
+// Whether a and b hold the same particles in the same order, every attribute
+// bit for bit; the first difference is reported.
+::testing::AssertionResult same_particles(const Particles& a, const Particles& b) {
+  if (a.size() != b.size()) return ::testing::AssertionFailure() << a.size() << " particles against " << b.size();
+  for (AttrId k = 0; k < a.attributes().size(); ++k) {
+    const AttrInfo& info = a.attributes()[k];
+    const void* pa = nullptr;
+    const void* pb = nullptr;
+    switch (info.type) {
+      case AttrType::f32: pa = a.f32(k).data(); pb = b.f32(k).data(); break;
+      case AttrType::u32: pa = a.u32(k).data(); pb = b.u32(k).data(); break;
+      case AttrType::u8: pa = a.u8(k).data(); pb = b.u8(k).data(); break;
+    }
+    if (a.size() > 0 && std::memcmp(pa, pb, a.size() * info.bytes()) != 0) {
+      return ::testing::AssertionFailure() << "attribute " << info.name << " differs";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+struct Pair {
+  World one, spread;
+  MpiPartition* part;
+  explicit Pair(const std::shared_ptr<const CompiledScene>& c) : one(c), spread(c) {
+    auto p = std::make_unique<MpiPartition>(MPI_COMM_WORLD);
+    part = p.get();
+    spread.set_partition(std::move(p));
+  }
+};
+
+}  // namespace
+
+TEST(SpreadMpi, EveryParticleOfEveryFrameIsOneProcesssBitForBit) {
+  const auto c = scene_file("tests/scenes/spread_mixed.json");
+  Pair w(c);
+  const SceneDef& s = c->def();
+  for (int f = 1; f <= s.output.frames; ++f) {
+    const double t = f / static_cast<double>(s.output.fps);
+    ASSERT_FALSE(w.one.advance_to(t));
+    ASSERT_FALSE(w.spread.advance_to(t));
+    w.spread.collect_parts();
+    if (rank_here() == 0) {
+      EXPECT_TRUE(same_particles(w.one.particles(), w.spread.particles())) << "frame " << f;
+      const AerosolBalance a = w.one.aerosol_balance(), b = w.spread.aerosol_balance();
+      EXPECT_EQ(a.deposited, b.deposited);
+      EXPECT_EQ(a.filtered, b.filtered);
+      EXPECT_EQ(a.retired, b.retired);
+      EXPECT_EQ(a.emitted, b.emitted);
+      for (std::size_t k = 0; k < s.colliders.size(); ++k) {
+        const auto da = w.one.deposits(k), db = w.spread.deposits(k);
+        ASSERT_EQ(da.size(), db.size());
+        for (std::size_t i = 0; i < da.size(); ++i) EXPECT_EQ(da[i].mass, db[i].mass);
+      }
+      EXPECT_EQ(w.one.max_neighbours(), w.spread.max_neighbours());
+      EXPECT_EQ(w.one.mean_neighbours(), w.spread.mean_neighbours());
+      EXPECT_EQ(w.one.culling().tests, w.spread.culling().tests);
+    }
+    w.spread.release_parts();
+    EXPECT_EQ(w.one.time(), w.spread.time());
+    EXPECT_EQ(w.one.step_count(), w.spread.step_count());
+  }
+  // The scene does what it is here for: aerosol deposited, filtered, retired.
+  if (rank_here() == 0) {
+    w.spread.collect_parts();
+    const AerosolBalance b = w.spread.aerosol_balance();
+    EXPECT_GT(b.deposited, 0);
+    EXPECT_GT(b.filtered, 0);
+    EXPECT_GT(b.retired, 0);
+  } else {
+    w.spread.collect_parts();
+  }
+  w.spread.release_parts();
+}
+
+// A burst flying apart in every direction from the middle of the domain:
+// particles cross from process to process through every kind of boundary
+// between their cells, and the result is still one process's.
+TEST(SpreadMpi, ParticlesMovingEveryWayMigrateAndStayOneProcesss) {
+  const auto c = compiled(scene_from(R"({
+    "domain": {"min": [-0.5, -0.5, -0.5], "max": [0.5, 0.5, 0.5], "boundary": "open"},
+    "ambient": {"gravity": [0, 0, 0]},
+    "solver": {"particle_spacing": 0.025},
+    "compositions": {"smoke": {"aerosol": {"loading": 0.005}}},
+    "emitters": [{"mode": "burst", "velocity_jitter": 1.5, "temperature": 293.15,
+                  "shape": {"type": "sphere", "center": [0, 0, 0], "radius": 0.15}}],
+    "output": {"fps": 60, "frames": 12, "preview_every": 0}
+  })"));
+  Pair w(c);
+  // Which process owns each particle (by id), and where it is.
+  auto owners = [&w]() {
+    std::map<uint32_t, std::tuple<int, float, float, float>> at;
+    const Particles& P = w.spread.particles();
+    const auto& core = P.core();
+    const int n = static_cast<int>(P.size()), r = rank_here(), size = w.part->size();
+    std::vector<int> counts(static_cast<std::size_t>(size));
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    std::vector<float> mine;
+    for (int i = 0; i < n; ++i) {
+      mine.insert(mine.end(), {static_cast<float>(P.u32(core.id)[i]), P.f32(core.x)[i], P.f32(core.y)[i],
+                               P.f32(core.z)[i], static_cast<float>(r)});
+    }
+    std::vector<int> bytes(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size));
+    int total = 0;
+    for (int k = 0; k < size; ++k) {
+      bytes[k] = counts[k] * 5;
+      displs[k] = total;
+      total += bytes[k];
+    }
+    std::vector<float> all(static_cast<std::size_t>(total));
+    MPI_Allgatherv(mine.data(), n * 5, MPI_FLOAT, all.data(), bytes.data(), displs.data(), MPI_FLOAT, MPI_COMM_WORLD);
+    for (std::size_t k = 0; k + 4 < all.size(); k += 5) {
+      at[static_cast<uint32_t>(all[k])] = {static_cast<int>(all[k + 4]), all[k + 1], all[k + 2], all[k + 3]};
+    }
+    return at;
+  };
+  std::set<std::tuple<int, int, int>> directions;  // the sign of each axis's move, of the particles that changed owner
+  const SceneDef& s = c->def();
+  ASSERT_FALSE(w.spread.advance_to(1.0 / s.output.fps));
+  ASSERT_FALSE(w.one.advance_to(1.0 / s.output.fps));
+  auto before = owners();
+  for (int f = 2; f <= s.output.frames; ++f) {
+    const double t = f / static_cast<double>(s.output.fps);
+    ASSERT_FALSE(w.one.advance_to(t));
+    ASSERT_FALSE(w.spread.advance_to(t));
+    const auto after = owners();
+    for (const auto& [id, now] : after) {
+      const auto it = before.find(id);
+      if (it == before.end() || std::get<0>(it->second) == std::get<0>(now)) continue;
+      const float d[3] = {std::get<1>(now) - std::get<1>(it->second), std::get<2>(now) - std::get<2>(it->second),
+                          std::get<3>(now) - std::get<3>(it->second)};
+      auto sign = [](float v) { return v > 1e-3f ? 1 : (v < -1e-3f ? -1 : 0); };
+      directions.insert({sign(d[0]), sign(d[1]), sign(d[2])});
+    }
+    before = after;
+    w.spread.collect_parts();
+    if (rank_here() == 0) {
+      EXPECT_TRUE(same_particles(w.one.particles(), w.spread.particles())) << "frame " << f;
+    }
+    w.spread.release_parts();
+  }
+  // Every one of the 26 directions a particle can cross a boundary in:
+  // through faces (one axis moves), edges (two) and corners (three).
+  int crossed = 0;
+  for (const auto& d : directions) crossed += d != std::tuple<int, int, int>{0, 0, 0} ? 1 : 0;
+  EXPECT_EQ(crossed, 26) << "particles changed process moving in " << crossed << " of the 26 directions";
+  uint64_t migrated = w.part->tally().migrated;
+  MPI_Allreduce(MPI_IN_PLACE, &migrated, 1, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
+  EXPECT_GT(migrated, 0u) << "a process sent no particle to another";
+}
+
+// The ranges stay balanced: each process owns about its share.
+TEST(SpreadMpi, EachProcessOwnsItsShareOfTheParticles) {
+  const auto c = scene_file("tests/scenes/spread_mixed.json");
+  World spread(c);
+  auto p = std::make_unique<MpiPartition>(MPI_COMM_WORLD);
+  MpiPartition* part = p.get();
+  spread.set_partition(std::move(p));
+  ASSERT_FALSE(spread.advance_to(10.0 / 30.0));
+  const auto n = static_cast<uint64_t>(spread.particles().size());
+  const uint64_t total = part->sum(n);
+  uint64_t most = n;
+  MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD);
+  const double share = static_cast<double>(total) / part->size();
+  // Ranges are cut between buckets of whole rows of cells: a few hundred
+  // particles at this size.
+  EXPECT_LT(static_cast<double>(most), 1.25 * share) << most << " of " << total;
+}
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  // Only the first process prints what passed; every process's failures print.
+  if (rank_here() != 0) {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  const int failed = RUN_ALL_TESTS();
+  int any = failed;
+  MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return any;
+}
