@@ -117,6 +117,7 @@ endif()
 # Runs spread over processes (mpi/, include/wisp/spread.h), with Open MPI.
 if(WISP_HAS_MPI)
   add_library(wisp_mpi
+    mpi/mpi_bench.cpp
     mpi/mpi_partition.cpp
     mpi/mpi_run.cpp
   )

@@ -91,6 +91,17 @@ std::string markdown(const std::vector<BenchResult>& rows, const BenchMeta& meta
     for (const BenchResult& r : rows) any = any || r.suite == suite;
     if (!any) return;
     out += fmt::format("\n#### {}\n\n", title);
+    if (std::string(suite) == "mpi") {
+      out += "| case | processes x threads | particles | ms per step | M particle-steps/s | sent per step and process "
+             "(most of any): kB / messages | ghosts per process |\n|---|---|---|---|---|---|---|\n";
+      for (const BenchResult& r : rows) {
+        if (r.suite != suite) continue;
+        out += fmt::format("| {} | {} x {} | {} | {:.2f} | {:.2f} | {:.1f} / {:.1f} | {:.0f} |\n", r.name, r.ranks,
+                           r.threads, r.particles, r.step_ms, r.particle_steps_per_second / 1e6,
+                           r.sent_bytes_per_step / 1e3, r.sent_messages_per_step, r.ghosts_per_rank);
+      }
+      return;
+    }
     if (std::string(suite) == "search") {
       out += "| case | threads | particles | neighbours mean / max | search ms | grid + sort ms | query ms | "
              "M queries/s |\n|---|---|---|---|---|---|---|---|\n";
@@ -123,6 +134,7 @@ std::string markdown(const std::vector<BenchResult>& rows, const BenchMeta& meta
   section("air", "Air mode (the block beside the same box of air, ratio 1.5, exact)");
   section("search", "Neighbour search alone (support 2 x spacing)");
   section("plume", "Plumes (adaptive time step)");
+  section("mpi", "Spread over processes (the block, ratio 1.5, exact; each repeat of one beside one of the other)");
   return out;
 }
 

@@ -1,11 +1,15 @@
-// wisp bench [--suite block|scaling|air|search|plume|all] [--particles N] [--steps K]
+// wisp bench [--suite block|scaling|air|search|plume|all|mpi] [--particles N] [--steps K]
 //            [--solver wcsph|dfsph] [--threads T] [--repeats R] [--csv FILE] [--markdown FILE]
 //            [--plume-scene FILE]... [--steady-scene FILE]...
 // The benchmark suite (wisp/bench.h), each case with 1 and T threads.
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
+#include <sstream>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -16,6 +20,9 @@
 #include "wisp/io.h"
 #include "wisp/scene_load.h"
 #include "wisp/threads.h"
+#ifdef WISP_HAS_MPI
+#include "wisp/spread.h"
+#endif
 
 namespace wisp::cli {
 namespace {
@@ -31,6 +38,7 @@ struct BenchArgs {
   std::vector<std::string> plume_scenes{"scenes/default.json"};
   std::vector<std::string> steady_scenes{"scenes/plume_100k.json"};
   std::string command;
+  bool particles_given = false;  // the mpi suite's block is 1 000 000 unless --particles says
 };
 
 class Suite {
@@ -87,6 +95,58 @@ class Suite {
     }
   }
 
+  // One run spread over 2 processes of 1 thread against 1 process of 2
+  // threads, on the block, repeat by repeat in turn so that the ratio is
+  // measured side by side. Under mpirun this is the spread half alone: the
+  // first process prints its figures on one line for the process that
+  // started it.
+  Status mpi() {
+    const std::size_t n = a_.particles_given ? a_.particles : 1000000;
+    if (process_count() > 1) {
+#ifdef WISP_HAS_MPI
+      const BenchResult r = run_spread_block_bench(config(n, a_.steps, 1.5f, NeighbourMode::exact, std::max(1, a_.threads)));
+      if (process_rank() == 0) std::printf("%s\n", spread_line(r).c_str());
+#endif
+      return std::nullopt;
+    }
+#ifndef WISP_HAS_MPI
+    return Error{Error::Kind::invalid_input, "--suite mpi", "this wisp was built without MPI (libopenmpi-dev)"};
+#else
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    std::string spawn = "mpirun --oversubscribe -np 2";
+    if (::geteuid() == 0) spawn += " --allow-run-as-root";
+    spawn += fmt::format(" {} bench --suite mpi --particles {} --steps {} --repeats 1 --threads 1 2>&1", self, n,
+                         a_.steps);
+    std::vector<BenchResult> threads, spread;
+    for (int k = 0; k < std::max(1, a_.repeats); ++k) {
+      BenchConfig c = config(n, a_.steps, 1.5f, NeighbourMode::exact, 2);
+      c.repeats = 1;
+      threads.push_back(run_block_bench(c));
+      std::string out;
+      if (FILE* p = ::popen(spawn.c_str(), "r")) {
+        char buf[4096];
+        while (std::fgets(buf, sizeof buf, p)) out += buf;
+        if (::pclose(p) != 0) out += "(exit code not 0)";
+      }
+      BenchResult r;
+      if (!parse_spread_line(out, r)) {
+        return Error{Error::Kind::io, "mpirun", "the spread run gave no figures: " + out.substr(0, 400)};
+      }
+      spread.push_back(r);
+    }
+    BenchResult one = median_of(threads), two = median_of(spread);
+    one.suite = two.suite = "mpi";
+    one.name = fmt::format("block {}k, 1 process x 2 threads", one.particles / 1000);
+    two.name = fmt::format("block {}k, 2 processes x 1 thread", two.particles / 1000);
+    one.repeats = two.repeats = std::max(1, a_.repeats);
+    const double ratio = one.step_ms / two.step_ms;
+    add(std::move(one));
+    add(std::move(two));
+    std::printf("  throughput of 2 processes x 1 thread over 1 process x 2 threads: %.3f\n", ratio);
+    return std::nullopt;
+#endif
+  }
+
   void search() {
     for (const std::size_t n : {100000u, 1000000u}) {
       for (const bool clustered : {false, true}) {
@@ -131,6 +191,35 @@ class Suite {
   const std::vector<BenchResult>& rows() const { return rows_; }
 
  private:
+  // The repeat with the median step.
+  static BenchResult median_of(std::vector<BenchResult> v) {
+    std::sort(v.begin(), v.end(), [](const BenchResult& a, const BenchResult& b) { return a.step_ms < b.step_ms; });
+    return v[v.size() / 2];
+  }
+  static std::string spread_line(const BenchResult& r) {
+    std::string s = fmt::format("wisp-bench-spread {} {} {} {:.6f}", r.ranks, r.threads, r.particles, r.step_ms);
+    for (double m : r.stage_ms) s += fmt::format(" {:.6f}", m);
+    s += fmt::format(" {:.1f} {:.2f} {:.1f} {:.3f} {} {:.2f}", r.sent_bytes_per_step, r.sent_messages_per_step,
+                     r.ghosts_per_rank, r.mean_neighbours, r.max_neighbours, r.world_bytes_per_particle);
+    return s;
+  }
+  static bool parse_spread_line(const std::string& out, BenchResult& r) {
+    const auto at = out.find("wisp-bench-spread ");
+    if (at == std::string::npos) return false;
+    std::istringstream in(out.substr(at + 18));
+    in >> r.ranks >> r.threads >> r.particles >> r.step_ms;
+    for (double& m : r.stage_ms) in >> m;
+    in >> r.sent_bytes_per_step >> r.sent_messages_per_step >> r.ghosts_per_rank >> r.mean_neighbours >>
+        r.max_neighbours >> r.world_bytes_per_particle;
+    if (!in) return false;
+    r.suite = "mpi";
+    r.mode = "exact";
+    r.smoothing_ratio = 1.5f;
+    r.steps_per_second = 1e3 / r.step_ms;
+    r.particle_steps_per_second = static_cast<double>(r.particles) * r.steps_per_second;
+    return true;
+  }
+
   static SceneDef with_solver(SceneDef s, PressureSolver solver) {
     s.solver.pressure_solver = solver;
     return s;
@@ -167,6 +256,13 @@ int bench(const BenchArgs& a) {
     }
   }
   const bool all = a.suite == "all";
+  if (a.suite == "mpi" && process_count() > 1) {
+    // The spread half of the mpi suite, started by the other half.
+    if (Status e = start_threads(a.threads)) return report(*e);
+    Suite suite(a);
+    if (Status e = suite.mpi()) return report(*e);
+    return exit_ok;
+  }
   if (all || a.suite == "plume") {
     for (const auto* list : {&a.plume_scenes, &a.steady_scenes}) {
       for (const std::string& path : *list) {
@@ -184,6 +280,9 @@ int bench(const BenchArgs& a) {
   if (all || a.suite == "scaling") suite.scaling();
   if (all || a.suite == "air") suite.air();
   if (all || a.suite == "search") suite.search();
+  if (a.suite == "mpi") {
+    if (Status e = suite.mpi()) return report(*e);
+  }
   if (all || a.suite == "plume") {
     if (Status e = suite.plume()) return report(*e);
   }
@@ -204,9 +303,10 @@ int bench(const BenchArgs& a) {
 void add_bench(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the solver: block, scaling, air, search and plume benchmarks");
-  cmd->add_option("--suite", args->suite, "block (default), scaling, air, search, plume or all")
-      ->check(CLI::IsMember({"block", "scaling", "air", "search", "plume", "all"}));
-  cmd->add_option("--particles", args->particles, "Particles in the block suite's block (default 100000)")
+  cmd->add_option("--suite", args->suite, "block (default), scaling, air, search, plume, all, or mpi (not in all)")
+      ->check(CLI::IsMember({"block", "scaling", "air", "search", "plume", "all", "mpi"}));
+  cmd->add_option("--particles", args->particles,
+                  "Particles in the block suite's block (default 100000; the mpi suite's: 1000000)")
       ->check(CLI::Range(std::size_t{8}, std::size_t{50000000}));
   cmd->add_option("--steps", args->steps, "Timed steps per repeat at 100 000 particles (default 10)")
       ->check(CLI::Range(1, 1000000));
@@ -220,7 +320,8 @@ void add_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--plume-scene", args->plume_scenes, "Scene the plume suite runs whole (default scenes/default.json)");
   cmd->add_option("--steady-scene", args->steady_scenes,
                   "Scene the plume suite times once emission and retirement balance (default scenes/plume_100k.json)");
-  cmd->callback([args, &exit_code] {
+  cmd->callback([args, cmd, &exit_code] {
+    args->particles_given = cmd->count("--particles") > 0;
     const BenchArgs& a = *args;
     args->command = fmt::format("wisp bench --suite {} --particles {} --steps {} --repeats {}", a.suite, a.particles,
                                 a.steps, a.repeats);

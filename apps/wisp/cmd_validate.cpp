@@ -20,7 +20,7 @@ std::string bytes_text(double b) {
   return fmt::format("{:.0f} kB", b / 1e3);
 }
 
-int validate(const std::string& path) {
+int validate(const std::string& path, int ranks) {
   auto compiled = load_compiled_scene(path);
   if (!compiled) return report(compiled.error());
   const SceneDef* scene = &(*compiled)->def();
@@ -32,6 +32,14 @@ int validate(const std::string& path) {
   std::printf("  particles at peak: %zu (at t = %.2f s; an upper bound where borders are open%s)\n", e.peak_particles,
               e.peak_time, entrains ? ", not counting those that entrained air makes" : "");
   std::printf("  memory estimate:   %s\n", bytes_text(static_cast<double>(e.memory_bytes)).c_str());
+  if (ranks > 1) {
+    const SpreadEstimate r = spread_estimate(*scene, e, ranks);
+    std::printf("  spread over %d processes (mpirun -np %d): %zu particles and about %zu ghosts each, %s each; "
+                "the first %s (it gathers each frame)\n",
+                ranks, ranks, r.particles_per_rank, r.ghosts_per_rank,
+                bytes_text(static_cast<double>(r.memory_per_rank)).c_str(),
+                bytes_text(static_cast<double>(r.memory_first_rank)).c_str());
+  }
   if (s.time_step.adaptive) {
     std::printf("  time step:         %.3g ms (adaptive, at most %.3g ms, CFL %.2g), at least %s steps for %.2f s\n",
                 e.dt * 1e3, s.time_step.max * 1e3, s.time_step.cfl, steps_text(e.steps).c_str(), e.duration);
@@ -74,9 +82,12 @@ int validate(const std::string& path) {
 
 void add_validate(CLI::App& app, int& exit_code) {
   auto path = std::make_shared<std::string>();
+  auto ranks = std::make_shared<int>(1);
   CLI::App* cmd = app.add_subcommand("validate", "Check a scene file and estimate its cost; runs nothing");
   cmd->add_option("scene", *path, "Scene file (JSON)")->required();
-  cmd->callback([path, &exit_code] { exit_code = validate(*path); });
+  cmd->add_option("--ranks", *ranks, "Also estimate each process's share of a run spread over N (mpirun -np N)")
+      ->check(CLI::Range(1, 1000000));
+  cmd->callback([path, ranks, &exit_code] { exit_code = validate(*path, *ranks); });
 }
 
 }  // namespace wisp::cli

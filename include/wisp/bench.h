@@ -61,6 +61,10 @@ struct BenchResult {
   double search_ms = 0, search_grid_ms = 0, search_query_ms = 0;  // search suite
   double world_bytes_per_particle = 0;  // arrays the world holds
   double rss_bytes_per_particle = 0;    // process peak resident memory / particles
+  // mpi suite: processes, and what each sent per step (the most of any, its
+  // particle exchange: migration and ghosts) and the ghosts it held.
+  int ranks = 1;
+  double sent_bytes_per_step = 0, sent_messages_per_step = 0, ghosts_per_rank = 0;
 };
 
 BenchResult run_block_bench(const BenchConfig& config);

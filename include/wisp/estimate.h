@@ -27,6 +27,21 @@ struct SceneEstimate {
 
 SceneEstimate estimate(const SceneDef& scene);
 
+// The scene's peak spread over `ranks` processes (mpirun -np N wisp run):
+// each process's share of the particles, the ghosts it holds beside them
+// (copies of its neighbours' particles two cells deep round its own, with
+// each process's part taken as a cube of the particles at the solver's
+// spacing, and at most every other particle), and the memory they need. The
+// first process also gathers every particle for each frame's files.
+struct SpreadEstimate {
+  int ranks = 1;
+  std::size_t particles_per_rank = 0;
+  std::size_t ghosts_per_rank = 0;
+  std::size_t memory_per_rank = 0;   // bytes
+  std::size_t memory_first_rank = 0; // bytes, with the gathered frame
+};
+SpreadEstimate spread_estimate(const SceneDef& scene, const SceneEstimate& estimate, int ranks);
+
 // The most time steps a run may be estimated to need before wisp run refuses
 // it (without --force): at a few steps a millisecond, months of computing.
 constexpr double kMaxRunSteps = 1e8;

@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "wisp/bench.h"
 #include "wisp/compiled_scene.h"
 #include "wisp/error.h"
 #include "wisp/run.h"
@@ -43,5 +44,10 @@ Status check_spreadable(const SceneDef& scene);
 // reports, the others return the same outcome.
 Expected<RunSummary> run_scene_spread(std::shared_ptr<const CompiledScene> scene, const RunOptions& options,
                                       const MpiSession& session);
+
+// The block benchmark spread over the session's processes, `config.threads`
+// threads each (wisp bench --suite mpi, under mpirun); the figures are the
+// whole block's, the step the slowest process's.
+BenchResult run_spread_block_bench(const BenchConfig& config);
 
 }  // namespace wisp

@@ -187,6 +187,20 @@ void MpiPartition::exchange(WorldState& w) {
     holders.erase(std::unique(holders.begin(), holders.end()), holders.end());
   };
 
+  // Each particle's place in one process's order before the sort: the
+  // survivors of the last step, process by process; then the particles split
+  // off this step, likewise; then the emitted ones, the same everywhere.
+  const std::size_t survivors = std::min(w.children_from, shared);
+  const uint64_t s_before = prefix(survivors), s_all = sum(survivors);
+  const uint64_t c_before = prefix(shared - survivors), c_all = sum(shared - survivors);
+  std::vector<uint32_t> seq(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const uint64_t q = i < survivors ? s_before + i
+                       : i < shared  ? s_all + c_before + (i - survivors)
+                                     : s_all + c_all + (i - shared);
+    seq[i] = static_cast<uint32_t>(q);
+  }
+
   std::vector<std::vector<uint32_t>> rows(static_cast<std::size_t>(size_));
   std::vector<uint8_t> keep(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -200,18 +214,46 @@ void MpiPartition::exchange(WorldState& w) {
       }
     }
   }
+  // To each process: the rows, then their places in the order.
   std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(size_));
-  for (int r = 0; r < size_; ++r) P.pack_rows(rows[static_cast<std::size_t>(r)], out[static_cast<std::size_t>(r)]);
+  for (std::size_t r = 0; r < out.size(); ++r) {
+    P.pack_rows(rows[r], out[r]);
+    const std::size_t at = out[r].size();
+    out[r].resize(at + rows[r].size() * sizeof(uint32_t));
+    for (std::size_t k = 0; k < rows[r].size(); ++k) {
+      std::memcpy(out[r].data() + at + k * sizeof(uint32_t), &seq[rows[r][k]], sizeof(uint32_t));
+    }
+  }
   std::vector<std::byte> in;
   std::vector<int> in_counts;
   all_to_all(out, in, in_counts);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keep[i] && owner(key[i]) != rank_) ++tally_.ghosts;
+  }
   P.compact(keep);
-  const std::size_t row = P.row_bytes();
+  std::vector<uint32_t>& order = w.sequence;
+  order.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keep[i]) order.push_back(seq[i]);
+  }
+  const std::size_t row = P.row_bytes(), kept = P.size();
   std::size_t at = 0;
   for (int r = 0; r < size_; ++r) {
     const auto bytes = static_cast<std::size_t>(in_counts[static_cast<std::size_t>(r)]);
-    P.append_packed(in.data() + at, row > 0 ? bytes / row : 0);
+    const std::size_t got = bytes / (row + sizeof(uint32_t));
+    P.append_packed(in.data() + at, got);
+    const std::size_t first = order.size();
+    order.resize(first + got);
+    if (got > 0) std::memcpy(order.data() + first, in.data() + at + got * row, got * sizeof(uint32_t));
     at += bytes;
+  }
+  const float* nx = P.f32(core.x).data();
+  const float* ny = P.f32(core.y).data();
+  const float* nz = P.f32(core.z).data();
+  for (std::size_t i = kept; i < P.size(); ++i) {
+    int32_t c[3];
+    cells.cell(nx[i], ny[i], nz[i], c);
+    if (owner(frame_key(c[0], c[1], c[2])) != rank_) ++tally_.ghosts;
   }
   ++tally_.steps;
 }

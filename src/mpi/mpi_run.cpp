@@ -4,6 +4,7 @@
 // at the start and after each frame.
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -127,8 +128,10 @@ int env_int(const char* name) {
 }  // namespace
 
 MpiSession::MpiSession(int& argc, char**& argv) {
-  // Open MPI's launcher says how many it started; PMI's for others.
-  const int launched = std::max(env_int("OMPI_COMM_WORLD_SIZE"), env_int("PMI_SIZE"));
+  // How many the launcher started: Open MPI's mpirun, a PMI launcher, or
+  // Slurm's srun (its job step's tasks).
+  const int launched =
+      std::max({env_int("OMPI_COMM_WORLD_SIZE"), env_int("PMI_SIZE"), env_int("SLURM_STEP_NUM_TASKS")});
   if (launched <= 1) return;
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);

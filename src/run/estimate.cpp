@@ -183,6 +183,33 @@ std::size_t bytes_per_particle(const SceneDef& scene) {
   return attrs + rates + StepScratch::bytes_per_particle + GridScratch::bytes_per_particle;
 }
 
+SpreadEstimate spread_estimate(const SceneDef& s, const SceneEstimate& e, int ranks) {
+  SpreadEstimate r;
+  r.ranks = std::max(1, ranks);
+  const auto n = static_cast<double>(e.peak_particles);
+  const double own = std::ceil(n / r.ranks);
+  r.particles_per_rank = static_cast<std::size_t>(own);
+  if (r.ranks > 1 && own > 0) {
+    // A cube of `own` particles, a side of cbrt(own) spacings, grown by two
+    // cells (supports) on each side.
+    const double side = std::cbrt(own) * s.solver.particle_spacing;
+    const double halo = 2.0 * s.solver.support();
+    const double ghosts = own * (std::pow(1.0 + 2.0 * halo / side, 3.0) - 1.0);
+    r.ghosts_per_rank = static_cast<std::size_t>(std::min(ghosts, n - own));
+  }
+  const double per = static_cast<double>(bytes_per_particle(s));
+  const double cell_bytes = s.solver.neighbours == NeighbourMode::cell_average ? 8 + 11 * 4 : 8;
+  const double local = static_cast<double>(r.particles_per_rank + r.ghosts_per_rank);
+  // As estimate(): growth by doubling, and up to 8 cells a particle.
+  r.memory_per_rank = static_cast<std::size_t>(2 * local * per + cell_bytes * 8 * local);
+  Particles probe;
+  make_mixture(s, probe);
+  std::size_t row = 0;
+  for (const auto& a : probe.attributes()) row += a.bytes();
+  r.memory_first_rank = r.memory_per_rank + static_cast<std::size_t>(n) * row + image_bytes(s);
+  return r;
+}
+
 SceneEstimate estimate(const SceneDef& s) {
   SceneEstimate est;
   est.duration = s.output.frames / static_cast<double>(s.output.fps);

@@ -93,7 +93,8 @@ GridFrame grid_frame(const float lo[3], const float hi[3], std::size_t n, float 
   return f;
 }
 
-void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch, const GridFrame* frame) {
+void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch, const GridFrame* frame,
+                const uint32_t* sequence) {
   const std::size_t n = particles.size();
   const auto& core = particles.core();
   const float* x = particles.f32(core.x).data();
@@ -140,21 +141,22 @@ void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& s
     scratch.order[i] = static_cast<uint32_t>(i);
   }
   radix_sort(scratch.keys, scratch.order, scratch.keys_tmp, scratch.order_tmp);
-  // Within a cell, by id: an order that depends only on which particles the
-  // cell holds, not on where each came from, so that a part of a simulation
-  // spread over processes sorts its cells as one process does.
-  const uint32_t* id = particles.u32(core.id).data();
+  // Within a cell, by sequence: the order one process would hold them in,
+  // for a part of a simulation spread over processes, whose particles came
+  // from several (the sort is stable, so one process needs none).
+  if (sequence) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0 && scratch.keys[i] == scratch.keys[i - 1]) continue;
-    std::size_t e = i + 1;
-    while (e < n && scratch.keys[e] == scratch.keys[i]) ++e;
-    uint32_t* o = scratch.order.data();
-    for (std::size_t a = i + 1; a < e; ++a) {
-      const uint32_t v = o[a];
-      std::size_t b = a;
-      for (; b > i && id[o[b - 1]] > id[v]; --b) o[b] = o[b - 1];
-      o[b] = v;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0 && scratch.keys[i] == scratch.keys[i - 1]) continue;
+      std::size_t e = i + 1;
+      while (e < n && scratch.keys[e] == scratch.keys[i]) ++e;
+      uint32_t* o = scratch.order.data();
+      for (std::size_t a = i + 1; a < e; ++a) {
+        const uint32_t v = o[a];
+        std::size_t b = a;
+        for (; b > i && sequence[o[b - 1]] > sequence[v]; --b) o[b] = o[b - 1];
+        o[b] = v;
+      }
     }
   }
   // Particles at rest, or slow against the cell size, are often in order

@@ -86,12 +86,14 @@ struct GridScratch {
   static constexpr std::size_t bytes_per_particle = 4 * sizeof(uint32_t) + 4;
 };
 
-// Sorts `particles` by cell, and within a cell by id, and fills `grid`.
-// `min_cell` is the kernel support. With `frame`, the cells are the frame's
-// (which must hold every particle) and the grid the window of them round
-// the particles; without, the frame is grid_frame() of the particles.
+// Sorts `particles` by cell, keeping their order within a cell, and fills
+// `grid`. `min_cell` is the kernel support. With `frame`, the cells are the
+// frame's (which must hold every particle) and the grid the window of them
+// round the particles; without, the frame is grid_frame() of the particles.
+// With `sequence` (one per particle), a cell's particles are in its order
+// instead of their own.
 void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch,
-                const GridFrame* frame = nullptr);
+                const GridFrame* frame = nullptr, const uint32_t* sequence = nullptr);
 
 // The particle ranges that can hold neighbours of the point (x, y, z): one
 // per row of the 3 x 3 rows of cells around its cell.

@@ -11,7 +11,8 @@
 namespace wisp {
 
 void build_grid(WorldState& w) {
-  build_grid(w.particles, w.kernel.support, w.grid, w.grid_scratch, w.part ? &w.frame : nullptr);
+  build_grid(w.particles, w.kernel.support, w.grid, w.grid_scratch, w.part ? &w.frame : nullptr,
+             w.part ? w.sequence.data() : nullptr);
   w.scratch.resize(w.particles.size(), omp_get_max_threads());
   const std::vector<uint32_t>& keys = w.grid_scratch.keys;
   if (!w.part) {

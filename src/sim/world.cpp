@@ -104,6 +104,7 @@ Status World::step(double dt) {
       const uint64_t mine = w.particles.size();
       w.alive_elsewhere = w.part->sum(mine) - mine;
     }
+    w.children_from = w.replicated_all ? 0 : w.particles.size();
     split_grown(w);
     w.replicated_from = w.replicated_all ? 0 : w.particles.size();
     emit(w, dt);

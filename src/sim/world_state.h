@@ -222,7 +222,11 @@ struct WorldState {
   // Spread over processes (sim/partition.h), or null: the whole simulation.
   std::unique_ptr<Partition> part;
   bool replicated_all = false;  // every particle here is on every process (at the start, after a load)
+  std::size_t children_from = 0;    // the particles split_grown added (after those of the last step)
   std::size_t replicated_from = 0;  // the particles the emit stage added, the same on every process
+  // Each particle's place in the order one process would hold them in before
+  // the sort (set by exchange): what orders a cell's particles.
+  std::vector<uint32_t> sequence;
   std::size_t alive_elsewhere = 0;  // particles other processes own
   GridFrame frame;                  // the grid frame of the whole simulation (set by exchange)
   // The particles this process owns after the grid stage, [own_begin,
