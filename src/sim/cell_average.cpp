@@ -118,8 +118,9 @@ void cell_average_forces(WorldState& w) {
   const CubicSpline K = w.kernel;
   const PairConstants pc{sv.viscosity, 0.01f * K.h * K.h};
   const bool eos = sv.pressure_solver == PressureSolver::wcsph;
+  // The owned particles' forces: no ghost's is read (sim/partition.h).
 #pragma omp parallel for schedule(static)
-  for (uint32_t i = 0; i < P.n; ++i) {
+  for (uint32_t i = w.own_begin; i < w.own_end; ++i) {
     const PairSide pi{P.inv_delta[i], P.p_d2[i], P.m[i], P.vx[i], P.vy[i], P.vz[i], P.T[i], P.wmag[i], P.alpha[i]};
     ForceSums sum;
     for_each_cell_mean(g, c, P.x[i], P.y[i], P.z[i], K.support2,

@@ -71,7 +71,7 @@ void composition_rates(WorldState& w) {
   const std::size_t nf = f.x.size(), ns = mx.species.size();
   const auto n = static_cast<uint32_t>(w.particles.size());
   if (mx.mixes && w.scene.solver.mixing_diffusivity > 0) {
-    on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+    on_owned(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
       return exchange_range(w, f, lo, hi, nbr);
     });
   } else {

@@ -54,7 +54,7 @@ WISP_VECTOR_CLONES NeighbourCount forces_range(WorldState& w, uint32_t lo, uint3
 }
 
 void pair_forces_exact(WorldState& w) {
-  on_threads(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return forces_range(w, lo, hi, nbr); });
+  on_owned(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return forces_range(w, lo, hi, nbr); });
 }
 
 // Buoyancy from each particle's ideal-gas density, drag, vorticity damping,

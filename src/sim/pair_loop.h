@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/simd.h"
@@ -49,21 +50,37 @@ template <class Body>
 }
 
 // Calls run(lo, hi, buffer) on every thread with its contiguous run of the
-// particles and its neighbour buffer; returns the neighbour counts summed.
+// particles [first, last) and its neighbour buffer; returns the neighbour
+// counts summed.
 template <class Run>
-NeighbourCount on_threads(WorldState& w, Run&& run) {
-  const auto n = static_cast<uint64_t>(w.particles.size());
+NeighbourCount on_threads(WorldState& w, uint32_t first, uint32_t last, Run&& run) {
+  const auto n = static_cast<uint64_t>(last - first);
   uint64_t sum = 0;
   uint32_t most = 0;
 #pragma omp parallel reduction(+ : sum) reduction(max : most)
   {
     const auto t = static_cast<uint64_t>(omp_get_thread_num()), nt = static_cast<uint64_t>(omp_get_num_threads());
-    const NeighbourCount c = run(static_cast<uint32_t>(n * t / nt), static_cast<uint32_t>(n * (t + 1) / nt),
+    const NeighbourCount c = run(first + static_cast<uint32_t>(n * t / nt), first + static_cast<uint32_t>(n * (t + 1) / nt),
                                  w.scratch.neighbours[t]);
     sum += c.sum;
     most = std::max(most, c.max);
   }
   return {sum, most};
+}
+
+// Over every particle: the passes whose results other particles read (a
+// ghost's density is read by the forces on the particles beside it).
+template <class Run>
+NeighbourCount on_threads(WorldState& w, Run&& run) {
+  return on_threads(w, 0, static_cast<uint32_t>(w.particles.size()), std::forward<Run>(run));
+}
+
+// Over the particles this process owns (all, in a single process): the
+// passes whose results no other particle reads in the step, which ghosts
+// need not make (sim/partition.h).
+template <class Run>
+NeighbourCount on_owned(WorldState& w, Run&& run) {
+  return on_threads(w, w.own_begin, w.own_end, std::forward<Run>(run));
 }
 
 }  // namespace wisp

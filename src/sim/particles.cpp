@@ -96,12 +96,15 @@ void Particles::permute(std::span<const uint32_t> order, std::vector<std::byte>&
 }
 
 void Particles::compact(std::span<const uint8_t> keep) {
-  std::size_t kept = 0;
+  // The kept run at the start stays where it is.
+  std::size_t first = 0;
+  while (first < size_ && keep[first]) ++first;
+  std::size_t kept = first;
   for (auto& c : cols_) {
     std::visit(
         [&](auto& v) {
-          std::size_t o = 0;
-          for (std::size_t i = 0; i < size_; ++i) {
+          std::size_t o = first;
+          for (std::size_t i = first; i < size_; ++i) {
             if (keep[i]) v[o++] = v[i];
           }
           kept = o;
