@@ -78,29 +78,32 @@ int MpiPartition::owner(uint64_t key) const {
   return static_cast<int>(it - splits_.begin()) - 1;
 }
 
-void MpiPartition::all_to_all(std::vector<std::vector<std::byte>>& out, std::vector<std::byte>& in,
-                              std::vector<int>& in_counts) {
+void MpiPartition::all_to_all() {
   const auto n = static_cast<std::size_t>(size_);
   std::vector<int> out_counts(n), out_displs(n), in_displs(n);
-  in_counts.assign(n, 0);
-  std::vector<std::byte> flat;
+  in_counts_.assign(n, 0);
+  std::size_t bytes = 0;
+  for (const auto& o : out_) bytes += o.size();
+  flat_.resize(bytes);
+  std::size_t at = 0;
   for (std::size_t r = 0; r < n; ++r) {
-    out_counts[r] = static_cast<int>(out[r].size());
-    out_displs[r] = static_cast<int>(flat.size());
-    flat.insert(flat.end(), out[r].begin(), out[r].end());
-    if (r != static_cast<std::size_t>(rank_) && !out[r].empty()) {
-      tally_.bytes_sent += out[r].size();
+    out_counts[r] = static_cast<int>(out_[r].size());
+    out_displs[r] = static_cast<int>(at);
+    if (!out_[r].empty()) std::memcpy(flat_.data() + at, out_[r].data(), out_[r].size());
+    at += out_[r].size();
+    if (r != static_cast<std::size_t>(rank_) && !out_[r].empty()) {
+      tally_.bytes_sent += out_[r].size();
       ++tally_.messages_sent;
     }
   }
-  MPI_Alltoall(out_counts.data(), 1, MPI_INT, in_counts.data(), 1, MPI_INT, comm_);
+  MPI_Alltoall(out_counts.data(), 1, MPI_INT, in_counts_.data(), 1, MPI_INT, comm_);
   int total = 0;
   for (std::size_t r = 0; r < n; ++r) {
     in_displs[r] = total;
-    total += in_counts[r];
+    total += in_counts_[r];
   }
-  in.resize(static_cast<std::size_t>(total));
-  MPI_Alltoallv(flat.data(), out_counts.data(), out_displs.data(), MPI_BYTE, in.data(), in_counts.data(),
+  in_.resize(static_cast<std::size_t>(total));
+  MPI_Alltoallv(flat_.data(), out_counts.data(), out_displs.data(), MPI_BYTE, in_.data(), in_counts_.data(),
                 in_displs.data(), MPI_BYTE, comm_);
 }
 
@@ -135,7 +138,8 @@ void MpiPartition::exchange(WorldState& w) {
 
   // Each particle's key; the keys counted in buckets (the shared particles
   // once, by the first process).
-  std::vector<uint32_t> key(n);
+  std::vector<uint32_t>& key = key_;
+  key.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     int32_t c[3];
     cells.cell(x[i], y[i], z[i], c);
@@ -193,7 +197,8 @@ void MpiPartition::exchange(WorldState& w) {
   const std::size_t survivors = std::min(w.children_from, shared);
   const uint64_t s_before = prefix(survivors), s_all = sum(survivors);
   const uint64_t c_before = prefix(shared - survivors), c_all = sum(shared - survivors);
-  std::vector<uint32_t> seq(n);
+  std::vector<uint32_t>& seq = seq_;
+  seq.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const uint64_t q = i < survivors ? s_before + i
                        : i < shared  ? s_all + c_before + (i - survivors)
@@ -201,8 +206,11 @@ void MpiPartition::exchange(WorldState& w) {
     seq[i] = static_cast<uint32_t>(q);
   }
 
-  std::vector<std::vector<uint32_t>> rows(static_cast<std::size_t>(size_));
-  std::vector<uint8_t> keep(n, 0);
+  std::vector<std::vector<uint32_t>>& rows = rows_;
+  rows.resize(static_cast<std::size_t>(size_));
+  for (auto& r : rows) r.clear();
+  std::vector<uint8_t>& keep = keep_;
+  keep.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     find_holders(i);
     for (int r : holders) {
@@ -210,33 +218,36 @@ void MpiPartition::exchange(WorldState& w) {
         keep[i] = 1;
       } else if (i < shared) {
         rows[static_cast<std::size_t>(r)].push_back(static_cast<uint32_t>(i));
-        if (r == owner(key[i])) ++tally_.migrated;
+        if (r == owner(key[i])) {
+          ++tally_.migrated;
+        } else {
+          ++tally_.ghosts;
+        }
       }
     }
   }
   // To each process: the rows, then their places in the order.
-  std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(size_));
-  for (std::size_t r = 0; r < out.size(); ++r) {
-    P.pack_rows(rows[r], out[r]);
-    const std::size_t at = out[r].size();
-    out[r].resize(at + rows[r].size() * sizeof(uint32_t));
+  out_.resize(static_cast<std::size_t>(size_));
+  for (std::size_t r = 0; r < out_.size(); ++r) {
+    std::vector<std::byte>& out = out_[r];
+    out.clear();
+    P.pack_rows(rows[r], out);
+    const std::size_t at = out.size();
+    out.resize(at + rows[r].size() * sizeof(uint32_t));
     for (std::size_t k = 0; k < rows[r].size(); ++k) {
-      std::memcpy(out[r].data() + at + k * sizeof(uint32_t), &seq[rows[r][k]], sizeof(uint32_t));
+      std::memcpy(out.data() + at + k * sizeof(uint32_t), &seq[rows[r][k]], sizeof(uint32_t));
     }
   }
-  std::vector<std::byte> in;
-  std::vector<int> in_counts;
-  all_to_all(out, in, in_counts);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (keep[i] && owner(key[i]) != rank_) ++tally_.ghosts;
-  }
+  all_to_all();
+  const std::vector<std::byte>& in = in_;
+  const std::vector<int>& in_counts = in_counts_;
   P.compact(keep);
   std::vector<uint32_t>& order = w.sequence;
   order.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (keep[i]) order.push_back(seq[i]);
   }
-  const std::size_t row = P.row_bytes(), kept = P.size();
+  const std::size_t row = P.row_bytes();
   std::size_t at = 0;
   for (int r = 0; r < size_; ++r) {
     const auto bytes = static_cast<std::size_t>(in_counts[static_cast<std::size_t>(r)]);
@@ -246,14 +257,6 @@ void MpiPartition::exchange(WorldState& w) {
     order.resize(first + got);
     if (got > 0) std::memcpy(order.data() + first, in.data() + at + got * row, got * sizeof(uint32_t));
     at += bytes;
-  }
-  const float* nx = P.f32(core.x).data();
-  const float* ny = P.f32(core.y).data();
-  const float* nz = P.f32(core.z).data();
-  for (std::size_t i = kept; i < P.size(); ++i) {
-    int32_t c[3];
-    cells.cell(nx[i], ny[i], nz[i], c);
-    if (owner(frame_key(c[0], c[1], c[2])) != rank_) ++tally_.ghosts;
   }
   ++tally_.steps;
 }

@@ -18,7 +18,7 @@ struct ExchangeTally {
   uint64_t steps = 0;
   uint64_t bytes_sent = 0;
   uint64_t messages_sent = 0;
-  uint64_t ghosts = 0;     // ghost copies held, summed over steps
+  uint64_t ghosts = 0;     // ghost copies sent to other processes, summed over steps
   uint64_t migrated = 0;   // particles sent to a new owner
 };
 
@@ -47,13 +47,23 @@ class MpiPartition final : public Partition {
 
  private:
   int owner(uint64_t key) const;
-  // Sends each process its bytes; returns what each sent this one, in rank order.
-  void all_to_all(std::vector<std::vector<std::byte>>& out, std::vector<std::byte>& in, std::vector<int>& in_counts);
+  // Sends each process its bytes (out_); what each sent this one lands in
+  // in_, in rank order, with its byte counts in in_counts_.
+  void all_to_all();
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
   std::vector<uint64_t> splits_;
   ExchangeTally tally_;
+  // The exchange's buffers, kept from step to step: a fresh one each step
+  // costs its pages again, and the transport its setup (a third of the step
+  // at a million particles).
+  std::vector<std::vector<std::byte>> out_;
+  std::vector<std::byte> flat_, in_;
+  std::vector<int> in_counts_;
+  std::vector<std::vector<uint32_t>> rows_;
+  std::vector<uint32_t> key_, seq_;
+  std::vector<uint8_t> keep_;
   // What collect() replaced on the first process, put back by release().
   std::size_t own_count_ = 0;
   bool collected_ = false;

@@ -133,9 +133,13 @@ void Particles::pack_rows(std::span<const uint32_t> rows, std::vector<std::byte>
     std::visit(
         [&](const auto& v) {
           using T = typename std::decay_t<decltype(v)>::value_type;
-          for (uint32_t r : rows) {
-            std::memcpy(out.data() + at, &v[r], sizeof(T));
-            at += sizeof(T);
+          // Runs of consecutive rows (a cell's particles, a row of cells) in one copy.
+          for (std::size_t k = 0; k < rows.size();) {
+            std::size_t e = k + 1;
+            while (e < rows.size() && rows[e] == rows[e - 1] + 1) ++e;
+            std::memcpy(out.data() + at, &v[rows[k]], (e - k) * sizeof(T));
+            at += (e - k) * sizeof(T);
+            k = e;
           }
         },
         c);
