@@ -26,6 +26,29 @@ void build_grid(WorldState& w) {
   };
   w.own_begin = at(w.own_key_lo);
   w.own_end = w.own_key_hi > UINT32_MAX ? static_cast<uint32_t>(keys.size()) : at(w.own_key_hi);
+  // The ghosts no owned cell touches: the density pass leaves them out.
+  const Grid& g = w.grid;
+  w.far_ghost.assign(w.particles.size(), 0);
+#pragma omp parallel for schedule(static) collapse(2)
+  for (int32_t k = 0; k < g.dims[2]; ++k) {
+    for (int32_t j = 0; j < g.dims[1]; ++j) {
+      for (int32_t i = 0; i < g.dims[0]; ++i) {
+        const std::size_t c = g.linear(i, j, k);
+        if (g.begin[c] == g.end[c] || owns_cell(w, i, j, k)) continue;
+        bool near = false;
+        for (int32_t dk = -1; dk <= 1 && !near; ++dk) {
+          for (int32_t dj = -1; dj <= 1 && !near; ++dj) {
+            for (int32_t di = -1; di <= 1 && !near; ++di) {
+              const int32_t a = i + di, b = j + dj, e = k + dk;
+              near = a >= 0 && b >= 0 && e >= 0 && a < g.dims[0] && b < g.dims[1] && e < g.dims[2] &&
+                     owns_cell(w, a, b, e);
+            }
+          }
+        }
+        if (!near) std::fill(w.far_ghost.begin() + g.begin[c], w.far_ghost.begin() + g.end[c], uint8_t{1});
+      }
+    }
+  }
 }
 
 void record_neighbours(WorldState& w, uint64_t sum, uint32_t max) {

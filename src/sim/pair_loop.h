@@ -30,16 +30,18 @@ struct NeighbourCount {
   uint32_t max = 0;
 };
 
-// Calls body(i, list, count, padded) for particles lo..hi-1; list[0, count)
-// are the neighbours of i (i included), list[count, padded) is padding with i.
+// Calls body(i, list, count, padded) for particles lo..hi-1 (less those
+// `skip` marks); list[0, count) are the neighbours of i (i included),
+// list[count, padded) is padding with i.
 template <class Body>
 [[gnu::always_inline]] inline NeighbourCount for_range_and_neighbours(const WorldState& w, const float* x,
                                                                       const float* y, const float* z, uint32_t lo,
                                                                       uint32_t hi, std::vector<uint32_t>& nbr,
-                                                                      Body&& body) {
+                                                                      Body&& body, const uint8_t* skip = nullptr) {
   NeighbourQuery query(w.grid, w.grid_scratch, x, y, z, w.kernel.support2);
   NeighbourCount counted;
   for (uint32_t i = lo; i < hi; ++i) {
+    if (skip && skip[i]) continue;
     const uint32_t count = query.gather(i, nbr);
     body(i, nbr.data(), count, pad_to_lanes(nbr.data(), count, i));
     if (i < w.own_begin || i >= w.own_end) continue;  // a ghost: another process counts it
