@@ -155,3 +155,43 @@ TEST(Estimate, WarnsOfOverlappingEmittersWhoseStreamsMeetFast) {
 
 }  // namespace
 }  // namespace wisp
+
+// wisp validate --ranks N: each process's share of a run spread over N.
+TEST(Estimate, SpreadOverProcessesSharesTheParticlesAndAddsGhostsThatGrowAsPartsShrink) {
+  const wisp::SceneDef s = wisp::test::scene_from(R"({
+    "solver": {"particle_spacing": 0.01},
+    "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0, 0.5, 0], "size": [1.0, 1.0, 1.0]}}],
+    "output": {"frames": 2}
+  })");
+  const wisp::SceneEstimate e = wisp::estimate(s);
+  ASSERT_GT(e.peak_particles, 100000u);
+  const wisp::SpreadEstimate one = wisp::spread_estimate(s, e, 1);
+  EXPECT_EQ(one.particles_per_rank, e.peak_particles);
+  EXPECT_EQ(one.ghosts_per_rank, 0u);
+  double last_fraction = 0;
+  for (int n : {2, 8, 64}) {
+    const wisp::SpreadEstimate r = wisp::spread_estimate(s, e, n);
+    EXPECT_EQ(r.particles_per_rank, (e.peak_particles + n - 1) / n);
+    // A cube of the share, grown by two supports on each side.
+    const double side = std::cbrt(static_cast<double>(r.particles_per_rank)) * 0.01;
+    const double expect = static_cast<double>(r.particles_per_rank) * (std::pow(1 + 4 * s.solver.support() / side, 3) - 1);
+    EXPECT_NEAR(static_cast<double>(r.ghosts_per_rank), std::min(expect, static_cast<double>(e.peak_particles - r.particles_per_rank)), 1.0) << n;
+    const double fraction = static_cast<double>(r.ghosts_per_rank) / static_cast<double>(r.particles_per_rank);
+    EXPECT_GT(fraction, last_fraction) << "smaller parts carry more ghosts for their size";
+    last_fraction = fraction;
+    // Until the ghosts are all the others' particles (a part this small
+    // holds everything, which the estimate says rather than hides).
+    EXPECT_LE(r.memory_per_rank, one.memory_per_rank);
+    if (n == 2) {
+      EXPECT_LT(r.memory_per_rank, one.memory_per_rank);
+    }
+    EXPECT_GT(r.memory_first_rank, r.memory_per_rank) << "the first process gathers each frame";
+  }
+  const auto dir = wisp::test::temp_dir("estimate-ranks");
+  wisp::test::write_text(dir / "s.json", R"({"solver": {"particle_spacing": 0.01}, "output": {"frames": 2},
+    "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0, 0.5, 0], "size": [1.0, 1.0, 1.0]}}]})");
+  const auto cli = wisp::test::run_cli("validate " + wisp::test::shell_word(dir / "s.json") + " --ranks 8");
+  EXPECT_EQ(cli.exit_code, 0) << cli.err;
+  EXPECT_NE(cli.out.find("spread over 8 processes (mpirun -np 8): " + std::to_string(wisp::spread_estimate(s, e, 8).particles_per_rank) + " particles"),
+            std::string::npos) << cli.out;
+}

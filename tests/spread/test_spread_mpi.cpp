@@ -68,8 +68,8 @@ struct Pair {
 
 }  // namespace
 
-TEST(SpreadMpi, EveryParticleOfEveryFrameIsOneProcesssBitForBit) {
-  const auto c = scene_file("tests/scenes/spread_mixed.json");
+// Steps the scene spread and whole side by side, comparing after each frame.
+static void expect_one_processs_frames(const std::shared_ptr<const CompiledScene>& c) {
   Pair w(c);
   const SceneDef& s = c->def();
   for (int f = 1; f <= s.output.frames; ++f) {
@@ -108,6 +108,19 @@ TEST(SpreadMpi, EveryParticleOfEveryFrameIsOneProcesssBitForBit) {
     w.spread.collect_parts();
   }
   w.spread.release_parts();
+}
+
+TEST(SpreadMpi, EveryParticleOfEveryFrameIsOneProcesssBitForBit) {
+  expect_one_processs_frames(scene_file("tests/scenes/spread_mixed.json"));
+}
+
+// The cell_average mode reads means over whole cells: the ghosts' cells must
+// be whole too.
+TEST(SpreadMpi, InCellAverageModeEveryParticleIsOneProcesssBitForBit) {
+  auto s = load_scene_file(source_path("tests/scenes/spread_mixed.json"));
+  ASSERT_TRUE(s.ok());
+  s->solver.neighbours = NeighbourMode::cell_average;
+  expect_one_processs_frames(compiled(*s));
 }
 
 // A burst flying apart in every direction from the middle of the domain:
