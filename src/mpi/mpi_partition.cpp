@@ -1,5 +1,7 @@
 #include "mpi/mpi_partition.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <bit>
 #include <cstring>
@@ -121,6 +123,7 @@ void MpiPartition::exchange(WorldState& w) {
                  std::numeric_limits<float>::max()};
   float hi[3] = {std::numeric_limits<float>::lowest(), std::numeric_limits<float>::lowest(),
                  std::numeric_limits<float>::lowest()};
+#pragma omp parallel for reduction(min : lo[:3]) reduction(max : hi[:3]) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     lo[0] = std::min(lo[0], x[i]); hi[0] = std::max(hi[0], x[i]);
     lo[1] = std::min(lo[1], y[i]); hi[1] = std::max(hi[1], y[i]);
@@ -140,6 +143,7 @@ void MpiPartition::exchange(WorldState& w) {
   // once, by the first process).
   std::vector<uint32_t>& key = key_;
   key.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     int32_t c[3];
     cells.cell(x[i], y[i], z[i], c);
@@ -172,9 +176,7 @@ void MpiPartition::exchange(WorldState& w) {
   // The processes that hold each particle: the owners of the cells within
   // kHaloCells of its own. A row of cells along x is one run of keys, so
   // its owners are one run of ranks.
-  std::vector<int> holders;
-  uint32_t holders_of = std::numeric_limits<uint32_t>::max();
-  auto find_holders = [&](std::size_t i) {
+  auto find_holders = [&](std::size_t i, std::vector<int>& holders, uint32_t& holders_of) {
     if (key[i] == holders_of) return;
     holders_of = key[i];
     holders.clear();
@@ -199,6 +201,7 @@ void MpiPartition::exchange(WorldState& w) {
   const uint64_t c_before = prefix(shared - survivors), c_all = sum(shared - survivors);
   std::vector<uint32_t>& seq = seq_;
   seq.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const uint64_t q = i < survivors ? s_before + i
                        : i < shared  ? s_all + c_before + (i - survivors)
@@ -206,26 +209,44 @@ void MpiPartition::exchange(WorldState& w) {
     seq[i] = static_cast<uint32_t>(q);
   }
 
+  // Each thread a run of the particles, its rows then joined in order (the
+  // order they arrive in does not matter: the grid sorts them).
   std::vector<std::vector<uint32_t>>& rows = rows_;
-  rows.resize(static_cast<std::size_t>(size_));
-  for (auto& r : rows) r.clear();
+  rows.assign(static_cast<std::size_t>(size_), {});
   std::vector<uint8_t>& keep = keep_;
   keep.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    find_holders(i);
-    for (int r : holders) {
-      if (r == rank_) {
-        keep[i] = 1;
-      } else if (i < shared) {
-        rows[static_cast<std::size_t>(r)].push_back(static_cast<uint32_t>(i));
-        if (r == owner(key[i])) {
-          ++tally_.migrated;
-        } else {
-          ++tally_.ghosts;
+  const int threads = n >= 50000 ? omp_get_max_threads() : 1;
+  std::vector<std::vector<std::vector<uint32_t>>> part(static_cast<std::size_t>(threads));
+  uint64_t migrated = 0, ghosts = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : migrated, ghosts)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    std::vector<std::vector<uint32_t>>& mine = part[t];
+    mine.resize(static_cast<std::size_t>(size_));
+    std::vector<int> holders;
+    uint32_t holders_of = std::numeric_limits<uint32_t>::max();
+    for (std::size_t i = n * t / nt; i < n * (t + 1) / nt; ++i) {
+      find_holders(i, holders, holders_of);
+      for (int r : holders) {
+        if (r == rank_) {
+          keep[i] = 1;
+        } else if (i < shared) {
+          mine[static_cast<std::size_t>(r)].push_back(static_cast<uint32_t>(i));
+          if (r == owner(key[i])) {
+            ++migrated;
+          } else {
+            ++ghosts;
+          }
         }
       }
     }
   }
+  for (const auto& mine : part) {
+    for (std::size_t r = 0; r < mine.size(); ++r) rows[r].insert(rows[r].end(), mine[r].begin(), mine[r].end());
+  }
+  tally_.migrated += migrated;
+  tally_.ghosts += ghosts;
   // To each process: the rows, then their places in the order.
   out_.resize(static_cast<std::size_t>(size_));
   for (std::size_t r = 0; r < out_.size(); ++r) {
