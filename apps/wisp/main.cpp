@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <optional>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -33,8 +34,9 @@ std::string empty_frames_warning(const std::string& dir, const std::string& what
 }
 
 #ifdef WISP_HAS_MPI
-const wisp::MpiSession* g_session = nullptr;
-const wisp::MpiSession* mpi_session() { return g_session; }
+// Started in main, ended before it returns (wisp/spread.h).
+std::optional<wisp::MpiSession> g_session;
+const wisp::MpiSession* mpi_session() { return g_session ? &*g_session : nullptr; }
 int process_rank() { return g_session ? g_session->rank() : 0; }
 int process_count() { return g_session ? g_session->size() : 1; }
 #else
@@ -47,9 +49,12 @@ int process_count() { return 1; }
 int main(int argc, char** argv) {
   using namespace wisp::cli;
 #ifdef WISP_HAS_MPI
-  // Started only under mpirun with other processes (wisp/spread.h).
-  const wisp::MpiSession session(argc, argv);
-  g_session = &session;
+  // Started only under mpirun with other processes (wisp/spread.h), and
+  // finished on every way out of main.
+  g_session.emplace(argc, argv);
+  struct EndSession {
+    ~EndSession() { g_session.reset(); }
+  } end_session;
 #endif
   // A closed stderr or stdout (piped into `head`) must not end a run: the
   // write fails and its text is dropped, and the run goes on.

@@ -329,7 +329,7 @@ void MpiPartition::collect(WorldState& w) {
   std::vector<uint32_t> all_rows(P.size());
   for (std::size_t i = 0; i < all_rows.size(); ++i) all_rows[i] = static_cast<uint32_t>(i);
   P.pack_rows(all_rows, mine);
-  std::vector<int> piece;
+  std::vector<int> piece(static_cast<std::size_t>(size_), 0);
   const std::vector<std::byte> all = gather_pod(mine, rank_, size_, comm_, &piece);
   // The aerosol events, replayed by the first process in the order one
   // process would have met them: deposits by step, then cell (a cell is one
