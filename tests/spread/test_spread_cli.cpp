@@ -141,13 +141,7 @@ TEST(Spread, AProcessKilledMidRunEndsEveryProcessAndLeavesWholeFrames) {
 // been.
 TEST(Spread, SigtermToMpirunStopsEveryProcessWithACheckpointThatResumes) {
   const fs::path dir = temp_dir("spread-sigterm"), out = dir / "run";
-  write_text(dir / "scene.json", R"({
-      "solver": {"particle_spacing": 0.02},
-      "compositions": {"smoke": {"aerosol": {"loading": 0.005}}},
-      "emitters": [{"rate": 3000, "velocity": [0, 0.5, 0], "temperature": 600, "lifetime": 6,
-                    "shape": {"type": "disc", "center": [0, 0.05, 0], "radius": 0.1}}],
-      "output": {"fps": 30, "frames": 24, "preview_every": 0}
-    })");
+  write_text(dir / "scene.json", long_scene());
   std::string cmd = mpirun(2) + " run " + shell_word(dir / "scene.json") + " --out " + shell_word(out) +
                     " --quiet --threads 1 --checkpoint-every 5";
   cmd.replace(cmd.find("{wisp}"), 6, cli_path());
@@ -157,23 +151,24 @@ TEST(Spread, SigtermToMpirunStopsEveryProcessWithACheckpointThatResumes) {
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  ASSERT_TRUE(wait_for_frames(out, 6));
+  ASSERT_TRUE(wait_for_frames(out, 4));
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   const int code = wait_exit_code(pid);
   EXPECT_NE(code, 0);
   const std::string err = read_text(dir / "err");
   EXPECT_NE(err.find("stopped by SIGTERM"), std::string::npos) << err;
   EXPECT_EQ(err.find("stopped by SIGTERM"), err.rfind("stopped by SIGTERM")) << "said once: " << err;
-  const std::size_t lines = lines_of(read_text(out / "stats.jsonl")).size();
-  EXPECT_LT(lines, 25u) << "it did not stop";
-  // Resumed on 3 processes, it ends as a straight run of one does.
+  const auto lines = static_cast<int>(lines_of(read_text(out / "stats.jsonl")).size());
+  ASSERT_LT(lines, 121) << "it did not stop";
+  // Resumed on 3 processes a few frames on, it ends as a straight run of one does.
+  const int frames = lines + 2;
   const auto rest = run_shell(mpirun(3) + " run " + shell_word(dir / "scene.json") + " --resume " + shell_word(out) +
-                              " --quiet --threads 1");
+                              " --frames " + std::to_string(frames) + " --quiet --threads 1");
   ASSERT_EQ(rest.exit_code, 0) << rest.err;
   const auto straight = run_cli("run " + shell_word(dir / "scene.json") + " --out " + shell_word(dir / "straight") +
-                                " --quiet --threads 2");
+                                " --frames " + std::to_string(frames) + " --quiet --threads 2");
   ASSERT_EQ(straight.exit_code, 0) << straight.err;
-  expect_same_frames(dir / "straight", out, 24);
+  expect_same_frames(dir / "straight", out, frames);
 }
 
 TEST(Spread, ASceneOfAModeNotYetSpreadIsRefusedNamingItsKey) {
