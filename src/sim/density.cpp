@@ -37,7 +37,7 @@ WISP_VECTOR_CLONES NeighbourCount density_range(WorldState& w, uint32_t lo, uint
         const DensitySums sum{sum_lanes(rho), sum_lanes(ox), sum_lanes(oy), sum_lanes(oz)};
         finish_density(P, i, sum, K, sv, dc);
       },
-      w.part ? w.far_ghost.data() : nullptr);
+      w.far_ghost.empty() ? nullptr : w.far_ghost.data());
 }
 
 }  // namespace

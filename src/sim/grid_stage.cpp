@@ -11,11 +11,17 @@
 namespace wisp {
 
 void build_grid(WorldState& w) {
-  build_grid(w.particles, w.kernel.support, w.grid, w.grid_scratch, w.part ? &w.frame : nullptr,
-             w.part ? w.sequence.data() : nullptr);
+  // Spread over processes, right after the exchange (World::update between
+  // steps, after a hand edit, sees this process's particles as the whole).
+  const bool spread = w.part && w.sequence.size() == w.particles.size();
+  build_grid(w.particles, w.kernel.support, w.grid, w.grid_scratch, spread ? &w.frame : nullptr,
+             spread ? w.sequence.data() : nullptr);
   w.scratch.resize(w.particles.size(), omp_get_max_threads());
   const std::vector<uint32_t>& keys = w.grid_scratch.keys;
-  if (!w.part) {
+  if (!spread) {
+    w.own_key_lo = 0;
+    w.own_key_hi = UINT64_MAX;
+    w.far_ghost.clear();
     w.own_begin = 0;
     w.own_end = static_cast<uint32_t>(keys.size());
     return;

@@ -117,6 +117,7 @@ Status World::step(double dt) {
       w.replicated_all = false;
     }
     build_grid(w);
+    w.sequence.clear();  // used: a later World::update sorts as one process
     mark_collider_cells(w);
     update_buffers(w);
   }

@@ -187,3 +187,20 @@ TEST(Spread, ASceneOfAModeNotYetSpreadIsRefusedNamingItsKey) {
   const auto one = run_cli("run " + shell_word(dir / "dfsph.json") + " --out " + shell_word(dir / "one") + " --quiet");
   EXPECT_EQ(one.exit_code, 0) << one.err;
 }
+
+// wisp bench --suite mpi starts mpirun itself and times the block both ways.
+TEST(Spread, TheMpiBenchmarkTimesTwoProcessesBesideTwoThreads) {
+  const fs::path dir = temp_dir("spread-bench");
+  const auto r = run_cli("bench --suite mpi --particles 20000 --steps 2 --repeats 1 --markdown " +
+                         shell_word(dir / "mpi.md"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("1 process x 2 threads"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 processes x 1 thread"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("throughput of 2 processes x 1 thread over 1 process x 2 threads: "), std::string::npos);
+  const std::string md = read_text(dir / "mpi.md");
+  EXPECT_NE(md.find("#### Spread over processes"), std::string::npos) << md;
+  // The spread row says what each process sent: some kB in one message to the other.
+  const auto row = md.find("| 2 x 1 |");
+  ASSERT_NE(row, std::string::npos) << md;
+  EXPECT_NE(md.find("/ 1.0 |", row), std::string::npos) << md.substr(row, 200);
+}
