@@ -15,15 +15,25 @@
 
 namespace wisp::test {
 
-// Starts `wisp ARGS` with stdout to /dev/null and stderr to err_file; returns its pid.
-inline pid_t start_cli(const std::string& args, const std::filesystem::path& err_file) {
-  const std::string cmd = "exec " + std::string(wisp::test::cli_path()) + " " + args + " >/dev/null 2>" + shell_word(err_file);
+// Starts a shell command line (`{wisp}` in it stands for the wisp program)
+// with stdout to /dev/null and stderr to err_file; returns its pid.
+inline pid_t start_shell(std::string line, const std::filesystem::path& err_file) {
+  const std::string wisp = cli_path();
+  for (std::size_t at = 0; (at = line.find("{wisp}", at)) != std::string::npos; at += wisp.size()) {
+    line.replace(at, 6, wisp);
+  }
+  const std::string cmd = "exec " + line + " >/dev/null 2>" + shell_word(err_file);
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   return pid;
+}
+
+// Starts `wisp ARGS` in the background, as start_shell.
+inline pid_t start_cli(const std::string& args, const std::filesystem::path& err_file) {
+  return start_shell("{wisp} " + args, err_file);
 }
 
 // The exit code of a child, or -1 when a signal ended it.

@@ -21,14 +21,7 @@ constexpr int kBucketBits = 14;
 // The frame's cell of a point, as the grid stage computes it.
 struct FrameCells {
   Grid g;
-  explicit FrameCells(const GridFrame& f) {
-    g.cell = f.cell;
-    g.inv_cell = 1.0 / static_cast<double>(f.cell);
-    for (int a = 0; a < 3; ++a) {
-      g.origin[a] = f.origin[a];
-      g.frame_dims[a] = g.dims[a] = f.dims[a];
-    }
-  }
+  explicit FrameCells(const GridFrame& f) { g.set_frame(f); }
   void cell(float x, float y, float z, int32_t c[3]) const {
     c[0] = g.frame_coord(x, 0);
     c[1] = g.frame_coord(y, 1);
@@ -118,16 +111,14 @@ void MpiPartition::exchange(WorldState& w) {
   const float* z = P.f32(core.z).data();
 
   // The frame one process would build over all the particles: their box
-  // (min and max are exact in any order) and their count.
-  float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
-                 std::numeric_limits<float>::max()};
-  float hi[3] = {std::numeric_limits<float>::lowest(), std::numeric_limits<float>::lowest(),
-                 std::numeric_limits<float>::lowest()};
-#pragma omp parallel for reduction(min : lo[:3]) reduction(max : hi[:3]) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    lo[0] = std::min(lo[0], x[i]); hi[0] = std::max(hi[0], x[i]);
-    lo[1] = std::min(lo[1], y[i]); hi[1] = std::max(hi[1], y[i]);
-    lo[2] = std::min(lo[2], z[i]); hi[2] = std::max(hi[2], z[i]);
+  // (a process without particles adds nothing to it) and their count.
+  float lo[3], hi[3];
+  particle_bounds(P, lo, hi);
+  if (n == 0) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::numeric_limits<float>::max();
+      hi[a] = std::numeric_limits<float>::lowest();
+    }
   }
   MPI_Allreduce(MPI_IN_PLACE, lo, 3, MPI_FLOAT, MPI_MIN, comm_);
   MPI_Allreduce(MPI_IN_PLACE, hi, 3, MPI_FLOAT, MPI_MAX, comm_);
@@ -212,11 +203,13 @@ void MpiPartition::exchange(WorldState& w) {
   // Each thread a run of the particles, its rows then joined in order (the
   // order they arrive in does not matter: the grid sorts them).
   std::vector<std::vector<uint32_t>>& rows = rows_;
-  rows.assign(static_cast<std::size_t>(size_), {});
+  rows.resize(static_cast<std::size_t>(size_));
+  for (auto& r : rows) r.clear();
   std::vector<uint8_t>& keep = keep_;
   keep.assign(n, 0);
   const int threads = n >= 50000 ? omp_get_max_threads() : 1;
-  std::vector<std::vector<std::vector<uint32_t>>> part(static_cast<std::size_t>(threads));
+  std::vector<std::vector<std::vector<uint32_t>>>& part = thread_rows_;
+  part.resize(static_cast<std::size_t>(threads));
   uint64_t migrated = 0, ghosts = 0;
 #pragma omp parallel num_threads(threads) reduction(+ : migrated, ghosts)
   {
@@ -224,6 +217,7 @@ void MpiPartition::exchange(WorldState& w) {
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
     std::vector<std::vector<uint32_t>>& mine = part[t];
     mine.resize(static_cast<std::size_t>(size_));
+    for (auto& r : mine) r.clear();
     std::vector<int> holders;
     uint32_t holders_of = std::numeric_limits<uint32_t>::max();
     for (std::size_t i = n * t / nt; i < n * (t + 1) / nt; ++i) {
@@ -242,7 +236,8 @@ void MpiPartition::exchange(WorldState& w) {
       }
     }
   }
-  for (const auto& mine : part) {
+  for (std::size_t t = 0; t < static_cast<std::size_t>(threads); ++t) {
+    const auto& mine = part[t];
     for (std::size_t r = 0; r < mine.size(); ++r) rows[r].insert(rows[r].end(), mine[r].begin(), mine[r].end());
   }
   tally_.migrated += migrated;

@@ -38,8 +38,6 @@ class MpiPartition final : public Partition {
   int size() const override { return size_; }
 
   const ExchangeTally& tally() const { return tally_; }
-  // The first key of each process's range, and one past the last's.
-  const std::vector<uint64_t>& splits() const { return splits_; }
 
   // Cells of other processes' particles each process holds copies of, round
   // its own: a neighbour's neighbours are within two cells.
@@ -53,7 +51,7 @@ class MpiPartition final : public Partition {
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
-  std::vector<uint64_t> splits_;
+  std::vector<uint64_t> splits_;  // the first key of each process's range, and one past the last's
   ExchangeTally tally_;
   // The exchange's buffers, kept from step to step: a fresh one each step
   // costs its pages again, and the transport its setup (a third of the step
@@ -62,6 +60,7 @@ class MpiPartition final : public Partition {
   std::vector<std::byte> flat_, in_;
   std::vector<int> in_counts_;
   std::vector<std::vector<uint32_t>> rows_;
+  std::vector<std::vector<std::vector<uint32_t>>> thread_rows_;  // each thread's rows_, joined into rows_
   std::vector<uint32_t> key_, seq_;
   std::vector<uint8_t> keep_;
   // What collect() replaced on the first process, put back by release().

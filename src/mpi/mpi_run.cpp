@@ -9,7 +9,7 @@
 #include <string>
 
 #include "mpi/mpi_partition.h"
-#include "run/stall_watch.h"
+#include "run/run_loop.h"
 #include "wisp/spread.h"
 #include "wisp/world.h"
 
@@ -83,11 +83,7 @@ class MpiPeers final : public RunPeers {
 
 // The frame loop of run_scene, less its files.
 Expected<RunSummary> follow(std::shared_ptr<const CompiledScene> compiled, const RunOptions& opt, MpiPeers& peers) {
-  if (opt.frames) {
-    OutputDef output = compiled->def().output;
-    output.frames = *opt.frames;
-    compiled = compiled->with_output(output);
-  }
+  compiled = with_frames(std::move(compiled), opt.frames);
   const SceneDef& scene = compiled->def();
   set_threads(opt.threads);
   World world(compiled);

@@ -19,7 +19,7 @@
 #include "wisp/world.h"
 #include "run/outputs.h"
 #include "run/resume_check.h"
-#include "run/stall_watch.h"
+#include "run/run_loop.h"
 
 namespace wisp {
 namespace fs = std::filesystem;
@@ -102,6 +102,14 @@ FrameStats frame_stats(const World& world, const SolverStats& solves, int f, dou
 
 }  // namespace
 
+std::shared_ptr<const CompiledScene> with_frames(std::shared_ptr<const CompiledScene> scene,
+                                                 const std::optional<int>& frames) {
+  if (!frames) return scene;
+  OutputDef output = scene->def().output;
+  output.frames = *frames;
+  return scene->with_output(output);
+}
+
 Error stall_error(const SceneDef& scene, double time, int frame, const std::string& why) {
   const TimeStepDef& ts = scene.solver.time_step;
   return Error{Error::Kind::diverged, fmt::format("t = {:.6g} s", time),
@@ -140,11 +148,7 @@ namespace {
 Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, const RunOptions& opt, StartGate& gate) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  if (opt.frames) {
-    OutputDef output = compiled->def().output;
-    output.frames = *opt.frames;
-    compiled = compiled->with_output(output);
-  }
+  compiled = with_frames(std::move(compiled), opt.frames);
   const SceneDef& scene = compiled->def();
   set_threads(opt.threads);
 

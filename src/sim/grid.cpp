@@ -93,6 +93,30 @@ GridFrame grid_frame(const float lo[3], const float hi[3], std::size_t n, float 
   return f;
 }
 
+void particle_bounds(const Particles& particles, float lo[3], float hi[3]) {
+  const std::size_t n = particles.size();
+  const auto& core = particles.core();
+  const float* x = particles.f32(core.x).data();
+  const float* y = particles.f32(core.y).data();
+  const float* z = particles.f32(core.z).data();
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::numeric_limits<float>::max();
+    hi[a] = std::numeric_limits<float>::lowest();
+  }
+  float l0 = lo[0], l1 = lo[1], l2 = lo[2], h0 = hi[0], h1 = hi[1], h2 = hi[2];
+#pragma omp parallel for reduction(min : l0, l1, l2) reduction(max : h0, h1, h2) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    l0 = std::min(l0, x[i]); h0 = std::max(h0, x[i]);
+    l1 = std::min(l1, y[i]); h1 = std::max(h1, y[i]);
+    l2 = std::min(l2, z[i]); h2 = std::max(h2, z[i]);
+  }
+  lo[0] = l0; lo[1] = l1; lo[2] = l2;
+  hi[0] = h0; hi[1] = h1; hi[2] = h2;
+  if (n == 0) {
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = 0;
+  }
+}
+
 void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& scratch, const GridFrame* frame,
                 const uint32_t* sequence) {
   const std::size_t n = particles.size();
@@ -100,30 +124,9 @@ void build_grid(Particles& particles, float min_cell, Grid& grid, GridScratch& s
   const float* x = particles.f32(core.x).data();
   const float* y = particles.f32(core.y).data();
   const float* z = particles.f32(core.z).data();
-
-  // Bounding box: min and max are exact in any order, so threads do not change it.
-  float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
-                 std::numeric_limits<float>::max()};
-  float hi[3] = {std::numeric_limits<float>::lowest(), std::numeric_limits<float>::lowest(),
-                 std::numeric_limits<float>::lowest()};
-#pragma omp parallel for reduction(min : lo[:3]) reduction(max : hi[:3]) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    lo[0] = std::min(lo[0], x[i]); hi[0] = std::max(hi[0], x[i]);
-    lo[1] = std::min(lo[1], y[i]); hi[1] = std::max(hi[1], y[i]);
-    lo[2] = std::min(lo[2], z[i]); hi[2] = std::max(hi[2], z[i]);
-  }
-  if (n == 0) {
-    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = 0;
-  }
-  const GridFrame f = frame ? *frame : grid_frame(lo, hi, n, min_cell);
-  grid.cell = f.cell;
-  grid.inv_cell = 1.0 / static_cast<double>(grid.cell);
-  for (int a = 0; a < 3; ++a) {
-    grid.origin[a] = f.origin[a];
-    grid.frame_dims[a] = f.dims[a];
-    grid.base[a] = 0;
-    grid.dims[a] = f.dims[a];
-  }
+  float lo[3], hi[3];
+  particle_bounds(particles, lo, hi);
+  grid.set_frame(frame ? *frame : grid_frame(lo, hi, n, min_cell));
   if (frame && n > 0) {
     // The window of the frame's cells that holds the particles.
     for (int a = 0; a < 3; ++a) {

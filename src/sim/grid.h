@@ -32,6 +32,10 @@ struct GridFrame {
 // cells at least `min_cell` wide.
 GridFrame grid_frame(const float lo[3], const float hi[3], std::size_t n, float min_cell);
 
+// The particles' bounding box (all zero when there are none); min and max
+// are exact in any order, so threads do not change it.
+void particle_bounds(const Particles& particles, float lo[3], float hi[3]);
+
 struct Grid {
   float cell = 1;            // m, edge length
   double inv_cell = 1;       // 1 / cell
@@ -42,6 +46,17 @@ struct Grid {
   int32_t dims[3] = {1, 1, 1};
   int32_t base[3] = {0, 0, 0};
   int32_t frame_dims[3] = {1, 1, 1};
+
+  // The whole of frame f, its cell ranges left as they are.
+  void set_frame(const GridFrame& f) {
+    cell = f.cell;
+    inv_cell = 1.0 / static_cast<double>(f.cell);
+    for (int a = 0; a < 3; ++a) {
+      origin[a] = f.origin[a];
+      frame_dims[a] = dims[a] = f.dims[a];
+      base[a] = 0;
+    }
+  }
   // Per cell (x fastest), the particle range [begin, end). An empty cell
   // holds an empty range at the place its particles would be, so cells a..b
   // of one row are the single range [begin[a], end[b]).

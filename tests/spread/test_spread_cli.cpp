@@ -102,16 +102,9 @@ TEST(Spread, ARunOfTwoProcessesResumesOnThreeAsItWouldHaveGoneOn) {
 TEST(Spread, AProcessKilledMidRunEndsEveryProcessAndLeavesWholeFrames) {
   const fs::path dir = temp_dir("spread-killed"), out = dir / "run";
   write_text(dir / "long.json", long_scene());
-  const std::string line = mpirun(2) + " run " + shell_word(dir / "long.json") + " --out " + shell_word(out) +
-                           " --quiet --threads 1";
-  std::string cmd = line;
-  cmd.replace(cmd.find("{wisp}"), 6, cli_path());
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>" + shell_word(dir / "err")).c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = start_shell(mpirun(2) + " run " + shell_word(dir / "long.json") + " --out " + shell_word(out) +
+                                    " --quiet --threads 1",
+                                dir / "err");
   ASSERT_TRUE(wait_for_frames(out, 3));
   // One of the processes (the newest wisp started; mpirun's and the shell's
   // own command lines do not begin with the program).
@@ -142,15 +135,9 @@ TEST(Spread, AProcessKilledMidRunEndsEveryProcessAndLeavesWholeFrames) {
 TEST(Spread, SigtermToMpirunStopsEveryProcessWithACheckpointThatResumes) {
   const fs::path dir = temp_dir("spread-sigterm"), out = dir / "run";
   write_text(dir / "scene.json", long_scene());
-  std::string cmd = mpirun(2) + " run " + shell_word(dir / "scene.json") + " --out " + shell_word(out) +
-                    " --quiet --threads 1 --checkpoint-every 5";
-  cmd.replace(cmd.find("{wisp}"), 6, cli_path());
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>" + shell_word(dir / "err")).c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = start_shell(mpirun(2) + " run " + shell_word(dir / "scene.json") + " --out " + shell_word(out) +
+                                    " --quiet --threads 1 --checkpoint-every 5",
+                                dir / "err");
   ASSERT_TRUE(wait_for_frames(out, 4));
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   const int code = wait_exit_code(pid);

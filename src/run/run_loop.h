@@ -1,9 +1,9 @@
 #pragma once
-// A run whose time no longer advances would loop for ever: t + dt == t once
-// dt is below t's precision, or a step so short no run finishes. Checked
-// after every step, by the run and by the other processes of a spread run
-// (src/mpi/), which must stop where it stops.
+// What run_scene's frame loop shares with the other processes of a spread
+// run (src/mpi/), which must step and stop where it does.
 
+#include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -12,6 +12,13 @@
 
 namespace wisp {
 
+// The scene with output.frames replaced by `frames` when given.
+std::shared_ptr<const CompiledScene> with_frames(std::shared_ptr<const CompiledScene> scene,
+                                                 const std::optional<int>& frames);
+
+// A run whose time no longer advances would loop for ever: t + dt == t once
+// dt is below t's precision, or a step so short no run finishes. Checked
+// after every step.
 struct StallWatch {
   double last_time = -1;
   std::string why;
