@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -283,6 +284,102 @@ uint64_t MpiPartition::sum(uint64_t local) {
   return s;
 }
 
+void MpiPartition::sum(uint64_t* values, int count) {
+  MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_UINT64_T, MPI_SUM, comm_);
+}
+
+void MpiPartition::plan_refresh(const WorldState& w) {
+  planned_step_ = tally_.steps;
+  const Grid& g = w.grid;
+  const auto n = static_cast<std::size_t>(size_);
+  take_.assign(n, {});
+  give_.assign(n, {});
+  // To each owner, the frame cells of its that this process holds as the
+  // ghosts beside its own, with their counts, in the order of this grid.
+  out_.resize(n);
+  for (auto& o : out_) o.clear();
+  auto frame_cell = [&g](uint64_t cell, int32_t c[3]) {
+    const auto d0 = static_cast<uint64_t>(g.frame_dims[0]), d1 = static_cast<uint64_t>(g.frame_dims[1]);
+    c[0] = static_cast<int32_t>(cell % d0);
+    c[1] = static_cast<int32_t>(cell / d0 % d1);
+    c[2] = static_cast<int32_t>(cell / (d0 * d1));
+  };
+  auto put = [](std::vector<std::byte>& out, uint64_t v) {
+    const std::size_t at = out.size();
+    out.resize(at + sizeof v);
+    std::memcpy(out.data() + at, &v, sizeof v);
+  };
+  for (std::size_t c = 0; c < g.begin.size(); ++c) {
+    const uint32_t b = g.begin[c], e = g.end[c];
+    if (b == e || owns_cell(w, c) || w.far_ghost[b] != 0) continue;
+    const uint64_t cell = g.frame_linear(c);
+    int32_t f[3];
+    frame_cell(cell, f);
+    const auto q = static_cast<std::size_t>(owner(frame_key(f[0], f[1], f[2])));
+    take_[q].push_back({b, e - b});
+    put(out_[q], cell);
+    put(out_[q], e - b);
+  }
+  all_to_all();
+  // What the others asked of this one: the same cells here, each one run.
+  std::size_t at = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    const auto bytes = static_cast<std::size_t>(in_counts_[r]);
+    for (std::size_t o = at; o < at + bytes; o += 2 * sizeof(uint64_t)) {
+      uint64_t cell = 0, count = 0;
+      std::memcpy(&cell, in_.data() + o, sizeof cell);
+      std::memcpy(&count, in_.data() + o + sizeof cell, sizeof count);
+      int32_t local[3];
+      frame_cell(cell, local);
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) {
+        local[a] -= g.base[a];
+        inside = inside && local[a] >= 0 && local[a] < g.dims[a];
+      }
+      const std::size_t c = inside ? g.linear(local[0], local[1], local[2]) : 0;
+      if (!inside || !owns_cell(w, c) || g.end[c] - g.begin[c] != count) {
+        // The exchange sends every holder a ghost cell whole: a cell that
+        // differs is a fault of this code, and the run cannot go on right.
+        std::fprintf(stderr, "error: internal: process %d holds %llu particles of cell %llu of process %d, which has %u\n",
+                     static_cast<int>(r), static_cast<unsigned long long>(count), static_cast<unsigned long long>(cell),
+                     rank_, inside ? g.end[c] - g.begin[c] : 0u);
+        MPI_Abort(comm_, 1);
+      }
+      give_[r].push_back({g.begin[c], g.end[c] - g.begin[c]});
+    }
+    at += bytes;
+  }
+}
+
+void MpiPartition::refresh_ghosts(WorldState& w, std::span<float* const> values) {
+  if (planned_step_ != tally_.steps) plan_refresh(w);
+  const auto n = static_cast<std::size_t>(size_);
+  for (std::size_t r = 0; r < n; ++r) {
+    std::vector<std::byte>& out = out_[r];
+    out.clear();
+    std::size_t count = 0;
+    for (const Run& run : give_[r]) count += run.count;
+    out.resize(count * values.size() * sizeof(float));
+    std::byte* put = out.data();
+    for (const Run& run : give_[r]) {
+      for (const float* v : values) {
+        std::memcpy(put, v + run.begin, run.count * sizeof(float));
+        put += run.count * sizeof(float);
+      }
+    }
+  }
+  all_to_all();
+  const std::byte* get = in_.data();
+  for (std::size_t q = 0; q < n; ++q) {
+    for (const Run& run : take_[q]) {
+      for (float* v : values) {
+        std::memcpy(v + run.begin, get, run.count * sizeof(float));
+        get += run.count * sizeof(float);
+      }
+    }
+  }
+}
+
 uint64_t MpiPartition::prefix(uint64_t local) {
   uint64_t s = 0;
   MPI_Exscan(&local, &s, 1, MPI_UINT64_T, MPI_SUM, comm_);
@@ -359,7 +456,9 @@ void MpiPartition::collect(WorldState& w) {
     add_deposit(w.ledgers[d.collider - 1u], d.deposit, d.filtered, {d.rest[0], d.rest[1], d.rest[2]}, spacing);
   }
   std::stable_sort(retired.begin(), retired.end(),
-                   [](const RetireEvent& a, const RetireEvent& b) { return a.step < b.step; });
+                   [](const RetireEvent& a, const RetireEvent& b) {
+                     return a.step != b.step ? a.step < b.step : a.removed < b.removed;
+                   });
   for (const RetireEvent& r : retired) w.aerosol.retired += r.aerosol;
   own_neighbour_sum_ = w.neighbour_sum;
   own_neighbour_particles_ = w.neighbour_particles;

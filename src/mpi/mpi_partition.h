@@ -29,9 +29,11 @@ class MpiPartition final : public Partition {
   void exchange(WorldState& w) override;
   uint64_t sum(uint64_t local) override;
   uint64_t prefix(uint64_t local) override;
+  void sum(uint64_t* values, int count) override;
   double min(double local) override;
   float max(float local) override;
   Status agree(Status local) override;
+  void refresh_ghosts(WorldState& w, std::span<float* const> values) override;
   void collect(WorldState& w) override;
   void release(WorldState& w) override;
   int rank() const override { return rank_; }
@@ -48,6 +50,9 @@ class MpiPartition final : public Partition {
   // Sends each process its bytes (out_); what each sent this one lands in
   // in_, in rank order, with its byte counts in in_counts_.
   void all_to_all();
+  // Which runs of particles refresh_ghosts sends each process and takes from
+  // each, from the grid of this step (once a step, on the first refresh).
+  void plan_refresh(const WorldState& w);
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
@@ -63,6 +68,11 @@ class MpiPartition final : public Partition {
   std::vector<std::vector<std::vector<uint32_t>>> thread_rows_;  // each thread's rows_, joined into rows_
   std::vector<uint32_t> key_, seq_;
   std::vector<uint8_t> keep_;
+  struct Run {
+    uint32_t begin, count;
+  };
+  std::vector<std::vector<Run>> give_, take_;  // by process
+  uint64_t planned_step_ = UINT64_MAX;          // tally_.steps of the plan
   // What collect() replaced on the first process, put back by release().
   std::size_t own_count_ = 0;
   bool collected_ = false;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mpi/mpi_partition.h"
+#include "scene/face_names.h"
 #include "run/run_loop.h"
 #include "wisp/spread.h"
 #include "wisp/world.h"
@@ -148,17 +149,18 @@ MpiSession::~MpiSession() {
 }
 
 Status check_spreadable(const SceneDef& scene) {
-  auto refuse = [](const char* where, const char* why) {
+  if (!scene.ambient.air) return std::nullopt;
+  // Air through an open face passes its buffer layers and the coarse
+  // level's solve over the whole domain (sim/open_faces.h,
+  // sim/coarse_level.h); neither is spread yet. A closed box of air is.
+  for (int f = 0; f < kFaceCount; ++f) {
+    if (scene.domain.is_wall(f)) continue;
+    const bool given = scene.domain.faces[static_cast<std::size_t>(f)].type != FaceType::follow;
+    const std::string where = given ? "/domain/faces/" + std::string(kFaceNames[f]) : "/domain/boundary";
     return Error{Error::Kind::invalid_input, where,
-                 std::string(why) + "; run it in one process (without mpirun), where every mode works"};
-  };
-  if (scene.solver.pressure_solver == PressureSolver::dfsph) {
-    return refuse("/solver/pressure_solver",
-                  "\"dfsph\" is not spread over processes yet (its iterations need the ghosts' values after every "
-                  "correction)");
-  }
-  if (scene.ambient.air) {
-    return refuse("/ambient/air", "air mode is not spread over processes yet (it solves with dfsph)");
+                 "air mode with an open face (" + std::string(kFaceNames[f]) +
+                     ") is not spread over processes yet (its buffers and coarse solve span the domain); run it in "
+                     "one process (without mpirun), or close the domain"};
   }
   return std::nullopt;
 }

@@ -138,7 +138,7 @@ void update_air_mass(WorldState& w) {
 void turn_into_air(WorldState& w, uint32_t i) {
   const Mixture& mx = w.mixture;
   Particles& P = w.particles;
-  if (!mx.aerosols.empty()) w.aerosol.retired += aerosol_mass(w, i);
+  if (!mx.aerosols.empty()) count_retired(w, aerosol_mass(w, i), false);
   for (const Mixture::Aerosol& a : mx.aerosols) P.f32(a.attr)[i] = 0;
   float gas = 0;
   for (const Mixture::Species& s : mx.species) gas += std::max(P.f32(s.attr)[i], 0.0f);

@@ -43,6 +43,14 @@ float aerosol_mass(const WorldState& w, std::size_t i) {
   return w.particles.f32(w.mixture.mass)[i] * f;
 }
 
+void count_retired(WorldState& w, float aerosol, bool removed) {
+  if (w.part) {
+    w.retire_events.push_back({w.steps, removed ? 1u : 0u, aerosol});
+  } else {
+    w.aerosol.retired += aerosol;
+  }
+}
+
 double airborne_aerosol(const WorldState& w) {
   double sum = 0;
   for (std::size_t i = 0; i < w.particles.size(); ++i) sum += aerosol_mass(w, i);

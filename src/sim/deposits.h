@@ -20,6 +20,10 @@ AerosolColumns aerosol_columns(WorldState& w);
 
 // kg of aerosol particle i carries.
 float aerosol_mass(const WorldState& w, std::size_t i);
+// Adds kg of aerosol that left the air with a retired particle (or one that
+// turned into air: `removed` false) to the ledger; spread over processes,
+// keeps it as an event for the first process to add in one process's order.
+void count_retired(WorldState& w, float aerosol, bool removed);
 // kg of aerosol all particles carry, summed in order.
 double airborne_aerosol(const WorldState& w);
 // Adds what the collide pass took this step to the colliders' ledgers and

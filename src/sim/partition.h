@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "wisp/error.h"
@@ -32,10 +33,19 @@ class Partition {
   // Sums over all processes, and over the processes before this one.
   virtual uint64_t sum(uint64_t local) = 0;
   virtual uint64_t prefix(uint64_t local) = 0;
+  // Element by element over all processes, in place.
+  virtual void sum(uint64_t* values, int count) = 0;
   virtual double min(double local) = 0;
   virtual float max(float local) = 0;
   // The first failure of any process (the lowest rank's), the same on all.
   virtual Status agree(Status local) = 0;
+  // The ghosts beside this process's own particles (those a pass over its
+  // own reads) take their owners' current values of per-particle arrays,
+  // indexed as the grid stage sorted the particles: the dfsph solves read in
+  // each pass what the pass before wrote on the neighbours. A ghost's cell
+  // holds on this process the particles its owner's does, in the same
+  // order, so the values travel cell by cell without indices.
+  virtual void refresh_ghosts(WorldState& w, std::span<float* const> values) = 0;
   // World::collect_parts and release_parts.
   virtual void collect(WorldState& w) = 0;
   virtual void release(WorldState& w) = 0;
@@ -55,6 +65,9 @@ struct DepositEvent {
 };
 struct RetireEvent {
   uint64_t step = 0;
+  // The retire stage first turns the particles at the end of their lifetime
+  // into air (0), then removes those that leave (1).
+  uint32_t removed = 0;
   float aerosol = 0;  // kg
 };
 

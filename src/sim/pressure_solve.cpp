@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <span>
 #include <vector>
 
+#include "core/exact_sum.h"
 #include "physics/dfsph.h"
 #include "sim/coarse_level.h"
 #include "sim/open_faces.h"
@@ -22,21 +25,53 @@ namespace {
 // the coarse correction below.
 enum class Solve { divergence, density, measure };
 
-// Sum of err[] in fixed blocks added in order: the same for any thread count,
-// so the iteration count is too.
-double deterministic_sum(const std::vector<float>& err) {
-  constexpr std::size_t kBlock = 4096;
-  const std::size_t blocks = (err.size() + kBlock - 1) / kBlock;
-  std::vector<double> part(blocks);
-#pragma omp parallel for schedule(static)
-  for (std::size_t b = 0; b < blocks; ++b) {
-    double s = 0;
-    for (std::size_t i = b * kBlock; i < std::min(err.size(), (b + 1) * kBlock); ++i) s += err[i];
-    part[b] = s;
+// The mean error of the simulation's particles (of all processes of a spread
+// one) from an exact sum: the same bits for any thread or process count, and
+// with it the number of corrections.
+double mean_error(WorldState& w) {
+  const float* err = w.scratch.dfsph.error.data();
+  const auto lo = static_cast<int64_t>(w.own_begin), hi = static_cast<int64_t>(w.own_end);
+  ExactSum total;
+#pragma omp parallel
+  {
+    ExactSum mine;
+#pragma omp for schedule(static) nowait
+    for (int64_t i = lo; i < hi; ++i) mine.add(err[i]);
+#pragma omp critical(wisp_mean_error)
+    total.add(mine);
   }
-  double total = 0;
-  for (double s : part) total += s;
-  return total;
+  auto count = static_cast<uint64_t>(hi - lo);
+  if (w.part) {
+    uint64_t words[ExactSum::kLimbs + 1];
+    total.to_limbs(words);
+    words[ExactSum::kLimbs] = count;
+    w.part->sum(words, ExactSum::kLimbs + 1);
+    total = ExactSum::from_limbs(words);
+    count = words[ExactSum::kLimbs];
+  }
+  return total.value() / static_cast<double>(std::max<uint64_t>(1, count));
+}
+
+// Whether test(i) holds for any particle of the simulation.
+template <class Test>
+bool any_particle(WorldState& w, Test&& test) {
+  int found = 0;
+  const auto lo = static_cast<int64_t>(w.own_begin), hi = static_cast<int64_t>(w.own_end);
+#pragma omp parallel for schedule(static) reduction(max : found)
+  for (int64_t i = lo; i < hi; ++i) found = std::max(found, test(i) ? 1 : 0);
+  if (w.part) found = w.part->max(static_cast<float>(found)) > 0.0f ? 1 : 0;
+  return found != 0;
+}
+
+// A spread simulation's ghosts take their owners' values of `values`
+// (sim/partition.h): each pass reads on the neighbours what the last wrote.
+void refresh_ghosts(WorldState& w, std::initializer_list<float*> values) {
+  if (w.part) w.part->refresh_ghosts(w, std::span<float* const>(values.begin(), values.size()));
+}
+
+void refresh_ghost_velocities(WorldState& w) {
+  ParticleView P(w);
+  refresh_ghosts(w, {P.vx, P.vy, P.vz});
 }
 
 // The thread's kept neighbour lists (sim/solve_lists.h).
@@ -121,7 +156,7 @@ WISP_VECTOR_CLONES void source_range_without_diagonal(WorldState& w, Solve solve
 
 // Returns the mean error.
 double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
-  on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+  on_owned(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
     if (with_diagonal) {
       source_range_with_diagonal(w, solve, dt, lo, hi, nbr);
     } else {
@@ -129,7 +164,7 @@ double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
     }
     return NeighbourCount{};
   });
-  return deterministic_sum(w.scratch.dfsph.error) / static_cast<double>(std::max<std::size_t>(1, w.particles.size()));
+  return mean_error(w);
 }
 
 // v_i -= (dt / m_i) sum_j (beta_i + beta_j) grad W_ij. It reads beta and
@@ -170,10 +205,12 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
 }
 
 void apply_pass(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure) {
-  on_threads(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+  refresh_ghosts(w, {w.scratch.dfsph.beta.data()});
+  on_owned(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
     apply_range(w, dt, kappa, kappa_scale, add_pressure, lo, hi, nbr);
     return NeighbourCount{};
   });
+  refresh_ghost_velocities(w);
 }
 
 // Warm start (Bender & Koschier 2017, "Divergence-free SPH for incompressible
@@ -233,28 +270,21 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
   bool diagonal_due = with_diagonal;
   const auto n = static_cast<int64_t>(w.particles.size());
   double err = -1;  // the mean error of the state as it is, once a source pass has measured it
-  int warm = 0;
-  if (d.warm_start) {
-#pragma omp parallel for schedule(static) reduction(max : warm)
-    for (int64_t i = 0; i < n; ++i) warm = std::max(warm, kappa[i] > 0 ? 1 : 0);
-  }
-  if (warm != 0) {
+  if (d.warm_start && any_particle(w, [kappa](int64_t i) { return kappa[i] > 0; })) {
     // Only where the particle is compressing now: elsewhere the last step's
     // push would drive apart what nothing pulls back together.
     err = source_pass(w, which, dt, diagonal_due);
     diagonal_due = false;
     const float* error = d.error.data();
-    int applies = 0;
-#pragma omp parallel for schedule(static) reduction(max : applies)
-    for (int64_t i = 0; i < n; ++i) applies = std::max(applies, error[i] > 0 && kappa[i] > 0 ? 1 : 0);
+    const bool applies = any_particle(w, [error, kappa](int64_t i) { return error[i] > 0 && kappa[i] > 0; });
     float* beta = d.beta.data();
     const float inv_scale = kWarmShare / scale;
 #pragma omp parallel for schedule(static)
     for (int64_t i = 0; i < n; ++i) {
-      if (applies != 0) beta[i] = error[i] > 0 ? kappa[i] * inv_scale : 0.0f;
+      if (applies) beta[i] = error[i] > 0 ? kappa[i] * inv_scale : 0.0f;
       kappa[i] = 0;  // the apply pass adds back what it applies
     }
-    if (applies != 0) {
+    if (applies) {
       // Undone if it leaves the state further from the goal than it found
       // it: a push that fit the last step can overshoot this one (after a
       // jump in the time step, or where the flow turned), and kept it would
@@ -343,6 +373,8 @@ void solve_divergence(WorldState& w, double dt) {
 }
 
 void solve_density(WorldState& w, double dt) {
+  // Ghosts make no forces: their velocities are their owners' after them.
+  refresh_ghost_velocities(w);
   ParticleView P(w);
 #pragma omp parallel for schedule(static)
   for (uint32_t i = 0; i < P.n; ++i) P.p[i] = 0;

@@ -17,14 +17,15 @@ void retire(WorldState& w) {
   const bool air = w.air >= 0;
   const float reach = w.open.active ? w.open.depth : 0.0f;
   if (air) {
-    bool changed = false;
+    // Each particle's molar mass and loading from its own fractions only: a
+    // pass over all of them would also round the others' anew, which a part
+    // of a spread simulation with none to turn would not (sim/partition.h).
     for (uint32_t i = 0; i < P.n; ++i) {
       if (P.age[i] >= P.lifetime[i]) {
         turn_into_air(w, i);
-        changed = true;
+        update_mixture_state(w, i, i + 1);
       }
     }
-    if (changed) update_mixture_state(w, 0, P.n);
   }
   uint32_t removed = 0;
 #pragma omp parallel for schedule(static) reduction(+ : removed)
@@ -36,12 +37,7 @@ void retire(WorldState& w) {
   if (removed == 0) return;
   if (!w.mixture.aerosols.empty()) {
     for (uint32_t i = 0; i < P.n; ++i) {
-      if (w.scratch.keep[i]) continue;
-      if (w.part) {
-        w.retire_events.push_back({w.steps, aerosol_mass(w, i)});
-      } else {
-        w.aerosol.retired += aerosol_mass(w, i);
-      }
+      if (!w.scratch.keep[i]) count_retired(w, aerosol_mass(w, i), true);
     }
   }
   w.particles.compact(w.scratch.keep);

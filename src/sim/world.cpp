@@ -133,13 +133,16 @@ Status World::step(double dt) {
     compute_forces(w);
     boundary_forces(w);
   }
-  if (w.part) drop_ghosts(w);
+  // Ghosts go after the last stage that reads them: the forces, or the
+  // density solve, whose passes read the neighbours' velocities.
+  if (w.part && !dfsph) drop_ghosts(w);
   {
     StageTimer t(prof, Stage::integrate);
     integrate_velocity(w, dt);
     hold_buffers(w);
   }
   if (dfsph) { StageTimer t(prof, Stage::pressure); solve_density(w, dt); }
+  if (w.part && dfsph) drop_ghosts(w);
   Status diverged;
   {
     StageTimer t(prof, Stage::integrate);

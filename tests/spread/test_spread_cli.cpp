@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "cli_process.h"
 #include "support.h"
@@ -70,19 +71,30 @@ bool whole_ply(const std::string& bytes) {
 
 }  // namespace
 
-TEST(Spread, OneTwoAndThreeProcessesWriteTheSameFramesAndStats) {
-  const fs::path dir = temp_dir("spread-same");
-  const auto one = run_cli("run " + scene() + " --out " + shell_word(dir / "one") + " --quiet --threads 2");
+// `wisp run` of a scene in one process of two threads, then over 2 and 3
+// processes of one: the same frame files and stats.
+static void expect_same_run_over_processes(const std::string& name, const std::string& scene_file, int frames) {
+  const fs::path dir = temp_dir(name);
+  const auto one = run_cli("run " + scene_file + " --out " + shell_word(dir / "one") + " --quiet --threads 2");
   ASSERT_EQ(one.exit_code, 0) << one.err;
   for (int n : {2, 3}) {
     const fs::path out = dir / (n == 2 ? "two" : "three");
-    const auto r = run_shell(mpirun(n) + " run " + scene() + " --out " + shell_word(out) + " --threads 1");
+    const auto r = run_shell(mpirun(n) + " run " + scene_file + " --out " + shell_word(out) + " --threads 1");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     // The first process alone speaks: one summary.
     EXPECT_EQ(r.out.find("frames,"), r.out.rfind("frames,")) << r.out;
-    expect_same_frames(dir / "one", out, 15);
+    expect_same_frames(dir / "one", out, frames);
     EXPECT_EQ(stats_without_wall_time(dir / "one"), stats_without_wall_time(out)) << n << " processes";
   }
+}
+
+TEST(Spread, OneTwoAndThreeProcessesWriteTheSameFramesAndStats) {
+  expect_same_run_over_processes("spread-same", scene(), 15);
+}
+
+// A closed box of air, solved with dfsph.
+TEST(Spread, AirModeInAClosedBoxWritesTheSameFramesOverTwoAndThreeProcesses) {
+  expect_same_run_over_processes("spread-air", shell_word(source_path("tests/scenes/spread_air.json")), 12);
 }
 
 TEST(Spread, ARunOfTwoProcessesResumesOnThreeAsItWouldHaveGoneOn) {
@@ -158,20 +170,25 @@ TEST(Spread, SigtermToMpirunStopsEveryProcessWithACheckpointThatResumes) {
   expect_same_frames(dir / "straight", out, frames);
 }
 
-TEST(Spread, ASceneOfAModeNotYetSpreadIsRefusedNamingItsKey) {
+TEST(Spread, AirThroughAnOpenFaceIsRefusedNamingItsKey) {
   const fs::path dir = temp_dir("spread-refused");
-  write_text(dir / "dfsph.json", R"({"solver": {"particle_spacing": 0.05, "pressure_solver": "dfsph"},
-    "emitters": [{"rate": 100, "shape": {"type": "disc", "center": [0, 0.1, 0], "radius": 0.1}}],
-    "output": {"frames": 2, "preview_every": 0}})");
-  const auto r = run_shell(mpirun(2) + " run " + shell_word(dir / "dfsph.json") + " --out " + shell_word(dir / "out"));
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("wisp: error: /solver/pressure_solver: \"dfsph\" is not spread over processes yet"),
-            std::string::npos) << r.err;
-  // Said once, by the first process.
-  EXPECT_EQ(r.err.find("wisp: error:"), r.err.rfind("wisp: error:")) << r.err;
-  EXPECT_FALSE(fs::exists(dir / "out" / "stats.jsonl"));
+  // An open face given, and one that follows the domain's boundary.
+  write_text(dir / "given.json", R"({"domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "closed",
+      "faces": {"y_max": "outflow"}},
+    "ambient": {"air": true}, "solver": {"particle_spacing": 0.04}, "output": {"frames": 2, "preview_every": 0}})");
+  write_text(dir / "open.json", R"({"domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "open"},
+    "ambient": {"air": true}, "solver": {"particle_spacing": 0.04}, "output": {"frames": 2, "preview_every": 0}})");
+  for (const auto& [file, where] : {std::pair{"given.json", "/domain/faces/y_max"}, std::pair{"open.json", "/domain/boundary"}}) {
+    const auto r = run_shell(mpirun(2) + " run " + shell_word(dir / file) + " --out " + shell_word(dir / "out"));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(std::string("wisp: error: ") + where + ": air mode with an open face"), std::string::npos)
+        << r.err;
+    // Said once, by the first process.
+    EXPECT_EQ(r.err.find("wisp: error:"), r.err.rfind("wisp: error:")) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / "stats.jsonl"));
+  }
   // One process runs it as ever.
-  const auto one = run_cli("run " + shell_word(dir / "dfsph.json") + " --out " + shell_word(dir / "one") + " --quiet");
+  const auto one = run_cli("run " + shell_word(dir / "given.json") + " --out " + shell_word(dir / "one") + " --quiet");
   EXPECT_EQ(one.exit_code, 0) << one.err;
 }
 

@@ -69,7 +69,9 @@ struct Pair {
 }  // namespace
 
 // Steps the scene spread and whole side by side, comparing after each frame.
-static void expect_one_processs_frames(const std::shared_ptr<const CompiledScene>& c) {
+// with_aerosol_sinks: the scene deposits, filters and retires aerosol, and
+// the check asks that it did.
+static void expect_one_processs_frames(const std::shared_ptr<const CompiledScene>& c, bool with_aerosol_sinks = true) {
   Pair w(c);
   const SceneDef& s = c->def();
   for (int f = 1; f <= s.output.frames; ++f) {
@@ -101,8 +103,10 @@ static void expect_one_processs_frames(const std::shared_ptr<const CompiledScene
   if (rank_here() == 0) {
     w.spread.collect_parts();
     const AerosolBalance b = w.spread.aerosol_balance();
-    EXPECT_GT(b.deposited, 0);
-    EXPECT_GT(b.filtered, 0);
+    if (with_aerosol_sinks) {
+      EXPECT_GT(b.deposited, 0);
+      EXPECT_GT(b.filtered, 0);
+    }
     EXPECT_GT(b.retired, 0);
   } else {
     w.spread.collect_parts();
@@ -121,6 +125,25 @@ TEST(SpreadMpi, InCellAverageModeEveryParticleIsOneProcesssBitForBit) {
   ASSERT_TRUE(s.ok());
   s->solver.neighbours = NeighbourMode::cell_average;
   expect_one_processs_frames(compiled(*s));
+}
+
+// The dfsph solves read the neighbours' values each pass wrote: the ghosts
+// take their owners' after every pass, and the mean error each pass stops on
+// is one exact sum over every process. (The rotating plate is held still:
+// with it, dfsph blows this scene up at 0.39 s in one process too.)
+TEST(SpreadMpi, InDfsphModeEveryParticleIsOneProcesssBitForBit) {
+  auto s = load_scene_file(source_path("tests/scenes/spread_mixed.json"));
+  ASSERT_TRUE(s.ok());
+  s->solver.pressure_solver = PressureSolver::dfsph;
+  s->colliders[1].motion = MotionDef{};
+  expect_one_processs_frames(compiled(*s));
+}
+
+// Air mode in a closed box: the domain filled with air particles, bursts
+// that replace the air in their shapes, smoke turning into air at the end
+// of its lifetime, the walls' terms in the solves.
+TEST(SpreadMpi, InAirModeEveryParticleIsOneProcesssBitForBit) {
+  expect_one_processs_frames(scene_file("tests/scenes/spread_air.json"), false);
 }
 
 // A burst flying apart in every direction from the middle of the domain:
