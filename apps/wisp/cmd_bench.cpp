@@ -33,7 +33,7 @@ struct BenchArgs {
   int steps = 10;
   int threads = 0;
   int repeats = 5;
-  std::string solver = "wcsph";  // of the block and scaling suites
+  std::string solver = "wcsph";  // of the block, scaling and mpi suites
   std::string csv_path, markdown_path;
   std::vector<std::string> plume_scenes{"scenes/default.json"};
   std::vector<std::string> steady_scenes{"scenes/plume_100k.json"};
@@ -115,8 +115,8 @@ class Suite {
     const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
     std::string spawn = "mpirun --oversubscribe -np 2";
     if (::geteuid() == 0) spawn += " --allow-run-as-root";
-    spawn += fmt::format(" {} bench --suite mpi --particles {} --steps {} --repeats 1 --threads 1 2>&1", self, n,
-                         a_.steps);
+    spawn += fmt::format(" {} bench --suite mpi --particles {} --steps {} --repeats 1 --threads 1 --solver {} 2>&1", self,
+                         n, a_.steps, a_.solver);
     std::vector<BenchResult> threads, spread;
     for (int k = 0; k < std::max(1, a_.repeats); ++k) {
       BenchConfig c = config(n, a_.steps, 1.5f, NeighbourMode::exact, 2);
@@ -136,8 +136,9 @@ class Suite {
     }
     BenchResult one = median_of(threads), two = median_of(spread);
     one.suite = two.suite = "mpi";
-    one.name = fmt::format("block {}k, 1 process x 2 threads", one.particles / 1000);
-    two.name = fmt::format("block {}k, 2 processes x 1 thread", two.particles / 1000);
+    const char* solver = a_.solver == "dfsph" ? " (dfsph)" : "";
+    one.name = fmt::format("block {}k{}, 1 process x 2 threads", one.particles / 1000, solver);
+    two.name = fmt::format("block {}k{}, 2 processes x 1 thread", two.particles / 1000, solver);
     one.repeats = two.repeats = std::max(1, a_.repeats);
     const double ratio = one.step_ms / two.step_ms;
     add(std::move(one));
@@ -313,7 +314,7 @@ void add_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", args->threads, "Most threads to time (default: every core); 1 is always timed")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--repeats", args->repeats, "Repeats; figures are medians (default 5)")->check(CLI::Range(1, 1000));
-  cmd->add_option("--solver", args->solver, "Pressure solver of the block and scaling suites: wcsph (default) or dfsph")
+  cmd->add_option("--solver", args->solver, "Pressure solver of the block, scaling and mpi suites: wcsph (default) or dfsph")
       ->check(CLI::IsMember({"wcsph", "dfsph"}));
   cmd->add_option("--csv", args->csv_path, "Write the results as CSV to FILE");
   cmd->add_option("--markdown", args->markdown_path, "Write the results as Markdown tables to FILE");

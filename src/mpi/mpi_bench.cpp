@@ -19,6 +19,7 @@ namespace wisp {
 BenchResult run_spread_block_bench(const BenchConfig& cfg) {
   set_threads(cfg.threads);
   SceneDef scene = block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode);
+  scene.solver.pressure_solver = cfg.solver;
   World world(*compile_scene(scene));
   auto owned = std::make_unique<MpiPartition>(MPI_COMM_WORLD);
   MpiPartition& part = *owned;
