@@ -27,6 +27,10 @@
 namespace wisp::cli {
 namespace {
 
+// The mpi suite's block, unless --particles says otherwise.
+constexpr std::size_t kMpiParticles = 1000000;
+
+
 struct BenchArgs {
   std::string suite = "block";
   std::size_t particles = 100000;
@@ -101,11 +105,11 @@ class Suite {
   // first process prints its figures on one line for the process that
   // started it.
   Status mpi() {
-    const std::size_t n = a_.particles_given ? a_.particles : 1000000;
+    const std::size_t n = a_.particles_given ? a_.particles : kMpiParticles;
     if (process_count() > 1) {
 #ifdef WISP_HAS_MPI
-      const BenchResult r = run_spread_block_bench(config(n, a_.steps, 1.5f, NeighbourMode::exact, std::max(1, a_.threads)));
-      if (process_rank() == 0) std::printf("%s\n", spread_line(r).c_str());
+      const BenchResult r = run_spread_block_bench(mpi_config(n, std::max(1, a_.threads)));
+      if (process_rank() == 0 && r.particles > 0) std::printf("%s\n", spread_line(r).c_str());
 #endif
       return std::nullopt;
     }
@@ -119,7 +123,7 @@ class Suite {
                          n, a_.steps, a_.solver);
     std::vector<BenchResult> threads, spread;
     for (int k = 0; k < std::max(1, a_.repeats); ++k) {
-      BenchConfig c = config(n, a_.steps, 1.5f, NeighbourMode::exact, 2);
+      BenchConfig c = mpi_config(n, 2);
       c.repeats = 1;
       threads.push_back(run_block_bench(c));
       std::string out;
@@ -136,7 +140,7 @@ class Suite {
     }
     BenchResult one = median_of(threads), two = median_of(spread);
     one.suite = two.suite = "mpi";
-    const char* solver = a_.solver == "dfsph" ? " (dfsph)" : "";
+    const char* solver = a_.solver == "dfsph" ? " (air)" : "";
     one.name = fmt::format("block {}k{}, 1 process x 2 threads", one.particles / 1000, solver);
     two.name = fmt::format("block {}k{}, 2 processes x 1 thread", two.particles / 1000, solver);
     one.repeats = two.repeats = std::max(1, a_.repeats);
@@ -228,6 +232,16 @@ class Suite {
   static BenchResult named(BenchResult r, PressureSolver solver, const char* suffix) {
     r.name = fmt::format("{} ({}{})", r.name, solver == PressureSolver::dfsph ? "dfsph" : "wcsph", suffix);
     return r;
+  }
+
+  // The mpi suite's block; with dfsph, the same box filled with air at rest
+  // in air mode (its solver): the smoke-only block is no fluid at rest for
+  // dfsph (its lattice is denser than the smoke's rest density) and flies
+  // apart within ten steps.
+  BenchConfig mpi_config(std::size_t n, int threads) const {
+    BenchConfig c = config(n, a_.steps, 1.5f, NeighbourMode::exact, threads);
+    c.air = a_.solver == "dfsph";
+    return c;
   }
 
   BenchConfig config(std::size_t n, int steps, float ratio, NeighbourMode mode, int threads) const {
@@ -324,7 +338,9 @@ void add_bench(CLI::App& app, int& exit_code) {
   cmd->callback([args, cmd, &exit_code] {
     args->particles_given = cmd->count("--particles") > 0;
     const BenchArgs& a = *args;
-    args->command = fmt::format("wisp bench --suite {} --particles {} --steps {} --repeats {}", a.suite, a.particles,
+    // The particles the suite times: the mpi suite's own default when none are given.
+    const std::size_t particles = a.suite == "mpi" && !a.particles_given ? kMpiParticles : a.particles;
+    args->command = fmt::format("wisp bench --suite {} --particles {} --steps {} --repeats {}", a.suite, particles,
                                 a.steps, a.repeats);
     if (a.threads > 0) args->command += fmt::format(" --threads {}", a.threads);
     if (a.solver != "wcsph") args->command += " --solver " + a.solver;

@@ -4,6 +4,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <vector>
 
 #include "mpi/mpi_partition.h"
@@ -18,14 +19,20 @@ namespace wisp {
 
 BenchResult run_spread_block_bench(const BenchConfig& cfg) {
   set_threads(cfg.threads);
-  SceneDef scene = block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode);
-  scene.solver.pressure_solver = cfg.solver;
+  const SceneDef scene = cfg.air ? air_block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode)
+                                 : block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode);
   World world(*compile_scene(scene));
   auto owned = std::make_unique<MpiPartition>(MPI_COMM_WORLD);
   MpiPartition& part = *owned;
   world.set_partition(std::move(owned));
   const double dt = 1e-4;
-  (void)world.step(dt);  // warm-up: spreads the block and touches every array
+  // A step that fails (on every process alike: they agree) leaves nothing
+  // worth timing: the first process says why, and no figures come.
+  auto failed = [&part](const Status& e) {
+    if (e && part.rank() == 0) std::fprintf(stderr, "wisp: error: %s\n", e->text().c_str());
+    return e.has_value();
+  };
+  if (failed(world.step(dt))) return {};  // warm-up: spreads the block and touches every array
 
   BenchResult r;
   r.suite = "mpi";
@@ -42,7 +49,9 @@ BenchResult run_spread_block_bench(const BenchConfig& cfg) {
     world.reset_profile();
     MPI_Barrier(MPI_COMM_WORLD);
     const double t0 = MPI_Wtime();
-    for (int s = 0; s < cfg.steps; ++s) (void)world.step(dt);
+    for (int s = 0; s < cfg.steps; ++s) {
+      if (failed(world.step(dt))) return {};
+    }
     MPI_Barrier(MPI_COMM_WORLD);
     wall.push_back((MPI_Wtime() - t0) / cfg.steps);
     runs.push_back(world.profile());

@@ -208,3 +208,21 @@ TEST(Spread, TheMpiBenchmarkTimesTwoProcessesBesideTwoThreads) {
   ASSERT_NE(row, std::string::npos) << md;
   EXPECT_NE(md.find("/ 1.0 |", row), std::string::npos) << md.substr(row, 200);
 }
+
+// With dfsph, the box of air at rest: each correction of the solves sends
+// the ghosts' new values, so each process sends many messages a step.
+TEST(Spread, TheMpiBenchmarkWithDfsphTimesTheBoxOfAir) {
+  const fs::path dir = temp_dir("spread-bench-dfsph");
+  const auto r = run_cli("bench --suite mpi --solver dfsph --particles 20000 --steps 2 --repeats 1 --markdown " +
+                         shell_word(dir / "mpi.md"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("(air), 2 processes x 1 thread"), std::string::npos) << r.out;
+  const std::string md = read_text(dir / "mpi.md");
+  const auto row = md.find("| 2 x 1 |");
+  ASSERT_NE(row, std::string::npos) << md;
+  // "kB / messages |": the messages a step, past the exchange's one and the plan's one.
+  const std::string line = md.substr(row, md.find('\n', row) - row);
+  const auto slash = line.rfind(" / ");
+  ASSERT_NE(slash, std::string::npos) << line;
+  EXPECT_GT(std::stod(line.substr(slash + 3)), 4.0) << line;
+}
