@@ -172,9 +172,9 @@ TEST(Estimate, SpreadOverProcessesSharesTheParticlesAndAddsGhostsThatGrowAsParts
   for (int n : {2, 8, 64}) {
     const wisp::SpreadEstimate r = wisp::spread_estimate(s, e, n);
     EXPECT_EQ(r.particles_per_rank, (e.peak_particles + n - 1) / n);
-    // A cube of the share, grown by two supports on each side.
+    // A cube of the share, grown by a support (a cell) on each side.
     const double side = std::cbrt(static_cast<double>(r.particles_per_rank)) * 0.01;
-    const double expect = static_cast<double>(r.particles_per_rank) * (std::pow(1 + 4 * s.solver.support() / side, 3) - 1);
+    const double expect = static_cast<double>(r.particles_per_rank) * (std::pow(1 + 2 * s.solver.support() / side, 3) - 1);
     EXPECT_NEAR(static_cast<double>(r.ghosts_per_rank), std::min(expect, static_cast<double>(e.peak_particles - r.particles_per_rank)), 1.0) << n;
     const double fraction = static_cast<double>(r.ghosts_per_rank) / static_cast<double>(r.particles_per_rank);
     EXPECT_GT(fraction, last_fraction) << "smaller parts carry more ghosts for their size";

@@ -29,7 +29,7 @@ SceneEstimate estimate(const SceneDef& scene);
 
 // The scene's peak spread over `ranks` processes (mpirun -np N wisp run):
 // each process's share of the particles, the ghosts it holds beside them
-// (copies of its neighbours' particles two cells deep round its own, with
+// (copies of its neighbours' particles one cell deep round its own, with
 // each process's part taken as a cube of the particles at the solver's
 // spacing, and at most every other particle), and the memory they need. The
 // first process also gathers every particle for each frame's files.

@@ -69,6 +69,9 @@ class Particles {
   void permute(std::span<const uint32_t> order, std::vector<std::byte>& scratch);
   // Keeps the particles whose flag is nonzero, in order.
   void compact(std::span<const uint8_t> keep);
+  // Keeps particles [lo, hi) alone, moved to the front: one block move per
+  // attribute, where compact tests every particle.
+  void keep_range(std::size_t lo, std::size_t hi);
   // Appends a copy of each listed particle, in list order.
   void append_copies(std::span<const uint32_t> rows);
   // The listed particles as bytes, appended to `out`, attribute by attribute

@@ -294,8 +294,8 @@ void MpiPartition::plan_refresh(const WorldState& w) {
   const auto n = static_cast<std::size_t>(size_);
   take_.assign(n, {});
   give_.assign(n, {});
-  // To each owner, the frame cells of its that this process holds as the
-  // ghosts beside its own, with their counts, in the order of this grid.
+  // To each owner, the frame cells of its that this process holds as
+  // ghosts, with their counts, in the order of this grid.
   out_.resize(n);
   for (auto& o : out_) o.clear();
   auto frame_cell = [&g](uint64_t cell, int32_t c[3]) {
@@ -311,7 +311,7 @@ void MpiPartition::plan_refresh(const WorldState& w) {
   };
   for (std::size_t c = 0; c < g.begin.size(); ++c) {
     const uint32_t b = g.begin[c], e = g.end[c];
-    if (b == e || owns_cell(w, c) || w.far_ghost[b] != 0) continue;
+    if (b == e || owns_cell(w, c)) continue;
     const uint64_t cell = g.frame_linear(c);
     int32_t f[3];
     frame_cell(cell, f);

@@ -42,8 +42,10 @@ class MpiPartition final : public Partition {
   const ExchangeTally& tally() const { return tally_; }
 
   // Cells of other processes' particles each process holds copies of, round
-  // its own: a neighbour's neighbours are within two cells.
-  static constexpr int kHaloCells = 2;
+  // its own: its particles' neighbours are within one cell. What the
+  // neighbour passes compute for those copies comes from their owners
+  // (Partition::refresh_ghosts) rather than from a second ring of them.
+  static constexpr int kHaloCells = 1;
 
  private:
   int owner(uint64_t key) const;

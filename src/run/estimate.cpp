@@ -190,10 +190,10 @@ SpreadEstimate spread_estimate(const SceneDef& s, const SceneEstimate& e, int ra
   const double own = std::ceil(n / r.ranks);
   r.particles_per_rank = static_cast<std::size_t>(own);
   if (r.ranks > 1 && own > 0) {
-    // A cube of `own` particles, a side of cbrt(own) spacings, grown by two
-    // cells (supports) on each side.
+    // A cube of `own` particles, a side of cbrt(own) spacings, grown by a
+    // cell (a support) on each side.
     const double side = std::cbrt(own) * s.solver.particle_spacing;
-    const double halo = 2.0 * s.solver.support();
+    const double halo = s.solver.support();
     const double ghosts = own * (std::pow(1.0 + 2.0 * halo / side, 3.0) - 1.0);
     r.ghosts_per_rank = static_cast<std::size_t>(std::min(ghosts, n - own));
   }

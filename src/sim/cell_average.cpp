@@ -74,8 +74,9 @@ void cell_average_density(WorldState& w) {
   const DensityConstants dc = density_constants(w);
   uint64_t nsum = 0;
   uint32_t nmax = 0;
+  // The owned particles' (sim/partition.h: the ghosts' come from their owners).
 #pragma omp parallel for schedule(static) reduction(+ : nsum) reduction(max : nmax)
-  for (uint32_t i = 0; i < P.n; ++i) {
+  for (uint32_t i = w.own_begin; i < w.own_end; ++i) {
     DensitySums sum;
     uint32_t count = 0;
     for_each_cell_mean(g, c, P.x[i], P.y[i], P.z[i], K.support2,
@@ -85,7 +86,6 @@ void cell_average_density(WorldState& w) {
                          ++count;
                        });
     finish_density(P, i, sum, K, sv, dc);
-    if (i < w.own_begin || i >= w.own_end) continue;  // a ghost: another process counts it
     nsum += count;
     nmax = std::max(nmax, count);
   }

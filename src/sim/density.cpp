@@ -36,8 +36,7 @@ WISP_VECTOR_CLONES NeighbourCount density_range(WorldState& w, uint32_t lo, uint
         }
         const DensitySums sum{sum_lanes(rho), sum_lanes(ox), sum_lanes(oy), sum_lanes(oz)};
         finish_density(P, i, sum, K, sv, dc);
-      },
-      w.far_ghost.empty() ? nullptr : w.far_ghost.data());
+      });
 }
 
 }  // namespace
@@ -45,11 +44,16 @@ WISP_VECTOR_CLONES NeighbourCount density_range(WorldState& w, uint32_t lo, uint
 void compute_density(WorldState& w) {
   if (w.scene.solver.neighbours == NeighbourMode::cell_average) {
     cell_average_density(w);
-    return;
+  } else {
+    const NeighbourCount c = on_owned(
+        w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return density_range(w, lo, hi, nbr); });
+    record_neighbours(w, c.sum, c.max);
   }
-  const NeighbourCount c = on_threads(
-      w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return density_range(w, lo, hi, nbr); });
-  record_neighbours(w, c.sum, c.max);
+  // What the later passes read on a neighbour (pair_terms.h: PairSide; the
+  // cell means of cell_average_forces read the pressure): a ghost lacks the
+  // cells beyond it to sum its own, so its owner's comes.
+  ParticleView P(w);
+  refresh_ghosts(w, {P.inv_delta, P.p_d2, P.alpha, P.wmag, P.p});
 }
 
 }  // namespace wisp

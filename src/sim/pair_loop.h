@@ -30,18 +30,16 @@ struct NeighbourCount {
   uint32_t max = 0;
 };
 
-// Calls body(i, list, count, padded) for particles lo..hi-1 (less those
-// `skip` marks); list[0, count) are the neighbours of i (i included),
-// list[count, padded) is padding with i.
+// Calls body(i, list, count, padded) for particles lo..hi-1; list[0, count)
+// are the neighbours of i (i included), list[count, padded) is padding with i.
 template <class Body>
 [[gnu::always_inline]] inline NeighbourCount for_range_and_neighbours(const WorldState& w, const float* x,
                                                                       const float* y, const float* z, uint32_t lo,
                                                                       uint32_t hi, std::vector<uint32_t>& nbr,
-                                                                      Body&& body, const uint8_t* skip = nullptr) {
+                                                                      Body&& body) {
   NeighbourQuery query(w.grid, w.grid_scratch, x, y, z, w.kernel.support2);
   NeighbourCount counted;
   for (uint32_t i = lo; i < hi; ++i) {
-    if (skip && skip[i]) continue;
     const uint32_t count = query.gather(i, nbr);
     body(i, nbr.data(), count, pad_to_lanes(nbr.data(), count, i));
     if (i < w.own_begin || i >= w.own_end) continue;  // a ghost: another process counts it
@@ -70,16 +68,16 @@ NeighbourCount on_threads(WorldState& w, uint32_t first, uint32_t last, Run&& ru
   return {sum, most};
 }
 
-// Over every particle: the passes whose results other particles read (a
-// ghost's density is read by the forces on the particles beside it).
+// Over every particle (of a single process: air mode's coarse level, which
+// is not spread).
 template <class Run>
 NeighbourCount on_threads(WorldState& w, Run&& run) {
   return on_threads(w, 0, static_cast<uint32_t>(w.particles.size()), std::forward<Run>(run));
 }
 
-// Over the particles this process owns (all, in a single process): the
-// passes whose results no other particle reads in the step, which ghosts
-// need not make (sim/partition.h).
+// Over the particles this process owns (all, in a single process): every
+// pass of a spread simulation. What a ghost's pass would give, its owner's
+// gives (sim/partition.h: refresh_ghosts).
 template <class Run>
 NeighbourCount on_owned(WorldState& w, Run&& run) {
   return on_threads(w, w.own_begin, w.own_end, std::forward<Run>(run));

@@ -114,6 +114,15 @@ void Particles::compact(std::span<const uint8_t> keep) {
   resize(kept);
 }
 
+void Particles::keep_range(std::size_t lo, std::size_t hi) {
+  if (lo > 0) {
+    for (auto& c : cols_) {
+      std::visit([lo, hi](auto& v) { std::move(v.begin() + static_cast<std::ptrdiff_t>(lo), v.begin() + static_cast<std::ptrdiff_t>(hi), v.begin()); }, c);
+    }
+  }
+  resize(hi - lo);
+}
+
 void Particles::append_copies(std::span<const uint32_t> rows) {
   const std::size_t first = size_;
   resize(size_ + rows.size());

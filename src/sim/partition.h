@@ -7,9 +7,11 @@
 // its range of them, so that the owned particles of all processes, taken in
 // process order, are the order one process would sort them in. For the
 // neighbour passes it also holds ghosts, copies of the particles of other
-// processes within two cells of its own (a neighbour's neighbours), so that
-// every pass over its own particles sees what one process would see, in the
-// same order, and gives the same bits.
+// processes in the cells beside its own, so that every pass over its own
+// particles sees what one process would see, in the same order, and gives
+// the same bits. What a pass computes for the ghosts themselves (density,
+// pressure, vorticity, the dfsph solves' values) their owners compute, and
+// refresh_ghosts brings it.
 
 #include <cstddef>
 #include <cstdint>
@@ -39,12 +41,12 @@ class Partition {
   virtual float max(float local) = 0;
   // The first failure of any process (the lowest rank's), the same on all.
   virtual Status agree(Status local) = 0;
-  // The ghosts beside this process's own particles (those a pass over its
-  // own reads) take their owners' current values of per-particle arrays,
-  // indexed as the grid stage sorted the particles: the dfsph solves read in
-  // each pass what the pass before wrote on the neighbours. A ghost's cell
-  // holds on this process the particles its owner's does, in the same
-  // order, so the values travel cell by cell without indices.
+  // The ghosts take their owners' current values of per-particle arrays,
+  // indexed as the grid stage sorted the particles: after the density pass,
+  // and in the dfsph solves after each pass, whose next reads on the
+  // neighbours what it wrote. A ghost's cell holds on this process the
+  // particles its owner's does, in the same order, so the values travel
+  // cell by cell without indices.
   virtual void refresh_ghosts(WorldState& w, std::span<float* const> values) = 0;
   // World::collect_parts and release_parts.
   virtual void collect(WorldState& w) = 0;

@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
-#include <span>
 #include <vector>
 
 #include "core/exact_sum.h"
@@ -63,12 +61,8 @@ bool any_particle(WorldState& w, Test&& test) {
   return found != 0;
 }
 
-// A spread simulation's ghosts take their owners' values of `values`
-// (sim/partition.h): each pass reads on the neighbours what the last wrote.
-void refresh_ghosts(WorldState& w, std::initializer_list<float*> values) {
-  if (w.part) w.part->refresh_ghosts(w, std::span<float* const>(values.begin(), values.size()));
-}
-
+// A spread simulation's ghosts take their owners' velocities: each pass
+// reads on the neighbours what the last wrote.
 void refresh_ghost_velocities(WorldState& w) {
   ParticleView P(w);
   refresh_ghosts(w, {P.vx, P.vy, P.vz});

@@ -2,6 +2,7 @@
 // The stages of a time step, in the order World::step() calls them.
 
 #include <cstdint>
+#include <initializer_list>
 
 #include "wisp/error.h"
 
@@ -21,6 +22,9 @@ void build_grid(WorldState& w);
 // A part of a simulation spread over processes (sim/partition.h): after the
 // last neighbour pass, the ghosts are dropped, with their step scratch.
 void drop_ghosts(WorldState& w);
+// Spread: the ghosts take their owners' values of per-particle arrays
+// (Partition::refresh_ghosts); in a single process, nothing.
+void refresh_ghosts(WorldState& w, std::initializer_list<float*> values);
 // Marks the cells near colliders and closed walls (sim/collider_cells.h;
 // part of the grid stage).
 void mark_collider_cells(WorldState& w);

@@ -233,9 +233,6 @@ struct WorldState {
   // own_end) of the sorted ones (all of them in a single process), and the
   // keys of their cells, [own_key_lo, own_key_hi).
   uint32_t own_begin = 0, own_end = 0;
-  // Per particle, spread: 1 for a ghost two cells out from every owned one,
-  // which the step only reads the position and velocity of (no density).
-  std::vector<uint8_t> far_ghost;
   uint64_t own_key_lo = 0, own_key_hi = UINT64_MAX;
   std::vector<DepositEvent> deposit_events;  // kept for the first process until the frame is written
   std::vector<RetireEvent> retire_events;

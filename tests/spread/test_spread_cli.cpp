@@ -203,10 +203,12 @@ TEST(Spread, TheMpiBenchmarkTimesTwoProcessesBesideTwoThreads) {
   EXPECT_NE(r.out.find("throughput of 2 processes x 1 thread over 1 process x 2 threads: "), std::string::npos);
   const std::string md = read_text(dir / "mpi.md");
   EXPECT_NE(md.find("#### Spread over processes"), std::string::npos) << md;
-  // The spread row says what each process sent: some kB in one message to the other.
+  // The spread row says what each process sent the other a step: some kB in
+  // three messages (the exchange of particles, the ghost cells' places for
+  // the refreshes, the density pass's values for the ghosts).
   const auto row = md.find("| 2 x 1 |");
   ASSERT_NE(row, std::string::npos) << md;
-  EXPECT_NE(md.find("/ 1.0 |", row), std::string::npos) << md.substr(row, 200);
+  EXPECT_NE(md.find("/ 3.0 |", row), std::string::npos) << md.substr(row, 200);
 }
 
 // With dfsph, the box of air at rest: each correction of the solves sends
