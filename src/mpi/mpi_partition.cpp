@@ -349,16 +349,38 @@ void MpiPartition::plan_refresh(const WorldState& w) {
     }
     at += bytes;
   }
+  copied_.assign(w.particles.size(), 0);
+  for (const auto& runs : give_) {
+    for (const Run& run : runs) std::fill_n(copied_.begin() + run.begin, run.count, uint8_t{1});
+  }
 }
 
-void MpiPartition::refresh_ghosts(WorldState& w, std::span<float* const> values) {
+const std::vector<uint8_t>& MpiPartition::copied(WorldState& w) {
   if (planned_step_ != tally_.steps) plan_refresh(w);
+  return copied_;
+}
+
+void MpiPartition::send_to_ghosts(WorldState& w, std::span<float* const> values) {
+  if (planned_step_ != tally_.steps) plan_refresh(w);
+  constexpr int kTag = 11;  // one refresh at a time: messages between two processes match in order
   const auto n = static_cast<std::size_t>(size_);
+  taking_.assign(values.begin(), values.end());
+  requests_.clear();
+  from_.resize(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    std::size_t count = 0;
+    for (const Run& run : take_[q]) count += run.count;
+    if (count == 0) continue;
+    from_[q].resize(count * values.size() * sizeof(float));
+    requests_.emplace_back();
+    MPI_Irecv(from_[q].data(), static_cast<int>(from_[q].size()), MPI_BYTE, static_cast<int>(q), kTag, comm_,
+              &requests_.back());
+  }
   for (std::size_t r = 0; r < n; ++r) {
     std::vector<std::byte>& out = out_[r];
-    out.clear();
     std::size_t count = 0;
     for (const Run& run : give_[r]) count += run.count;
+    if (count == 0) continue;
     out.resize(count * values.size() * sizeof(float));
     std::byte* put = out.data();
     for (const Run& run : give_[r]) {
@@ -367,12 +389,21 @@ void MpiPartition::refresh_ghosts(WorldState& w, std::span<float* const> values)
         put += run.count * sizeof(float);
       }
     }
+    requests_.emplace_back();
+    MPI_Isend(out.data(), static_cast<int>(out.size()), MPI_BYTE, static_cast<int>(r), kTag, comm_,
+              &requests_.back());
+    tally_.bytes_sent += out.size();
+    ++tally_.messages_sent;
   }
-  all_to_all();
-  const std::byte* get = in_.data();
-  for (std::size_t q = 0; q < n; ++q) {
+}
+
+void MpiPartition::take_from_owners(WorldState& /*w*/) {
+  MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+  requests_.clear();
+  for (std::size_t q = 0; q < take_.size(); ++q) {
+    const std::byte* get = from_[q].data();
     for (const Run& run : take_[q]) {
-      for (float* v : values) {
+      for (float* v : taking_) {
         std::memcpy(v + run.begin, get, run.count * sizeof(float));
         get += run.count * sizeof(float);
       }

@@ -33,7 +33,9 @@ class MpiPartition final : public Partition {
   double min(double local) override;
   float max(float local) override;
   Status agree(Status local) override;
-  void refresh_ghosts(WorldState& w, std::span<float* const> values) override;
+  void send_to_ghosts(WorldState& w, std::span<float* const> values) override;
+  void take_from_owners(WorldState& w) override;
+  const std::vector<uint8_t>& copied(WorldState& w) override;
   void collect(WorldState& w) override;
   void release(WorldState& w) override;
   int rank() const override { return rank_; }
@@ -75,6 +77,12 @@ class MpiPartition final : public Partition {
   };
   std::vector<std::vector<Run>> give_, take_;  // by process
   uint64_t planned_step_ = UINT64_MAX;          // tally_.steps of the plan
+  std::vector<uint8_t> copied_;                 // the owned particles in give_'s runs
+  // A refresh under way: what each process sends this one, the requests,
+  // and the arrays its values go to.
+  std::vector<std::vector<std::byte>> from_;
+  std::vector<MPI_Request> requests_;
+  std::vector<float*> taking_;
   // What collect() replaced on the first process, put back by release().
   std::size_t own_count_ = 0;
   bool collected_ = false;

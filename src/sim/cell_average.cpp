@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "physics/vorticity.h"
+#include "sim/pair_loop.h"
 #include "sim/pair_terms.h"
 #include "sim/stages.h"
 #include "sim/view.h"
@@ -42,7 +43,7 @@ void resize_cells(CellAverages& c, std::size_t cells) {
 
 }  // namespace
 
-void cell_average_density(WorldState& w) {
+void cell_means(WorldState& w) {
   ParticleView P(w);
   const Grid& g = w.grid;
   CellAverages& c = w.cells;
@@ -68,7 +69,12 @@ void cell_average_density(WorldState& w) {
     c.vx[cell] = svx * inv; c.vy[cell] = svy * inv; c.vz[cell] = svz * inv;
     c.temperature[cell] = sT * inv;
   }
+}
 
+NeighbourCount cell_average_density(WorldState& w, PassPart part) {
+  ParticleView P(w);
+  const Grid& g = w.grid;
+  const CellAverages& c = w.cells;
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
   const DensityConstants dc = density_constants(w);
@@ -77,6 +83,7 @@ void cell_average_density(WorldState& w) {
   // The owned particles' (sim/partition.h: the ghosts' come from their owners).
 #pragma omp parallel for schedule(static) reduction(+ : nsum) reduction(max : nmax)
   for (uint32_t i = w.own_begin; i < w.own_end; ++i) {
+    if (!part.takes(i)) continue;
     DensitySums sum;
     uint32_t count = 0;
     for_each_cell_mean(g, c, P.x[i], P.y[i], P.z[i], K.support2,
@@ -89,7 +96,7 @@ void cell_average_density(WorldState& w) {
     nsum += count;
     nmax = std::max(nmax, count);
   }
-  record_neighbours(w, nsum, nmax);
+  return {nsum, nmax};
 }
 
 void cell_average_forces(WorldState& w) {

@@ -10,8 +10,14 @@
 namespace wisp {
 
 struct WorldState;
+struct NeighbourCount;
+struct PassPart;
 
-void cell_average_density(WorldState& w);
+// Each cell's means of position, velocity and temperature; then each owned
+// particle's density from them (those `part` takes), with its neighbour
+// counts; the forces from the means of the density pass's values.
+void cell_means(WorldState& w);
+NeighbourCount cell_average_density(WorldState& w, PassPart part);
 void cell_average_forces(WorldState& w);
 
 }  // namespace wisp

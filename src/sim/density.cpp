@@ -12,7 +12,8 @@
 namespace wisp {
 namespace {
 
-WISP_VECTOR_CLONES NeighbourCount density_range(WorldState& w, uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+WISP_VECTOR_CLONES NeighbourCount density_range(WorldState& w, PassPart part, uint32_t lo, uint32_t hi,
+                                                std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   const SolverDef& sv = w.scene.solver;
   const CubicSpline K = w.kernel;
@@ -36,24 +37,29 @@ WISP_VECTOR_CLONES NeighbourCount density_range(WorldState& w, uint32_t lo, uint
         }
         const DensitySums sum{sum_lanes(rho), sum_lanes(ox), sum_lanes(oy), sum_lanes(oz)};
         finish_density(P, i, sum, K, sv, dc);
-      });
+      },
+      part);
 }
 
 }  // namespace
 
 void compute_density(WorldState& w) {
-  if (w.scene.solver.neighbours == NeighbourMode::cell_average) {
-    cell_average_density(w);
-  } else {
-    const NeighbourCount c = on_owned(
-        w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return density_range(w, lo, hi, nbr); });
-    record_neighbours(w, c.sum, c.max);
-  }
+  const bool cells = w.scene.solver.neighbours == NeighbourMode::cell_average;
+  if (cells) cell_means(w);
   // What the later passes read on a neighbour (pair_terms.h: PairSide; the
   // cell means of cell_average_forces read the pressure): a ghost lacks the
   // cells beyond it to sum its own, so its owner's comes.
   ParticleView P(w);
-  refresh_ghosts(w, {P.inv_delta, P.p_d2, P.alpha, P.wmag, P.p});
+  NeighbourCount counted;
+  pass_with_ghost_values(w, {P.inv_delta, P.p_d2, P.alpha, P.wmag, P.p}, [&](PassPart part) {
+    const NeighbourCount c =
+        cells ? cell_average_density(w, part) : on_owned(w, [&w, part](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+          return density_range(w, part, lo, hi, nbr);
+        });
+    counted.sum += c.sum;
+    counted.max = std::max(counted.max, c.max);
+  });
+  record_neighbours(w, counted.sum, counted.max);
 }
 
 }  // namespace wisp

@@ -14,10 +14,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <initializer_list>
+#include <span>
 #include <utility>
 #include <vector>
 
 #include "core/simd.h"
+#include "sim/partition.h"
 #include "sim/neighbour_gather.h"
 #include "sim/pair_terms.h"
 #include "sim/world_state.h"
@@ -30,16 +33,26 @@ struct NeighbourCount {
   uint32_t max = 0;
 };
 
-// Calls body(i, list, count, padded) for particles lo..hi-1; list[0, count)
-// are the neighbours of i (i included), list[count, padded) is padding with i.
+// Which particles of its range a pass takes: all, or, in the two halves of
+// pass_with_ghost_values below, those whose mark is `value`.
+struct PassPart {
+  const uint8_t* mark = nullptr;
+  uint8_t value = 0;
+  bool takes(uint32_t i) const { return mark == nullptr || mark[i] == value; }
+};
+
+// Calls body(i, list, count, padded) for particles lo..hi-1 that `part`
+// takes; list[0, count) are the neighbours of i (i included),
+// list[count, padded) is padding with i.
 template <class Body>
 [[gnu::always_inline]] inline NeighbourCount for_range_and_neighbours(const WorldState& w, const float* x,
                                                                       const float* y, const float* z, uint32_t lo,
                                                                       uint32_t hi, std::vector<uint32_t>& nbr,
-                                                                      Body&& body) {
+                                                                      Body&& body, PassPart part = {}) {
   NeighbourQuery query(w.grid, w.grid_scratch, x, y, z, w.kernel.support2);
   NeighbourCount counted;
   for (uint32_t i = lo; i < hi; ++i) {
+    if (!part.takes(i)) continue;
     const uint32_t count = query.gather(i, nbr);
     body(i, nbr.data(), count, pad_to_lanes(nbr.data(), count, i));
     if (i < w.own_begin || i >= w.own_end) continue;  // a ghost: another process counts it
@@ -81,6 +94,25 @@ NeighbourCount on_threads(WorldState& w, Run&& run) {
 template <class Run>
 NeighbourCount on_owned(WorldState& w, Run&& run) {
   return on_threads(w, w.own_begin, w.own_end, std::forward<Run>(run));
+}
+
+// Runs pass(part) over the owned particles, after which the ghosts hold
+// their owners' `values`. Spread over processes, in two halves: first over
+// the owned particles other processes hold copies of, whose values are then
+// sent on their way, then over the rest while they travel. A particle's
+// result does not depend on the order a pass takes the particles in, so the
+// bits are those of one pass. In a single process, one pass.
+template <class Pass>
+void pass_with_ghost_values(WorldState& w, std::initializer_list<float*> values, Pass&& pass) {
+  if (w.part == nullptr) {
+    pass(PassPart{});
+    return;
+  }
+  const uint8_t* copied = w.part->copied(w).data();
+  pass(PassPart{copied, 1});
+  w.part->send_to_ghosts(w, std::span<float* const>(values.begin(), values.size()));
+  pass(PassPart{copied, 0});
+  w.part->take_from_owners(w);
 }
 
 }  // namespace wisp

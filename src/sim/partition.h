@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "wisp/error.h"
 
@@ -46,8 +47,19 @@ class Partition {
   // and in the dfsph solves after each pass, whose next reads on the
   // neighbours what it wrote. A ghost's cell holds on this process the
   // particles its owner's does, in the same order, so the values travel
-  // cell by cell without indices.
-  virtual void refresh_ghosts(WorldState& w, std::span<float* const> values) = 0;
+  // cell by cell without indices. In two halves, so that a pass can go on
+  // while they travel (sim/pair_loop.h: pass_with_ghost_values): the values
+  // are sent with non-blocking messages once the owned particles that
+  // `copied` marks have them, and taken when the ghosts are next read.
+  void refresh_ghosts(WorldState& w, std::span<float* const> values) {
+    send_to_ghosts(w, values);
+    take_from_owners(w);
+  }
+  virtual void send_to_ghosts(WorldState& w, std::span<float* const> values) = 0;
+  virtual void take_from_owners(WorldState& w) = 0;
+  // Per particle of this step's grid: 1 for an owned particle some other
+  // process holds a copy of.
+  virtual const std::vector<uint8_t>& copied(WorldState& w) = 0;
   // World::collect_parts and release_parts.
   virtual void collect(WorldState& w) = 0;
   virtual void release(WorldState& w) = 0;

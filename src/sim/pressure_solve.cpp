@@ -78,8 +78,8 @@ SolveLists& thread_lists(WorldState& w) {
 // A template inlined into the two vector-cloned entries below, one per value
 // of with_diagonal (function templates cannot be cloned themselves).
 template <bool with_diagonal>
-inline __attribute__((always_inline)) void source_range(WorldState& w, Solve solve, float dt, uint32_t lo,
-                                                        uint32_t hi, std::vector<uint32_t>& nbr) {
+inline __attribute__((always_inline)) void source_range(WorldState& w, Solve solve, float dt, PassPart part,
+                                                        uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
@@ -135,28 +135,32 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
           d.beta[i] = omega * density_beta(delta_star, delta0, d.inv_d[i], dt);
           d.error[i] = std::max(delta_star - delta0, 0.0f) / delta0;
         }
-      });
+      },
+      part);
 }
 
-WISP_VECTOR_CLONES void source_range_with_diagonal(WorldState& w, Solve solve, float dt, uint32_t lo, uint32_t hi,
-                                                   std::vector<uint32_t>& nbr) {
-  source_range<true>(w, solve, dt, lo, hi, nbr);
+WISP_VECTOR_CLONES void source_range_with_diagonal(WorldState& w, Solve solve, float dt, PassPart part, uint32_t lo,
+                                                   uint32_t hi, std::vector<uint32_t>& nbr) {
+  source_range<true>(w, solve, dt, part, lo, hi, nbr);
 }
 
-WISP_VECTOR_CLONES void source_range_without_diagonal(WorldState& w, Solve solve, float dt, uint32_t lo, uint32_t hi,
-                                                      std::vector<uint32_t>& nbr) {
-  source_range<false>(w, solve, dt, lo, hi, nbr);
+WISP_VECTOR_CLONES void source_range_without_diagonal(WorldState& w, Solve solve, float dt, PassPart part, uint32_t lo,
+                                                      uint32_t hi, std::vector<uint32_t>& nbr) {
+  source_range<false>(w, solve, dt, part, lo, hi, nbr);
 }
 
-// Returns the mean error.
+// Returns the mean error. The ghosts then hold their owners' beta, which the
+// apply pass reads.
 double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
-  on_owned(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-    if (with_diagonal) {
-      source_range_with_diagonal(w, solve, dt, lo, hi, nbr);
-    } else {
-      source_range_without_diagonal(w, solve, dt, lo, hi, nbr);
-    }
-    return NeighbourCount{};
+  pass_with_ghost_values(w, {w.scratch.dfsph.beta.data()}, [&](PassPart part) {
+    on_owned(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+      if (with_diagonal) {
+        source_range_with_diagonal(w, solve, dt, part, lo, hi, nbr);
+      } else {
+        source_range_without_diagonal(w, solve, dt, part, lo, hi, nbr);
+      }
+      return NeighbourCount{};
+    });
   });
   return mean_error(w);
 }
@@ -167,7 +171,7 @@ double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
 // start. With add_pressure, the pressure this correction applied,
 // p = delta^2 beta, is added to the output's pressure.
 WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure,
-                                    uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+                                    PassPart part, uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   const DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
@@ -195,16 +199,19 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
         P.vz[i] -= k * (sum_lanes(az) - bw * bgz[i]);
         if (kappa != nullptr) kappa[i] += bi * kappa_scale;
         if (add_pressure) P.p[i] += bi / (P.inv_delta[i] * P.inv_delta[i]);
-      });
+      },
+      part);
 }
 
+// The ghosts then hold their owners' velocities, which the next source pass reads.
 void apply_pass(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure) {
-  refresh_ghosts(w, {w.scratch.dfsph.beta.data()});
-  on_owned(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-    apply_range(w, dt, kappa, kappa_scale, add_pressure, lo, hi, nbr);
-    return NeighbourCount{};
+  ParticleView P(w);
+  pass_with_ghost_values(w, {P.vx, P.vy, P.vz}, [&](PassPart part) {
+    on_owned(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+      apply_range(w, dt, kappa, kappa_scale, add_pressure, part, lo, hi, nbr);
+      return NeighbourCount{};
+    });
   });
-  refresh_ghost_velocities(w);
 }
 
 // Warm start (Bender & Koschier 2017, "Divergence-free SPH for incompressible
@@ -278,6 +285,7 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
       if (applies) beta[i] = error[i] > 0 ? kappa[i] * inv_scale : 0.0f;
       kappa[i] = 0;  // the apply pass adds back what it applies
     }
+    if (applies) refresh_ghosts(w, {beta});
     if (applies) {
       // Undone if it leaves the state further from the goal than it found
       // it: a push that fit the last step can overshoot this one (after a
@@ -346,6 +354,7 @@ void coarse_correction(WorldState& w, Solve which, float dt, bool add_pressure) 
   }
   std::fill(d.beta.begin(), d.beta.end(), 0.0f);
   add_coarse_correction(w, d.predicted, d.beta);
+  refresh_ghosts(w, {d.beta.data()});
   apply_pass(w, dt, nullptr, 0.0f, add_pressure);
   hold_buffers(w);
 }

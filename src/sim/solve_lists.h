@@ -14,19 +14,21 @@
 
 namespace wisp {
 
-// Calls body(i, list, padded) for particles lo..hi-1 with i's neighbours (i
-// included), padded to whole lanes with i. Walks the thread's kept lists when
-// they are of this step's solves and of this range; otherwise searches, and
-// keeps what it found (with reuse_lists).
+// Calls body(i, list, padded) for particles lo..hi-1 that `part` takes, with
+// i's neighbours (i included), padded to whole lanes with i. Walks the
+// thread's kept lists when they are of this step's solves and of this range;
+// otherwise searches, and keeps what it found (with reuse_lists) for every
+// particle of the range, taken or not, so a later pass can walk them.
 template <class Body>
 [[gnu::always_inline]] inline void for_solve_neighbours(const WorldState& w, SolveLists& kept, uint32_t lo,
-                                                        uint32_t hi, std::vector<uint32_t>& nbr, Body&& body) {
+                                                        uint32_t hi, std::vector<uint32_t>& nbr, Body&& body,
+                                                        PassPart part = {}) {
   const DfsphScratch& d = w.scratch.dfsph;
   if (d.reuse_lists && kept.epoch == d.epoch && kept.lo == lo && kept.hi == hi) {
     const uint32_t* list = kept.list.data();
     for (uint32_t i = lo; i < hi; ++i) {
       const uint32_t padded = kept.padded[i - lo];
-      body(i, list, padded);
+      if (part.takes(i)) body(i, list, padded);
       list += padded;
     }
     return;
@@ -35,9 +37,12 @@ template <class Body>
   const float* y = w.particles.f32(w.particles.core().y).data();
   const float* z = w.particles.f32(w.particles.core().z).data();
   if (!d.reuse_lists) {
-    for_range_and_neighbours(w, x, y, z, lo, hi, nbr,
-                             [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded)
-                                 __attribute__((always_inline)) { body(i, list, padded); });
+    for_range_and_neighbours(
+        w, x, y, z, lo, hi, nbr,
+        [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
+          body(i, list, padded);
+        },
+        part);
     return;
   }
   // Capacity is kept from step to step, so once warm this allocates nothing.
@@ -46,7 +51,7 @@ template <class Body>
   for_range_and_neighbours(w, x, y, z, lo, hi, nbr,
                            [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded)
                                __attribute__((always_inline)) {
-                             body(i, list, padded);
+                             if (part.takes(i)) body(i, list, padded);
                              kept.list.insert(kept.list.end(), list, list + padded);
                              kept.padded[i - lo] = padded;
                            });
