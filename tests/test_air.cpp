@@ -128,6 +128,29 @@ TEST(AirLoad, RefusesAContinuousEmitterInAClosedDomain) {
   EXPECT_TRUE(static_cast<bool>(parse_scene(j.dump()))) << parse_scene(j.dump()).error().text();
 }
 
+// A container's outside is solid: an outflow face of the domain does not
+// open it. The scene that blew up this way (a bottle container with an
+// emitter inside, diverging at 0.49 s) is now scenes/closed_bottle_air.json,
+// a shell open at its neck.
+TEST(AirLoad, RefusesAContinuousEmitterInAContainer) {
+  Json j = closed_box();
+  j["domain"]["faces"] = {{"y_max", "outflow"}};
+  j["emitters"] = Json::parse(R"([{"composition": "smoke", "mode": "continuous", "rate": 100,
+      "shape": {"type": "disc", "center": [0.15, 0.05, 0.15], "radius": 0.02, "normal": [0, 1, 0]}}])");
+  j["colliders"] = Json::parse(R"([{"role": "container",
+      "shape": {"type": "cylinder", "center": [0.15, 0.1, 0.15], "radius": 0.08, "height": 0.18}}])");
+  const Error e = error_of(j);
+  EXPECT_EQ(pointer_of(e), "/emitters/0");
+  EXPECT_NE(e.message.find("container /colliders/0"), std::string::npos) << e.message;
+  // A burst in it adds nothing over the run; an obstacle shell open at the top lets the gas out.
+  j["emitters"][0]["mode"] = "burst";
+  EXPECT_TRUE(static_cast<bool>(parse_scene(j.dump()))) << parse_scene(j.dump()).error().text();
+  j["emitters"][0]["mode"] = "continuous";
+  j["colliders"] = Json::parse(R"([{"shape": {"type": "shell", "open": "+y", "children": [
+      {"type": "cylinder", "center": [0.15, 0.1, 0.15], "radius": 0.08, "height": 0.18}]}}])");
+  EXPECT_TRUE(static_cast<bool>(parse_scene(j.dump()))) << parse_scene(j.dump()).error().text();
+}
+
 TEST(AirLoad, InflowFacesNeedAirAnInwardVelocityAndAnOutflow) {
   Json j = closed_box();
   j["domain"]["faces"] = Json::parse(R"({"x_min": {"type": "inflow", "velocity": [0.5, 0, 0]}, "x_max": "outflow"})");

@@ -100,6 +100,20 @@ void resolve_air_mode(const Json& scene, SceneDef& s) {
   const Json* dfsph = solver ? member(*solver, "dfsph") : nullptr;
   if (!dfsph || !member(*dfsph, "max_density_error")) s.solver.dfsph.max_density_error = any_open ? 1e-3f : 1e-4f;
 
+  // A container's outside is solid: the air it holds is a closed volume
+  // whatever the domain's faces do.
+  for (std::size_t c = 0; c < s.colliders.size(); ++c) {
+    if (s.colliders[c].role != ColliderRole::container) continue;
+    for (std::size_t k = 0; k < s.emitters.size(); ++k) {
+      const EmitterDef& e = s.emitters[k];
+      if (e.mode != EmitMode::continuous || e.rate <= 0) continue;
+      throw SceneError{fmt::format("/emitters/{}", k),
+                       fmt::format("a continuous emitter adds gas, and container /colliders/{} holds a closed volume "
+                                   "of incompressible air with no room for it; make the vessel an obstacle whose "
+                                   "shape is a \"shell\" open where the gas leaves, or make the emitter a burst",
+                                   c)};
+    }
+  }
   if (open) return;
   for (std::size_t k = 0; k < s.emitters.size(); ++k) {
     const EmitterDef& e = s.emitters[k];
