@@ -30,7 +30,6 @@ namespace {
 // The mpi suite's block, unless --particles says otherwise.
 constexpr std::size_t kMpiParticles = 1000000;
 
-
 struct BenchArgs {
   std::string suite = "block";
   std::size_t particles = 100000;

@@ -353,6 +353,14 @@ void MpiPartition::plan_refresh(const WorldState& w) {
   for (const auto& runs : give_) {
     for (const Run& run : runs) std::fill_n(copied_.begin() + run.begin, run.count, uint8_t{1});
   }
+  auto counts = [n](const std::vector<std::vector<Run>>& runs, std::vector<std::size_t>& out) {
+    out.assign(n, 0);
+    for (std::size_t r = 0; r < n; ++r) {
+      for (const Run& run : runs[r]) out[r] += run.count;
+    }
+  };
+  counts(give_, give_count_);
+  counts(take_, take_count_);
 }
 
 const std::vector<uint8_t>& MpiPartition::copied(WorldState& w) {
@@ -368,20 +376,16 @@ void MpiPartition::send_to_ghosts(WorldState& w, std::span<float* const> values)
   requests_.clear();
   from_.resize(n);
   for (std::size_t q = 0; q < n; ++q) {
-    std::size_t count = 0;
-    for (const Run& run : take_[q]) count += run.count;
-    if (count == 0) continue;
-    from_[q].resize(count * values.size() * sizeof(float));
+    if (take_count_[q] == 0) continue;
+    from_[q].resize(take_count_[q] * values.size() * sizeof(float));
     requests_.emplace_back();
     MPI_Irecv(from_[q].data(), static_cast<int>(from_[q].size()), MPI_BYTE, static_cast<int>(q), kTag, comm_,
               &requests_.back());
   }
   for (std::size_t r = 0; r < n; ++r) {
+    if (give_count_[r] == 0) continue;
     std::vector<std::byte>& out = out_[r];
-    std::size_t count = 0;
-    for (const Run& run : give_[r]) count += run.count;
-    if (count == 0) continue;
-    out.resize(count * values.size() * sizeof(float));
+    out.resize(give_count_[r] * values.size() * sizeof(float));
     std::byte* put = out.data();
     for (const Run& run : give_[r]) {
       for (const float* v : values) {
@@ -397,7 +401,7 @@ void MpiPartition::send_to_ghosts(WorldState& w, std::span<float* const> values)
   }
 }
 
-void MpiPartition::take_from_owners(WorldState& /*w*/) {
+void MpiPartition::take_from_owners() {
   MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
   requests_.clear();
   for (std::size_t q = 0; q < take_.size(); ++q) {

@@ -34,7 +34,7 @@ class MpiPartition final : public Partition {
   float max(float local) override;
   Status agree(Status local) override;
   void send_to_ghosts(WorldState& w, std::span<float* const> values) override;
-  void take_from_owners(WorldState& w) override;
+  void take_from_owners() override;
   const std::vector<uint8_t>& copied(WorldState& w) override;
   void collect(WorldState& w) override;
   void release(WorldState& w) override;
@@ -76,6 +76,7 @@ class MpiPartition final : public Partition {
     uint32_t begin, count;
   };
   std::vector<std::vector<Run>> give_, take_;  // by process
+  std::vector<std::size_t> give_count_, take_count_;  // particles in each process's runs
   uint64_t planned_step_ = UINT64_MAX;          // tally_.steps of the plan
   std::vector<uint8_t> copied_;                 // the owned particles in give_'s runs
   // A refresh under way: what each process sends this one, the requests,

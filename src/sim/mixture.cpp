@@ -152,7 +152,8 @@ void update_mixture_state(WorldState& w, std::size_t lo, std::size_t hi) {
   for (const auto& s : m.species) Y.push_back(P.f32(s.attr).data());
   for (const auto& a : m.aerosols) A.push_back(P.f32(a.attr).data());
   const auto ns = m.species.size(), na = m.aerosols.size();
-#pragma omp parallel for schedule(static)
+  // One particle (retire's turning into air) is not worth a thread team.
+#pragma omp parallel for schedule(static) if (hi - lo >= 4096)
   for (std::size_t i = lo; i < hi; ++i) {
     float aerosol = 0, inv_m = 0, gas = 0;
     for (std::size_t a = 0; a < na; ++a) aerosol += std::max(A[a][i], 0.0f);

@@ -112,7 +112,7 @@ void pass_with_ghost_values(WorldState& w, std::initializer_list<float*> values,
   pass(PassPart{copied, 1});
   w.part->send_to_ghosts(w, std::span<float* const>(values.begin(), values.size()));
   pass(PassPart{copied, 0});
-  w.part->take_from_owners(w);
+  w.part->take_from_owners();
 }
 
 }  // namespace wisp

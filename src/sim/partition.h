@@ -53,10 +53,10 @@ class Partition {
   // `copied` marks have them, and taken when the ghosts are next read.
   void refresh_ghosts(WorldState& w, std::span<float* const> values) {
     send_to_ghosts(w, values);
-    take_from_owners(w);
+    take_from_owners();
   }
   virtual void send_to_ghosts(WorldState& w, std::span<float* const> values) = 0;
-  virtual void take_from_owners(WorldState& w) = 0;
+  virtual void take_from_owners() = 0;
   // Per particle of this step's grid: 1 for an owned particle some other
   // process holds a copy of.
   virtual const std::vector<uint8_t>& copied(WorldState& w) = 0;
