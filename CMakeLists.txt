@@ -54,6 +54,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)  # checkpoints' checksum (its pieces combine)
 # Debian ships OpenVDB's find module, not a package configuration file.
 list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED COMPONENTS openvdb)

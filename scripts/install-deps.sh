@@ -13,6 +13,7 @@ packages=(
   libcli11-dev                   # command line
   libfmt-dev                     # formatting of messages and stats
   libpng-dev                     # PNG previews and rendered frames
+  zlib1g-dev                     # checkpoints' checksum
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libblosc-dev libimath-dev  # VDB export
   libglfw3-dev libepoxy-dev libimgui-dev  # the live viewer: window, OpenGL loader, panel
   xvfb xauth libgl1-mesa-dri libglx-mesa0 xdotool  # the viewer's tests: a virtual display, software OpenGL, keys and mouse

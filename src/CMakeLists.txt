@@ -100,7 +100,7 @@ target_include_directories(wisp
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wisp
   PUBLIC wisp_engine
-  PRIVATE wisp_warnings nlohmann_json::nlohmann_json fmt::fmt PNG::PNG)
+  PRIVATE wisp_warnings nlohmann_json::nlohmann_json fmt::fmt PNG::PNG ZLIB::ZLIB)
 # The offline renderer (render/) and the exporters (io/vtk.cpp, io/vdb.cpp).
 add_subdirectory(render)
 add_subdirectory(export)
@@ -120,6 +120,7 @@ if(WISP_HAS_MPI)
     mpi/mpi_bench.cpp
     mpi/mpi_partition.cpp
     mpi/mpi_run.cpp
+    mpi/spread_output.cpp
   )
   target_include_directories(wisp_mpi
     PUBLIC ${PROJECT_SOURCE_DIR}/include

@@ -159,6 +159,31 @@ TEST(Checkpoint, ACheckpointOfAnotherSceneOrVersionIsRefused) {
   EXPECT_NE(r.error().message.find("format version 7"), std::string::npos) << r.error().text();
 }
 
+// Version 3 holds the same state under an FNV-1a checksum: a run an older
+// wisp checkpointed resumes, and goes on as it would have.
+TEST(Checkpoint, AVersionThreeCheckpointStillResumes) {
+  const SceneDef scene = scene_with_checkpoints("scenes/default.json", 2);
+  const fs::path whole = test::temp_dir("cp-v3-whole"), dir = test::temp_dir("cp-v3");
+  ASSERT_TRUE(run(scene, whole, 6, 2));
+  ASSERT_TRUE(run(scene, dir, 4, 2));
+  const fs::path newest = dir / "checkpoints" / checkpoint_file_name(4);
+  std::string bytes = test::read_text(newest);
+  const uint64_t crc = checkpoint_checksum(bytes);
+  bytes[8] = '\x03';
+  const uint64_t fnv = checkpoint_checksum(bytes);
+  EXPECT_NE(crc, fnv) << "the two versions' checksums are the same function";
+  bytes.replace(32, 8, reinterpret_cast<const char*>(&fnv), 8);
+  test::write_text(newest, bytes);
+  auto r = run(scene, dir, 6, 2, true);
+  ASSERT_TRUE(r) << r.error().text();
+  EXPECT_EQ(r->resumed_from, 4);
+  EXPECT_TRUE(r->warnings.empty()) << r->warnings[0];
+  expect_same_frames(whole, dir, 6);
+  // The same bytes under a CRC where version 3 wants FNV-1a are damage.
+  bytes.replace(32, 8, reinterpret_cast<const char*>(&crc), 8);
+  EXPECT_FALSE(decode_checkpoint(bytes, scene_fingerprint(scene), "c.wisp"));
+}
+
 // Every byte of a checkpoint is under its checksum, the header's too: one
 // flipped byte anywhere reads as damage (passed over for an older one), never
 // as another frame to resume from or another scene to refuse.

@@ -185,7 +185,7 @@ TEST(Estimate, SpreadOverProcessesSharesTheParticlesAndAddsGhostsThatGrowAsParts
     if (n == 2) {
       EXPECT_LT(r.memory_per_rank, one.memory_per_rank);
     }
-    EXPECT_GT(r.memory_first_rank, r.memory_per_rank) << "the first process gathers each frame";
+    EXPECT_GT(r.memory_first_rank, r.memory_per_rank) << "the first process gathers the frames pictures and checkpoints read";
   }
   const auto dir = wisp::test::temp_dir("estimate-ranks");
   wisp::test::write_text(dir / "s.json", R"({"solver": {"particle_spacing": 0.01}, "output": {"frames": 2},

@@ -18,6 +18,12 @@ namespace wisp {
 
 // Writes bytes to path atomically (temporary file, flush, rename).
 Status write_file_atomic(const std::string& path, std::string_view bytes);
+// The two ends of write_file_atomic for a file written some other way (by
+// every process of a spread run, each its piece): the temporary name to
+// write, which remove_unfinished_file() removes until it is finished; then
+// the rename into place when `written` holds no error, else its removal.
+std::string begin_file_atomic(const std::string& path);
+Status finish_file_atomic(const std::string& tmp, const std::string& path, Status written);
 // Removes the temporary file write_file_atomic() is writing, if any: for a
 // run stopped at once by a signal. Safe to call from a signal handler.
 void remove_unfinished_file();
@@ -27,6 +33,10 @@ Status append_line(const std::string& path, std::string_view line);
 
 // Binary little-endian PLY of every exported attribute, in registry order.
 std::string encode_ply(const Particles& particles);
+// Its two parts: the header of a file of `rows` particles with these
+// particles' attributes, and the rows of these particles appended to out.
+std::string ply_header(const Particles& particles, std::size_t rows);
+void append_ply_rows(const Particles& particles, std::string& out);
 Status write_ply(const std::string& path, const Particles& particles);
 
 // The colliders' deposition maps as one PLY point set: x y z (m), mass (kg)
@@ -73,7 +83,7 @@ Expected<PlyTable> decode_ply(std::string_view bytes, const std::string& path);
 // and a checksum of every other byte. decode fails with an io error for a file
 // that is damaged or cut short (any byte, the header's too), and with
 // invalid_input for a whole one of another version or scene.
-constexpr uint32_t kCheckpointVersion = 3;
+constexpr uint32_t kCheckpointVersion = 4;
 struct Checkpoint {
   int frame = 0;
   std::string state;
@@ -84,6 +94,12 @@ Expected<Checkpoint> decode_checkpoint(std::string_view bytes, uint64_t scene_fi
 // The checksum a checkpoint file's header should hold for its other bytes (0
 // when it is shorter than a header): lets a fuzzer reach past the checksum.
 uint64_t checkpoint_checksum(std::string_view file);
+// A checkpoint's header, for `state_bytes` of state whose CRC-32 is
+// `state_crc`, when the state is written in pieces (src/mpi/); crc_of and
+// crc_join make and join the pieces' CRCs (zlib's crc32 and crc32_combine).
+std::string checkpoint_header(int frame, uint64_t scene_fingerprint, uint64_t state_bytes, uint32_t state_crc);
+uint32_t crc_of(std::string_view bytes, uint32_t crc = 0);
+uint32_t crc_join(uint32_t first, uint32_t second, uint64_t second_bytes);
 
 // One stats.jsonl record.
 struct FrameStats {

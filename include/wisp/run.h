@@ -32,11 +32,15 @@ struct RunProgress {
 constexpr double kMinTimeStep = 1e-9;
 
 class World;
+struct FrameStats;
 
 // The other processes of a run spread over several (src/mpi/, `mpirun -np N
-// wisp run`): the first process runs run_scene and writes every file; the
-// others step beside it and hear from it here, so that none is left waiting
-// when it stops.
+// wisp run`): the first process runs run_scene and decides what is written;
+// the others step beside it and hear from it here, so that none is left
+// waiting when it stops. Each frame's particle file and stats every process
+// writes and sums its own share of, and each checkpoint; the outputs that
+// read every particle (pictures, exports) the first process writes alone,
+// from a copy of every particle gathered for that frame.
 class RunPeers {
  public:
   virtual ~RunPeers() = default;
@@ -46,6 +50,18 @@ class RunPeers {
   // the run failed before (the others then stop with the same error). When
   // resuming, `resumed` is the state every process continues from.
   virtual void started(const Status& status, int first_frame, const World* resumed) = 0;
+  // Before a frame's outputs (World::collect_parts): the ledgers and counts
+  // of the whole simulation and, with `particles`, a copy of every particle
+  // on the first process. True where it then holds every particle.
+  virtual bool gather(World& world, bool particles) = 0;
+  // The frame's particle file, every process writing its own particles
+  // (those not gathered); the file's size.
+  virtual Expected<std::size_t> write_frame(const std::string& path, const World& world) = 0;
+  // A checkpoint at `frame`, every process writing its own particles' part
+  // (the ledgers and counts gathered); the file's size.
+  virtual Expected<std::size_t> write_checkpoint(const std::string& path, int frame, const World& world) = 0;
+  // The stats line's particle figures of every process's particles.
+  virtual FrameStats measure(const World& world) = 0;
   // After each frame's files: whether they were written.
   virtual void frame_written(const Status& status) = 0;
   // The signal any process was asked to stop by (0: none), the same on all.

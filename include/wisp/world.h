@@ -117,6 +117,9 @@ class World {
   // Collider c's deposition map, bins in a fixed order.
   std::vector<DepositPoint> deposits(std::size_t c) const;
   AerosolBalance aerosol_balance() const;
+  // The same less the airborne part (0), which reads the particles: a spread
+  // run sums it over its processes (io/frame_sums.h).
+  AerosolBalance aerosol_ledger() const;
   // Points on collider c's surface as it is now, within the domain: a grid
   // of about `resolution` nodes along the longest side, each near-surface
   // node moved onto the surface (for pictures).
@@ -128,6 +131,17 @@ class World {
   // time, the step count and what the next time step depends on. Raw bytes;
   // io.h frames them as a checkpoint file.
   std::string save_state() const;
+  // Its bytes in the pieces that lie round the particle columns, for a
+  // state written by several processes at once (src/mpi/): the head, with
+  // `particles` as the particle count; before each attribute's column its
+  // name and type; the tail after the last column. save_state() is head,
+  // then each column's piece followed by that column's values, then tail.
+  struct StatePieces {
+    std::string head;
+    std::vector<std::string> before_column;
+    std::string tail;
+  };
+  StatePieces state_pieces(uint64_t particles) const;
   // Replaces this world's state with one save_state() made for the same
   // scene; fails (invalid_input) when the bytes do not fit the scene.
   Status load_state(std::string_view bytes);
@@ -138,11 +152,13 @@ class World {
   void set_partition(std::unique_ptr<Partition> part);
   Partition* partition();
   // Spread over processes: before a frame's outputs the first process takes
-  // a copy of every particle, in the order one process keeps them, and the
-  // ledgers and counts of the whole simulation, so that it writes what one
-  // process would (every process calls it); afterwards it lets them go.
-  // Without a partition, neither does anything.
-  void collect_parts();
+  // the ledgers and counts of the whole simulation and, with `particles`, a
+  // copy of every particle in the order one process keeps them, so that it
+  // writes what one process would (every process calls it); afterwards it
+  // lets them go. True where this process then holds every particle (before
+  // the first step every process does). Without a partition it does
+  // nothing, and holds every particle.
+  bool collect_parts(bool particles = true);
   void release_parts();
 
  private:

@@ -6,6 +6,8 @@
 // dfsph solves stop on a mean error, and each process of a spread run must
 // stop after the same correction one process would.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace wisp {
@@ -54,6 +56,94 @@ class ExactSum {
 
  private:
   Uint128 acc_ = 0;
+};
+
+}  // namespace wisp
+
+namespace wisp {
+
+// A sum of doubles of either sign in 256-bit fixed point, two's complement,
+// exact to 2^-128 per term (smaller parts are cut toward zero) for terms
+// below 2^74 in magnitude: stats.jsonl's sums (io/stats.cpp), the same bits
+// over any thread or process count.
+class WideSum {
+ public:
+  static constexpr int kWords = 4;      // 64-bit words, the lowest first
+  static constexpr int kLimbs = 8;      // 32-bit limbs of them, as sum_limbs exchanges
+  static constexpr int kFraction = 128;  // bits below the point
+  static constexpr int kTop = 96;        // terms are held below 2^kTop
+
+  void add(double v) {
+    if (!(v == v) || v == 0.0) return;  // NaN and zero add nothing
+    const bool negative = v < 0;
+    int e = 0;
+    const double m = std::frexp(negative ? -v : v, &e);  // v = m 2^e, m in [0.5, 1)
+    // The 53-bit mantissa as a whole number, its lowest bit at 2^(e - 53).
+    auto mant = static_cast<uint64_t>(std::ldexp(m, 53));
+    int at = e - 53 + kFraction;  // where that lowest bit falls in the words
+    if (e > kTop) {
+      // Past the range: the largest term it holds, so that a blow-up shows.
+      mant = (uint64_t{1} << 53) - 1;
+      at = kTop - 53 + kFraction;
+    }
+    if (at <= -53) return;
+    Uint128 shifted = at >= 0 ? static_cast<Uint128>(mant) << (at % 64) : static_cast<Uint128>(mant >> -at);
+    int word = at >= 0 ? at / 64 : 0;
+    uint64_t part[kWords] = {};
+    part[word] = static_cast<uint64_t>(shifted);
+    if (word + 1 < kWords) part[word + 1] = static_cast<uint64_t>(shifted >> 64);
+    if (negative) negate(part);
+    add_words(part);
+  }
+  void add(const WideSum& o) { add_words(o.w_); }
+
+  double value() const {
+    uint64_t mag[kWords];
+    std::copy(w_, w_ + kWords, mag);
+    const bool negative = (mag[kWords - 1] >> 63) != 0;
+    if (negative) negate(mag);
+    double v = 0;
+    for (int k = kWords - 1; k >= 0; --k) v += std::ldexp(static_cast<double>(mag[k]), 64 * k - kFraction);
+    return negative ? -v : v;
+  }
+
+  // 32 bits a limb, each in a 64-bit word: words added over up to 2^32
+  // processes do not overflow, and from_limbs carries them back.
+  void to_limbs(uint64_t out[kLimbs]) const {
+    for (int k = 0; k < kLimbs; ++k) out[k] = (w_[k / 2] >> (32 * (k % 2))) & 0xffffffffu;
+  }
+  static WideSum from_limbs(const uint64_t in[kLimbs]) {
+    WideSum s;
+    uint64_t carry = 0;
+    for (int k = 0; k < kLimbs; ++k) {
+      const Uint128 v = static_cast<Uint128>(in[k]) + carry;
+      s.w_[k / 2] |= (static_cast<uint64_t>(v) & 0xffffffffu) << (32 * (k % 2));
+      carry = static_cast<uint64_t>(v >> 32);
+    }
+    return s;  // what carries past the top is dropped: the sum is modulo 2^256
+  }
+
+  bool operator==(const WideSum&) const = default;
+
+ private:
+  static void negate(uint64_t v[kWords]) {
+    uint64_t carry = 1;
+    for (int k = 0; k < kWords; ++k) {
+      const Uint128 x = static_cast<Uint128>(~v[k]) + carry;
+      v[k] = static_cast<uint64_t>(x);
+      carry = static_cast<uint64_t>(x >> 64);
+    }
+  }
+  void add_words(const uint64_t v[kWords]) {
+    uint64_t carry = 0;
+    for (int k = 0; k < kWords; ++k) {
+      const Uint128 x = static_cast<Uint128>(w_[k]) + v[k] + carry;
+      w_[k] = static_cast<uint64_t>(x);
+      carry = static_cast<uint64_t>(x >> 64);
+    }
+  }
+
+  uint64_t w_[kWords] = {};
 };
 
 }  // namespace wisp

@@ -50,20 +50,32 @@ void remove_unfinished_file() {
   if (g_pending_whole) ::unlink(g_pending);
 }
 
-Status write_file_atomic(const std::string& path, std::string_view bytes) {
-  const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
+std::string begin_file_atomic(const std::string& path) {
+  std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
   set_pending(tmp);
+  return tmp;
+}
+
+Status finish_file_atomic(const std::string& tmp, const std::string& path, Status written) {
+  if (!written && std::rename(tmp.c_str(), path.c_str()) != 0) {
+    written = io_error(path, fmt::format("cannot rename into place: {}", std::strerror(errno)));
+  }
+  if (written) ::unlink(tmp.c_str());
+  g_pending_whole = 0;
+  return written;
+}
+
+Status write_file_atomic(const std::string& path, std::string_view bytes) {
+  const std::string tmp = begin_file_atomic(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return io_error(path, fmt::format("cannot create: {}", std::strerror(errno)));
+  if (fd < 0) {
+    g_pending_whole = 0;
+    return io_error(path, fmt::format("cannot create: {}", std::strerror(errno)));
+  }
   Status st = write_all(fd, bytes, path);
   if (!st && ::fsync(fd) != 0) st = io_error(path, fmt::format("cannot flush: {}", std::strerror(errno)));
   if (::close(fd) != 0 && !st) st = io_error(path, fmt::format("cannot close: {}", std::strerror(errno)));
-  if (!st && std::rename(tmp.c_str(), path.c_str()) != 0) {
-    st = io_error(path, fmt::format("cannot rename into place: {}", std::strerror(errno)));
-  }
-  if (st) ::unlink(tmp.c_str());
-  g_pending_whole = 0;
-  return st;
+  return finish_file_atomic(tmp, path, st);
 }
 
 Status append_line(const std::string& path, std::string_view line) {

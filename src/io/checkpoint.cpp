@@ -4,14 +4,19 @@
 //   frame        uint32, the frame the state is at
 //   scene        uint64, scene_fingerprint() of the scene that wrote it
 //   size         uint64, bytes of state that follow
-//   checksum     uint64, FNV-1a of every other byte of the file: the header
-//                before it, then the state
+//   checksum     uint64, the CRC-32 (zlib's) of every other byte of the
+//                file: the header before it, then the state. Version 3
+//                (the same state) had FNV-1a, which only one writer can
+//                make; pieces of a CRC combine, so that every process of a
+//                spread run checksums the piece it writes (src/mpi/).
 //   state        size bytes
 // All little-endian. A file that is short or fails its checksum is damaged
 // (an io error: the run falls back to an earlier checkpoint); one that is
 // whole but of another version or scene is refused (invalid_input). The
 // header is inside the checksum so that one flipped byte of the frame or the
 // fingerprint reads as damage, not as a frame to resume from or a foreign scene.
+#include <zlib.h>
+
 #include <cstring>
 #include <limits>
 
@@ -28,6 +33,8 @@ constexpr std::size_t kChecksumAt = 8 + 4 + 4 + 8 + 8;
 constexpr std::size_t kHeaderBytes = kChecksumAt + 8;
 // Version 2 checksummed the state alone; such a file is whole, only older.
 constexpr uint32_t kStateOnlyChecksumVersion = 2;
+// Version 3: this state, under an FNV-1a checksum; read still.
+constexpr uint32_t kFnvChecksumVersion = 3;
 
 constexpr uint64_t kFnvBasis = 14695981039346656037ULL;
 
@@ -53,9 +60,21 @@ T get(std::string_view in, std::size_t at) {
 
 }  // namespace
 
+uint32_t crc_of(std::string_view bytes, uint32_t crc) {
+  return static_cast<uint32_t>(
+      crc32_z(crc, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<z_size_t>(bytes.size())));
+}
+
+uint32_t crc_join(uint32_t first, uint32_t second, uint64_t second_bytes) {
+  return static_cast<uint32_t>(crc32_combine64(first, second, static_cast<z_off64_t>(second_bytes)));
+}
+
 uint64_t checkpoint_checksum(std::string_view file) {
   if (file.size() < kHeaderBytes) return 0;
-  return fnv1a(file.substr(kHeaderBytes), fnv1a(file.substr(0, kChecksumAt)));
+  if (get<uint32_t>(file, 8) <= kFnvChecksumVersion) {
+    return fnv1a(file.substr(kHeaderBytes), fnv1a(file.substr(0, kChecksumAt)));
+  }
+  return crc_of(file.substr(kHeaderBytes), crc_of(file.substr(0, kChecksumAt)));
 }
 
 uint64_t scene_fingerprint(const SceneDef& scene) {
@@ -69,16 +88,19 @@ uint64_t scene_fingerprint(const SceneDef& scene) {
   return fnv1a(scene_to_json(s));
 }
 
-std::string encode_checkpoint(int frame, uint64_t scene, std::string_view state) {
+std::string checkpoint_header(int frame, uint64_t scene, uint64_t state_bytes, uint32_t state_crc) {
   std::string out(kMagic, sizeof kMagic);
   put(out, kCheckpointVersion);
   put(out, static_cast<uint32_t>(frame));
   put(out, scene);
-  put(out, static_cast<uint64_t>(state.size()));
-  put(out, uint64_t{0});
+  put(out, state_bytes);
+  put(out, static_cast<uint64_t>(crc_join(crc_of(out), state_crc, state_bytes)));
+  return out;
+}
+
+std::string encode_checkpoint(int frame, uint64_t scene, std::string_view state) {
+  std::string out = checkpoint_header(frame, scene, state.size(), crc_of(state));
   out.append(state);
-  const uint64_t sum = checkpoint_checksum(out);
-  std::memcpy(out.data() + kChecksumAt, &sum, sizeof sum);
   return out;
 }
 
@@ -104,10 +126,10 @@ Expected<Checkpoint> decode_checkpoint(std::string_view bytes, uint64_t scene, c
   if (checkpoint_checksum(bytes) != sum) {
     return Error{Error::Kind::io, path, "is damaged: its checksum does not match"};
   }
-  if (version != kCheckpointVersion) {
+  if (version != kCheckpointVersion && version != kFnvChecksumVersion) {
     return Error{Error::Kind::invalid_input, path,
-                 fmt::format("is a checkpoint of format version {}; this wisp reads version {}", version,
-                             kCheckpointVersion)};
+                 fmt::format("is a checkpoint of format version {}; this wisp reads versions {} and {}", version,
+                             kFnvChecksumVersion, kCheckpointVersion)};
   }
   if (get<uint64_t>(bytes, 16) != scene) {
     return Error{Error::Kind::invalid_input, path,

@@ -43,23 +43,25 @@ Error damaged(const Error& e, const std::string& path) {
 
 }  // namespace
 
-std::string encode_ply(const Particles& P) {
+std::string ply_header(const Particles& P, std::size_t rows) {
+  const auto& attrs = P.attributes();
+  std::string header =
+      fmt::format("ply\nformat binary_little_endian 1.0\ncomment written by wisp\nelement vertex {}\n", rows);
+  for (const auto& a : attrs) {
+    if (a.exported) header += fmt::format("property {} {}\n", ply_type(a.type), a.name);
+  }
+  return header + "end_header\n";
+}
+
+void append_ply_rows(const Particles& P, std::string& out) {
   const auto& attrs = P.attributes();
   std::vector<AttrId> cols;
-  std::size_t row = 0;
-  std::string header = fmt::format(
-      "ply\nformat binary_little_endian 1.0\ncomment written by wisp\nelement vertex {}\n", P.size());
   for (AttrId a = 0; a < attrs.size(); ++a) {
-    if (!attrs[a].exported) continue;
-    cols.push_back(a);
-    row += attrs[a].bytes();
-    header += fmt::format("property {} {}\n", ply_type(attrs[a].type), attrs[a].name);
+    if (attrs[a].exported) cols.push_back(a);
   }
-  header += "end_header\n";
-
-  std::string out = header;
-  out.resize(header.size() + row * P.size());
-  char* dst = out.data() + header.size();
+  const std::size_t at = out.size();
+  out.resize(at + P.exported_bytes() * P.size());
+  char* dst = out.data() + at;
   for (std::size_t i = 0; i < P.size(); ++i) {
     for (AttrId a : cols) {
       switch (attrs[a].type) {
@@ -69,6 +71,11 @@ std::string encode_ply(const Particles& P) {
       }
     }
   }
+}
+
+std::string encode_ply(const Particles& P) {
+  std::string out = ply_header(P, P.size());
+  append_ply_rows(P, out);
   return out;
 }
 

@@ -1,5 +1,5 @@
-// stats.jsonl: one JSON object per frame. Sums run serially in double, in
-// particle order, so they are the same for any thread count.
+// stats.jsonl: one JSON object per frame. Its sums are exact
+// (io/frame_sums.h), so they are the same for any thread or process count.
 #include <algorithm>
 #include <limits>
 #include <span>
@@ -7,12 +7,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/frame_sums.h"
 #include "wisp/io.h"
 
 namespace wisp {
 
-FrameStats measure(const Particles& P, const SceneDef& scene) {
-  FrameStats s;
+FrameSums frame_sums(const Particles& P, const SceneDef& scene) {
+  FrameSums s;
   const auto& c = P.core();
   const auto x = P.f32(c.x), y = P.f32(c.y), z = P.f32(c.z);
   const auto vx = P.f32(c.vx), vy = P.f32(c.vy), vz = P.f32(c.vz);
@@ -28,47 +29,91 @@ FrameStats measure(const Particles& P, const SceneDef& scene) {
     uniform.assign(n, scene.solver.particle_mass());
     mass = uniform;
   }
-  s.particles = n;
-  std::vector<std::size_t> counts(scene.compositions.size(), 0);
-  // In air mode the smoke's figures leave the air out; the air has its own.
-  const int air = scene.air_composition();
-  double ke = 0, cx = 0, cy = 0, cz = 0, tsum = 0;
-  double tmin = std::numeric_limits<double>::max(), tmax = std::numeric_limits<double>::lowest();
-  std::size_t smoke = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double e = 0.5 * mass[i] * (double(vx[i]) * vx[i] + double(vy[i]) * vy[i] + double(vz[i]) * vz[i]);
-    if (comp[i] < counts.size()) ++counts[comp[i]];
-    s.mass += mass[i];
-    if (comp[i] == air) {
-      s.air_kinetic_energy += e;
-      continue;
-    }
-    ++smoke;
-    ke += e;
-    cx += x[i]; cy += y[i]; cz += z[i];
-    tsum += T[i];
-    tmin = std::min<double>(tmin, T[i]);
-    tmax = std::max<double>(tmax, T[i]);
-  }
+  std::vector<std::span<const float>> aerosol;
   for (const CompositionDef& cd : scene.compositions) {
     const AttrId a = P.find("aerosol_" + cd.name);
     if (a >= P.attributes().size()) continue;
-    const auto f = P.f32(a);
-    double sum = 0;
-    for (std::size_t i = 0; i < n; ++i) sum += double(mass[i]) * f[i];
-    s.aerosol_mass.emplace_back(cd.name, sum);
+    s.aerosol_names.push_back(cd.name);
+    aerosol.push_back(P.f32(a));
   }
-  s.kinetic_energy = ke;
-  s.air = air >= 0;
-  if (smoke > 0) {
-    const auto dn = static_cast<double>(smoke);
-    s.centroid[0] = cx / dn; s.centroid[1] = cy / dn; s.centroid[2] = cz / dn;
-    s.t_min = tmin; s.t_mean = tsum / dn; s.t_max = tmax;
+  s.aerosol.resize(aerosol.size());
+  s.particles = n;
+  s.by_composition.assign(scene.compositions.size(), 0);
+  // In air mode the smoke's figures leave the air out; the air has its own.
+  const int air = scene.air_composition();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double e = 0.5 * mass[i] * (double(vx[i]) * vx[i] + double(vy[i]) * vy[i] + double(vz[i]) * vz[i]);
+    if (comp[i] < s.by_composition.size()) ++s.by_composition[comp[i]];
+    s.mass.add(mass[i]);
+    // As the world's ledger weighs a particle's aerosol (sim/deposits.cpp).
+    float carried = 0;
+    for (std::size_t a = 0; a < aerosol.size(); ++a) {
+      s.aerosol[a].add(double(mass[i]) * aerosol[a][i]);
+      carried += aerosol[a][i];
+    }
+    s.airborne.add(mass[i] * carried);
+    if (comp[i] == air) {
+      s.air_kinetic.add(e);
+      continue;
+    }
+    ++s.smoke;
+    s.kinetic.add(e);
+    s.x.add(x[i]); s.y.add(y[i]); s.z.add(z[i]);
+    s.temperature.add(T[i]);
+    s.t_min = std::min<double>(s.t_min, T[i]);
+    s.t_max = std::max<double>(s.t_max, T[i]);
+  }
+  return s;
+}
+
+FrameStats frame_figures(const FrameSums& sums, const SceneDef& scene) {
+  FrameStats s;
+  s.particles = sums.particles;
+  s.mass = sums.mass.value();
+  for (std::size_t a = 0; a < sums.aerosol.size(); ++a) s.aerosol_mass.emplace_back(sums.aerosol_names[a], sums.aerosol[a].value());
+  s.aerosol.airborne = sums.airborne.value();
+  s.kinetic_energy = sums.kinetic.value();
+  s.air = scene.air_composition() >= 0;
+  s.air_kinetic_energy = sums.air_kinetic.value();
+  if (sums.smoke > 0) {
+    const auto dn = static_cast<double>(sums.smoke);
+    s.centroid[0] = sums.x.value() / dn; s.centroid[1] = sums.y.value() / dn; s.centroid[2] = sums.z.value() / dn;
+    s.t_min = sums.t_min; s.t_mean = sums.temperature.value() / dn; s.t_max = sums.t_max;
   } else {
     s.t_min = s.t_mean = s.t_max = scene.ambient.temperature;
   }
-  for (std::size_t k = 0; k < counts.size(); ++k) s.by_composition.emplace_back(scene.compositions[k].name, counts[k]);
+  for (std::size_t k = 0; k < sums.by_composition.size() && k < scene.compositions.size(); ++k) {
+    s.by_composition.emplace_back(scene.compositions[k].name, sums.by_composition[k]);
+  }
   return s;
+}
+
+FrameStats measure(const Particles& P, const SceneDef& scene) { return frame_figures(frame_sums(P, scene), scene); }
+
+std::vector<uint64_t> FrameSums::words() const {
+  std::vector<uint64_t> out{particles, smoke};
+  out.insert(out.end(), by_composition.begin(), by_composition.end());
+  auto put = [&out](const WideSum& w) {
+    uint64_t l[WideSum::kLimbs];
+    w.to_limbs(l);
+    out.insert(out.end(), l, l + WideSum::kLimbs);
+  };
+  for (const WideSum* w : {&mass, &kinetic, &air_kinetic, &x, &y, &z, &temperature, &airborne}) put(*w);
+  for (const WideSum& w : aerosol) put(w);
+  return out;
+}
+
+void FrameSums::set_words(const std::vector<uint64_t>& words) {
+  const uint64_t* p = words.data();
+  particles = *p++;
+  smoke = *p++;
+  for (uint64_t& c : by_composition) c = *p++;
+  auto take = [&p](WideSum& w) {
+    w = WideSum::from_limbs(p);
+    p += WideSum::kLimbs;
+  };
+  for (WideSum* w : {&mass, &kinetic, &air_kinetic, &x, &y, &z, &temperature, &airborne}) take(*w);
+  for (WideSum& w : aerosol) take(w);
 }
 
 std::string stats_json_line(const FrameStats& s) {

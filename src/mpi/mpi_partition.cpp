@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "mpi/spread_output.h"
 #include "sim/deposits.h"
 #include "sim/world_state.h"
 
@@ -29,15 +30,6 @@ struct FrameCells {
     c[2] = g.frame_coord(z, 2);
   }
 };
-
-std::string take_string(const std::string& s, int root, MPI_Comm comm) {
-  auto n = static_cast<int>(s.size());
-  MPI_Bcast(&n, 1, MPI_INT, root, comm);
-  std::string out = s;
-  out.resize(static_cast<std::size_t>(n));
-  if (n > 0) MPI_Bcast(out.data(), n, MPI_CHAR, root, comm);
-  return out;
-}
 
 // Every process's values on the first, in rank order; `counts` (when given)
 // gets each one's byte count there.
@@ -433,31 +425,23 @@ float MpiPartition::max(float local) {
   return m;
 }
 
-Status MpiPartition::agree(Status local) {
-  int first = local ? rank_ : size_;
-  MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_INT, MPI_MIN, comm_);
-  if (first == size_) return std::nullopt;
-  Error e = local ? *local : Error{};
-  auto kind = static_cast<int>(e.kind);
-  MPI_Bcast(&kind, 1, MPI_INT, first, comm_);
-  e.kind = static_cast<Error::Kind>(kind);
-  e.where = take_string(e.where, first, comm_);
-  e.message = take_string(e.message, first, comm_);
-  return e;
-}
+Status MpiPartition::agree(Status local) { return agree_status(local, comm_); }
 
-void MpiPartition::collect(WorldState& w) {
+bool MpiPartition::collect(WorldState& w, bool particles) {
   // Before the first step every process holds every particle already.
-  if (w.replicated_all) return;
+  if (w.replicated_all) return true;
   Particles& P = w.particles;
   own_count_ = P.size();
-  // Every particle, in rank order: the order one process keeps them in.
-  std::vector<std::byte> mine;
-  std::vector<uint32_t> all_rows(P.size());
-  for (std::size_t i = 0; i < all_rows.size(); ++i) all_rows[i] = static_cast<uint32_t>(i);
-  P.pack_rows(all_rows, mine);
+  std::vector<std::byte> all;
   std::vector<int> piece(static_cast<std::size_t>(size_), 0);
-  const std::vector<std::byte> all = gather_pod(mine, rank_, size_, comm_, &piece);
+  if (particles) {
+    // Every particle, in rank order: the order one process keeps them in.
+    std::vector<std::byte> mine;
+    std::vector<uint32_t> all_rows(P.size());
+    for (std::size_t i = 0; i < all_rows.size(); ++i) all_rows[i] = static_cast<uint32_t>(i);
+    P.pack_rows(all_rows, mine);
+    all = gather_pod(mine, rank_, size_, comm_, &piece);
+  }
   // The aerosol events, replayed by the first process in the order one
   // process would have met them: deposits by step, then cell (a cell is one
   // process's), retirements by step, then process.
@@ -472,13 +456,13 @@ void MpiPartition::collect(WorldState& w) {
   uint32_t most = w.neighbour_max;
   MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_UINT32_T, MPI_MAX, comm_);
   const float accel = max(w.max_accel);
-  if (rank_ != 0) return;
+  if (rank_ != 0) return false;
 
   collected_ = true;
   // Each process's piece holds its particles attribute by attribute.
   const std::size_t row = P.row_bytes();
-  std::size_t at = mine.size();
-  for (int r = 1; r < size_ && row > 0; ++r) {
+  std::size_t at = static_cast<std::size_t>(piece[0]);
+  for (int r = 1; r < size_ && row > 0 && particles; ++r) {
     const auto bytes = static_cast<std::size_t>(piece[static_cast<std::size_t>(r)]);
     P.append_packed(all.data() + at, bytes / row);
     at += bytes;
@@ -507,6 +491,7 @@ void MpiPartition::collect(WorldState& w) {
   w.collider_cells.unculled = counts[3];
   w.neighbour_max = most;
   w.max_accel = accel;
+  return particles;
 }
 
 void MpiPartition::release(WorldState& w) {

@@ -36,7 +36,7 @@ class MpiPartition final : public Partition {
   void send_to_ghosts(WorldState& w, std::span<float* const> values) override;
   void take_from_owners() override;
   const std::vector<uint8_t>& copied(WorldState& w) override;
-  void collect(WorldState& w) override;
+  bool collect(WorldState& w, bool particles) override;
   void release(WorldState& w) override;
   int rank() const override { return rank_; }
   int size() const override { return size_; }

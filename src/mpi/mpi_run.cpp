@@ -9,8 +9,10 @@
 #include <string>
 
 #include "mpi/mpi_partition.h"
+#include "mpi/spread_output.h"
 #include "scene/face_names.h"
 #include "run/run_loop.h"
+#include "wisp/io.h"
 #include "wisp/spread.h"
 #include "wisp/world.h"
 
@@ -18,27 +20,20 @@ namespace wisp {
 namespace {
 
 // A Status from one process to all: -1 for none, else the kind, then its texts.
-void send_string(std::string& s, MPI_Comm comm) {
-  auto n = static_cast<uint64_t>(s.size());
-  MPI_Bcast(&n, 1, MPI_UINT64_T, 0, comm);
-  s.resize(static_cast<std::size_t>(n));
-  // In pieces a count of int can give.
-  constexpr uint64_t kPiece = 1u << 30;
-  for (uint64_t at = 0; at < n; at += kPiece) {
-    MPI_Bcast(s.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_CHAR, 0, comm);
-  }
-}
-
 Status send_status(Status s, MPI_Comm comm) {
   int kind = s ? static_cast<int>(s->kind) : -1;
   MPI_Bcast(&kind, 1, MPI_INT, 0, comm);
   if (kind < 0) return std::nullopt;
   Error e = s ? *s : Error{};
   e.kind = static_cast<Error::Kind>(kind);
-  send_string(e.where, comm);
-  send_string(e.message, comm);
+  e.where = broadcast_string(e.where, 0, comm);
+  e.message = broadcast_string(e.message, 0, comm);
   return e;
 }
+
+// What the first process asks of the others at a frame, each a collective
+// step they take beside it (MpiPeers::serve), until the frame is done.
+enum class FrameOp : int { gather, write_frame, write_checkpoint, measure, done };
 
 class MpiPeers final : public RunPeers {
  public:
@@ -55,8 +50,50 @@ class MpiPeers final : public RunPeers {
     return exchange_start(std::nullopt, first, nullptr, &world);
   }
 
-  void frame_written(const Status& status) override { (void)send_status(status, comm_); }
-  Status wait_frame() { return send_status(std::nullopt, comm_); }
+  bool gather(World& world, bool particles) override {
+    ask(FrameOp::gather, particles ? 1 : 0);
+    return world.collect_parts(particles);
+  }
+  Expected<std::size_t> write_frame(const std::string& path, const World& world) override {
+    ask(FrameOp::write_frame, 0, path);
+    std::size_t bytes = 0;
+    if (Status e = write_ply_spread(path, world.particles(), comm_, &bytes)) return *e;
+    return bytes;
+  }
+  Expected<std::size_t> write_checkpoint(const std::string& path, int frame, const World& world) override {
+    ask(FrameOp::write_checkpoint, frame, path);
+    std::size_t bytes = 0;
+    if (Status e = write_checkpoint_spread(path, frame, scene_fingerprint(world.scene()), world, comm_, &bytes)) {
+      return *e;
+    }
+    return bytes;
+  }
+  FrameStats measure(const World& world) override {
+    ask(FrameOp::measure);
+    return measure_spread(world.particles(), world.scene(), comm_);
+  }
+  void frame_written(const Status& status) override {
+    ask(FrameOp::done);
+    (void)send_status(status, comm_);
+  }
+  // The others' side of a frame: each step the first process asks for, to
+  // its end, and whether its files were written.
+  Status serve(World& world) {
+    for (;;) {
+      int head[2] = {0, 0};
+      MPI_Bcast(head, 2, MPI_INT, 0, comm_);
+      const std::string text = broadcast_string(std::string(), 0, comm_);
+      switch (static_cast<FrameOp>(head[0])) {
+        case FrameOp::gather: (void)world.collect_parts(head[1] != 0); break;
+        case FrameOp::write_frame: (void)write_ply_spread(text, world.particles(), comm_, nullptr); break;
+        case FrameOp::write_checkpoint:
+          (void)write_checkpoint_spread(text, head[1], scene_fingerprint(world.scene()), world, comm_, nullptr);
+          break;
+        case FrameOp::measure: (void)measure_spread(world.particles(), world.scene(), comm_); break;
+        case FrameOp::done: return send_status(std::nullopt, comm_);
+      }
+    }
+  }
 
   int stop_signal(int local) override {
     int any = local;
@@ -71,12 +108,18 @@ class MpiPeers final : public RunPeers {
     MPI_Bcast(head, 2, MPI_INT, 0, comm_);
     if (head[1] != 0) {
       std::string state = resumed ? resumed->save_state() : std::string();
-      send_string(state, comm_);
+      state = broadcast_string(std::move(state), 0, comm_);
       if (into) {
         if (Status e = into->load_state(state)) return *e;
       }
     }
     return head[0];
+  }
+
+  void ask(FrameOp op, int flag = 0, const std::string& text = std::string()) {
+    int head[2] = {static_cast<int>(op), flag};
+    MPI_Bcast(head, 2, MPI_INT, 0, comm_);
+    (void)broadcast_string(text, 0, comm_);
   }
 
   MPI_Comm comm_;
@@ -104,9 +147,7 @@ Expected<RunSummary> follow(std::shared_ptr<const CompiledScene> compiled, const
     if (Status e = world.advance_to(t, should_stop)) return *e;
     if (!stall.why.empty()) return stall_error(scene, world.time(), f, stall.why);
     const bool stopped = world.time() < t;
-    world.collect_parts();
-    world.release_parts();
-    if (Status e = peers.wait_frame()) return *e;
+    if (Status e = peers.serve(world)) return *e;
     if (stopped) {
       summary.stopped_by = signal;
       summary.stopped_at = world.time();

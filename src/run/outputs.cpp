@@ -39,11 +39,19 @@ Output frames(OutputContext& c) {
   Output o;
   o.folder = "frames";
   o.made_first = true;
+  o.reads_all = false;  // each process writes its own
   o.file_name = frame_file_name;
-  o.write = [&c](int f) {
+  o.write = [&c](int f) -> Status {
+    const std::string path = (c.dir / "frames" / frame_file_name(f)).string();
+    if (c.spread) {
+      auto bytes = c.peers->write_frame(path, c.world);
+      if (!bytes) return bytes.error();
+      c.frame_bytes = *bytes + 4096;
+      return std::nullopt;
+    }
     const Particles& P = c.world.particles();
     c.frame_bytes = P.size() * P.exported_bytes() + 4096;
-    return write_ply((c.dir / "frames" / frame_file_name(f)).string(), P);
+    return write_ply(path, P);
   };
   return o;
 }
@@ -56,6 +64,7 @@ Output deposits(OutputContext& c) {
     return k.material.deposition > 0 || (k.material.porosity > 0 && k.material.filtering > 0);
   });
   o.made_first = true;
+  o.reads_all = false;  // the ledgers, which the first process keeps whole
   o.file_name = frame_file_name;
   o.write = [&c](int f) {
     std::vector<std::vector<DepositPoint>> maps;
@@ -133,6 +142,7 @@ Output checkpoints(OutputContext& c) {
   o.every = c.scene.output.checkpoint_every;
   o.last_frame = false;
   o.after_stats = true;
+  o.reads_all = false;  // each process writes its own part
   o.file_name = checkpoint_file_name;
   o.write = [&c, every = o.every](int f) -> Status {
     if (Status e = write_checkpoint(c, f)) return e;
@@ -176,9 +186,16 @@ std::vector<std::pair<int, fs::path>> numbered_files(const fs::path& dir) {
 Status write_checkpoint(OutputContext& c, int frame) {
   const fs::path dir = c.dir / "checkpoints";
   if (Status e = make_dir(dir)) return e;
+  const std::string path = (dir / checkpoint_file_name(frame)).string();
+  if (c.spread) {
+    auto bytes = c.peers->write_checkpoint(path, frame, c.world);
+    if (!bytes) return bytes.error();
+    c.checkpoint_bytes = *bytes;
+    return std::nullopt;
+  }
   const std::string cp = encode_checkpoint(frame, scene_fingerprint(c.scene), c.world.save_state());
   c.checkpoint_bytes = cp.size();
-  return write_file_atomic((dir / checkpoint_file_name(frame)).string(), cp);
+  return write_file_atomic(path, cp);
 }
 
 std::vector<std::string> output_entries(const std::vector<Output>& outputs) {

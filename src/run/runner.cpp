@@ -1,5 +1,6 @@
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -73,11 +74,10 @@ Status keep_lines(const std::string& path, int lines) {
   return write_file_atomic(path, std::string_view(*text).substr(0, at));
 }
 
-// stats.jsonl's line of frame f; `solves` is what the dfsph solves did since
-// the last frame.
-FrameStats frame_stats(const World& world, const SolverStats& solves, int f, double wall_seconds) {
+// stats.jsonl's line of frame f from its particle figures; `solves` is what
+// the dfsph solves did since the last frame.
+FrameStats frame_stats(FrameStats st, const World& world, const SolverStats& solves, int f, double wall_seconds) {
   const SceneDef& scene = world.scene();
-  FrameStats st = measure(world.particles(), scene);
   st.frame = f;
   st.time = world.time();
   st.steps = world.step_count();
@@ -87,7 +87,9 @@ FrameStats frame_stats(const World& world, const SolverStats& solves, int f, dou
     st.colliders = world.collider_takes();
     st.culling = world.culling();
   }
-  st.aerosol = world.aerosol_balance();
+  const double airborne = st.aerosol.airborne;  // the particles'
+  st.aerosol = world.aerosol_ledger();
+  st.aerosol.airborne = airborne;
   if (scene.solver.pressure_solver == PressureSolver::dfsph && world.step_count() > 0) {
     st.dfsph_iterations = static_cast<double>(world.pressure_iterations()) / static_cast<double>(world.step_count());
   }
@@ -166,6 +168,7 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
   World world(compiled);
   if (opt.peers) opt.peers->attach(world);
   OutputContext out{scene, world, geometry, dir};
+  out.peers = opt.peers;
   const std::vector<Output> outputs = scene_outputs(out);
   // What this run writes, listed in the folder's marker before it is written.
   std::vector<std::string> ours{"stats.jsonl", "scene.resolved.json"};
@@ -213,15 +216,15 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
   // The frame's stats line, then what is written after it, then the
   // warnings and the progress.
   auto write_stats = [&](int f) -> Status {
-    const Particles& P = world.particles();
-    const FrameStats st =
-        frame_stats(world, world.take_solver_stats(), f, std::chrono::duration<double>(clock::now() - t0).count());
+    const FrameStats st = frame_stats(out.spread ? opt.peers->measure(world) : measure(world.particles(), scene),
+                                      world, world.take_solver_stats(), f,
+                                      std::chrono::duration<double>(clock::now() - t0).count());
     if (Status e = append_line(stats_path, stats_json_line(st))) return e;
     ++summary.frames_written;
     if (Status e = write_outputs(f, true)) return e;
     for (const std::string& w : world.take_warnings()) warn(w);
     if (opt.on_frame) {
-      opt.on_frame({f, last, world.time(), last / static_cast<double>(scene.output.fps), P.size(),
+      opt.on_frame({f, last, world.time(), last / static_cast<double>(scene.output.fps), st.particles,
                     world.step_count(), st.wall_seconds});
     }
     return std::nullopt;
@@ -276,16 +279,23 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
     if (opt.peers) signal = opt.peers->stop_signal(signal);
     return signal != 0;
   };
-  // Frame f's files; when stopped before it, a checkpoint of where the run is.
-  auto write_frame = [&](int f, bool stopped) -> Status {
+  // Frame f's files; when stopped before it, a checkpoint of where the run
+  // is, and when the disk is nearly full (`disk`), one of this moment if the
+  // run keeps checkpoints to continue from.
+  auto write_frame = [&](int f, bool stopped, const Status& disk) -> Status {
     if (stopped) return write_checkpoint(out, f - 1);
-    if (Status e = check_disk(f)) {
-      // A checkpoint of this moment, when there is one to continue from.
+    if (disk) {
       if (scene.output.checkpoint_every > 0) (void)write_checkpoint(out, f - 1);
-      return e;
+      return disk;
     }
     if (Status e = write_outputs(f, false)) return e;
     return write_stats(f);
+  };
+  // Whether frame f's files read every particle (a spread run gathers them);
+  // a stopped run's checkpoint, or a full disk's, does not.
+  auto reads_all = [&](int f, bool stopped, const Status& disk) {
+    if (stopped || disk) return false;
+    return std::any_of(outputs.begin(), outputs.end(), [&](const Output& o) { return o.reads_all && o.due(f, last); });
   };
   gate.tell(std::nullopt, first, opt.resume ? &world : nullptr);
   for (int f = first; f <= last; ++f) {
@@ -294,8 +304,10 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
     if (Status e = world.advance_to(t, should_stop)) return *e;
     if (!stall.why.empty()) return stall_error(scene, world.time(), f, stall.why);
     const bool stopped = world.time() < t;
-    world.collect_parts();
-    const Status written = write_frame(f, stopped);
+    const Status disk = stopped ? std::nullopt : check_disk(f);
+    out.spread = opt.peers && !opt.peers->gather(world, reads_all(f, stopped, disk));
+    const Status written = write_frame(f, stopped, disk);
+    out.spread = false;
     world.release_parts();
     if (opt.peers) opt.peers->frame_written(written);
     if (written) return *written;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/exact_sum.h"
 #include "sim/mixture.h"
 
 namespace wisp {
@@ -52,9 +53,10 @@ void count_retired(WorldState& w, float aerosol, bool removed) {
 }
 
 double airborne_aerosol(const WorldState& w) {
-  double sum = 0;
-  for (std::size_t i = 0; i < w.particles.size(); ++i) sum += aerosol_mass(w, i);
-  return sum;
+  // Exact, as stats.jsonl sums it (io/frame_sums.h).
+  WideSum sum;
+  for (std::size_t i = 0; i < w.particles.size(); ++i) sum.add(aerosol_mass(w, i));
+  return sum.value();
 }
 
 void record_deposits(WorldState& w) {

@@ -61,7 +61,7 @@ class Partition {
   // process holds a copy of.
   virtual const std::vector<uint8_t>& copied(WorldState& w) = 0;
   // World::collect_parts and release_parts.
-  virtual void collect(WorldState& w) = 0;
+  virtual bool collect(WorldState& w, bool particles) = 0;
   virtual void release(WorldState& w) = 0;
   virtual int rank() const = 0;
   virtual int size() const = 0;

@@ -106,8 +106,9 @@ std::optional<std::string> implausible(const Particles& P, const SceneDef& scene
 
 }  // namespace
 
-std::string World::save_state() const {
+World::StatePieces World::state_pieces(uint64_t particles) const {
   const WorldState& w = *s_;
+  StatePieces pieces;
   Writer o;
   o.put(w.time); o.put(w.steps); o.put(w.last_dt); o.put(w.next_id); o.put(w.max_accel);
   o.put(w.neighbour_sum); o.put(w.neighbour_max); o.put(static_cast<uint64_t>(w.neighbour_particles));
@@ -122,25 +123,38 @@ std::string World::save_state() const {
     o.put(e.rng.save()); o.put(e.carry); o.put(static_cast<uint8_t>(e.fired)); o.put(e.mass);
   }
   const Particles& P = w.particles;
-  const auto n = static_cast<uint64_t>(P.size());
-  o.put(n);
+  o.put(particles);
   o.put(static_cast<uint32_t>(P.attributes().size()));
-  for (AttrId a = 0; a < P.attributes().size(); ++a) {
-    const AttrInfo& info = P.attributes()[a];
-    o.text(info.name);
-    o.put(static_cast<uint8_t>(info.type));
-    if (n > 0) o.bytes(column_data(P, a), n * info.bytes());
+  pieces.head = std::move(o.out);
+  for (const AttrInfo& info : P.attributes()) {
+    Writer c;
+    c.text(info.name);
+    c.put(static_cast<uint8_t>(info.type));
+    pieces.before_column.push_back(std::move(c.out));
   }
-  o.put(w.aerosol.emitted); o.put(w.aerosol.retired);
-  o.put(static_cast<uint32_t>(w.ledgers.size()));
+  Writer t;
+  t.put(w.aerosol.emitted); t.put(w.aerosol.retired);
+  t.put(static_cast<uint32_t>(w.ledgers.size()));
   for (const ColliderLedger& l : w.ledgers) {
-    o.put(l.deposited); o.put(l.filtered);
-    o.put(static_cast<uint64_t>(l.bins.size()));
+    t.put(l.deposited); t.put(l.filtered);
+    t.put(static_cast<uint64_t>(l.bins.size()));
     for (const auto& [key, bin] : l.bins) {
-      o.put(key); o.put(bin.mass); o.put(bin.x); o.put(bin.y); o.put(bin.z);
+      t.put(key); t.put(bin.mass); t.put(bin.x); t.put(bin.y); t.put(bin.z);
     }
   }
-  return std::move(o.out);
+  pieces.tail = std::move(t.out);
+  return pieces;
+}
+
+std::string World::save_state() const {
+  const Particles& P = s_->particles;
+  StatePieces pieces = state_pieces(P.size());
+  std::string out = std::move(pieces.head);
+  for (AttrId a = 0; a < P.attributes().size(); ++a) {
+    out += pieces.before_column[a];
+    if (P.size() > 0) out.append(static_cast<const char*>(column_data(P, a)), P.size() * P.attributes()[a].bytes());
+  }
+  return out + pieces.tail;
 }
 
 Status World::load_state(std::string_view bytes) {

@@ -197,8 +197,8 @@ void World::set_partition(std::unique_ptr<Partition> part) {
 
 Partition* World::partition() { return s_->part.get(); }
 
-void World::collect_parts() {
-  if (s_->part) s_->part->collect(*s_);
+bool World::collect_parts(bool particles) {
+  return s_->part ? s_->part->collect(*s_, particles) : true;
 }
 
 void World::release_parts() {
@@ -255,8 +255,14 @@ std::vector<DepositPoint> World::deposits(std::size_t c) const {
 }
 
 AerosolBalance World::aerosol_balance() const {
+  AerosolBalance b = aerosol_ledger();
+  b.airborne = airborne_aerosol(*s_);
+  return b;
+}
+
+AerosolBalance World::aerosol_ledger() const {
   const WorldState& w = *s_;
-  AerosolBalance b{w.aerosol.emitted, airborne_aerosol(w), 0, 0, w.aerosol.retired};
+  AerosolBalance b{w.aerosol.emitted, 0, 0, 0, w.aerosol.retired};
   for (const ColliderLedger& l : w.ledgers) {
     b.deposited += l.deposited;
     b.filtered += l.filtered;

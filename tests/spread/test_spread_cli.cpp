@@ -141,6 +141,35 @@ TEST(Spread, AProcessKilledMidRunEndsEveryProcessAndLeavesWholeFrames) {
   EXPECT_GE(frames, 3);
 }
 
+// A frame file that cannot be put in place (a folder stands at its name)
+// stops every process with the output error's exit code, said once, and
+// leaves the frames before it whole and no temporary file.
+TEST(Spread, AFrameThatCannotBeWrittenStopsEveryProcessWithExitCodeFour) {
+  const fs::path dir = temp_dir("spread-unwritable"), out = dir / "run";
+  write_text(dir / "long.json", long_scene());
+  const pid_t pid = start_shell(mpirun(2) + " run " + shell_word(dir / "long.json") + " --out " + shell_word(out) +
+                                    " --quiet --threads 1",
+                                dir / "err");
+  ASSERT_TRUE(wait_for_frames(out, 2));
+  fs::create_directories(out / "frames" / "frame_00080.ply");
+  write_text(out / "frames" / "frame_00080.ply" / "keep", "");
+  EXPECT_EQ(wait_exit_code(pid), 4);
+  const std::string err = read_text(dir / "err");
+  EXPECT_NE(err.find("frame_00080.ply: cannot rename into place"), std::string::npos) << err;
+  EXPECT_EQ(err.find("wisp: error:"), err.rfind("wisp: error:")) << "said once: " << err;
+  const std::string mine = "^" + std::string(cli_path()) + " run " + (dir / "long.json").string();
+  EXPECT_TRUE(run_shell("pgrep -f " + shell_word(mine)).out.empty()) << "a process is still running";
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(out / "frames")) {
+    if (e.path().filename() == "frame_00080.ply") continue;
+    EXPECT_EQ(e.path().extension(), ".ply") << e.path() << " left behind";
+    EXPECT_TRUE(whole_ply(read_text(e.path()))) << e.path();
+    ++frames;
+  }
+  EXPECT_EQ(frames, 80);  // 0 to 79
+  EXPECT_EQ(lines_of(read_text(out / "stats.jsonl")).size(), 80u);
+}
+
 // SIGTERM to mpirun reaches every process: they stop after the same step,
 // the first writes a checkpoint, and the run resumes to what it would have
 // been.

@@ -9,14 +9,17 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <string>
 #include <tuple>
 
 #include "mpi/mpi_partition.h"
+#include "mpi/spread_output.h"
 #include "sim/world_state.h"
 #include "support.h"
+#include "wisp/io.h"
 #include "wisp/world.h"
 
 using namespace wisp;
@@ -253,4 +256,107 @@ int main(int argc, char** argv) {
   MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   MPI_Finalize();
   return any;
+}
+
+// Each frame's file written by every process at once, each its own rows, and
+// its stats summed over them: neither gathers the particles, and both are
+// one process's bytes and figures.
+TEST(SpreadMpi, FrameFilesAndStatsAreEveryProcesssWithoutGatheringAndOneProcesss) {
+  const auto c = scene_file("tests/scenes/spread_mixed.json");
+  const SceneDef& s = c->def();
+  Pair w(c);
+  const std::string dir = broadcast_string(rank_here() == 0 ? temp_dir("spread-output").string() : "", 0,
+                                           MPI_COMM_WORLD);
+  for (int f = 1; f <= 4; ++f) {
+    const double t = f / static_cast<double>(s.output.fps);
+    ASSERT_FALSE(w.one.advance_to(t));
+    ASSERT_FALSE(w.spread.advance_to(t));
+    EXPECT_FALSE(w.spread.collect_parts(false)) << "no process holds every particle";
+    if (rank_here() == 0) {
+      EXPECT_LT(w.spread.particles().size(), w.one.particles().size()) << "the first process gathered them";
+    }
+    const std::string path = dir + "/frame_" + std::to_string(f) + ".ply";
+    std::size_t bytes = 0;
+    ASSERT_FALSE(write_ply_spread(path, w.spread.particles(), MPI_COMM_WORLD, &bytes));
+    const FrameStats got = measure_spread(w.spread.particles(), s, MPI_COMM_WORLD);
+    if (rank_here() == 0) {
+      const std::string one = encode_ply(w.one.particles());
+      EXPECT_EQ(bytes, one.size());
+      EXPECT_TRUE(read_text(path) == one) << "frame " << f << " differs from one process's";
+      const FrameStats want = measure(w.one.particles(), s);
+      EXPECT_EQ(got.particles, want.particles);
+      EXPECT_EQ(got.kinetic_energy, want.kinetic_energy);
+      EXPECT_EQ(got.mass, want.mass);
+      for (int a = 0; a < 3; ++a) EXPECT_EQ(got.centroid[a], want.centroid[a]);
+      EXPECT_EQ(got.t_min, want.t_min);
+      EXPECT_EQ(got.t_mean, want.t_mean);
+      EXPECT_EQ(got.t_max, want.t_max);
+      EXPECT_EQ(got.by_composition, want.by_composition);
+      EXPECT_EQ(got.aerosol_mass, want.aerosol_mass);
+      EXPECT_EQ(got.aerosol.airborne, want.aerosol.airborne);
+      EXPECT_EQ(got.aerosol.airborne, w.one.aerosol_balance().airborne);
+      EXPECT_GT(got.aerosol.airborne, 0.0);
+    }
+    w.spread.release_parts();
+  }
+  if (rank_here() == 0) {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path() << " left behind";
+    }
+  }
+}
+
+// A file no process can create: every process has the same error, naming the
+// file, and nothing is left.
+TEST(SpreadMpi, AFrameFileThatCannotBeWrittenFailsOnEveryProcessAlike) {
+  const auto c = scene_file("tests/scenes/spread_mixed.json");
+  Pair w(c);
+  ASSERT_FALSE(w.spread.advance_to(1.0 / c->def().output.fps));
+  const std::string dir = broadcast_string(rank_here() == 0 ? temp_dir("spread-unwritable").string() : "", 0,
+                                           MPI_COMM_WORLD);
+  const std::string path = dir + "/no-such-folder/frame_00001.ply";
+  const Status e = write_ply_spread(path, w.spread.particles(), MPI_COMM_WORLD, nullptr);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->kind, Error::Kind::io);
+  EXPECT_EQ(e->where, path);
+  EXPECT_NE(e->message.find("cannot create"), std::string::npos) << e->message;
+  int failed = e ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  EXPECT_EQ(failed, 1) << "some process saw no error";
+  if (rank_here() == 0) {
+    EXPECT_FALSE(std::filesystem::exists(dir + "/no-such-folder"));
+  }
+}
+
+// A checkpoint written by every process at once, each its part of every
+// particle column and its CRC: one process's checkpoint, byte for byte, and
+// it decodes.
+TEST(SpreadMpi, ACheckpointWrittenByEveryProcessIsOneProcesss) {
+  const auto c = scene_file("tests/scenes/spread_mixed.json");
+  const SceneDef& s = c->def();
+  Pair w(c);
+  const std::string dir = broadcast_string(rank_here() == 0 ? temp_dir("spread-checkpoint").string() : "", 0,
+                                           MPI_COMM_WORLD);
+  const uint64_t fp = scene_fingerprint(s);
+  for (int f : {2, 9}) {  // by frame 9 the plate has taken aerosol: the ledgers' tail is not empty
+    ASSERT_FALSE(w.one.advance_to(f / static_cast<double>(s.output.fps)));
+    ASSERT_FALSE(w.spread.advance_to(f / static_cast<double>(s.output.fps)));
+    EXPECT_FALSE(w.spread.collect_parts(false));
+    const std::string path = dir + "/checkpoint_" + std::to_string(f) + ".wisp";
+    std::size_t bytes = 0;
+    ASSERT_FALSE(write_checkpoint_spread(path, f, fp, w.spread, MPI_COMM_WORLD, &bytes));
+    if (rank_here() == 0) {
+      const std::string one = encode_checkpoint(f, fp, w.one.save_state());
+      const std::string got = read_text(path);
+      EXPECT_EQ(bytes, one.size());
+      EXPECT_TRUE(got == one) << "frame " << f << ": the checkpoint differs from one process's";
+      auto decoded = decode_checkpoint(got, fp, path);
+      ASSERT_TRUE(decoded) << decoded.error().text();
+      EXPECT_EQ(decoded->frame, f);
+      if (f == 9) {
+        EXPECT_GT(w.one.aerosol_balance().deposited, 0.0);
+      }
+    }
+    w.spread.release_parts();
+  }
 }
