@@ -82,9 +82,6 @@ int run(const RunArgs& a) {
     return s ? s : Status(Error{Error::Kind::invalid_input, "mpirun", "another process of the run stopped here"});
   };
   if (Status e = agreed(compiled ? Status() : Status(compiled.error()))) return report(*e);
-  if (session.active()) {
-    if (Status e = check_spreadable((*compiled)->def())) return report(*e);
-  }
 #else
   auto agreed = [](const Status& s) { return s; };
   if (!compiled) return report(compiled.error());

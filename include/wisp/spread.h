@@ -36,12 +36,9 @@ class MpiSession {
   int rank_ = 0, size_ = 1;
 };
 
-// What a scene spread over processes cannot use yet: an invalid_input error
-// naming the key, or none.
-Status check_spreadable(const SceneDef& scene);
-
-// run_scene on every process of the session; the first writes every file and
-// reports, the others return the same outcome.
+// run_scene on every process of the session; the first reports and writes
+// the files, the frames and checkpoints with the others, which return the
+// same outcome.
 Expected<RunSummary> run_scene_spread(std::shared_ptr<const CompiledScene> scene, const RunOptions& options,
                                       const MpiSession& session);
 

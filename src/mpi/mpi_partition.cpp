@@ -35,12 +35,12 @@ struct FrameCells {
 // gets each one's byte count there.
 template <class T>
 std::vector<T> gather_pod(const std::vector<T>& mine, int rank, int size, MPI_Comm comm,
-                          std::vector<int>* byte_counts = nullptr) {
+                          std::vector<int>* byte_counts = nullptr, int root = 0) {
   const auto bytes = static_cast<int>(mine.size() * sizeof(T));
   std::vector<int> counts(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size));
-  MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm);
   std::vector<T> all;
-  if (rank == 0) {
+  if (rank == root) {
     int total = 0;
     for (int r = 0; r < size; ++r) {
       displs[static_cast<std::size_t>(r)] = total;
@@ -48,7 +48,7 @@ std::vector<T> gather_pod(const std::vector<T>& mine, int rank, int size, MPI_Co
     }
     all.resize(static_cast<std::size_t>(total) / sizeof(T));
   }
-  MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, 0, comm);
+  MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, root, comm);
   if (byte_counts) *byte_counts = std::move(counts);
   return all;
 }
@@ -417,6 +417,10 @@ double MpiPartition::min(double local) {
   double m = 0;
   MPI_Allreduce(&local, &m, 1, MPI_DOUBLE, MPI_MIN, comm_);
   return m;
+}
+
+std::vector<std::byte> MpiPartition::gather_on_last(const std::vector<std::byte>& mine) {
+  return gather_pod(mine, rank_, size_, comm_, nullptr, size_ - 1);
 }
 
 float MpiPartition::max(float local) {

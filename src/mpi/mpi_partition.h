@@ -31,6 +31,7 @@ class MpiPartition final : public Partition {
   uint64_t prefix(uint64_t local) override;
   void sum(uint64_t* values, int count) override;
   double min(double local) override;
+  std::vector<std::byte> gather_on_last(const std::vector<std::byte>& mine) override;
   float max(float local) override;
   Status agree(Status local) override;
   void send_to_ghosts(WorldState& w, std::span<float* const> values) override;

@@ -10,7 +10,6 @@
 
 #include "mpi/mpi_partition.h"
 #include "mpi/spread_output.h"
-#include "scene/face_names.h"
 #include "run/run_loop.h"
 #include "wisp/io.h"
 #include "wisp/spread.h"
@@ -187,23 +186,6 @@ bool MpiSession::all(bool ok) const {
 
 MpiSession::~MpiSession() {
   if (started_) MPI_Finalize();
-}
-
-Status check_spreadable(const SceneDef& scene) {
-  if (!scene.ambient.air) return std::nullopt;
-  // Air through an open face passes its buffer layers and the coarse
-  // level's solve over the whole domain (sim/open_faces.h,
-  // sim/coarse_level.h); neither is spread yet. A closed box of air is.
-  for (int f = 0; f < kFaceCount; ++f) {
-    if (scene.domain.is_wall(f)) continue;
-    const bool given = scene.domain.faces[static_cast<std::size_t>(f)].type != FaceType::follow;
-    const std::string where = given ? "/domain/faces/" + std::string(kFaceNames[f]) : "/domain/boundary";
-    return Error{Error::Kind::invalid_input, where,
-                 "air mode with an open face (" + std::string(kFaceNames[f]) +
-                     ") is not spread over processes yet (its buffers and coarse solve span the domain); run it in "
-                     "one process (without mpirun), or close the domain"};
-  }
-  return std::nullopt;
 }
 
 Expected<RunSummary> run_scene_spread(std::shared_ptr<const CompiledScene> scene, const RunOptions& options,

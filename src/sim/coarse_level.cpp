@@ -17,9 +17,11 @@
 //
 // With aggregates two supports wide, a particle's neighbours lie in its own
 // aggregate or the next one along each axis: at most eight aggregates, each
-// pair of them within one of each other, so A_c has 27 entries a row. It is
-// summed particle by particle in index order, so that it is the same for any
-// thread count, as every figure of the solves is.
+// pair of them within one of each other, so A_c has 27 entries a row. It and
+// the aggregates' summed error are summed in fixed point (FixedSums below),
+// so that they are the same bits for any thread count and any split of the
+// particles over processes, whose pieces add as integers; every process then
+// solves the same coarse system.
 #include "sim/coarse_level.h"
 
 #include <omp.h>
@@ -35,6 +37,9 @@ namespace wisp {
 namespace {
 
 constexpr int kSlots = CoarseScratch::kSlots;
+
+// The largest of the local `most`s of every process.
+double largest(WorldState& w, double most) { return w.part ? -w.part->min(-most) : most; }
 
 int offset_index(int dx, int dy, int dz) { return (dx + 1) + 3 * ((dy + 1) + 3 * (dz + 1)); }
 
@@ -189,42 +194,59 @@ void build_coarse_level(WorldState& w, float dt) {
   const std::size_t n = w.particles.size();
   c.slot_of.resize(n * kSlots);
   c.slot_c.resize(n * kSlots * 3);
-  on_threads(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+  on_owned(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
     coefficients_range(w, lo, hi, nbr);
     return NeighbourCount{};
   });
   const std::size_t aggregates = static_cast<std::size_t>(c.dims[0]) * c.dims[1] * c.dims[2];
-  c.a.assign(aggregates * 27, 0.0);
   ParticleView P(w);
   const double dt2 = static_cast<double>(dt) * dt;
-  for (std::size_t j = 0; j < n; ++j) {
-    const int32_t* slot = &c.slot_of[j * kSlots];
-    const float* coef = &c.slot_c[j * kSlots * 3];
-    const double weight = dt2 / P.m[j];
-    for (int s = 0; s < kSlots && slot[s] >= 0; ++s) {
-      int si, sj, sk;
-      aggregate_coords(c, slot[s], si, sj, sk);
-      for (int t = 0; t < kSlots && slot[t] >= 0; ++t) {
-        int ti, tj, tk;
-        aggregate_coords(c, slot[t], ti, tj, tk);
-        const int dx = ti - si, dy = tj - sj, dz = tk - sk;
-        if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1) continue;
-        const double cc = double{coef[3 * s]} * coef[3 * t] + double{coef[3 * s + 1]} * coef[3 * t + 1] +
-                          double{coef[3 * s + 2]} * coef[3 * t + 2];
-        c.a[static_cast<std::size_t>(slot[s]) * 27 + static_cast<std::size_t>(offset_index(dx, dy, dz))] +=
-            weight * cc;
+  // Each owned particle's terms, twice: for their largest, then to add them.
+  auto each_term = [&](auto&& take) {
+    for (std::size_t j = w.own_begin; j < w.own_end; ++j) {
+      const int32_t* slot = &c.slot_of[j * kSlots];
+      const float* coef = &c.slot_c[j * kSlots * 3];
+      const double weight = dt2 / P.m[j];
+      for (int s = 0; s < kSlots && slot[s] >= 0; ++s) {
+        int si, sj, sk;
+        aggregate_coords(c, slot[s], si, sj, sk);
+        for (int t = 0; t < kSlots && slot[t] >= 0; ++t) {
+          int ti, tj, tk;
+          aggregate_coords(c, slot[t], ti, tj, tk);
+          const int dx = ti - si, dy = tj - sj, dz = tk - sk;
+          if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1) continue;
+          const double cc = double{coef[3 * s]} * coef[3 * t] + double{coef[3 * s + 1]} * coef[3 * t + 1] +
+                            double{coef[3 * s + 2]} * coef[3 * t + 2];
+          take(static_cast<std::size_t>(slot[s]) * 27 + static_cast<std::size_t>(offset_index(dx, dy, dz)),
+               weight * cc);
+        }
       }
     }
-  }
+  };
+  double most = 0;
+  each_term([&most](std::size_t, double v) { most = std::max(most, std::fabs(v)); });
+  FixedSums& sums = c.sums;
+  sums.reset(aggregates * 27, largest(w, most));
+  each_term([&sums](std::size_t k, double v) { sums.add(k, v); });
+  sums.join(w.part.get());
+  c.a.resize(aggregates * 27);
+  for (std::size_t k = 0; k < c.a.size(); ++k) c.a[k] = sums.value(k);
   c.b.assign(aggregates, 0.0);
 }
 
 void add_coarse_correction(WorldState& w, const std::vector<float>& r, std::vector<float>& z) {
   CoarseScratch& c = w.scratch.dfsph.coarse;
-  std::fill(c.b.begin(), c.b.end(), 0.0);
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    if (c.of[i] >= 0) c.b[static_cast<std::size_t>(c.of[i])] += r[i];
+  double most = 0;
+  for (std::size_t i = w.own_begin; i < w.own_end; ++i) {
+    if (c.of[i] >= 0) most = std::max(most, std::fabs(double{r[i]}));
   }
+  FixedSums& sums = c.sums;
+  sums.reset(c.b.size(), largest(w, most));
+  for (std::size_t i = w.own_begin; i < w.own_end; ++i) {
+    if (c.of[i] >= 0) sums.add(static_cast<std::size_t>(c.of[i]), r[i]);
+  }
+  sums.join(w.part.get());
+  for (std::size_t k = 0; k < c.b.size(); ++k) c.b[k] = sums.value(k);
   coarse_solve(c);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < r.size(); ++i) {

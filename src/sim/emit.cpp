@@ -89,6 +89,7 @@ void append(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Ve
 void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Vec3>& where) {
   // In air mode the burst takes the place of the air in its shape.
   clear_air_in(w, w.scene.emitters[emitter].shape);
+
   lattice_points(w.scene.emitters[emitter].shape, w.scene.solver.particle_spacing, where);
   // More than solver.max_particles allows: every (n / room)-th lattice point,
   // spread evenly through the shape, not its first rows (a slab at one end).
@@ -114,7 +115,8 @@ void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vecto
 }  // namespace
 
 std::size_t room_for(WorldState& w, std::size_t wanted, const char* what) {
-  const std::size_t limit = w.scene.solver.max_particles, alive = w.particles.size();
+  // Spread over processes, every process's (sim/world_state.h: alive_elsewhere).
+  const std::size_t limit = w.scene.solver.max_particles, alive = w.particles.size() + w.alive_elsewhere;
   const std::size_t room = alive >= limit ? 0 : std::min(wanted, limit - alive);
   if (room < wanted && !w.particle_limit_reached) {
     w.particle_limit_reached = true;

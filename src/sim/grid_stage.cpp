@@ -49,6 +49,7 @@ void drop_ghosts(WorldState& w) {
   const std::size_t n = w.particles.size();
   if (lo == 0 && hi == n) return;
   w.particles.keep_range(lo, hi);
+  drop_ghost_buffers(w);  // before own_begin moves
   // The step scratch the later stages read, moved with the particles.
   auto shift = [lo, hi](auto& v, std::size_t per) {
     if (v.size() < per * hi) return;

@@ -2,10 +2,13 @@
 
 #include <omp.h>
 
+#include <array>
 #include <cmath>
+#include <cstring>
 
 #include "sim/air.h"
 #include "sim/neighbour_gather.h"
+#include "sim/stages.h"
 #include "sim/view.h"
 
 namespace wisp {
@@ -27,7 +30,7 @@ bool past_buffers(const DomainDef& d, float depth, Vec3 x) {
   return false;
 }
 
-void update_buffers(WorldState& w) {
+void update_buffers(WorldState& w, bool with_ghosts) {
   OpenFaces& open = w.open;
   if (!open.active) return;
   ParticleView P(w);
@@ -42,7 +45,9 @@ void update_buffers(WorldState& w) {
   open.velocity.resize(open.index.size());
   const CubicSpline K = w.kernel;
   // An outflow's particle takes the kernel-weighted mean velocity of the
-  // fluid next to it (none: it keeps its own); an inflow's, the face's.
+  // fluid next to it (none: it keeps its own); an inflow's, the face's. A
+  // ghost's its owner finds, whose neighbours it sees whole.
+  const uint32_t own_lo = w.own_begin, own_hi = w.own_end;
 #pragma omp parallel
   {
     std::vector<uint32_t>& nbr = w.scratch.neighbours[static_cast<std::size_t>(omp_get_thread_num())];
@@ -55,6 +60,7 @@ void update_buffers(WorldState& w) {
         open.velocity[b] = d.faces[static_cast<std::size_t>(f)].velocity;
         continue;
       }
+      if (i < own_lo || i >= own_hi) continue;
       const uint32_t count = query.gather(i, nbr);
       double sw = 0, vx = 0, vy = 0, vz = 0;
       for (uint32_t k = 0; k < count; ++k) {
@@ -68,7 +74,43 @@ void update_buffers(WorldState& w) {
                                 : Vec3{P.vx[i], P.vy[i], P.vz[i]};
     }
   }
-  hold_buffers(w);
+  if (!with_ghosts) {
+    hold_buffers(w);
+    return;
+  }
+  // The owned particles take their velocities, the ghosts their owners'.
+  for (std::size_t b = 0; b < open.index.size(); ++b) {
+    const uint32_t i = open.index[b];
+    if (i >= own_lo && i < own_hi) {
+      P.vx[i] = open.velocity[b].x; P.vy[i] = open.velocity[b].y; P.vz[i] = open.velocity[b].z;
+    }
+  }
+  w.part->refresh_ghosts(w, std::array<float*, 3>{P.vx, P.vy, P.vz});
+  for (std::size_t b = 0; b < open.index.size(); ++b) {
+    const uint32_t i = open.index[b];
+    if (i < own_lo || i >= own_hi) open.velocity[b] = {P.vx[i], P.vy[i], P.vz[i]};
+  }
+}
+
+void drop_ghost_buffers(WorldState& w) {
+  OpenFaces& open = w.open;
+  if (!open.active) return;
+  const uint32_t lo = w.own_begin, hi = w.own_end;
+  std::size_t kept = 0;
+  for (std::size_t b = 0; b < open.index.size(); ++b) {
+    const uint32_t i = open.index[b];
+    if (i < lo || i >= hi) continue;
+    open.index[kept] = i - lo;
+    open.velocity[kept] = open.velocity[b];
+    ++kept;
+  }
+  open.index.resize(kept);
+  open.velocity.resize(kept);
+  std::vector<int8_t>& face = w.scratch.buffer_face;
+  if (face.size() >= hi) {
+    std::move(face.begin() + lo, face.begin() + hi, face.begin());
+    face.resize(hi - lo);
+  }
 }
 
 void hold_buffers(WorldState& w) {
@@ -136,18 +178,36 @@ void note_buffer_crossings(WorldState& w) {
   // Per face, what left the domain into its buffer this step: only the net
   // inflow is replaced, or particles jittering across the face would each
   // leave a copy behind and pile the buffer up.
-  int left[kFaceCount] = {};
+  // Spread over processes, the counts are every process's, and the
+  // crossings are taken in one process's order: the processes in order.
+  uint64_t left[kFaceCount] = {}, entered[kFaceCount] = {};
   for (uint32_t i = 0; i < P.n; ++i) {
     if (face[i] >= 0) continue;
     const int f = buffer_face(d, {P.x[i], P.y[i], P.z[i]});
     if (f >= 0) ++left[f];
   }
+  auto crossed = [&](uint32_t i, int f) {
+    if (d.face_type(f) != FaceType::outflow) return false;
+    const Vec3 x{P.x[i], P.y[i], P.z[i]};
+    return buffer_face(d, x) < 0 && !past_buffers(d, 0.0f, x);  // neither still in a buffer, nor out
+  };
+  if (w.part) {
+    for (std::size_t b = 0; b < open.index.size(); ++b) {
+      const uint32_t i = open.index[b];
+      const int f = static_cast<uint8_t>(face[i]);
+      if (crossed(i, f)) ++entered[f];
+    }
+    w.part->sum(left, kFaceCount);
+    for (int f = 0; f < kFaceCount; ++f) {
+      const uint64_t before = w.part->prefix(entered[f]);
+      left[f] = left[f] > before ? left[f] - before : 0;  // what the processes before this one took
+    }
+  }
   for (std::size_t b = 0; b < open.index.size(); ++b) {
     const uint32_t i = open.index[b];
     const int f = static_cast<uint8_t>(face[i]);  // 0..5: i is in a buffer
-    if (d.face_type(f) != FaceType::outflow) continue;
+    if (!crossed(i, f)) continue;
     Vec3 x{P.x[i], P.y[i], P.z[i]};
-    if (buffer_face(d, x) >= 0 || past_buffers(d, 0.0f, x)) continue;  // still in a buffer, or out
     if (left[f] > 0) {
       --left[f];  // one that went out stands in for it
       continue;
@@ -161,6 +221,36 @@ void note_buffer_crossings(WorldState& w) {
 
 void refill_buffers(WorldState& w) {
   OpenFaces& open = w.open;
+  if (w.part && open.active) {
+    // Where one process would put them: after every particle, in process
+    // order. The last process holds them all, after its own, so that the
+    // processes' particles in order are one process's; the next step's
+    // exchange takes each to its owner. Each process counts the ids.
+    std::vector<std::byte> mine(open.refill_at.size() * 2 * sizeof(Vec3));
+    for (std::size_t k = 0; k < open.refill_at.size(); ++k) {
+      std::memcpy(mine.data() + 2 * k * sizeof(Vec3), &open.refill_at[k], sizeof(Vec3));
+      std::memcpy(mine.data() + (2 * k + 1) * sizeof(Vec3), &open.refill_velocity[k], sizeof(Vec3));
+    }
+    const uint64_t all = w.part->sum(static_cast<uint64_t>(open.refill_at.size()));
+    const std::vector<std::byte> got = w.part->gather_on_last(mine);
+    open.refill_at.clear();
+    open.refill_velocity.clear();
+    if (all == 0) return;
+    w.alive_elsewhere = static_cast<std::size_t>(w.part->sum(static_cast<uint64_t>(w.particles.size()))) -
+                        w.particles.size();
+    if (w.part->rank() != w.part->size() - 1) {
+      // As many as fit, as the last process's add_air finds (and warns of).
+      w.next_id += static_cast<uint32_t>(room_for(w, static_cast<std::size_t>(all), "filling with air"));
+      return;
+    }
+    for (std::size_t k = 0; k < got.size() / (2 * sizeof(Vec3)); ++k) {
+      Vec3 x, v;
+      std::memcpy(&x, got.data() + 2 * k * sizeof(Vec3), sizeof(Vec3));
+      std::memcpy(&v, got.data() + (2 * k + 1) * sizeof(Vec3), sizeof(Vec3));
+      open.refill_at.push_back(x);
+      open.refill_velocity.push_back(v);
+    }
+  }
   if (open.refill_at.empty()) return;
   const std::size_t first = w.particles.size();
   const std::size_t added = add_air(w, open.refill_at, {0, 0, 0});

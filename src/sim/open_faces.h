@@ -37,8 +37,13 @@ int buffer_face(const DomainDef& d, Vec3 x);
 // Whether x is beyond every buffer, or beyond the domain where a face is a wall.
 bool past_buffers(const DomainDef& d, float depth, Vec3 x);
 
-// Finds the buffer particles and their velocities (grid stage, after the sort).
-void update_buffers(WorldState& w);
+// Finds the buffer particles and their velocities (grid stage, after the
+// sort). with_ghosts: spread over processes, this grid holds ghosts, which
+// take their owners' velocities (every process calls it then).
+void update_buffers(WorldState& w, bool with_ghosts);
+// Spread over processes: the buffer list of the owned particles alone,
+// renumbered as drop_ghosts leaves them.
+void drop_ghost_buffers(WorldState& w);
 // Puts the buffer particles' velocities back after a stage changed them.
 void hold_buffers(WorldState& w);
 // New inflow layers for [time, time + dt) (emit stage).

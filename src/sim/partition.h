@@ -39,6 +39,8 @@ class Partition {
   // Element by element over all processes, in place.
   virtual void sum(uint64_t* values, int count) = 0;
   virtual double min(double local) = 0;
+  // Every process's bytes on the last, in process order (empty elsewhere).
+  virtual std::vector<std::byte> gather_on_last(const std::vector<std::byte>& mine) = 0;
   virtual float max(float local) = 0;
   // The first failure of any process (the lowest rank's), the same on all.
   virtual Status agree(Status local) = 0;

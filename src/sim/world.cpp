@@ -90,7 +90,7 @@ World& World::operator=(World&&) noexcept = default;
 void World::update() {
   build_grid(*s_);
   mark_collider_cells(*s_);
-  update_buffers(*s_);
+  update_buffers(*s_, false);
   boundary_density(*s_);
   compute_density(*s_);
 }
@@ -119,7 +119,7 @@ Status World::step(double dt) {
     build_grid(w);
     w.sequence.clear();  // used: a later World::update sorts as one process
     mark_collider_cells(w);
-    update_buffers(w);
+    update_buffers(w, w.part != nullptr);
   }
   {
     StageTimer t(prof, Stage::density);

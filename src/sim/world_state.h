@@ -12,6 +12,7 @@
 #include "core/kernel.h"
 #include "core/rng.h"
 #include "physics/boundary_density.h"
+#include "sim/fixed_sums.h"
 #include "sim/grid.h"
 #include "sim/mixture.h"
 #include "sim/open_faces.h"
@@ -88,6 +89,7 @@ struct CoarseScratch {
   std::vector<float> slot_c;              // 3 kSlots per particle: c_{j,a}
   std::vector<double> a;                  // 27 per aggregate: A_c(I, I + offset), offsets (dx, dy, dz) in -1..1
   std::vector<double> b, x, r, p, q, z;   // the coarse solve's vectors
+  FixedSums sums;                         // A_c's, then b's
 };
 
 // Per-particle state of the dfsph solves, sized only when the scene uses them.

@@ -97,6 +97,12 @@ TEST(Spread, AirModeInAClosedBoxWritesTheSameFramesOverTwoAndThreeProcesses) {
   expect_same_run_over_processes("spread-air", shell_word(source_path("tests/scenes/spread_air.json")), 12);
 }
 
+// Wind through open faces of a box of air, round an obstacle: inflow,
+// outflow and the refilled buffers, previews gathered every sixth frame.
+TEST(Spread, AirThroughOpenFacesWritesTheSameFramesOverTwoAndThreeProcesses) {
+  expect_same_run_over_processes("spread-air-open", shell_word(source_path("tests/scenes/spread_air_open.json")), 12);
+}
+
 TEST(Spread, ARunOfTwoProcessesResumesOnThreeAsItWouldHaveGoneOn) {
   const fs::path dir = temp_dir("spread-resume");
   const auto straight = run_cli("run " + scene() + " --out " + shell_word(dir / "straight") + " --quiet --threads 2");
@@ -197,28 +203,6 @@ TEST(Spread, SigtermToMpirunStopsEveryProcessWithACheckpointThatResumes) {
                                 " --frames " + std::to_string(frames) + " --quiet --threads 2");
   ASSERT_EQ(straight.exit_code, 0) << straight.err;
   expect_same_frames(dir / "straight", out, frames);
-}
-
-TEST(Spread, AirThroughAnOpenFaceIsRefusedNamingItsKey) {
-  const fs::path dir = temp_dir("spread-refused");
-  // An open face given, and one that follows the domain's boundary.
-  write_text(dir / "given.json", R"({"domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "closed",
-      "faces": {"y_max": "outflow"}},
-    "ambient": {"air": true}, "solver": {"particle_spacing": 0.04}, "output": {"frames": 2, "preview_every": 0}})");
-  write_text(dir / "open.json", R"({"domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "open"},
-    "ambient": {"air": true}, "solver": {"particle_spacing": 0.04}, "output": {"frames": 2, "preview_every": 0}})");
-  for (const auto& [file, where] : {std::pair{"given.json", "/domain/faces/y_max"}, std::pair{"open.json", "/domain/boundary"}}) {
-    const auto r = run_shell(mpirun(2) + " run " + shell_word(dir / file) + " --out " + shell_word(dir / "out"));
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find(std::string("wisp: error: ") + where + ": air mode with an open face"), std::string::npos)
-        << r.err;
-    // Said once, by the first process.
-    EXPECT_EQ(r.err.find("wisp: error:"), r.err.rfind("wisp: error:")) << r.err;
-    EXPECT_FALSE(fs::exists(dir / "out" / "stats.jsonl"));
-  }
-  // One process runs it as ever.
-  const auto one = run_cli("run " + shell_word(dir / "given.json") + " --out " + shell_word(dir / "one") + " --quiet");
-  EXPECT_EQ(one.exit_code, 0) << one.err;
 }
 
 // wisp bench --suite mpi starts mpirun itself and times the block both ways.

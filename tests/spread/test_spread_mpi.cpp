@@ -74,7 +74,8 @@ struct Pair {
 // Steps the scene spread and whole side by side, comparing after each frame.
 // with_aerosol_sinks: the scene deposits, filters and retires aerosol, and
 // the check asks that it did.
-static void expect_one_processs_frames(const std::shared_ptr<const CompiledScene>& c, bool with_aerosol_sinks = true) {
+static void expect_one_processs_frames(const std::shared_ptr<const CompiledScene>& c, bool with_aerosol_sinks = true,
+                                       bool with_retirement = true) {
   Pair w(c);
   const SceneDef& s = c->def();
   for (int f = 1; f <= s.output.frames; ++f) {
@@ -110,7 +111,9 @@ static void expect_one_processs_frames(const std::shared_ptr<const CompiledScene
       EXPECT_GT(b.deposited, 0);
       EXPECT_GT(b.filtered, 0);
     }
-    EXPECT_GT(b.retired, 0);
+    if (with_retirement) {
+      EXPECT_GT(b.retired, 0);
+    }
   } else {
     w.spread.collect_parts();
   }
@@ -147,6 +150,14 @@ TEST(SpreadMpi, InDfsphModeEveryParticleIsOneProcesssBitForBit) {
 // of its lifetime, the walls' terms in the solves.
 TEST(SpreadMpi, InAirModeEveryParticleIsOneProcesssBitForBit) {
   expect_one_processs_frames(scene_file("tests/scenes/spread_air.json"), false);
+}
+
+// Air through open faces: wind enters through an inflow face's buffer,
+// leaves through two outflow faces, and refills their buffers where the flow
+// comes back in; the coarse level's operator and right-hand side are summed
+// over the processes; the buffers' velocities come from their owners.
+TEST(SpreadMpi, InAirModeWithOpenFacesEveryParticleIsOneProcesssBitForBit) {
+  expect_one_processs_frames(scene_file("tests/scenes/spread_air_open.json"), false, false);
 }
 
 // A burst flying apart in every direction from the middle of the domain:
