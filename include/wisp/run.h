@@ -32,6 +32,7 @@ struct RunProgress {
 constexpr double kMinTimeStep = 1e-9;
 
 class World;
+class Partition;
 struct FrameStats;
 
 // The other processes of a run spread over several (src/mpi/, `mpirun -np N
@@ -44,12 +45,17 @@ struct FrameStats;
 class RunPeers {
  public:
   virtual ~RunPeers() = default;
-  // Spreads the world just built over the processes (World::set_partition).
-  virtual void attach(World& world) = 0;
-  // Once, before the first step: the folder is ready and frame 0 written, or
-  // the run failed before (the others then stop with the same error). When
-  // resuming, `resumed` is the state every process continues from.
-  virtual void started(const Status& status, int first_frame, const World* resumed) = 0;
+  // Once, before the world is built (every process builds its share at
+  // once): the folder is ready, or the run failed before (the others then
+  // stop with the same error).
+  virtual void ready(const Status& status) = 0;
+  // This process's part of the world (World(scene, part)).
+  virtual std::unique_ptr<Partition> partition() = 0;
+  // Once, before the first step, after frame 0's files (frame_written): the
+  // run starts at first_frame, or failed before. When resuming, `resumed`
+  // holds the whole state the run continues from, of which each process
+  // (this one too) is given its share.
+  virtual void started(const Status& status, int first_frame, World* resumed) = 0;
   // Before a frame's outputs (World::collect_parts): the ledgers and counts
   // of the whole simulation and, with `particles`, a copy of every particle
   // on the first process. True where it then holds every particle.
@@ -62,7 +68,7 @@ class RunPeers {
   virtual Expected<std::size_t> write_checkpoint(const std::string& path, int frame, const World& world) = 0;
   // The stats line's particle figures of every process's particles.
   virtual FrameStats measure(const World& world) = 0;
-  // After each frame's files: whether they were written.
+  // After each frame's files, frame 0's too: whether they were written.
   virtual void frame_written(const Status& status) = 0;
   // The signal any process was asked to stop by (0: none), the same on all.
   virtual int stop_signal(int local) = 0;

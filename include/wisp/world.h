@@ -59,6 +59,12 @@ class World {
   // that the state before the first step is complete (it is frame 0). The
   // colliders come built (compile_scene), so nothing here can fail.
   explicit World(std::shared_ptr<const CompiledScene> scene);
+  // The same world spread over processes from the start (every process of
+  // the partition constructs it at once): each builds only its share of the
+  // initial air, the last keeps the bursts at t = 0, and the first grid and
+  // densities are made with the ghosts, so that the processes' particles in
+  // order are those World(scene) holds, bit for bit.
+  World(std::shared_ptr<const CompiledScene> scene, std::unique_ptr<Partition> part);
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
@@ -145,6 +151,12 @@ class World {
   // Replaces this world's state with one save_state() made for the same
   // scene; fails (invalid_input) when the bytes do not fit the scene.
   Status load_state(std::string_view bytes);
+  // Spread over processes: the state with particles [first, last) alone, and
+  // loading one as this process's share (the processes' shares in process
+  // order are the whole state's particles), so that a resumed run is never
+  // whole on every process.
+  std::string save_state_rows(std::size_t first, std::size_t last) const;
+  Status load_share(std::string_view bytes);
 
   // Spreads this world over processes (sim/partition.h; src/mpi/): every
   // process builds the same world, then sets its part here, before the

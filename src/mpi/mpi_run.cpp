@@ -1,7 +1,7 @@
 // A run spread over processes (wisp/spread.h): the first process runs
-// run_scene with MpiPeers as its RunPeers; the others step beside it here,
-// calling the world's collective steps in the same order, and hear from it
-// at the start and after each frame.
+// run_scene with MpiPeers as its RunPeers; the others build the world and
+// step beside it here, calling the world's collective steps in the same
+// order, and hear from it at the start and at each frame, frame 0 too.
 #include <mpi.h>
 
 #include <algorithm>
@@ -38,9 +38,11 @@ class MpiPeers final : public RunPeers {
  public:
   explicit MpiPeers(MPI_Comm comm) : comm_(comm) {}
 
-  void attach(World& world) override { world.set_partition(std::make_unique<MpiPartition>(comm_)); }
+  void ready(const Status& status) override { (void)send_status(status, comm_); }
+  Status wait_ready() { return send_status(std::nullopt, comm_); }
+  std::unique_ptr<Partition> partition() override { return std::make_unique<MpiPartition>(comm_); }
 
-  void started(const Status& status, int first_frame, const World* resumed) override {
+  void started(const Status& status, int first_frame, World* resumed) override {
     (void)exchange_start(status, first_frame, resumed, nullptr);
   }
   // The others' side of started(): the outcome, and the state to continue from.
@@ -101,19 +103,51 @@ class MpiPeers final : public RunPeers {
   }
 
  private:
-  Expected<int> exchange_start(const Status& status, int first_frame, const World* resumed, World* into) {
+  Expected<int> exchange_start(const Status& status, int first_frame, World* resumed, World* into) {
     if (Status e = send_status(status, comm_)) return *e;
     int head[2] = {first_frame, resumed != nullptr ? 1 : 0};
     MPI_Bcast(head, 2, MPI_INT, 0, comm_);
-    if (head[1] != 0) {
-      std::string state = resumed ? resumed->save_state() : std::string();
-      state = broadcast_string(std::move(state), 0, comm_);
-      if (into) {
-        if (Status e = into->load_state(state)) return *e;
+    if (head[1] == 0) return head[0];
+    // Each process is sent its run of the particles, in process order, and
+    // loads it as its share; the first keeps its own.
+    int rank = 0, size = 1;
+    MPI_Comm_rank(comm_, &rank);
+    MPI_Comm_size(comm_, &size);
+    std::string mine;
+    if (rank == 0) {
+      const std::size_t n = resumed->particles().size(), parts = static_cast<std::size_t>(size);
+      for (int r = 1; r < size; ++r) {
+        const auto k = static_cast<std::size_t>(r);
+        send_bytes(resumed->save_state_rows(n * k / parts, n * (k + 1) / parts), r);
       }
+      mine = resumed->save_state_rows(0, n / parts);
+    } else {
+      mine = receive_bytes(0);
     }
+    World& world = rank == 0 ? *resumed : *into;
+    if (Status e = agree_status(world.load_share(mine), comm_)) return *e;
     return head[0];
   }
+
+  // Bytes to one process, in pieces a count of int can give.
+  void send_bytes(const std::string& bytes, int to) {
+    auto n = static_cast<uint64_t>(bytes.size());
+    MPI_Send(&n, 1, MPI_UINT64_T, to, 0, comm_);
+    for (uint64_t at = 0; at < n; at += kPiece) {
+      MPI_Send(bytes.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_CHAR, to, 0, comm_);
+    }
+  }
+  std::string receive_bytes(int from) {
+    uint64_t n = 0;
+    MPI_Recv(&n, 1, MPI_UINT64_T, from, 0, comm_, MPI_STATUS_IGNORE);
+    std::string bytes(static_cast<std::size_t>(n), '\0');
+    for (uint64_t at = 0; at < n; at += kPiece) {
+      MPI_Recv(bytes.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_CHAR, from, 0, comm_,
+               MPI_STATUS_IGNORE);
+    }
+    return bytes;
+  }
+  static constexpr uint64_t kPiece = uint64_t{1} << 30;
 
   void ask(FrameOp op, int flag = 0, const std::string& text = std::string()) {
     int head[2] = {static_cast<int>(op), flag};
@@ -129,8 +163,9 @@ Expected<RunSummary> follow(std::shared_ptr<const CompiledScene> compiled, const
   compiled = with_frames(std::move(compiled), opt.frames);
   const SceneDef& scene = compiled->def();
   set_threads(opt.threads);
-  World world(compiled);
-  peers.attach(world);
+  if (Status e = peers.wait_ready()) return *e;
+  World world(compiled, peers.partition());
+  if (Status e = peers.serve(world)) return *e;  // frame 0's files
   auto first = peers.wait_start(world);
   if (!first) return first.error();
   RunSummary summary;

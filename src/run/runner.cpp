@@ -21,6 +21,7 @@
 #include "run/outputs.h"
 #include "run/resume_check.h"
 #include "run/run_loop.h"
+#include "sim/partition.h"
 
 namespace wisp {
 namespace fs = std::filesystem;
@@ -123,14 +124,31 @@ Error stall_error(const SceneDef& scene, double time, int frame, const std::stri
 
 namespace {
 
-// A spread run's other processes wait for the first to start: they are told
-// once, whether it started or failed before.
+// A spread run's other processes follow the first through its start: the
+// folder ready, the world built (by all), frame 0's files (written with
+// all), then the first frame to step to. Whatever stage the first fails at,
+// they hear it there.
 struct StartGate {
   RunPeers* peers = nullptr;
-  bool told = false;
-  void tell(const Status& status, int first_frame, const World* resumed) {
-    if (peers && !told) peers->started(status, first_frame, resumed);
-    told = true;
+  enum class Stage { folder, frame_zero, start, running } stage = Stage::folder;
+  void ready() {
+    if (peers) peers->ready(std::nullopt);
+    stage = Stage::frame_zero;
+  }
+  void frame_zero_written() {
+    if (peers) peers->frame_written(std::nullopt);
+    stage = Stage::start;
+  }
+  void tell(const Status& status, int first_frame, World* resumed) {
+    if (peers) {
+      switch (stage) {
+        case Stage::folder: peers->ready(status); break;
+        case Stage::frame_zero: peers->frame_written(status); break;
+        case Stage::start: peers->started(status, first_frame, resumed); break;
+        case Stage::running: break;
+      }
+    }
+    stage = Stage::running;
   }
 };
 
@@ -165,8 +183,8 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
   if (!lock) return lock.error();
   SceneGeometry geometry;
   if (scene.output.render.enabled) geometry = SceneGeometry(*compiled);
-  World world(compiled);
-  if (opt.peers) opt.peers->attach(world);
+  gate.ready();
+  World world(compiled, opt.peers ? opt.peers->partition() : nullptr);
   OutputContext out{scene, world, geometry, dir};
   out.peers = opt.peers;
   const std::vector<Output> outputs = scene_outputs(out);
@@ -230,6 +248,13 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
     return std::nullopt;
   };
 
+  // Whether frame f's files read every particle (a spread run gathers them);
+  // a stopped run's checkpoint, or a full disk's, does not.
+  auto reads_all = [&](int f, bool stopped, const Status& disk) {
+    if (stopped || disk) return false;
+    return std::any_of(outputs.begin(), outputs.end(), [&](const Output& o) { return o.reads_all && o.due(f, last); });
+  };
+
   int first = 1;
   const fs::path checkpoints_dir = dir / "checkpoints";
   if (opt.resume) {
@@ -259,6 +284,8 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
     // An earlier run in this folder stays whole until this run has its frame
     // 0; then all of it is replaced.
     const bool earlier = fs::exists(stats_path);
+    // Spread over processes, frame 0's particles are too (World(scene, part)).
+    out.spread = opt.peers && !opt.peers->gather(world, reads_all(0, false, std::nullopt));
     if (Status e = write_outputs(0, false)) return *e;
     if (earlier) {
       warn(fmt::format("{} held an earlier run; this run replaces it (use --resume to continue a run instead)",
@@ -269,7 +296,10 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
     if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
     if (Status e = write_file_atomic(stats_path, "")) return *e;
     if (Status e = write_stats(0)) return *e;
+    out.spread = false;
+    world.release_parts();
   }
+  gate.frame_zero_written();
 
   int signal = 0;
   StallWatch stall;
@@ -290,12 +320,6 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
     }
     if (Status e = write_outputs(f, false)) return e;
     return write_stats(f);
-  };
-  // Whether frame f's files read every particle (a spread run gathers them);
-  // a stopped run's checkpoint, or a full disk's, does not.
-  auto reads_all = [&](int f, bool stopped, const Status& disk) {
-    if (stopped || disk) return false;
-    return std::any_of(outputs.begin(), outputs.end(), [&](const Output& o) { return o.reads_all && o.due(f, last); });
   };
   gate.tell(std::nullopt, first, opt.resume ? &world : nullptr);
   for (int f = first; f <= last; ++f) {

@@ -66,10 +66,23 @@ void fill_air(WorldState& w) {
       }
     }
   }
-  add_air(w, points, {0, 0, 0});
+  if (!w.building_share) {
+    add_air(w, points, {0, 0, 0});
+    return;
+  }
+  // Every process finds every point (a point costs a distance to each
+  // collider) and keeps its run; the ids follow the whole fill's.
+  const std::size_t all = room_for(w, points.size(), "filling with air");
+  const auto r = static_cast<std::size_t>(w.part->rank()), n = static_cast<std::size_t>(w.part->size());
+  const std::size_t from = all * r / n, to = all * (r + 1) / n;
+  const uint32_t first_id = w.next_id;
+  w.next_id = first_id + static_cast<uint32_t>(from);
+  w.alive_elsewhere = all - (to - from);
+  add_air(w, std::span<const Vec3>(points).subspan(from, to - from), {0, 0, 0});
+  w.next_id = first_id + static_cast<uint32_t>(all);
 }
 
-std::size_t add_air(WorldState& w, const std::vector<Vec3>& points, Vec3 v) {
+std::size_t add_air(WorldState& w, std::span<const Vec3> points, Vec3 v) {
   const std::size_t room = room_for(w, points.size(), "filling with air");
   if (room == 0) return 0;
   Particles& P = w.particles;

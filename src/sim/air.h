@@ -9,6 +9,7 @@
 // mass follows its gas's density at its temperature.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "wisp/scene.h"
@@ -19,11 +20,13 @@ namespace wisp {
 struct WorldState;
 
 // Fills the domain (and the buffer layers beyond its open faces) with air
-// particles at rest, leaving out the colliders' solids.
+// particles at rest, leaving out the colliders' solids. Spread over
+// processes, each keeps a run of them in turn, so that their runs in process
+// order are the whole fill.
 void fill_air(WorldState& w);
 // Air particles at `points` moving at v (inflow layers), appended after the
 // particles there were; returns how many (fewer at solver.max_particles).
-std::size_t add_air(WorldState& w, const std::vector<Vec3>& points, Vec3 v);
+std::size_t add_air(WorldState& w, std::span<const Vec3> points, Vec3 v);
 // Removes the air particles inside an emitter's shape, before a burst fills it.
 void clear_air_in(WorldState& w, const ShapeDef& shape);
 // Each particle's mass from its gas at its temperature (part of the integrate stage).

@@ -89,7 +89,11 @@ void append(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Ve
 void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vector<Vec3>& where) {
   // In air mode the burst takes the place of the air in its shape.
   clear_air_in(w, w.scene.emitters[emitter].shape);
-
+  // Spread over processes, each cleared its own: the others' count again.
+  if (w.part && !w.replicated_all && w.air >= 0) {
+    const std::size_t own = w.building_share ? w.particles.size() : std::min(w.particles.size(), w.replicated_from);
+    w.alive_elsewhere = static_cast<std::size_t>(w.part->sum(static_cast<uint64_t>(own))) - own;
+  }
   lattice_points(w.scene.emitters[emitter].shape, w.scene.solver.particle_spacing, where);
   // More than solver.max_particles allows: every (n / room)-th lattice point,
   // spread evenly through the shape, not its first rows (a slab at one end).
@@ -108,8 +112,15 @@ void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vecto
           emitter, w.time, n, alive, room, limit));
     }
   }
+  const std::size_t before = w.particles.size();
   append(w, emitter, st, where);
   st.fired = true;
+  if (w.building_share && w.part->rank() != w.part->size() - 1) {
+    // The last process keeps the burst, after its air, where one process has
+    // it; every process drew it, so that the emitter's stream is the same.
+    w.alive_elsewhere += w.particles.size() - before;
+    w.particles.resize(before);
+  }
 }
 
 }  // namespace

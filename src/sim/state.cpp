@@ -3,6 +3,7 @@
 // order decides the next steps' rounding), and everything the next step reads
 // from the last one is kept: the emitters' random streams and fractional
 // counts, the time, and the largest acceleration, which bounds the next step.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -146,15 +147,26 @@ World::StatePieces World::state_pieces(uint64_t particles) const {
   return pieces;
 }
 
-std::string World::save_state() const {
+std::string World::save_state() const { return save_state_rows(0, s_->particles.size()); }
+
+std::string World::save_state_rows(std::size_t first, std::size_t last) const {
   const Particles& P = s_->particles;
-  StatePieces pieces = state_pieces(P.size());
+  last = std::min(last, P.size());
+  first = std::min(first, last);
+  StatePieces pieces = state_pieces(last - first);
   std::string out = std::move(pieces.head);
   for (AttrId a = 0; a < P.attributes().size(); ++a) {
     out += pieces.before_column[a];
-    if (P.size() > 0) out.append(static_cast<const char*>(column_data(P, a)), P.size() * P.attributes()[a].bytes());
+    const std::size_t bytes = P.attributes()[a].bytes();
+    if (last > first) out.append(static_cast<const char*>(column_data(P, a)) + first * bytes, (last - first) * bytes);
   }
   return out + pieces.tail;
+}
+
+Status World::load_share(std::string_view bytes) {
+  if (Status e = load_state(bytes)) return e;
+  s_->replicated_all = false;
+  return std::nullopt;
 }
 
 Status World::load_state(std::string_view bytes) {

@@ -23,8 +23,14 @@ bool env_is(const char* name, const char* value) {
 
 }  // namespace
 
-World::World(std::shared_ptr<const CompiledScene> compiled) : s_(std::make_unique<WorldState>()) {
+World::World(std::shared_ptr<const CompiledScene> compiled) : World(std::move(compiled), nullptr) {}
+
+World::World(std::shared_ptr<const CompiledScene> compiled, std::unique_ptr<Partition> part)
+    : s_(std::make_unique<WorldState>()) {
   WorldState& w = *s_;
+  w.part = std::move(part);
+  w.building_share = w.part != nullptr;
+  if (w.part && w.part->rank() != 0) w.collider_cells.tests = w.collider_cells.unculled = 0;
   w.compiled = std::move(compiled);
   w.scene = w.compiled->def();
   const SceneDef& scene = w.scene;
@@ -80,7 +86,21 @@ World::World(std::shared_ptr<const CompiledScene> compiled) : s_(std::make_uniqu
                                  !env_is("WISP_DFSPH_COARSE", "off");
   fill_air(w);
   emit_initial(w);
-  update();
+  w.building_share = false;
+  if (!w.part) {
+    update();
+    return;
+  }
+  // The first exchange takes each particle to its owner, with its ghosts.
+  w.children_from = w.replicated_from = w.particles.size();
+  w.part->exchange(w);
+  build_grid(w);
+  w.sequence.clear();
+  mark_collider_cells(w);
+  update_buffers(w, true);
+  boundary_density(w);
+  compute_density(w);
+  drop_ghosts(w);
 }
 
 World::~World() = default;

@@ -226,6 +226,9 @@ struct WorldState {
   bool replicated_all = false;  // every particle here is on every process (at the start, after a load)
   std::size_t children_from = 0;    // the particles split_grown added (after those of the last step)
   std::size_t replicated_from = 0;  // the particles the emit stage added, the same on every process
+  // World(scene, part) building its share of the initial state: each process
+  // a run of the air, the last the bursts at t = 0 (sim/air.cpp, sim/emit.cpp).
+  bool building_share = false;
   // Each particle's place in the order one process would hold them in before
   // the sort (set by exchange): what orders a cell's particles.
   std::vector<uint32_t> sequence;

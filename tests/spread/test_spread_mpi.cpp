@@ -371,3 +371,62 @@ TEST(SpreadMpi, ACheckpointWrittenByEveryProcessIsOneProcesss) {
     w.spread.release_parts();
   }
 }
+
+// A world built spread from the start (World(scene, part), as mpirun runs
+// build it): each process makes only its share of the initial air, the last
+// keeps the bursts at t = 0, and the processes' particles in order are the
+// whole world's, before the first step and after every frame.
+TEST(SpreadMpi, AWorldBuiltSpreadHoldsItsShareAndIsOneProcesssBitForBit) {
+  for (const char* file : {"tests/scenes/spread_air.json", "tests/scenes/spread_air_open.json"}) {
+    const auto c = scene_file(file);
+    const SceneDef& s = c->def();
+    World one(c);
+    World spread(c, std::make_unique<MpiPartition>(MPI_COMM_WORLD));
+    int size = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    const auto share = static_cast<double>(one.particles().size()) / size;
+    // The exchange places each by its cell: a share, give or take the ranges' rounding.
+    EXPECT_LT(static_cast<double>(spread.particles().size()), 1.3 * share) << file;
+    EXPECT_GT(static_cast<double>(spread.particles().size()), 0.7 * share) << file;
+    for (int f = 0; f <= 4; ++f) {
+      if (f > 0) {
+        const double t = f / static_cast<double>(s.output.fps);
+        ASSERT_FALSE(one.advance_to(t));
+        ASSERT_FALSE(spread.advance_to(t));
+      }
+      EXPECT_EQ(spread.collect_parts(true), rank_here() == 0) << "the first holds every particle, the others theirs";
+      if (rank_here() == 0) {
+        EXPECT_TRUE(same_particles(one.particles(), spread.particles())) << file << ", frame " << f;
+        EXPECT_EQ(one.aerosol_balance().emitted, spread.aerosol_balance().emitted) << file;
+      }
+      spread.release_parts();
+    }
+  }
+}
+
+// A resumed run's processes each load their run of the checkpoint's
+// particles (World::load_share), and go on as one process does.
+TEST(SpreadMpi, SharesOfASavedStateGoOnAsTheWholeState) {
+  const auto c = scene_file("tests/scenes/spread_mixed.json");
+  const SceneDef& s = c->def();
+  World one(c);
+  ASSERT_FALSE(one.advance_to(3.0 / s.output.fps));
+  World spread(c, std::make_unique<MpiPartition>(MPI_COMM_WORLD));
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const std::size_t n = one.particles().size();
+  const auto r = static_cast<std::size_t>(rank), p = static_cast<std::size_t>(size);
+  ASSERT_FALSE(spread.load_share(one.save_state_rows(n * r / p, n * (r + 1) / p)));
+  EXPECT_EQ(spread.particles().size(), n * (r + 1) / p - n * r / p);
+  for (int f = 4; f <= 8; ++f) {
+    const double t = f / static_cast<double>(s.output.fps);
+    ASSERT_FALSE(one.advance_to(t));
+    ASSERT_FALSE(spread.advance_to(t));
+    spread.collect_parts(true);
+    if (rank == 0) {
+      EXPECT_TRUE(same_particles(one.particles(), spread.particles())) << "frame " << f;
+    }
+    spread.release_parts();
+  }
+}
