@@ -61,6 +61,7 @@ T get(std::string_view in, std::size_t at) {
 }  // namespace
 
 uint32_t crc_of(std::string_view bytes, uint32_t crc) {
+  if (bytes.empty()) return crc;  // zlib reads a null buffer as a request for the initial value
   return static_cast<uint32_t>(
       crc32_z(crc, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<z_size_t>(bytes.size())));
 }

@@ -137,14 +137,29 @@ TEST(Spread, AProcessKilledMidRunEndsEveryProcessAndLeavesWholeFrames) {
   EXPECT_LT(waited, 30.0) << "a process left waiting for the killed one";
   const auto left = run_shell("pgrep -f " + shell_word(mine));
   EXPECT_TRUE(left.out.empty()) << "still running: " << left.out;
-  // Every frame file there is whole: none half-written, no temporary left.
-  for (const auto& e : fs::directory_iterator(out / "frames")) EXPECT_EQ(e.path().extension(), ".ply") << e.path();
-  int frames = 0;
+  // Every frame file there is whole. The frame being written when the
+  // process died, which every process writes its part of, may be left under
+  // its temporary name, never under the frame's.
+  int frames = 0, unfinished = 0;
   for (const auto& e : fs::directory_iterator(out / "frames")) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".ply.tmp-") != std::string::npos) {
+      ++unfinished;
+      continue;
+    }
+    EXPECT_EQ(e.path().extension(), ".ply") << e.path();
     EXPECT_TRUE(whole_ply(read_text(e.path()))) << e.path();
     ++frames;
   }
   EXPECT_GE(frames, 3);
+  EXPECT_LE(unfinished, 1);
+  // The next run in the folder removes it before it writes.
+  const auto again = run_shell(mpirun(2) + " run " + shell_word(dir / "long.json") + " --out " + shell_word(out) +
+                               " --frames 1 --quiet --threads 1");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  for (const auto& e : fs::directory_iterator(out / "frames")) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path() << " left behind";
+  }
 }
 
 // A frame file that cannot be put in place (a folder stands at its name)
