@@ -24,8 +24,8 @@ constexpr std::size_t kPiece = std::size_t{1} << 30;
 Status write_at(MPI_File fh, uint64_t offset, std::string_view bytes, const std::string& path) {
   for (std::size_t at = 0; at < bytes.size(); at += kPiece) {
     const auto n = static_cast<int>(std::min(kPiece, bytes.size() - at));
-    const int rc = MPI_File_write_at(fh, static_cast<MPI_Offset>(offset + at), bytes.data() + at, n, MPI_BYTE,
-                                     MPI_STATUS_IGNORE);
+    const MPI_Offset where = static_cast<MPI_Offset>(offset) + static_cast<MPI_Offset>(at);
+    const int rc = MPI_File_write_at(fh, where, bytes.data() + at, n, MPI_BYTE, MPI_STATUS_IGNORE);
     if (rc != MPI_SUCCESS) return Error{Error::Kind::io, path, "cannot write: " + mpi_error_text(rc)};
   }
   return std::nullopt;
