@@ -84,6 +84,7 @@ Expected<PlyTable> decode_ply(std::string_view bytes, const std::string& path);
 // that is damaged or cut short (any byte, the header's too), and with
 // invalid_input for a whole one of another version or scene.
 constexpr uint32_t kCheckpointVersion = 4;
+constexpr std::size_t kCheckpointHeaderBytes = 40;  // the state follows
 struct Checkpoint {
   int frame = 0;
   std::string state;

@@ -63,6 +63,10 @@ class Particles {
   std::span<const uint32_t> u32(AttrId a) const { return std::get<Col<uint32_t>>(cols_[a]); }
   std::span<uint8_t> u8(AttrId a) { return std::get<Col<uint8_t>>(cols_[a]); }
   std::span<const uint8_t> u8(AttrId a) const { return std::get<Col<uint8_t>>(cols_[a]); }
+  // An attribute's values as bytes, whatever its type (checkpoints).
+  std::span<const std::byte> column_bytes(AttrId a) const {
+    return std::visit([](const auto& v) { return std::as_bytes(std::span(v)); }, cols_[a]);
+  }
 
   // Reorders every attribute: new[i] = old[order[i]]. `scratch` is reused
   // between calls so a reorder allocates nothing once warmed up.

@@ -7,6 +7,7 @@
 // stop after the same correction one process would.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -74,26 +75,35 @@ class WideSum {
   static constexpr int kTop = 96;        // terms are held below 2^kTop
 
   void add(double v) {
-    if (!(v == v) || v == 0.0) return;  // NaN and zero add nothing
-    const bool negative = v < 0;
-    int e = 0;
-    const double m = std::frexp(negative ? -v : v, &e);  // v = m 2^e, m in [0.5, 1)
-    // The 53-bit mantissa as a whole number, its lowest bit at 2^(e - 53).
-    auto mant = static_cast<uint64_t>(std::ldexp(m, 53));
-    int at = e - 53 + kFraction;  // where that lowest bit falls in the words
-    if (e > kTop) {
-      // Past the range: the largest term it holds, so that a blow-up shows.
+    // v = mant 2^(biased - 1075), read from its bits: frexp and ldexp cost
+    // ten times the rest (stats sum some ten terms a particle).
+    const auto bits = std::bit_cast<uint64_t>(v);
+    const bool negative = (bits >> 63) != 0;
+    const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+    if (biased == 0) return;  // zero, or far below the fixed point's last bit
+    uint64_t mant = (bits & ((uint64_t{1} << 52) - 1)) | (uint64_t{1} << 52);
+    if (biased == 0x7ff && mant != (uint64_t{1} << 52)) return;  // NaN adds nothing
+    int at = biased - 1075 + kFraction;  // where the mantissa's lowest bit falls in the words
+    if (biased - 1022 > kTop) {
+      // Past the range (infinity too): the largest term it holds, so that a blow-up shows.
       mant = (uint64_t{1} << 53) - 1;
       at = kTop - 53 + kFraction;
     }
     if (at <= -53) return;
-    Uint128 shifted = at >= 0 ? static_cast<Uint128>(mant) << (at % 64) : static_cast<Uint128>(mant >> -at);
-    int word = at >= 0 ? at / 64 : 0;
-    uint64_t part[kWords] = {};
-    part[word] = static_cast<uint64_t>(shifted);
-    if (word + 1 < kWords) part[word + 1] = static_cast<uint64_t>(shifted >> 64);
-    if (negative) negate(part);
-    add_words(part);
+    const Uint128 shifted = at >= 0 ? static_cast<Uint128>(mant) << (at % 64) : static_cast<Uint128>(mant >> -at);
+    const int word = at >= 0 ? at / 64 : 0;
+    // Two words at most, then the carry (or the borrow) on up.
+    const uint64_t piece[2] = {static_cast<uint64_t>(shifted), static_cast<uint64_t>(shifted >> 64)};
+    bool carry = false;
+    for (int k = word; k < kWords; ++k) {
+      const uint64_t p = k - word < 2 ? piece[k - word] : 0;
+      if (k - word >= 2 && !carry) break;
+      uint64_t r = 0;
+      bool c1 = negative ? __builtin_sub_overflow(w_[k], p, &r) : __builtin_add_overflow(w_[k], p, &r);
+      bool c2 = negative ? __builtin_sub_overflow(r, uint64_t{carry}, &r) : __builtin_add_overflow(r, uint64_t{carry}, &r);
+      w_[k] = r;
+      carry = c1 || c2;
+    }
   }
   void add(const WideSum& o) { add_words(o.w_); }
 

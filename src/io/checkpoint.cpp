@@ -31,6 +31,7 @@ namespace {
 constexpr char kMagic[8] = {'W', 'I', 'S', 'P', 'C', 'K', 'P', 'T'};
 constexpr std::size_t kChecksumAt = 8 + 4 + 4 + 8 + 8;
 constexpr std::size_t kHeaderBytes = kChecksumAt + 8;
+static_assert(kHeaderBytes == kCheckpointHeaderBytes);
 // Version 2 checksummed the state alone; such a file is whole, only older.
 constexpr uint32_t kStateOnlyChecksumVersion = 2;
 // Version 3: this state, under an FNV-1a checksum; read still.

@@ -70,7 +70,9 @@ FrameStats frame_figures(const FrameSums& sums, const SceneDef& scene) {
   FrameStats s;
   s.particles = sums.particles;
   s.mass = sums.mass.value();
-  for (std::size_t a = 0; a < sums.aerosol.size(); ++a) s.aerosol_mass.emplace_back(sums.aerosol_names[a], sums.aerosol[a].value());
+  for (std::size_t a = 0; a < sums.aerosol.size(); ++a) {
+    s.aerosol_mass.emplace_back(sums.aerosol_names[a], sums.aerosol[a].value());
+  }
   s.aerosol.airborne = sums.airborne.value();
   s.kinetic_energy = sums.kinetic.value();
   s.air = scene.air_composition() >= 0;

@@ -413,6 +413,12 @@ uint64_t MpiPartition::prefix(uint64_t local) {
   return rank_ == 0 ? 0 : s;
 }
 
+void MpiPartition::prefix(uint64_t* values, int count) {
+  std::vector<uint64_t> before(static_cast<std::size_t>(count), 0);
+  MPI_Exscan(values, before.data(), count, MPI_UINT64_T, MPI_SUM, comm_);
+  for (int k = 0; k < count; ++k) values[k] = rank_ == 0 ? 0 : before[static_cast<std::size_t>(k)];
+}
+
 double MpiPartition::min(double local) {
   double m = 0;
   MPI_Allreduce(&local, &m, 1, MPI_DOUBLE, MPI_MIN, comm_);

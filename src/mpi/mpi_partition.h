@@ -29,6 +29,7 @@ class MpiPartition final : public Partition {
   void exchange(WorldState& w) override;
   uint64_t sum(uint64_t local) override;
   uint64_t prefix(uint64_t local) override;
+  void prefix(uint64_t* values, int count) override;
   void sum(uint64_t* values, int count) override;
   double min(double local) override;
   std::vector<std::byte> gather_on_last(const std::vector<std::byte>& mine) override;

@@ -4,8 +4,6 @@
 #include <cstdint>
 #include <vector>
 
-#include <fmt/format.h>
-
 #include "io/frame_sums.h"
 
 namespace wisp {
@@ -62,13 +60,23 @@ Status agree_status(const Status& local, MPI_Comm comm) {
 namespace {
 
 std::string_view column_bytes(const Particles& P, AttrId a) {
-  const auto n = P.size() * P.attributes()[a].bytes();
-  switch (P.attributes()[a].type) {
-    case AttrType::f32: return {reinterpret_cast<const char*>(P.f32(a).data()), n};
-    case AttrType::u32: return {reinterpret_cast<const char*>(P.u32(a).data()), n};
-    case AttrType::u8: return {reinterpret_cast<const char*>(P.u8(a).data()), n};
-  }
-  return {};
+  const std::span<const std::byte> b = P.column_bytes(a);
+  return {reinterpret_cast<const char*>(b.data()), b.size()};
+}
+
+// This process's place among every process's `count`s: how many come
+// before it, and how many in all.
+struct Place {
+  uint64_t before = 0, total = 0;
+};
+Place place_of(uint64_t count, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  Place p;
+  MPI_Exscan(&count, &p.before, 1, MPI_UINT64_T, MPI_SUM, comm);
+  if (rank == 0) p.before = 0;  // Exscan leaves the first's undefined
+  MPI_Allreduce(&count, &p.total, 1, MPI_UINT64_T, MPI_SUM, comm);
+  return p;
 }
 
 // One file every process of comm writes its pieces of, at once: made at a
@@ -107,10 +115,7 @@ Status write_together(const std::string& path, uint64_t size, MPI_Comm comm, Wri
 Status write_ply_spread(const std::string& path, const Particles& mine, MPI_Comm comm, std::size_t* bytes) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  uint64_t count = mine.size(), before = 0, total = 0;
-  MPI_Exscan(&count, &before, 1, MPI_UINT64_T, MPI_SUM, comm);
-  if (rank == 0) before = 0;  // Exscan leaves the first's undefined
-  MPI_Allreduce(&count, &total, 1, MPI_UINT64_T, MPI_SUM, comm);
+  const auto [before, total] = place_of(mine.size(), comm);
   const std::string header = ply_header(mine, total);
   const uint64_t row = mine.exported_bytes();
   const uint64_t size = header.size() + total * row;
@@ -131,10 +136,8 @@ Status write_checkpoint_spread(const std::string& path, int frame, uint64_t scen
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   const Particles& P = world.particles();
-  uint64_t count = P.size(), before = 0, total = 0;
-  MPI_Exscan(&count, &before, 1, MPI_UINT64_T, MPI_SUM, comm);
-  if (rank == 0) before = 0;
-  MPI_Allreduce(&count, &total, 1, MPI_UINT64_T, MPI_SUM, comm);
+  const uint64_t count = P.size();
+  const auto [before, total] = place_of(count, comm);
   const World::StatePieces pieces = world.state_pieces(total);
   const auto& attrs = P.attributes();
   const std::size_t columns = attrs.size();
@@ -143,9 +146,8 @@ Status write_checkpoint_spread(const std::string& path, int frame, uint64_t scen
   // (the head's size is the first's, told to all; the tail comes last).
   uint64_t head = pieces.head.size();
   MPI_Bcast(&head, 1, MPI_UINT64_T, 0, comm);
-  const std::string probe = checkpoint_header(frame, scene_fingerprint, 0, 0);
   std::vector<uint64_t> column_at(columns);
-  uint64_t at = probe.size() + head;
+  uint64_t at = kCheckpointHeaderBytes + head;
   for (std::size_t a = 0; a < columns; ++a) {
     at += pieces.before_column[a].size();
     column_at[a] = at;
@@ -176,7 +178,7 @@ Status write_checkpoint_spread(const std::string& path, int frame, uint64_t scen
       }
     }
     crc = crc_of(pieces.tail, crc);
-    header = checkpoint_header(frame, scene_fingerprint, file_size - probe.size(), crc);
+    header = checkpoint_header(frame, scene_fingerprint, file_size - kCheckpointHeaderBytes, crc);
   }
   return write_together(path, file_size, comm, [&](auto write) -> Status {
     if (rank == 0) {

@@ -1,9 +1,9 @@
 #pragma once
 // What a spread run writes of its particles without gathering them on one
-// process: each frame's PLY file, every process writing its own rows into
-// it at once (MPI-IO), and the stats line's figures, summed exactly over
-// the processes (io/frame_sums.h). Both are collective: every process of
-// comm calls them, in the same order.
+// process: each frame's PLY file and each checkpoint, every process writing
+// its own part into it at once (MPI-IO), and the stats line's figures,
+// summed exactly over the processes (io/frame_sums.h). All of it is
+// collective: every process of comm calls it, in the same order.
 
 #include <mpi.h>
 

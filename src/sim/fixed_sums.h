@@ -1,9 +1,7 @@
 #pragma once
-// Sums of doubles of either sign in fixed point, at a unit every process of
-// a spread run agrees on: the same bits in any order or grouping of the
-// terms, over threads or processes (air mode's coarse level,
-// sim/coarse_level.cpp, whose operator and right-hand side every process
-// then holds alike).
+// Fixed-point sums for air mode's coarse level (sim/coarse_level.cpp),
+// whose operator and right-hand side every process of a spread run must
+// hold alike.
 
 #include <cmath>
 #include <cstddef>

@@ -2,7 +2,6 @@
 
 #include <omp.h>
 
-#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -85,7 +84,7 @@ void update_buffers(WorldState& w, bool with_ghosts) {
       P.vx[i] = open.velocity[b].x; P.vy[i] = open.velocity[b].y; P.vz[i] = open.velocity[b].z;
     }
   }
-  w.part->refresh_ghosts(w, std::array<float*, 3>{P.vx, P.vy, P.vz});
+  refresh_ghosts(w, {P.vx, P.vy, P.vz});
   for (std::size_t b = 0; b < open.index.size(); ++b) {
     const uint32_t i = open.index[b];
     if (i < own_lo || i >= own_hi) open.velocity[b] = {P.vx[i], P.vy[i], P.vz[i]};
@@ -198,10 +197,8 @@ void note_buffer_crossings(WorldState& w) {
       if (crossed(i, f)) ++entered[f];
     }
     w.part->sum(left, kFaceCount);
-    for (int f = 0; f < kFaceCount; ++f) {
-      const uint64_t before = w.part->prefix(entered[f]);
-      left[f] = left[f] > before ? left[f] - before : 0;  // what the processes before this one took
-    }
+    w.part->prefix(entered, kFaceCount);  // now what the processes before this one took
+    for (int f = 0; f < kFaceCount; ++f) left[f] = left[f] > entered[f] ? left[f] - entered[f] : 0;
   }
   for (std::size_t b = 0; b < open.index.size(); ++b) {
     const uint32_t i = open.index[b];
@@ -226,16 +223,16 @@ void refill_buffers(WorldState& w) {
     // order. The last process holds them all, after its own, so that the
     // processes' particles in order are one process's; the next step's
     // exchange takes each to its owner. Each process counts the ids.
+    const uint64_t all = w.part->sum(static_cast<uint64_t>(open.refill_at.size()));
+    if (all == 0) return;  // most steps: nothing more to agree on
     std::vector<std::byte> mine(open.refill_at.size() * 2 * sizeof(Vec3));
     for (std::size_t k = 0; k < open.refill_at.size(); ++k) {
       std::memcpy(mine.data() + 2 * k * sizeof(Vec3), &open.refill_at[k], sizeof(Vec3));
       std::memcpy(mine.data() + (2 * k + 1) * sizeof(Vec3), &open.refill_velocity[k], sizeof(Vec3));
     }
-    const uint64_t all = w.part->sum(static_cast<uint64_t>(open.refill_at.size()));
     const std::vector<std::byte> got = w.part->gather_on_last(mine);
     open.refill_at.clear();
     open.refill_velocity.clear();
-    if (all == 0) return;
     w.alive_elsewhere = static_cast<std::size_t>(w.part->sum(static_cast<uint64_t>(w.particles.size()))) -
                         w.particles.size();
     if (w.part->rank() != w.part->size() - 1) {

@@ -36,6 +36,8 @@ class Partition {
   // Sums over all processes, and over the processes before this one.
   virtual uint64_t sum(uint64_t local) = 0;
   virtual uint64_t prefix(uint64_t local) = 0;
+  // Element by element over the processes before this one, in place.
+  virtual void prefix(uint64_t* values, int count) = 0;
   // Element by element over all processes, in place.
   virtual void sum(uint64_t* values, int count) = 0;
   virtual double min(double local) = 0;

@@ -62,16 +62,9 @@ class Reader {
   std::size_t at_ = 0;
 };
 
-const void* column_data(const Particles& P, AttrId a) {
-  switch (P.attributes()[a].type) {
-    case AttrType::f32: return P.f32(a).data();
-    case AttrType::u32: return P.u32(a).data();
-    case AttrType::u8: return P.u8(a).data();
-  }
-  return nullptr;
+void* column_data(Particles& P, AttrId a) {
+  return const_cast<std::byte*>(std::as_const(P).column_bytes(a).data());
 }
-
-void* column_data(Particles& P, AttrId a) { return const_cast<void*>(column_data(std::as_const(P), a)); }
 
 // What no step can have produced: the checksum guards against damage, this
 // against a checkpoint made by hand, which the next step would trust.
@@ -158,7 +151,8 @@ std::string World::save_state_rows(std::size_t first, std::size_t last) const {
   for (AttrId a = 0; a < P.attributes().size(); ++a) {
     out += pieces.before_column[a];
     const std::size_t bytes = P.attributes()[a].bytes();
-    if (last > first) out.append(static_cast<const char*>(column_data(P, a)) + first * bytes, (last - first) * bytes);
+    const auto column = P.column_bytes(a).subspan(first * bytes, (last - first) * bytes);
+    out.append(reinterpret_cast<const char*>(column.data()), column.size());
   }
   return out + pieces.tail;
 }
