@@ -115,7 +115,8 @@ Status write_together(const std::string& path, uint64_t size, MPI_Comm comm, Wri
 Status write_ply_spread(const std::string& path, const Particles& mine, MPI_Comm comm, std::size_t* bytes) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const auto [before, total] = place_of(mine.size(), comm);
+  const Place place = place_of(mine.size(), comm);
+  const uint64_t before = place.before, total = place.total;
   const std::string header = ply_header(mine, total);
   const uint64_t row = mine.exported_bytes();
   const uint64_t size = header.size() + total * row;
@@ -137,7 +138,8 @@ Status write_checkpoint_spread(const std::string& path, int frame, uint64_t scen
   MPI_Comm_size(comm, &size);
   const Particles& P = world.particles();
   const uint64_t count = P.size();
-  const auto [before, total] = place_of(count, comm);
+  const Place place = place_of(count, comm);
+  const uint64_t before = place.before, total = place.total;
   const World::StatePieces pieces = world.state_pieces(total);
   const auto& attrs = P.attributes();
   const std::size_t columns = attrs.size();
