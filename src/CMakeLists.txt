@@ -121,6 +121,7 @@ if(WISP_HAS_MPI)
     mpi/mpi_partition.cpp
     mpi/mpi_run.cpp
     mpi/spread_output.cpp
+    mpi/spread_frame_files.cpp
   )
   target_include_directories(wisp_mpi
     PUBLIC ${PROJECT_SOURCE_DIR}/include

@@ -185,7 +185,10 @@ TEST(Estimate, SpreadOverProcessesSharesTheParticlesAndAddsGhostsThatGrowAsParts
     if (n == 2) {
       EXPECT_LT(r.memory_per_rank, one.memory_per_rank);
     }
-    EXPECT_GT(r.memory_first_rank, r.memory_per_rank) << "the first process gathers the frames pictures and checkpoints read";
+    // The first process holds the joined pictures, whatever the count; no particles are gathered.
+    const wisp::SpreadEstimate two = wisp::spread_estimate(s, e, 2);
+    EXPECT_GT(r.memory_first_rank, r.memory_per_rank);
+    EXPECT_EQ(r.memory_first_rank - r.memory_per_rank, two.memory_first_rank - two.memory_per_rank) << n;
   }
   const auto dir = wisp::test::temp_dir("estimate-ranks");
   wisp::test::write_text(dir / "s.json", R"({"solver": {"particle_spacing": 0.01}, "output": {"frames": 2},

@@ -35,7 +35,7 @@ int validate(const std::string& path, int ranks) {
   if (ranks > 1) {
     const SpreadEstimate r = spread_estimate(*scene, e, ranks);
     std::printf("  spread over %d processes (mpirun -np %d): %zu particles and about %zu ghosts each, %s each; "
-                "the first %s (it gathers every particle for previews, renders, exports and checkpoints)\n",
+                "the first %s (it joins the pictures)\n",
                 ranks, ranks, r.particles_per_rank, r.ghosts_per_rank,
                 bytes_text(static_cast<double>(r.memory_per_rank)).c_str(),
                 bytes_text(static_cast<double>(r.memory_first_rank)).c_str());

@@ -32,15 +32,14 @@ SceneEstimate estimate(const SceneDef& scene);
 // (copies of its neighbours' particles one cell deep round its own, with
 // each process's part taken as a cube of the particles at the solver's
 // spacing, and at most every other particle), and the memory they need. The
-// first process also gathers every particle for the frames whose outputs
-// read them all (previews, renders, exports, checkpoints, and the
-// checkpoint of a stopped run); frame files and stats are every process's.
+// first process also holds the frames' joined pictures (previews, renders,
+// VDB grids); no process gathers particles.
 struct SpreadEstimate {
   int ranks = 1;
   std::size_t particles_per_rank = 0;
   std::size_t ghosts_per_rank = 0;
   std::size_t memory_per_rank = 0;   // bytes
-  std::size_t memory_first_rank = 0; // bytes, with a gathered frame
+  std::size_t memory_first_rank = 0; // bytes, with a frame's pictures
 };
 SpreadEstimate spread_estimate(const SceneDef& scene, const SceneEstimate& estimate, int ranks);
 

@@ -41,6 +41,8 @@ Image render_volume(const VolumeGrid& grid, const SceneGeometry& geometry, const
 // run` with output.render.
 Image render_particles(const Particles& particles, SceneGeometry& geometry, const SceneDef& scene,
                        const RenderDef& render, double time, int threads = 0);
+// How render_particles splats them.
+SplatOptions render_splat_options(const RenderDef& render);
 
 // Previews: the cheap preset of the pictures above. The same camera
 // (default_framing() of the domain), Image and PNG writer, but no volume and
@@ -54,9 +56,13 @@ struct PreviewRange {
 // The ambient temperature and every emitter's.
 PreviewRange preview_range(const SceneDef& scene);
 // `surfaces`: per collider, points on its surface as it is now
-// (World::collider_surface); a collider without them is drawn from the scene.
+// (World::collider_surfaces(kPreviewSurfaceResolution)); a collider without
+// them is drawn from the scene.
+constexpr int kPreviewSurfaceResolution = 64;
+// With `join`, of every process's particles: the image on join->first (the
+// same bits as one process's of them all), an empty one on the others.
 Image render_preview(const Particles& particles, const SceneDef& scene, PreviewRange range,
-                     const std::vector<std::vector<Vec3>>& surfaces = {});
+                     const std::vector<std::vector<Vec3>>& surfaces = {}, const PieceJoin* join = nullptr);
 std::string encode_preview_png(const Particles& particles, const SceneDef& scene, PreviewRange range,
                                const std::vector<std::vector<Vec3>>& surfaces = {});
 // encode_preview_png() written atomically to path.

@@ -33,15 +33,22 @@ constexpr double kMinTimeStep = 1e-9;
 
 class World;
 class Partition;
+class SceneGeometry;
 struct FrameStats;
+
+// The frame files beside the particle file that a spread run's processes
+// make together: pictures and the VDB grid (each process splats its own
+// particles), and the VTK particle file (each writes its own rows).
+enum class FrameFile { preview, render, vdb, vtk };
 
 // The other processes of a run spread over several (src/mpi/, `mpirun -np N
 // wisp run`): the first process runs run_scene and decides what is written;
 // the others step beside it and hear from it here, so that none is left
 // waiting when it stops. Each frame's particle file and stats every process
-// writes and sums its own share of, and each checkpoint; the outputs that
-// read every particle (pictures, exports) the first process writes alone,
-// from a copy of every particle gathered for that frame.
+// writes and sums its own share of, and each checkpoint, and the VTK
+// exports; each picture (previews, renders, VDB grids) every process splats
+// its own particles into and the first joins and writes. No particle is
+// gathered on one process.
 class RunPeers {
  public:
   virtual ~RunPeers() = default;
@@ -56,16 +63,21 @@ class RunPeers {
   // holds the whole state the run continues from, of which each process
   // (this one too) is given its share.
   virtual void started(const Status& status, int first_frame, World* resumed) = 0;
-  // Before a frame's outputs (World::collect_parts): the ledgers and counts
-  // of the whole simulation and, with `particles`, a copy of every particle
-  // on the first process. True where it then holds every particle.
-  virtual bool gather(World& world, bool particles) = 0;
+  // Before a frame's outputs (World::collect_parts(false)): the ledgers and
+  // counts of the whole simulation on the first process.
+  virtual void gather(World& world) = 0;
   // The frame's particle file, every process writing its own particles
   // (those not gathered); the file's size.
   virtual Expected<std::size_t> write_frame(const std::string& path, const World& world) = 0;
   // A checkpoint at `frame`, every process writing its own particles' part
   // (the ledgers and counts gathered); the file's size.
   virtual Expected<std::size_t> write_checkpoint(const std::string& path, int frame, const World& world) = 0;
+  // A frame's file at path of every process's particles (those not
+  // gathered): a picture, which each process splats its own particles into
+  // and the first joins (PieceJoin) and writes, or a VTK file, which every
+  // process writes its own rows of.
+  virtual Status write_frame_file(FrameFile what, const std::string& path, const World& world,
+                               SceneGeometry& geometry) = 0;
   // The stats line's particle figures of every process's particles.
   virtual FrameStats measure(const World& world) = 0;
   // After each frame's files, frame 0's too: whether they were written.

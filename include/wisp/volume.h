@@ -8,9 +8,12 @@
 //                / sum (m_i/rho_i) W; the ambient temperature and 0 where no particle reaches
 // with m_i the particle's mass, a_i its aerosol mass fraction per composition
 // ("aerosol_<name>"), v_i its visibility (fade in and out) and h the
-// scene's smoothing length. The result does not depend on the thread count.
+// scene's smoothing length. The result does not depend on the thread count, nor on
+// how the particles are spread over processes (PieceJoin).
 
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <vector>
 
 #include "wisp/particles.h"
@@ -42,11 +45,25 @@ struct SplatOptions {
   std::size_t max_voxels = 64u << 20;
 };
 
+// A picture of particles that several processes hold (a spread run): each
+// process splats its own, and these join the processes' figures, every
+// process calling them in the same order. The voxels' and pixels' sums are
+// whole multiples of a unit (core/fixed_point.h), so the joined picture is
+// the same bits as one process's of every particle.
+struct PieceJoin {
+  bool first = true;                            // this process gets the joined picture
+  std::function<void(std::span<float>)> max;    // each value the largest over every process, on all
+  std::function<void(std::span<int64_t>)> sum;  // each value summed over every process, on the first
+};
+
 // The grid of the fields (the exporters) spans the particles that carry at
 // least this fraction of the most aerosol any one particle carries.
 constexpr float kVisibleCut = 1e-3f;
 
-VolumeGrid splat(const Particles& particles, const SceneDef& scene, const SplatOptions& options = {});
+// With `join`, every process's particles; its fields are filled only on
+// join->first (the others get the grid's size and place).
+VolumeGrid splat(const Particles& particles, const SceneDef& scene, const SplatOptions& options = {},
+                 const PieceJoin* join = nullptr);
 
 // kg of aerosol the particles show (each particle's aerosol times its
 // visibility): 0 for a frame that renders and exports as empty.

@@ -130,6 +130,8 @@ class World {
   // of about `resolution` nodes along the longest side, each near-surface
   // node moved onto the surface (for pictures).
   std::vector<Vec3> collider_surface(std::size_t c, int resolution) const;
+  // Every collider's, in the scene's order.
+  std::vector<std::vector<Vec3>> collider_surfaces(int resolution) const;
   CullingCount culling() const;
 
   // The complete state a later run continues from exactly: every particle

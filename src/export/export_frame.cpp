@@ -20,9 +20,12 @@ Status make_dir(const fs::path& p) {
   return std::nullopt;
 }
 
+}  // namespace
+
 // The .pvd lists every frame file in the folder, so a run resumed, or
 // exported in parts, still gets one whole series.
-Status write_pvd(const fs::path& dir, const SceneDef& scene, const char* ext) {
+Status write_vtk_series(const std::string& folder, const SceneDef& scene, const char* ext) {
+  const fs::path dir(folder);
   static const std::regex name(R"(frame_(\d{5,9})\.vt[pu])");
   std::vector<std::pair<int, std::string>> found;
   std::error_code ec;
@@ -38,18 +41,22 @@ Status write_pvd(const fs::path& dir, const SceneDef& scene, const char* ext) {
   return write_file_atomic((dir / "frames.pvd").string(), encode_pvd(steps));
 }
 
-}  // namespace
+Status export_vdb(const Particles& particles, const SceneDef& scene, float voxel, const std::string& path,
+                  const PieceJoin* join) {
+  SplatOptions opt;
+  opt.voxel = voxel;
+  const VolumeGrid grid = splat(particles, scene, opt, join);
+  if (join != nullptr && !join->first) return std::nullopt;
+  if (Status e = make_dir(fs::path(path).parent_path())) return e;
+  return write_file_atomic(path, encode_vdb(grid, scene));
+}
 
 Status export_frame(const Particles& particles, const SceneDef& scene, const ExportDef& formats,
                     const std::string& dir, int frame) {
   const std::string file = fmt::format("frame_{:05d}", frame);
   if (formats.vdb) {
-    const fs::path vdb = fs::path(dir) / "vdb";
-    if (Status e = make_dir(vdb)) return e;
-    SplatOptions opt;
-    opt.voxel = formats.voxel;
-    const VolumeGrid grid = splat(particles, scene, opt);
-    if (Status e = write_file_atomic((vdb / (file + ".vdb")).string(), encode_vdb(grid, scene))) return e;
+    const std::string path = (fs::path(dir) / "vdb" / (file + ".vdb")).string();
+    if (Status e = export_vdb(particles, scene, formats.voxel, path)) return e;
   }
   if (formats.vtk) {
     const fs::path vtk = fs::path(dir) / "vtk";
@@ -58,7 +65,7 @@ Status export_frame(const Particles& particles, const SceneDef& scene, const Exp
     if (Status e = write_file_atomic((vtk / (file + ext)).string(), encode_vtk(particles, formats.vtk_kind))) {
       return e;
     }
-    if (Status e = write_pvd(vtk, scene, ext)) return e;
+    if (Status e = write_vtk_series(vtk.string(), scene, ext)) return e;
   }
   return std::nullopt;
 }

@@ -10,6 +10,7 @@
 
 #include "mpi/mpi_partition.h"
 #include "mpi/spread_output.h"
+#include "mpi/spread_frame_files.h"
 #include "run/run_loop.h"
 #include "wisp/io.h"
 #include "wisp/spread.h"
@@ -32,7 +33,7 @@ Status send_status(Status s, MPI_Comm comm) {
 
 // What the first process asks of the others at a frame, each a collective
 // step they take beside it (MpiPeers::serve), until the frame is done.
-enum class FrameOp : int { gather, write_frame, write_checkpoint, measure, done };
+enum class FrameOp : int { gather, write_frame, write_checkpoint, write_frame_file, measure, done };
 
 class MpiPeers final : public RunPeers {
  public:
@@ -51,9 +52,9 @@ class MpiPeers final : public RunPeers {
     return exchange_start(std::nullopt, first, nullptr, &world);
   }
 
-  bool gather(World& world, bool particles) override {
-    ask(FrameOp::gather, particles ? 1 : 0);
-    return world.collect_parts(particles);
+  void gather(World& world) override {
+    ask(FrameOp::gather);
+    (void)world.collect_parts(false);
   }
   Expected<std::size_t> write_frame(const std::string& path, const World& world) override {
     ask(FrameOp::write_frame, 0, path);
@@ -68,6 +69,10 @@ class MpiPeers final : public RunPeers {
       return *e;
     }
     return bytes;
+  }
+  Status write_frame_file(FrameFile what, const std::string& path, const World& world, SceneGeometry& geometry) override {
+    ask(FrameOp::write_frame_file, static_cast<int>(what), path);
+    return write_frame_file_spread(what, path, world, &geometry, comm_);
   }
   FrameStats measure(const World& world) override {
     ask(FrameOp::measure);
@@ -85,10 +90,13 @@ class MpiPeers final : public RunPeers {
       MPI_Bcast(head, 2, MPI_INT, 0, comm_);
       const std::string text = broadcast_string(std::string(), 0, comm_);
       switch (static_cast<FrameOp>(head[0])) {
-        case FrameOp::gather: (void)world.collect_parts(head[1] != 0); break;
+        case FrameOp::gather: (void)world.collect_parts(false); break;
         case FrameOp::write_frame: (void)write_ply_spread(text, world.particles(), comm_, nullptr); break;
         case FrameOp::write_checkpoint:
           (void)write_checkpoint_spread(text, head[1], scene_fingerprint(world.scene()), world, comm_, nullptr);
+          break;
+        case FrameOp::write_frame_file:
+          (void)write_frame_file_spread(static_cast<FrameFile>(head[1]), text, world, nullptr, comm_);
           break;
         case FrameOp::measure: (void)measure_spread(world.particles(), world.scene(), comm_); break;
         case FrameOp::done: return send_status(std::nullopt, comm_);

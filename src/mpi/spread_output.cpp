@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/frame_sums.h"
+#include "wisp/export.h"
 
 namespace wisp {
 namespace {
@@ -128,6 +129,79 @@ Status write_ply_spread(const std::string& path, const Particles& mine, MPI_Comm
     std::string rows;
     append_ply_rows(mine, rows);
     return write(header.size() + before * row, rows);
+  });
+}
+
+Status write_vtk_spread(const std::string& path, const Particles& mine, VtkKind kind, MPI_Comm comm,
+                        std::size_t* bytes) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const Place place = place_of(mine.size(), comm);
+  const VtkLayout layout = vtk_layout(mine, kind, place.total);
+  const std::size_t arrays = layout.arrays.size();
+
+  // Each array's bytes are its count (4 bytes), then every process's rows:
+  // this process's run of them [start, end) and where its base64 goes.
+  struct Run {
+    uint64_t stream = 0, start = 0, end = 0, text_at = 0;
+    std::string bytes;
+  };
+  std::vector<Run> runs(arrays);
+  uint64_t at = 0;
+  for (std::size_t k = 0; k < arrays; ++k) {
+    const VtkArray& a = layout.arrays[k];
+    Run& r = runs[k];
+    r.stream = 4 + place.total * a.row_bytes;
+    r.start = rank == 0 ? 0 : 4 + place.before * a.row_bytes;
+    r.end = 4 + (place.before + mine.size()) * a.row_bytes;
+    if (rank == 0) {
+      const auto count = static_cast<uint32_t>(place.total * a.row_bytes);
+      r.bytes.assign(reinterpret_cast<const char*>(&count), sizeof count);
+    }
+    r.bytes += a.rows(place.before);
+    at += a.before.size();
+    r.text_at = at;
+    at += base64_size(r.stream);
+  }
+  const uint64_t tail_at = at, file_size = at + layout.tail.size();
+  if (bytes) *bytes = static_cast<std::size_t>(file_size);
+
+  // A base64 group is three bytes, and a process encodes the groups that
+  // start in its run: its last may need the first bytes of the next runs.
+  std::vector<char> heads(3 * arrays, 0);
+  for (std::size_t k = 0; k < arrays; ++k) {
+    const std::size_t n = std::min<std::size_t>(2, runs[k].bytes.size());
+    heads[3 * k] = static_cast<char>(n);
+    std::copy_n(runs[k].bytes.data(), n, heads.data() + 3 * k + 1);
+  }
+  std::vector<char> all_heads(heads.size() * static_cast<std::size_t>(size));
+  MPI_Allgather(heads.data(), static_cast<int>(heads.size()), MPI_CHAR, all_heads.data(), static_cast<int>(heads.size()),
+                MPI_CHAR, comm);
+
+  return write_together(path, file_size, comm, [&](auto write) -> Status {
+    if (rank == 0) {
+      for (std::size_t k = 0; k < arrays; ++k) {
+        const std::string& before = layout.arrays[k].before;
+        if (Status e = write(runs[k].text_at - before.size(), before)) return e;
+      }
+      if (Status e = write(tail_at, layout.tail)) return e;
+    }
+    for (std::size_t k = 0; k < arrays; ++k) {
+      const Run& r = runs[k];
+      const uint64_t g0 = (r.start + 2) / 3, g1 = (r.end + 2) / 3;  // the groups [g0, g1)
+      if (g1 <= g0) continue;
+      std::string group_bytes = r.bytes.substr(static_cast<std::size_t>(3 * g0 - r.start));
+      uint64_t need = std::min(3 * g1, r.stream) - r.end;
+      for (int next = rank + 1; next < size && need > 0; ++next) {
+        const char* head = all_heads.data() + static_cast<std::size_t>(next) * heads.size() + 3 * k;
+        for (int b = 0; b < head[0] && need > 0; ++b, --need) group_bytes += head[1 + b];
+      }
+      std::string text;
+      append_base64(text, group_bytes);
+      if (Status e = write(r.text_at + 4 * g0, text)) return e;
+    }
+    return Status{};
   });
 }
 

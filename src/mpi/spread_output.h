@@ -25,6 +25,14 @@ namespace wisp {
 // file's size.
 Status write_ply_spread(const std::string& path, const Particles& mine, MPI_Comm comm, std::size_t* bytes);
 
+// The particles of every process, in rank order, as one VTK XML file at
+// path: the bytes encode_vtk would write of them all (each process
+// base64-encodes its own rows and the one or two bytes of the next
+// processes' that complete its last group), whole or not at all; the same
+// status on every process; `bytes` gets the file's size.
+Status write_vtk_spread(const std::string& path, const Particles& mine, VtkKind kind, MPI_Comm comm,
+                        std::size_t* bytes);
+
 // A checkpoint of the world spread over comm's processes at `frame`, as one
 // file at path: the bytes encode_checkpoint would write of one process's
 // world, every process writing its own part of each particle column and

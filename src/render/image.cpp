@@ -56,14 +56,18 @@ Image render_volume(const VolumeGrid& grid, const SceneGeometry& geometry, const
   return img;
 }
 
-Image render_particles(const Particles& particles, SceneGeometry& geometry, const SceneDef& scene,
-                       const RenderDef& render, double time, int threads) {
+SplatOptions render_splat_options(const RenderDef& render) {
   SplatOptions opt;
   opt.voxel = render.voxel;
   opt.fields = false;
   // The medium keeps seven floats a voxel beside the grid's five: 16 M voxels is about 770 MB.
   opt.max_voxels = std::size_t{16} << 20;
-  const VolumeGrid grid = splat(particles, scene, opt);
+  return opt;
+}
+
+Image render_particles(const Particles& particles, SceneGeometry& geometry, const SceneDef& scene,
+                       const RenderDef& render, double time, int threads) {
+  const VolumeGrid grid = splat(particles, scene, render_splat_options(render));
   geometry.set_time(time);
   return render_volume(grid, geometry, scene, render, threads);
 }

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/fixed_point.h"
 #include "wisp/render.h"
 
 namespace wisp {
@@ -118,23 +119,10 @@ PreviewRange preview_range(const SceneDef& s) {
 }
 
 Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
-                     const std::vector<std::vector<Vec3>>& surfaces) {
+                     const std::vector<std::vector<Vec3>>& surfaces, const PieceJoin* join) {
   const int w = s.output.preview_width, h = s.output.preview_height;
   const Camera cam = framed_camera(default_framing(s.domain.min, s.domain.max), w, h);
-  Image img{w, h, std::vector<float>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3)};
-  for (int y = 0; y < h; ++y) {  // a dark vertical gradient
-    const float g = 0.04f + 0.06f * static_cast<float>(y) / static_cast<float>(h);
-    for (int x = 0; x < w; ++x) add(img, x, y, {g, g, g * 1.3f}, 1.0f);
-  }
-  draw_box(img, cam, s.domain.min, s.domain.max, {0.35f, 0.35f, 0.4f});
-  for (std::size_t k = 0; k < s.colliders.size(); ++k) {
-    const bool plane = s.colliders[k].shape.type == ShapeType::plane;
-    if (k < surfaces.size() && !plane) {
-      draw_surface(img, cam, surfaces[k]);
-    } else {
-      draw_collider(img, cam, s.colliders[k], s);
-    }
-  }
+  const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
 
   const auto& c = P.core();
   const auto x = P.f32(c.x), y = P.f32(c.y), z = P.f32(c.z), T = P.f32(c.temperature);
@@ -166,6 +154,7 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
   if (by_composition || air >= 0) {
     for (std::size_t i = 0; i < P.size(); ++i) most = std::max(most, aerosol_of(i));
   }
+  if (join != nullptr && join->max) join->max(std::span<float>(&most, 1));
   auto opacity = [&](std::size_t i) {
     if (air >= 0 && comp[i] == air) return most > 0 ? aerosol_of(i) / most : 0.0f;
     if (!by_composition) return 1.0f;
@@ -184,6 +173,11 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
     const Vec3 own = comp[i] < s.compositions.size() ? s.compositions[comp[i]].color : Vec3{0.8f, 0.8f, 0.8f};
     return total > 0 ? mix * (1.0f / total) : own;
   };
+  // The particles' light, in whole units of 2^-31 (a disc adds at most
+  // 0.35 of its colour to a pixel), so that it sums to the same bits however
+  // the particles are spread over processes.
+  const FixedUnit unit = FixedUnit::below(256.0);
+  std::vector<int64_t> light(pixels * 3, 0);
   for (std::size_t i = 0; i < P.size(); ++i) {
     float px, py, depth;
     if (comp[i] == air && aerosol_of(i) <= 0) continue;
@@ -194,15 +188,39 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
     const float alpha = std::min(0.35f, 0.6f / (rad * rad)) * opacity(i);
     const int r = static_cast<int>(std::ceil(rad));
     for (int dy = -r; dy <= r; ++dy) {
+      const int at_y = static_cast<int>(py) + dy;
+      if (at_y < 0 || at_y >= h) continue;
       for (int dx = -r; dx <= r; ++dx) {
+        const int at_x = static_cast<int>(px) + dx;
+        if (at_x < 0 || at_x >= w) continue;
         const float d2 = (static_cast<float>(dx * dx + dy * dy)) / (rad * rad);
         if (d2 >= 1.0f) continue;
-        const float fall = (1.0f - d2) * (1.0f - d2);
-        add(img, static_cast<int>(px) + dx, static_cast<int>(py) + dy, col, alpha * fall);
+        const float a = alpha * (1.0f - d2) * (1.0f - d2);
+        int64_t* l = light.data() + 3 * (static_cast<std::size_t>(at_y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(at_x));
+        l[0] += unit.of(col.x * a);
+        l[1] += unit.of(col.y * a);
+        l[2] += unit.of(col.z * a);
       }
     }
   }
+  if (join != nullptr && join->sum) join->sum(light);
+  if (join != nullptr && !join->first) return Image{};
 
+  Image img{w, h, std::vector<float>(pixels * 3)};
+  for (int py = 0; py < h; ++py) {  // a dark vertical gradient
+    const float g = 0.04f + 0.06f * static_cast<float>(py) / static_cast<float>(h);
+    for (int px = 0; px < w; ++px) add(img, px, py, {g, g, g * 1.3f}, 1.0f);
+  }
+  draw_box(img, cam, s.domain.min, s.domain.max, {0.35f, 0.35f, 0.4f});
+  for (std::size_t k = 0; k < s.colliders.size(); ++k) {
+    const bool plane = s.colliders[k].shape.type == ShapeType::plane;
+    if (k < surfaces.size() && !plane) {
+      draw_surface(img, cam, surfaces[k]);
+    } else {
+      draw_collider(img, cam, s.colliders[k], s);
+    }
+  }
+  for (std::size_t k = 0; k < light.size(); ++k) img.rgb[k] += static_cast<float>(unit.value(light[k]));
   return img;
 }
 

@@ -2,9 +2,10 @@
 //
 // The grid is filled by gathering rather than scattering with atomics: the z
 // layers are cut into slabs, each particle is listed in the slabs its support
-// reaches, and each thread fills whole slabs adding its particles in their
-// order. Every voxel therefore sums the same terms in the same order on any
-// number of threads.
+// reaches, and each thread fills whole slabs. Every voxel's sum is of whole
+// multiples of a unit (2^-40 of the field's largest term anywhere), so it is
+// the same bits on any number of threads and over any number of processes,
+// each adding its own particles (PieceJoin).
 //
 // Temperature and velocity: sum (m/rho) f W is the SPH interpolant, exact for
 // a constant field where the kernel is covered by particles. At the smoke's
@@ -18,6 +19,7 @@
 #include <limits>
 #include <cmath>
 
+#include "core/fixed_point.h"
 #include "core/kernel.h"
 
 namespace wisp {
@@ -74,6 +76,55 @@ std::vector<Source> sources_of(const Particles& P, const SceneDef& scene, bool f
   return out;
 }
 
+// What a source adds to a voxel, per unit of kernel weight, in this order.
+enum Field : std::size_t { kDensity, kExtinction, kRed, kGreen, kBlue, kCover, kHeat, kMomX, kMomY, kMomZ, kFields };
+
+void terms_of(const Source& s, float* t) {
+  t[kDensity] = s.mass;
+  t[kExtinction] = s.extinction;
+  t[kRed] = s.r;
+  t[kGreen] = s.g;
+  t[kBlue] = s.b;
+  t[kCover] = s.volume;
+  t[kHeat] = s.volume * s.temperature;
+  t[kMomX] = s.volume * s.v.x;
+  t[kMomY] = s.volume * s.v.y;
+  t[kMomZ] = s.volume * s.v.z;
+}
+
+// Each value the largest over the processes (this one's alone without join).
+void join_max(const PieceJoin* join, std::span<float> v) {
+  if (join != nullptr && join->max) join->max(v);
+}
+
+// The box the grid spans, over every process's sources: their kernel
+// supports within the domain, or nothing when no process has any.
+bool grid_box(const std::vector<Source>& src, const SceneDef& scene, const SplatOptions& options, float support,
+              const PieceJoin* join, Vec3& lo, Vec3& hi) {
+  // With the fields, every particle is a source (its temperature and
+  // velocity), and a few strays far from the plume would stretch the grid
+  // over metres of empty voxels: it spans the visible aerosol instead, the
+  // particles carrying at least kVisibleCut of the most any one carries
+  // (every particle when none carries any). Strays beyond are left out.
+  float most[2] = {0, src.empty() ? 0.0f : 1.0f};
+  for (const Source& s : src) most[0] = std::max(most[0], s.mass);
+  join_max(join, most);
+  if (most[1] <= 0) return false;
+  const float cut = options.fields ? most[0] * kVisibleCut : 0.0f;
+  constexpr float far = std::numeric_limits<float>::max();
+  float box[6] = {-far, -far, -far, -far, -far, -far};  // -lo, hi
+  for (const Source& s : src) {
+    if (most[0] > 0 && s.mass < cut) continue;
+    box[0] = std::max(box[0], -s.x.x), box[1] = std::max(box[1], -s.x.y), box[2] = std::max(box[2], -s.x.z);
+    box[3] = std::max(box[3], s.x.x), box[4] = std::max(box[4], s.x.y), box[5] = std::max(box[5], s.x.z);
+  }
+  join_max(join, box);
+  const Vec3 r{support, support, support};
+  lo = cwise_max(Vec3{-box[0], -box[1], -box[2]} - r, scene.domain.min);
+  hi = cwise_min(Vec3{box[3], box[4], box[5]} + r, scene.domain.max);
+  return true;
+}
+
 }  // namespace
 
 double visible_aerosol_mass(const Particles& P, const SceneDef& scene) {
@@ -82,36 +133,18 @@ double visible_aerosol_mass(const Particles& P, const SceneDef& scene) {
   return kg;
 }
 
-VolumeGrid splat(const Particles& P, const SceneDef& scene, const SplatOptions& options) {
+VolumeGrid splat(const Particles& P, const SceneDef& scene, const SplatOptions& options, const PieceJoin* join) {
   const CubicSpline W(scene.solver.h());
   const float support = W.support;
   const std::vector<Source> src = sources_of(P, scene, options.fields);
+  const bool keep = join == nullptr || join->first;
 
   VolumeGrid g;
   g.voxel = options.voxel > 0 ? options.voxel : 0.5f * scene.solver.particle_spacing;
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
-  if (!src.empty()) {
-    // With the fields, every particle is a source (its temperature and
-    // velocity), and a few strays far from the plume would stretch the grid
-    // over metres of empty voxels: it spans the visible aerosol instead, the
-    // particles carrying at least kVisibleCut of the most any one carries
-    // (every particle when none carries any). Strays beyond are left out.
-    float most = 0;
-    for (const Source& s : src) most = std::max(most, s.mass);
-    const float cut = options.fields ? most * kVisibleCut : 0.0f;
-    lo = Vec3{std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
-    hi = -lo;
-    for (const Source& s : src) {
-      if (most > 0 && s.mass < cut) continue;
-      lo = cwise_min(lo, s.x);
-      hi = cwise_max(hi, s.x);
-    }
-    const Vec3 r{support, support, support};
-    lo = cwise_max(lo - r, scene.domain.min);
-    hi = cwise_min(hi + r, scene.domain.max);
-  }
+  const bool any = grid_box(src, scene, options, support, join, lo, hi);
   auto count = [&](float voxel, float a, float b) { return std::max(1, static_cast<int>(std::ceil((b - a) / voxel)) + 1); };
-  if (src.empty()) {
+  if (!any) {
     g.origin = scene.domain.min;
     g.nx = g.ny = g.nz = 1;
   } else {
@@ -125,16 +158,29 @@ VolumeGrid splat(const Particles& P, const SceneDef& scene, const SplatOptions& 
     g.origin = lo;
   }
   const std::size_t n = g.size();
-  for (auto* f : {&g.density, &g.extinction, &g.scatter_r, &g.scatter_g, &g.scatter_b}) f->assign(n, 0.0f);
+  const std::size_t fields = options.fields ? kFields : kCover;
+  std::vector<float>* out[kFields] = {&g.density, &g.extinction, &g.scatter_r, &g.scatter_g, &g.scatter_b,
+                                      nullptr,    &g.temperature, &g.vx,       &g.vy,        &g.vz};
   std::vector<float> cover;
-  if (options.fields) {
-    for (auto* f : {&g.temperature, &g.vx, &g.vy, &g.vz}) f->assign(n, 0.0f);
-    cover.assign(n, 0.0f);
+  out[kCover] = &cover;
+  if (keep) {
+    for (std::size_t f = 0; f < fields; ++f) out[f]->assign(n, 0.0f);
   }
-  if (src.empty()) {
-    if (options.fields) std::fill(g.temperature.begin(), g.temperature.end(), scene.ambient.temperature);
+  if (!any) {
+    if (keep && options.fields) std::fill(g.temperature.begin(), g.temperature.end(), scene.ambient.temperature);
     return g;
   }
+
+  // Each field's unit, from its largest term anywhere (the kernel's peak).
+  float most[kFields] = {};
+  for (const Source& s : src) {
+    float t[kFields];
+    terms_of(s, t);
+    for (std::size_t f = 0; f < fields; ++f) most[f] = std::max(most[f], std::abs(t[f]));
+  }
+  join_max(join, std::span<float>(most, fields));
+  FixedUnit unit[kFields];
+  for (std::size_t f = 0; f < fields; ++f) unit[f] = FixedUnit::below(static_cast<double>(most[f]) * W.w(0));
 
   const float inv = 1.0f / g.voxel;
   auto first_index = [&](float p, float o, int nmax) {
@@ -143,6 +189,9 @@ VolumeGrid splat(const Particles& P, const SceneDef& scene, const SplatOptions& 
   auto last_index = [&](float p, float o, int nmax) {
     return std::clamp(static_cast<int>(std::floor((p + support - o) * inv)), -1, nmax - 1);
   };
+  // Each thread fills whole slabs of z layers, so no two add to one voxel;
+  // the grid is filled a chunk of slabs at a time, in whole units, and each
+  // chunk joined over the processes before it becomes floats.
   constexpr int slab = 4;  // z layers per slab
   const int slabs = (g.nz + slab - 1) / slab;
   std::vector<std::vector<uint32_t>> in_slab(static_cast<std::size_t>(slabs));
@@ -151,42 +200,50 @@ VolumeGrid splat(const Particles& P, const SceneDef& scene, const SplatOptions& 
     if (k1 < k0) continue;
     for (int s = k0 / slab; s <= k1 / slab; ++s) in_slab[static_cast<std::size_t>(s)].push_back(static_cast<uint32_t>(i));
   }
+  const std::size_t layer = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
+  constexpr std::size_t kChunkVoxels = std::size_t{1} << 20;
+  const int chunk_slabs = std::max(2, static_cast<int>(kChunkVoxels / (layer * slab)));
+  std::vector<int64_t> acc;
 
+  for (int s0 = 0; s0 < slabs; s0 += chunk_slabs) {
+    const int s1 = std::min(slabs, s0 + chunk_slabs);
+    const int z0 = s0 * slab, z1 = std::min(g.nz, s1 * slab);
+    const std::size_t cn = layer * static_cast<std::size_t>(z1 - z0);
+    acc.assign(cn * fields, 0);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int s = 0; s < slabs; ++s) {
-    const int zs = s * slab, ze = std::min(g.nz, zs + slab);
-    for (uint32_t i : in_slab[static_cast<std::size_t>(s)]) {
-      const Source& p = src[i];
-      const int i0 = first_index(p.x.x, g.origin.x, g.nx), i1 = last_index(p.x.x, g.origin.x, g.nx);
-      const int j0 = first_index(p.x.y, g.origin.y, g.ny), j1 = last_index(p.x.y, g.origin.y, g.ny);
-      const int k0 = std::max(zs, first_index(p.x.z, g.origin.z, g.nz));
-      const int k1 = std::min(ze - 1, last_index(p.x.z, g.origin.z, g.nz));
-      for (int k = k0; k <= k1; ++k) {
-        for (int j = j0; j <= j1; ++j) {
-          for (int ii = i0; ii <= i1; ++ii) {
-            const float w = W.w(length(g.center(ii, j, k) - p.x));
-            if (w <= 0) continue;
-            const std::size_t v = g.index(ii, j, k);
-            g.density[v] += p.mass * w;
-            g.extinction[v] += p.extinction * w;
-            g.scatter_r[v] += p.r * w;
-            g.scatter_g[v] += p.g * w;
-            g.scatter_b[v] += p.b * w;
-            if (options.fields) {
-              const float vw = p.volume * w;
-              cover[v] += vw;
-              g.temperature[v] += vw * p.temperature;
-              g.vx[v] += vw * p.v.x;
-              g.vy[v] += vw * p.v.y;
-              g.vz[v] += vw * p.v.z;
+    for (int s = s0; s < s1; ++s) {
+      const int zs = s * slab, ze = std::min(g.nz, zs + slab);
+      for (uint32_t i : in_slab[static_cast<std::size_t>(s)]) {
+        const Source& p = src[i];
+        float t[kFields];
+        terms_of(p, t);
+        const int i0 = first_index(p.x.x, g.origin.x, g.nx), i1 = last_index(p.x.x, g.origin.x, g.nx);
+        const int j0 = first_index(p.x.y, g.origin.y, g.ny), j1 = last_index(p.x.y, g.origin.y, g.ny);
+        const int k0 = std::max(zs, first_index(p.x.z, g.origin.z, g.nz));
+        const int k1 = std::min(ze - 1, last_index(p.x.z, g.origin.z, g.nz));
+        for (int k = k0; k <= k1; ++k) {
+          for (int j = j0; j <= j1; ++j) {
+            for (int ii = i0; ii <= i1; ++ii) {
+              const float w = W.w(length(g.center(ii, j, k) - p.x));
+              if (w <= 0) continue;
+              const std::size_t v = g.index(ii, j, k) - layer * static_cast<std::size_t>(z0);
+              for (std::size_t f = 0; f < fields; ++f) acc[f * cn + v] += unit[f].of(t[f] * w);
             }
           }
         }
       }
     }
+    if (join != nullptr && join->sum) join->sum(acc);
+    if (!keep) continue;
+    const std::size_t base = layer * static_cast<std::size_t>(z0);
+    for (std::size_t f = 0; f < fields; ++f) {
+      float* dst = out[f]->data() + base;
+      const int64_t* a = acc.data() + f * cn;
+      for (std::size_t v = 0; v < cn; ++v) dst[v] = static_cast<float>(unit[f].value(a[v]));
+    }
   }
 
-  if (options.fields) {
+  if (keep && options.fields) {
     const float ambient = scene.ambient.temperature;
     for (std::size_t v = 0; v < n; ++v) {
       if (cover[v] >= 1.0f) {

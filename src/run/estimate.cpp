@@ -154,18 +154,23 @@ double domain_voxels(const SceneDef& s, float voxel, double cap) {
 // float RGB image and its PNG rows for a preview or a render, and the
 // render's and the VDB export's grids (each at most what their code allows).
 std::size_t image_bytes(const SceneDef& s) {
-  constexpr double kPixel = 3 * 4 + 3;  // float RGB, and the 8-bit PNG bytes
+  // Float RGB, the 8-bit PNG bytes, and the 64-bit sums the light is added in.
+  constexpr double kPixel = 3 * 4 + 3 + 3 * 8;
+  // The grids are summed a chunk of at most 1M voxels at a time, 64 bits a field.
+  const double chunk = double(std::size_t{1} << 20) * 8;
   const OutputDef& o = s.output;
   double most = kPixel * o.preview_width * o.preview_height;  // frame 0 has one, whatever preview_every says
   if (o.render.enabled) {
     // Five floats a voxel (density, extinction, RGB scattering), and the
     // lighting's medium about as much again, at most 16M voxels.
-    most = std::max(most, kPixel * o.render.width * o.render.height +
-                              2 * 5 * 4 * domain_voxels(s, o.render.voxel, double(std::size_t{16} << 20)));
+    const double voxels = domain_voxels(s, o.render.voxel, double(std::size_t{16} << 20));
+    most = std::max(most, kPixel * o.render.width * o.render.height + 2 * 5 * 4 * voxels +
+                              5 * std::min(voxels * 8, chunk));
   }
   if (o.exports.vdb) {
     // Ten floats a voxel with the fields, at most 64M voxels.
-    most = std::max(most, 10 * 4 * domain_voxels(s, o.exports.voxel, double(std::size_t{64} << 20)));
+    const double voxels = domain_voxels(s, o.exports.voxel, double(std::size_t{64} << 20));
+    most = std::max(most, 10 * 4 * voxels + 10 * std::min(voxels * 8, chunk));
   }
   return static_cast<std::size_t>(most);
 }
@@ -202,11 +207,8 @@ SpreadEstimate spread_estimate(const SceneDef& s, const SceneEstimate& e, int ra
   const double local = static_cast<double>(r.particles_per_rank + r.ghosts_per_rank);
   // As estimate(): growth by doubling, and up to 8 cells a particle.
   r.memory_per_rank = static_cast<std::size_t>(2 * local * per + cell_bytes * 8 * local);
-  Particles probe;
-  make_mixture(s, probe);
-  std::size_t row = 0;
-  for (const auto& a : probe.attributes()) row += a.bytes();
-  r.memory_first_rank = r.memory_per_rank + static_cast<std::size_t>(n) * row + image_bytes(s);
+  // The first process holds the joined pictures; no process gathers particles.
+  r.memory_first_rank = r.memory_per_rank + image_bytes(s);
   return r;
 }
 

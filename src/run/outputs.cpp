@@ -39,11 +39,10 @@ Output frames(OutputContext& c) {
   Output o;
   o.folder = "frames";
   o.made_first = true;
-  o.reads_all = false;  // each process writes its own
   o.file_name = frame_file_name;
   o.write = [&c](int f) -> Status {
     const std::string path = (c.dir / "frames" / frame_file_name(f)).string();
-    if (c.spread) {
+    if (c.peers) {
       auto bytes = c.peers->write_frame(path, c.world);
       if (!bytes) return bytes.error();
       c.frame_bytes = *bytes + 4096;
@@ -64,7 +63,6 @@ Output deposits(OutputContext& c) {
     return k.material.deposition > 0 || (k.material.porosity > 0 && k.material.filtering > 0);
   });
   o.made_first = true;
-  o.reads_all = false;  // the ledgers, which the first process keeps whole
   o.file_name = frame_file_name;
   o.write = [&c](int f) {
     std::vector<std::vector<DepositPoint>> maps;
@@ -85,8 +83,10 @@ Output render(OutputContext& c) {
   o.every = render.every;
   o.file_name = render_file_name;
   o.write = [&c, &render](int f) {
+    const std::string path = (c.dir / "render" / render_file_name(f)).string();
+    if (c.peers) return c.peers->write_frame_file(FrameFile::render, path, c.world, c.geometry);
     const Image image = render_particles(c.world.particles(), c.geometry, c.scene, render, c.world.time());
-    return write_file_atomic((c.dir / "render" / render_file_name(f)).string(), encode_png(image));
+    return write_file_atomic(path, encode_png(image));
   };
   // Every frame rendered into the folder, this run's and, when it was
   // resumed, the earlier part's.
@@ -117,7 +117,16 @@ Output exported(OutputContext& c, bool vdb) {
   ExportDef one = exports;
   one.vdb = vdb;
   one.vtk = !vdb;
-  o.write = [&c, one](int f) { return export_frame(c.world.particles(), c.scene, one, c.dir.string(), f); };
+  o.write = [&c, one, vdb, ext, name = o.file_name](int f) -> Status {
+    if (!c.peers) return export_frame(c.world.particles(), c.scene, one, c.dir.string(), f);
+    const fs::path folder = c.dir / (vdb ? "vdb" : "vtk");
+    if (Status e = make_dir(folder)) return e;
+    if (Status e = c.peers->write_frame_file(vdb ? FrameFile::vdb : FrameFile::vtk, (folder / name(f)).string(),
+                                             c.world, c.geometry)) {
+      return e;
+    }
+    return vdb ? std::nullopt : write_vtk_series(folder.string(), c.scene, ext);
+  };
   return o;
 }
 
@@ -127,11 +136,10 @@ Output previews(OutputContext& c) {
   o.made_first = true;
   o.every = c.scene.output.preview_every;
   o.file_name = preview_file_name;
-  o.write = [&c, range = preview_range(c.scene)](int f) {
-    std::vector<std::vector<Vec3>> surfaces;
-    for (std::size_t k = 0; k < c.scene.colliders.size(); ++k) surfaces.push_back(c.world.collider_surface(k, 64));
-    return write_preview((c.dir / "previews" / preview_file_name(f)).string(), c.world.particles(), c.scene, range,
-                         surfaces);
+  o.write = [&c](int f) {
+    const std::string path = (c.dir / "previews" / preview_file_name(f)).string();
+    if (c.peers) return c.peers->write_frame_file(FrameFile::preview, path, c.world, c.geometry);
+    return write_preview(path, c.world.particles(), c.scene, preview_range(c.scene), c.world.collider_surfaces(kPreviewSurfaceResolution));
   };
   return o;
 }
@@ -142,7 +150,6 @@ Output checkpoints(OutputContext& c) {
   o.every = c.scene.output.checkpoint_every;
   o.last_frame = false;
   o.after_stats = true;
-  o.reads_all = false;  // each process writes its own part
   o.file_name = checkpoint_file_name;
   o.write = [&c, every = o.every](int f) -> Status {
     if (Status e = write_checkpoint(c, f)) return e;
@@ -187,7 +194,7 @@ Status write_checkpoint(OutputContext& c, int frame) {
   const fs::path dir = c.dir / "checkpoints";
   if (Status e = make_dir(dir)) return e;
   const std::string path = (dir / checkpoint_file_name(frame)).string();
-  if (c.spread) {
+  if (c.peers) {
     auto bytes = c.peers->write_checkpoint(path, frame, c.world);
     if (!bytes) return bytes.error();
     c.checkpoint_bytes = *bytes;

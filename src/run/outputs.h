@@ -29,9 +29,6 @@ struct Output {
   int every = 1;             // frames f with f % every == 0 get a file; 0: none
   bool last_frame = true;    // and the run's last frame, whatever `every` says
   bool after_stats = false;  // written after the frame's stats line, not with its files
-  // Reads every particle: in a spread run the first process gathers them
-  // for the frames it is due (RunPeers::gather).
-  bool reads_all = true;
   std::function<std::string(int frame)> file_name;  // frame f's file in `folder`
   std::function<Status(int frame)> write;
   // Once the run has reached its end (not when stopped); warnings go to `warn`.
@@ -48,11 +45,9 @@ struct OutputContext {
   const World& world;
   SceneGeometry& geometry;     // posed at each rendered frame's time
   std::filesystem::path dir;   // the run folder
-  // A spread run's other processes, and whether this frame's particles are
-  // spread over them (not gathered here): then the frame file and the stats
-  // are every process's work.
+  // A spread run's other processes, with whom every file of the frame and
+  // its stats are made (each process holds its own particles).
   RunPeers* peers = nullptr;
-  bool spread = false;
   std::size_t frame_bytes = 0;       // about what the last frame's particle file took
   std::size_t checkpoint_bytes = 0;  // what the last checkpoint took
 };

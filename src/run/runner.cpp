@@ -234,7 +234,7 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
   // The frame's stats line, then what is written after it, then the
   // warnings and the progress.
   auto write_stats = [&](int f) -> Status {
-    const FrameStats st = frame_stats(out.spread ? opt.peers->measure(world) : measure(world.particles(), scene),
+    const FrameStats st = frame_stats(opt.peers ? opt.peers->measure(world) : measure(world.particles(), scene),
                                       world, world.take_solver_stats(), f,
                                       std::chrono::duration<double>(clock::now() - t0).count());
     if (Status e = append_line(stats_path, stats_json_line(st))) return e;
@@ -246,13 +246,6 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
                     world.step_count(), st.wall_seconds});
     }
     return std::nullopt;
-  };
-
-  // Whether frame f's files read every particle (a spread run gathers them);
-  // a stopped run's checkpoint, or a full disk's, does not.
-  auto reads_all = [&](int f, bool stopped, const Status& disk) {
-    if (stopped || disk) return false;
-    return std::any_of(outputs.begin(), outputs.end(), [&](const Output& o) { return o.reads_all && o.due(f, last); });
   };
 
   int first = 1;
@@ -285,7 +278,7 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
     // 0; then all of it is replaced.
     const bool earlier = fs::exists(stats_path);
     // Spread over processes, frame 0's particles are too (World(scene, part)).
-    out.spread = opt.peers && !opt.peers->gather(world, reads_all(0, false, std::nullopt));
+    if (opt.peers) opt.peers->gather(world);
     if (Status e = write_outputs(0, false)) return *e;
     if (earlier) {
       warn(fmt::format("{} held an earlier run; this run replaces it (use --resume to continue a run instead)",
@@ -296,7 +289,6 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
     if (Status e = write_file_atomic((dir / "scene.resolved.json").string(), scene_to_json(scene))) return *e;
     if (Status e = write_file_atomic(stats_path, "")) return *e;
     if (Status e = write_stats(0)) return *e;
-    out.spread = false;
     world.release_parts();
   }
   gate.frame_zero_written();
@@ -329,9 +321,8 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
     if (!stall.why.empty()) return stall_error(scene, world.time(), f, stall.why);
     const bool stopped = world.time() < t;
     const Status disk = stopped ? std::nullopt : check_disk(f);
-    out.spread = opt.peers && !opt.peers->gather(world, reads_all(f, stopped, disk));
+    if (opt.peers) opt.peers->gather(world);
     const Status written = write_frame(f, stopped, disk);
-    out.spread = false;
     world.release_parts();
     if (opt.peers) opt.peers->frame_written(written);
     if (written) return *written;

@@ -290,6 +290,12 @@ AerosolBalance World::aerosol_ledger() const {
   return b;
 }
 
+std::vector<std::vector<Vec3>> World::collider_surfaces(int resolution) const {
+  std::vector<std::vector<Vec3>> all;
+  for (std::size_t c = 0; c < scene().colliders.size(); ++c) all.push_back(collider_surface(c, resolution));
+  return all;
+}
+
 std::vector<Vec3> World::collider_surface(std::size_t c, int resolution) const {
   const DomainDef& d = s_->scene.domain;
   return surface_points(s_->colliders.at(c), Aabb{d.min, d.max}, resolution);

@@ -51,6 +51,21 @@ void expect_same_frames(const fs::path& a, const fs::path& b, int frames) {
     ASSERT_FALSE(fa.empty()) << a / name;
     EXPECT_TRUE(fa == fb) << name << " differs between " << a << " and " << b;
   }
+  // The pictures, which every process draws its own particles into, and
+  // the VTK exports, which each writes its own rows of; a VDB file carries a
+  // random id of its own, so only its size can be compared.
+  for (const char* folder : {"previews", "render", "vdb", "vtk"}) {
+    if (!fs::is_directory(a / folder)) continue;
+    for (const auto& entry : fs::directory_iterator(a / folder)) {
+      const fs::path name = fs::path(folder) / entry.path().filename();
+      ASSERT_TRUE(fs::exists(b / name)) << b / name;
+      if (std::string(folder) == "vdb") {
+        EXPECT_EQ(fs::file_size(a / name), fs::file_size(b / name)) << name;
+      } else {
+        EXPECT_TRUE(read_text(a / name) == read_text(b / name)) << name << " differs between " << a << " and " << b;
+      }
+    }
+  }
 }
 
 // Whether a binary PLY holds as many bytes as its header says.
@@ -98,7 +113,8 @@ TEST(Spread, AirModeInAClosedBoxWritesTheSameFramesOverTwoAndThreeProcesses) {
 }
 
 // Wind through open faces of a box of air, round an obstacle: inflow,
-// outflow and the refilled buffers, previews gathered every sixth frame.
+// outflow and the refilled buffers; a preview, a render, a VDB grid and a
+// VTK file every sixth frame, of every process's particles.
 TEST(Spread, AirThroughOpenFacesWritesTheSameFramesOverTwoAndThreeProcesses) {
   expect_same_run_over_processes("spread-air-open", shell_word(source_path("tests/scenes/spread_air_open.json")), 12);
 }

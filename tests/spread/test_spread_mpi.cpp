@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -17,9 +19,12 @@
 
 #include "mpi/mpi_partition.h"
 #include "mpi/spread_output.h"
+#include "mpi/spread_frame_files.h"
 #include "sim/world_state.h"
 #include "support.h"
+#include "wisp/export.h"
 #include "wisp/io.h"
+#include "wisp/render.h"
 #include "wisp/world.h"
 
 using namespace wisp;
@@ -313,6 +318,104 @@ TEST(SpreadMpi, FrameFilesAndStatsAreEveryProcesssWithoutGatheringAndOneProcesss
   if (rank_here() == 0) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path() << " left behind";
+    }
+  }
+}
+
+// The pictures a spread run draws without gathering the particles (a
+// preview, a render, a VDB grid): each process splats its own and the first
+// joins them; the files are one process's of every particle, byte for byte.
+// spread_mixed's smoke is every particle's; spread_air's aerosol is mixed
+// into its air particles, which only the fields (the VDB) draw whole.
+TEST(SpreadMpi, PicturesJoinedFromEveryProcesssParticlesAreOneProcesss) {
+  for (const char* file : {"tests/scenes/spread_mixed.json", "tests/scenes/spread_air.json"}) {
+    auto loaded = load_scene_file(source_path(file));
+    ASSERT_TRUE(loaded.ok()) << file;
+    SceneDef def = *loaded;
+    def.output.render.width = 96;
+    def.output.render.height = 72;
+    def.output.preview_width = 160;
+    def.output.preview_height = 120;
+    const auto c = compiled(def);
+    const SceneDef& s = c->def();
+    Pair w(c);
+    const std::string dir = broadcast_string(rank_here() == 0 ? temp_dir("spread-pictures").string() : "", 0,
+                                             MPI_COMM_WORLD);
+    SceneGeometry geometry(*c);
+    for (int f = 2; f <= 6; f += 4) {
+      const double t = f / static_cast<double>(s.output.fps);
+      ASSERT_FALSE(w.one.advance_to(t));
+      ASSERT_FALSE(w.spread.advance_to(t));
+      EXPECT_FALSE(w.spread.collect_parts(false));
+      const std::string at = dir + "/" + std::to_string(f);
+      ASSERT_FALSE(write_frame_file_spread(FrameFile::preview, at + ".preview.png", w.spread, &geometry, MPI_COMM_WORLD));
+      ASSERT_FALSE(write_frame_file_spread(FrameFile::render, at + ".render.png", w.spread, &geometry, MPI_COMM_WORLD));
+      ASSERT_FALSE(write_frame_file_spread(FrameFile::vdb, at + ".vdb", w.spread, &geometry, MPI_COMM_WORLD));
+      // A VDB file carries a random id of its own, so the grid is compared.
+      SplatOptions opt;
+      opt.voxel = s.output.exports.voxel;
+      const PieceJoin join = join_over(MPI_COMM_WORLD);
+      const VolumeGrid joined = splat(w.spread.particles(), s, opt, &join);
+      if (rank_here() == 0) {
+        const Particles& all = w.one.particles();
+        EXPECT_LT(w.spread.particles().size(), all.size()) << "the first process gathered them";
+        EXPECT_TRUE(read_text(at + ".preview.png") ==
+                    encode_preview_png(all, s, preview_range(s), w.one.collider_surfaces(kPreviewSurfaceResolution)))
+            << file << " frame " << f << ": the preview differs from one process's";
+        EXPECT_TRUE(read_text(at + ".render.png") ==
+                    encode_png(render_particles(all, geometry, s, s.output.render, w.one.time())))
+            << file << " frame " << f << ": the render differs from one process's";
+        const VolumeGrid grid = splat(all, s, opt);
+        EXPECT_GT(*std::max_element(grid.density.begin(), grid.density.end()), 0.0f) << file << ": nothing to see";
+        EXPECT_EQ(joined.nx, grid.nx);
+        EXPECT_EQ(joined.ny, grid.ny);
+        EXPECT_EQ(joined.nz, grid.nz);
+        EXPECT_EQ(joined.voxel, grid.voxel);
+        for (auto field : {&VolumeGrid::density, &VolumeGrid::extinction, &VolumeGrid::scatter_r,
+                           &VolumeGrid::temperature, &VolumeGrid::vx, &VolumeGrid::vy, &VolumeGrid::vz}) {
+          EXPECT_TRUE(joined.*field == grid.*field) << file << " frame " << f << ": a field of the grid differs";
+        }
+        EXPECT_EQ(read_text(at + ".vdb").size(), encode_vdb(grid, s).size()) << file << " frame " << f;
+      }
+      w.spread.release_parts();
+    }
+  }
+}
+
+// A VTK file written by every process at once, each base64-encoding its own
+// rows: one process's file byte for byte, however the particles are shared
+// (a process with none, or with a single one, whose last three-byte groups
+// need bytes of processes further on).
+TEST(SpreadMpi, AVtkFileWrittenByEveryProcessIsOneProcesss) {
+  const auto c = scene_file("tests/scenes/spread_mixed.json");
+  World one(c);
+  ASSERT_FALSE(one.advance_to(3.0 / c->def().output.fps));
+  const Particles& all = one.particles();
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const std::size_t n = all.size(), r = static_cast<std::size_t>(rank_here()), parts = static_cast<std::size_t>(size);
+  ASSERT_GT(n, 10 * parts);
+  const std::string dir = broadcast_string(rank_here() == 0 ? temp_dir("spread-vtk").string() : "", 0, MPI_COMM_WORLD);
+  // Each share as [from(r), from(r + 1)).
+  const std::vector<std::pair<const char*, std::function<std::size_t(std::size_t)>>> shares = {
+      {"even", [&](std::size_t k) { return n * k / parts; }},
+      {"none first, then one each", [&](std::size_t k) { return k == parts ? n : k == 0 ? 0 : k - 1; }},
+      {"one first, none between", [&](std::size_t k) { return k == parts ? n : k == 0 ? 0 : 1; }},
+      {"every row but one on the last", [&](std::size_t k) { return k == parts ? n : k == 0 ? 0 : n - 1; }},
+  };
+  for (const auto& [name, from] : shares) {
+    Particles mine = all;
+    mine.keep_range(from(r), from(r + 1));
+    for (const VtkKind kind : {VtkKind::polydata, VtkKind::unstructured}) {
+      const std::string path = dir + "/frame.vtk";
+      std::size_t bytes = 0;
+      ASSERT_FALSE(write_vtk_spread(path, mine, kind, MPI_COMM_WORLD, &bytes)) << name;
+      if (rank_here() == 0) {
+        const std::string want = encode_vtk(all, kind);
+        EXPECT_EQ(bytes, want.size()) << name;
+        EXPECT_TRUE(read_text(path) == want) << name << ": differs from one process's";
+      }
+      MPI_Barrier(MPI_COMM_WORLD);
     }
   }
 }
