@@ -22,12 +22,15 @@ class FixedUnit {
     u.inv_ = std::ldexp(1.0, kBits - e);
     return u;
   }
-  // v in whole units, toward zero; a term beyond the largest (or NaN, from a
-  // blown-up state) is held at the largest.
-  int64_t of(float v) const {
+  // v in units, not yet whole: a factor that terms are v times a weight of
+  // at most 1 (a kernel's share). One beyond the largest is held at the
+  // largest; NaN (a blown-up state) adds nothing.
+  double scaled(float v) const {
     const double q = static_cast<double>(v) * inv_;
-    return static_cast<int64_t>(std::fmax(-kMost, std::fmin(q, kMost)));
+    return q == q ? std::fmax(-kMost, std::fmin(q, kMost)) : 0.0;
   }
+  // A scaled term in whole units, toward zero.
+  static int64_t whole(double q) { return static_cast<int64_t>(q); }
   double value(int64_t q) const { return static_cast<double>(q) * unit_; }
 
  private:

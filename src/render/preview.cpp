@@ -187,6 +187,7 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
     // Smaller discs are brighter per pixel so that total light tracks particle count.
     const float alpha = std::min(0.35f, 0.6f / (rad * rad)) * opacity(i);
     const int r = static_cast<int>(std::ceil(rad));
+    const double q[3] = {unit.scaled(col.x * alpha), unit.scaled(col.y * alpha), unit.scaled(col.z * alpha)};
     for (int dy = -r; dy <= r; ++dy) {
       const int at_y = static_cast<int>(py) + dy;
       if (at_y < 0 || at_y >= h) continue;
@@ -195,11 +196,9 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
         if (at_x < 0 || at_x >= w) continue;
         const float d2 = (static_cast<float>(dx * dx + dy * dy)) / (rad * rad);
         if (d2 >= 1.0f) continue;
-        const float a = alpha * (1.0f - d2) * (1.0f - d2);
+        const double fall = static_cast<double>((1.0f - d2) * (1.0f - d2));
         int64_t* l = light.data() + 3 * (static_cast<std::size_t>(at_y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(at_x));
-        l[0] += unit.of(col.x * a);
-        l[1] += unit.of(col.y * a);
-        l[2] += unit.of(col.z * a);
+        for (int ch = 0; ch < 3; ++ch) l[ch] += FixedUnit::whole(q[ch] * fall);
       }
     }
   }

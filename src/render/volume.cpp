@@ -179,8 +179,10 @@ VolumeGrid splat(const Particles& P, const SceneDef& scene, const SplatOptions& 
     for (std::size_t f = 0; f < fields; ++f) most[f] = std::max(most[f], std::abs(t[f]));
   }
   join_max(join, std::span<float>(most, fields));
+  // Terms are a source's factor times W / W(0), at most 1.
+  const float peak = W.w(0), inv_peak = 1.0f / peak;
   FixedUnit unit[kFields];
-  for (std::size_t f = 0; f < fields; ++f) unit[f] = FixedUnit::below(static_cast<double>(most[f]) * W.w(0));
+  for (std::size_t f = 0; f < fields; ++f) unit[f] = FixedUnit::below(static_cast<double>(most[f]) * peak);
 
   const float inv = 1.0f / g.voxel;
   auto first_index = [&](float p, float o, int nmax) {
@@ -217,6 +219,8 @@ VolumeGrid splat(const Particles& P, const SceneDef& scene, const SplatOptions& 
         const Source& p = src[i];
         float t[kFields];
         terms_of(p, t);
+        double q[kFields];
+        for (std::size_t f = 0; f < fields; ++f) q[f] = unit[f].scaled(t[f] * peak);
         const int i0 = first_index(p.x.x, g.origin.x, g.nx), i1 = last_index(p.x.x, g.origin.x, g.nx);
         const int j0 = first_index(p.x.y, g.origin.y, g.ny), j1 = last_index(p.x.y, g.origin.y, g.ny);
         const int k0 = std::max(zs, first_index(p.x.z, g.origin.z, g.nz));
@@ -227,7 +231,8 @@ VolumeGrid splat(const Particles& P, const SceneDef& scene, const SplatOptions& 
               const float w = W.w(length(g.center(ii, j, k) - p.x));
               if (w <= 0) continue;
               const std::size_t v = g.index(ii, j, k) - layer * static_cast<std::size_t>(z0);
-              for (std::size_t f = 0; f < fields; ++f) acc[f * cn + v] += unit[f].of(t[f] * w);
+              const double share = static_cast<double>(w * inv_peak);
+              for (std::size_t f = 0; f < fields; ++f) acc[f * cn + v] += FixedUnit::whole(q[f] * share);
             }
           }
         }
