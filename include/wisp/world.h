@@ -166,10 +166,10 @@ class World {
   void set_partition(std::unique_ptr<Partition> part);
   Partition* partition();
   // Spread over processes: before a frame's outputs the first process takes
-  // the ledgers and counts of the whole simulation and, with `particles`, a
-  // copy of every particle in the order one process keeps them, so that it
-  // writes what one process would (every process calls it); afterwards it
-  // lets them go. True where this process then holds every particle (before
+  // the ledgers and counts of the whole simulation (every process calls it)
+  // and, with `particles`, a copy of every particle in the order one process
+  // keeps them (runs write their files without it; the tests compare it with
+  // one process's world); afterwards it lets them go. True where this process then holds every particle (before
   // the first step every process does). Without a partition it does
   // nothing, and holds every particle.
   bool collect_parts(bool particles = true);
