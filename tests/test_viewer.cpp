@@ -282,8 +282,10 @@ TEST(Viewer, KeysAndMouseDoWhatThePanelSays) {
   const TempDir scratch("viewer-keys-");
   const fs::path& dir = scratch.path;
   test::write_text(dir / "blob.json", blob_scene(0.3f));
-  // Each action, then P, then long enough for a frame to be drawn; the viewer
-  // is then closed as a window manager would close it.
+  // Each action, then P, then a wait until its screenshot is on disk (written
+  // whole, under its name only once done), not a fixed time: a loaded
+  // machine draws late. The viewer is then closed as a window manager would
+  // close it.
   test::write_text(dir / "drive.sh", std::string(R"(#!/bin/sh
 cd ")") + dir.string() + R"(" || exit 9
 ")" + std::string(wisp::test::cli_path()) + R"(" view blob.json --paused --threads 1 --size 800x600 &
@@ -291,7 +293,13 @@ pid=$!
 w=$(xdotool search --sync --name "wisp" | head -1)
 xdotool windowfocus "$w"
 sleep 2
-shot() { xdotool key --window "$w" p; sleep 1.5; }
+n=0
+shot() {
+  xdotool key --window "$w" p
+  f=$(printf 'wisp_screenshot_%03d.png' $n); t=0
+  while [ ! -f "$f" ] && [ $t -lt 300 ]; do sleep 0.1; t=$((t + 1)); done
+  n=$((n + 1))
+}
 shot
 xdotool mousemove --window "$w" 600 300 mousedown 1 mousemove --window "$w" 640 330 mouseup 1; sleep 1; shot
 xdotool key --window "$w" space; sleep 2; xdotool key --window "$w" space; sleep 0.5; shot

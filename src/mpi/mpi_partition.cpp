@@ -137,7 +137,8 @@ void MpiPartition::exchange(WorldState& w) {
                                      static_cast<int32_t>(std::bit_ceil(uint32_t(f.dims[2])) - 1));
   const int shift = std::max(0, static_cast<int>(std::bit_width(key_max)) - kBucketBits);
   const std::size_t buckets = (std::size_t{key_max} >> shift) + 1;
-  std::vector<uint64_t> count(buckets, 0);
+  std::vector<uint64_t>& count = bucket_count_;
+  count.assign(buckets, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (i < shared || rank_ == 0) ++count[key[i] >> shift];
   }

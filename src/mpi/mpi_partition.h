@@ -62,6 +62,7 @@ class MpiPartition final : public Partition {
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
+  std::vector<uint64_t> bucket_count_;  // the keys of each bucket, over every process (kept between steps)
   std::vector<uint64_t> splits_;  // the first key of each process's range, and one past the last's
   ExchangeTally tally_;
   // The exchange's buffers, kept from step to step: a fresh one each step
