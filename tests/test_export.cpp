@@ -237,6 +237,10 @@ TEST(Export, RunWritesTheExportsItsSceneAsksForEveryNthFrameAndTheLast) {
                                                                      "frame_00004.vtu", "frame_00005.vtu", "frames.pvd"}));
   const std::string pvd = test::read_text(dir / "out" / "vtk" / "frames.pvd");
   EXPECT_NE(pvd.find("timestep=\"0.25\" part=\"0\" file=\"frame_00005.vtu\""), std::string::npos) << pvd;
+  // The summary names them.
+  EXPECT_NE(r.out.find("/vdb/*.vdb"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("/vtk/frames.pvd"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("/render/"), std::string::npos) << r.out;
 
   // A shorter run into the same folder, without exports, leaves none of them.
   test::write_text(dir / "s.json", scene_with_export("", 2));
@@ -244,6 +248,7 @@ TEST(Export, RunWritesTheExportsItsSceneAsksForEveryNthFrameAndTheLast) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "vdb"));
   EXPECT_FALSE(fs::exists(dir / "out" / "vtk"));
+  EXPECT_EQ(r.out.find("/vtk/"), std::string::npos) << r.out;
 }
 
 TEST(Export, ExportCommandWritesAFinishedRunsFramesAsAsked) {

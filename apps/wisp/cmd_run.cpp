@@ -161,6 +161,13 @@ int run(const RunArgs& a) {
       "  resolved scene:  %s/scene.resolved.json\n",
       scene->name.c_str(), frames, static_cast<unsigned long long>(result->steps), result->wall_seconds,
       opt.out_dir.c_str(), opt.out_dir.c_str(), opt.out_dir.c_str(), opt.out_dir.c_str());
+  // The outputs the scene asks for beside those every run writes.
+  const OutputDef& o = scene->output;
+  const char* dir = opt.out_dir.c_str();
+  if (o.render.enabled) std::printf("  renders:         %s/render/*.png\n", dir);
+  if (o.exports.vdb) std::printf("  volumes:         %s/vdb/*.vdb (OpenVDB: Blender, Houdini)\n", dir);
+  if (o.exports.vtk) std::printf("  VTK particles:   %s/vtk/frames.pvd (ParaView)\n", dir);
+  if (o.checkpoint_every > 0) std::printf("  checkpoints:     %s/checkpoints/ (wisp run ... --resume)\n", dir);
   return exit_ok;
 }
 
