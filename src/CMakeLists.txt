@@ -77,6 +77,7 @@ add_library(wisp
   run/runner.cpp
   run/threads.cpp
   scene/compile.cpp
+  scene/enclosure.cpp
   scene/json_parse.cpp
   scene/json_reader.cpp
   scene/load.cpp

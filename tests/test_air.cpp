@@ -151,6 +151,44 @@ TEST(AirLoad, RefusesAContinuousEmitterInAContainer) {
   EXPECT_TRUE(static_cast<bool>(parse_scene(j.dump()))) << parse_scene(j.dump()).error().text();
 }
 
+// Obstacles can close a space too: a closed shell round a continuous
+// emitter, in a domain open at its top, leaves the gas nowhere to go. Found
+// once the colliders are built (compile_scene), by flooding the air's
+// lattice from the emitter.
+TEST(AirLoad, RefusesAContinuousEmitterThatObstaclesCloseIn) {
+  Json j = closed_box();
+  j["solver"]["particle_spacing"] = 0.01;  // a shell's opening several spacings across
+  j["domain"]["faces"] = {{"y_max", "outflow"}};
+  j["emitters"] = Json::parse(R"([{"composition": "smoke", "mode": "continuous", "rate": 100,
+      "shape": {"type": "disc", "center": [0.15, 0.08, 0.15], "radius": 0.02, "normal": [0, 1, 0]}}])");
+  j["colliders"] = Json::parse(R"([{"shape": {"type": "shell", "children": [
+      {"type": "cylinder", "center": [0.15, 0.12, 0.15], "radius": 0.08, "height": 0.18}]}}])");
+  auto compile = [](const Json& scene) {
+    auto def = parse_scene(scene.dump());
+    EXPECT_TRUE(static_cast<bool>(def)) << def.error().text();
+    return compile_scene(*def, "s.json");
+  };
+  auto closed = compile(j);
+  ASSERT_FALSE(static_cast<bool>(closed));
+  EXPECT_EQ(closed.error().kind, Error::Kind::invalid_input);
+  EXPECT_EQ(closed.error().where, "s.json: /emitters/0");
+  EXPECT_NE(closed.error().message.find("nowhere to go"), std::string::npos) << closed.error().message;
+  // Open at its top, porous, or with the emitter outside it, the gas gets out.
+  Json open = j;
+  open["colliders"][0]["shape"]["open"] = "+y";
+  EXPECT_TRUE(static_cast<bool>(compile(open))) << compile(open).error().text();
+  Json porous = j;
+  porous["colliders"][0]["material"] = "charcoal_filter";
+  EXPECT_TRUE(static_cast<bool>(compile(porous))) << compile(porous).error().text();
+  Json outside = j;
+  outside["emitters"][0]["shape"]["center"] = {0.03, 0.05, 0.03};
+  EXPECT_TRUE(static_cast<bool>(compile(outside))) << compile(outside).error().text();
+  // A burst adds nothing over the run.
+  Json burst = j;
+  burst["emitters"][0]["mode"] = "burst";
+  EXPECT_TRUE(static_cast<bool>(compile(burst))) << compile(burst).error().text();
+}
+
 TEST(AirLoad, InflowFacesNeedAirAnInwardVelocityAndAnOutflow) {
   Json j = closed_box();
   j["domain"]["faces"] = Json::parse(R"({"x_min": {"type": "inflow", "velocity": [0.5, 0, 0]}, "x_max": "outflow"})");

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "colliders/collider.h"
+#include "scene/enclosure.h"
 #include "wisp/compiled_scene.h"
 #include "wisp/mesh.h"
 #include "wisp/scene_load.h"
@@ -22,7 +23,9 @@ Expected<std::shared_ptr<const CompiledScene>> compile_scene(SceneDef scene, std
     }
     solids.push_back(std::move(*solid));
   }
-  return std::make_shared<const CompiledScene>(std::move(scene), std::move(solids));
+  auto compiled = std::make_shared<const CompiledScene>(std::move(scene), std::move(solids));
+  if (Status e = check_emitters_reach_an_outflow(*compiled, origin)) return *e;
+  return compiled;
 }
 
 Expected<std::shared_ptr<const CompiledScene>> load_compiled_scene(const std::string& path) {
