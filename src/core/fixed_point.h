@@ -12,8 +12,9 @@ namespace wisp {
 class FixedUnit {
  public:
   FixedUnit() = default;
-  // A unit of 2^-40 of `most`, the largest term anywhere (a power of two,
-  // so that scaling is exact): a sum of up to 2^22 such terms fits in 63 bits.
+  // A unit of 2^-40 to 2^-39 of `most`, the largest term anywhere (a power
+  // of two, so that scaling is exact): a sum of up to 2^22 such terms fits
+  // in 63 bits.
   static FixedUnit below(double most) {
     int e = 0;
     std::frexp(most > 0 && std::isfinite(most) ? most : 1.0, &e);

@@ -76,7 +76,8 @@ std::vector<Source> sources_of(const Particles& P, const SceneDef& scene, bool f
   return out;
 }
 
-// What a source adds to a voxel, per unit of kernel weight, in this order.
+// What a source adds to a voxel, per unit of kernel weight: the optics
+// (density to blue), then what only the fields need (cover to momentum).
 enum Field : std::size_t { kDensity, kExtinction, kRed, kGreen, kBlue, kCover, kHeat, kMomX, kMomY, kMomZ, kFields };
 
 void terms_of(const Source& s, float* t) {
