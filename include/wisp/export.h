@@ -41,6 +41,8 @@ struct VtkLayout {
 };
 // The layout of a file of `total` particles, of which `particles` are a run.
 VtkLayout vtk_layout(const Particles& particles, VtkKind kind, uint64_t total);
+// The 32-bit byte count that comes before an array's rows of `bytes` bytes.
+std::string vtk_array_head(uint64_t bytes);
 // bytes in base64, padded with '=' to a multiple of 4 characters.
 void append_base64(std::string& out, std::string_view bytes);
 // Its length for n bytes.

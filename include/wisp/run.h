@@ -66,18 +66,18 @@ class RunPeers {
   // Before a frame's outputs (World::collect_parts(false)): the ledgers and
   // counts of the whole simulation on the first process.
   virtual void gather(World& world) = 0;
-  // The frame's particle file, every process writing its own particles
-  // (those not gathered); the file's size.
+  // The frame's particle file, every process writing its own particles;
+  // the file's size.
   virtual Expected<std::size_t> write_frame(const std::string& path, const World& world) = 0;
   // A checkpoint at `frame`, every process writing its own particles' part
   // (the ledgers and counts gathered); the file's size.
   virtual Expected<std::size_t> write_checkpoint(const std::string& path, int frame, const World& world) = 0;
-  // A frame's file at path of every process's particles (those not
-  // gathered): a picture, which each process splats its own particles into
-  // and the first joins (PieceJoin) and writes, or a VTK file, which every
-  // process writes its own rows of.
+  // A frame's file at path of every process's particles: a picture, which
+  // each process splats its own particles into and the first joins
+  // (PieceJoin) and writes, or a VTK file, which every process writes its
+  // own rows of.
   virtual Status write_frame_file(FrameFile what, const std::string& path, const World& world,
-                               SceneGeometry& geometry) = 0;
+                                  SceneGeometry& geometry) = 0;
   // The stats line's particle figures of every process's particles.
   virtual FrameStats measure(const World& world) = 0;
   // After each frame's files, frame 0's too: whether they were written.

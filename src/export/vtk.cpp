@@ -41,6 +41,13 @@ std::string indices(std::size_t n, uint64_t first, uint64_t add) {
 
 }  // namespace
 
+std::string vtk_array_head(uint64_t bytes) {
+  const auto count = static_cast<uint32_t>(bytes);  // header_type="UInt32"
+  std::string head(sizeof count, '\0');
+  std::memcpy(head.data(), &count, sizeof count);
+  return head;
+}
+
 void append_base64(std::string& out, std::string_view bytes) {
   static constexpr char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
@@ -109,11 +116,7 @@ std::string encode_vtk(const Particles& P, VtkKind kind) {
   std::string out;
   for (const VtkArray& a : layout.arrays) {
     out += a.before;
-    const std::string rows = a.rows(0);
-    const auto count = static_cast<uint32_t>(rows.size());
-    std::string bytes(sizeof count, '\0');
-    std::memcpy(bytes.data(), &count, sizeof count);
-    append_base64(out, bytes + rows);
+    append_base64(out, vtk_array_head(P.size() * a.row_bytes) + a.rows(0));
   }
   return out + layout.tail;
 }

@@ -415,9 +415,8 @@ uint64_t MpiPartition::prefix(uint64_t local) {
 }
 
 void MpiPartition::prefix(uint64_t* values, int count) {
-  std::vector<uint64_t> before(static_cast<std::size_t>(count), 0);
-  MPI_Exscan(values, before.data(), count, MPI_UINT64_T, MPI_SUM, comm_);
-  for (int k = 0; k < count; ++k) values[k] = rank_ == 0 ? 0 : before[static_cast<std::size_t>(k)];
+  MPI_Exscan(MPI_IN_PLACE, values, count, MPI_UINT64_T, MPI_SUM, comm_);
+  if (rank_ == 0) std::fill(values, values + count, uint64_t{0});  // Exscan leaves the first's undefined
 }
 
 double MpiPartition::min(double local) {

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "mpi/mpi_partition.h"
-#include "mpi/spread_output.h"
 #include "mpi/spread_frame_files.h"
+#include "mpi/spread_output.h"
 #include "run/run_loop.h"
 #include "wisp/io.h"
 #include "wisp/spread.h"

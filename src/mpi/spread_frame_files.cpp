@@ -45,7 +45,7 @@ PieceJoin join_over(MPI_Comm comm) {
 }
 
 Status write_frame_file_spread(FrameFile what, const std::string& path, const World& world, SceneGeometry* geometry,
-                            MPI_Comm comm) {
+                               MPI_Comm comm) {
   const PieceJoin join = join_over(comm);
   const SceneDef& scene = world.scene();
   const Particles& P = world.particles();

@@ -27,6 +27,6 @@ PieceJoin join_over(MPI_Comm comm);
 // get none); a VTK file by all (the same status on all).
 // geometry: the scene's colliders, on the first process (the others pass null).
 Status write_frame_file_spread(FrameFile what, const std::string& path, const World& world, SceneGeometry* geometry,
-                            MPI_Comm comm);
+                               MPI_Comm comm);
 
 }  // namespace wisp

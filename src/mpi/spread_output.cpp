@@ -155,10 +155,7 @@ Status write_vtk_spread(const std::string& path, const Particles& mine, VtkKind 
     r.stream = 4 + place.total * a.row_bytes;
     r.start = rank == 0 ? 0 : 4 + place.before * a.row_bytes;
     r.end = 4 + (place.before + mine.size()) * a.row_bytes;
-    if (rank == 0) {
-      const auto count = static_cast<uint32_t>(place.total * a.row_bytes);
-      r.bytes.assign(reinterpret_cast<const char*>(&count), sizeof count);
-    }
+    if (rank == 0) r.bytes = vtk_array_head(place.total * a.row_bytes);
     r.bytes += a.rows(place.before);
     at += a.before.size();
     r.text_at = at;
@@ -191,14 +188,18 @@ Status write_vtk_spread(const std::string& path, const Particles& mine, VtkKind 
       const Run& r = runs[k];
       const uint64_t g0 = (r.start + 2) / 3, g1 = (r.end + 2) / 3;  // the groups [g0, g1)
       if (g1 <= g0) continue;
-      std::string group_bytes = r.bytes.substr(static_cast<std::size_t>(3 * g0 - r.start));
+      // Its whole groups as they are; the last, if cut short, with the bytes that follow.
+      const std::string_view own = std::string_view(r.bytes).substr(static_cast<std::size_t>(3 * g0 - r.start));
+      const std::size_t whole = own.size() / 3 * 3;
+      std::string last(own.substr(whole));
       uint64_t need = std::min(3 * g1, r.stream) - r.end;
       for (int next = rank + 1; next < size && need > 0; ++next) {
         const char* head = all_heads.data() + static_cast<std::size_t>(next) * heads.size() + 3 * k;
-        for (int b = 0; b < head[0] && need > 0; ++b, --need) group_bytes += head[1 + b];
+        for (int b = 0; b < head[0] && need > 0; ++b, --need) last += head[1 + b];
       }
       std::string text;
-      append_base64(text, group_bytes);
+      append_base64(text, own.substr(0, whole));
+      append_base64(text, last);
       if (Status e = write(r.text_at + 4 * g0, text)) return e;
     }
     return Status{};

@@ -197,7 +197,8 @@ Image render_preview(const Particles& P, const SceneDef& s, PreviewRange range,
         const float d2 = (static_cast<float>(dx * dx + dy * dy)) / (rad * rad);
         if (d2 >= 1.0f) continue;
         const double fall = static_cast<double>((1.0f - d2) * (1.0f - d2));
-        int64_t* l = light.data() + 3 * (static_cast<std::size_t>(at_y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(at_x));
+        int64_t* l =
+            light.data() + 3 * (static_cast<std::size_t>(at_y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(at_x));
         for (int ch = 0; ch < 3; ++ch) l[ch] += FixedUnit::whole(q[ch] * fall);
       }
     }

@@ -139,7 +139,8 @@ Output previews(OutputContext& c) {
   o.write = [&c](int f) {
     const std::string path = (c.dir / "previews" / preview_file_name(f)).string();
     if (c.peers) return c.peers->write_frame_file(FrameFile::preview, path, c.world, c.geometry);
-    return write_preview(path, c.world.particles(), c.scene, preview_range(c.scene), c.world.collider_surfaces(kPreviewSurfaceResolution));
+    return write_preview(path, c.world.particles(), c.scene, preview_range(c.scene),
+                         c.world.collider_surfaces(kPreviewSurfaceResolution));
   };
   return o;
 }

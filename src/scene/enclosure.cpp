@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "colliders/collider.h"
+#include "sim/air.h"
 #include "sim/emitter_shapes.h"
 
 namespace wisp {
@@ -23,7 +24,7 @@ Status check_emitters_reach_an_outflow(const CompiledScene& compiled, std::strin
   int n[3];
   double points = 1;
   for (int a = 0; a < 3; ++a) {
-    n[a] = std::max(1, static_cast<int>(std::floor((d.max[a] - d.min[a]) / h + 1e-3f)));
+    n[a] = air_lattice_count(d.max[a] - d.min[a], h);
     points *= n[a];
   }
   if (points > double(std::size_t{64} << 20)) return std::nullopt;
@@ -35,12 +36,7 @@ Status check_emitters_reach_an_outflow(const CompiledScene& compiled, std::strin
     if (k.moves || def.material.porosity > 0) continue;
     walls.push_back(std::move(k));
   }
-  // The air fill's lattice and its rule for a point the colliders take.
-  const float margin = 0.499f * h;
-  auto at = [&](int i, int j, int k) {
-    return Vec3{d.min.x + (static_cast<float>(i) + 0.5f) * h, d.min.y + (static_cast<float>(j) + 0.5f) * h,
-                d.min.z + (static_cast<float>(k) + 0.5f) * h};
-  };
+  // The air fill's lattice (sim/air.h), point by point.
   auto index = [&](int i, int j, int k) {
     return (static_cast<std::size_t>(k) * static_cast<std::size_t>(n[1]) + static_cast<std::size_t>(j)) *
                static_cast<std::size_t>(n[0]) + static_cast<std::size_t>(i);
@@ -51,11 +47,7 @@ Status check_emitters_reach_an_outflow(const CompiledScene& compiled, std::strin
   std::vector<uint8_t> state(static_cast<std::size_t>(points), kUnknown), reached;
   auto free_at = [&](int i, int j, int k) {
     uint8_t& st = state[index(i, j, k)];
-    if (st == kUnknown) {
-      const Vec3 x = at(i, j, k);
-      const bool taken = std::any_of(walls.begin(), walls.end(), [&](const Collider& c) { return c.distance(x) < margin; });
-      st = taken ? kTaken : kFree;
-    }
+    if (st == kUnknown) st = air_point_taken(walls, air_lattice_point(d, h, i, j, k), h) ? kTaken : kFree;
     return st == kFree;
   };
   // A point in the outermost layer on an outflow face lets air out.

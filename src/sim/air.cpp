@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "colliders/collider.h"
 #include "sim/deposits.h"
 #include "sim/open_faces.h"
 #include "sim/stages.h"
@@ -32,6 +33,17 @@ bool in_burst_volume(const ShapeDef& s, Vec3 x, float spacing) {
 
 }  // namespace
 
+int air_lattice_count(float extent, float spacing) {
+  return std::max(1, static_cast<int>(std::floor(extent / spacing + 1e-3f)));
+}
+
+bool air_point_taken(std::span<const Collider> colliders, Vec3 x, float spacing) {
+  // A point that far out, as the first layer off a face aligned with the
+  // lattice is, belongs to the air (the factor absorbs the distance's rounding).
+  const float margin = 0.499f * spacing;
+  return std::any_of(colliders.begin(), colliders.end(), [&](const Collider& c) { return c.distance(x) < margin; });
+}
+
 void fill_air(WorldState& w) {
   if (w.air < 0) return;
   const DomainDef& d = w.scene.domain;
@@ -41,28 +53,21 @@ void fill_air(WorldState& w) {
   int lo[3], hi[3];
   const int buffer = w.open.active ? static_cast<int>(std::ceil(w.open.depth / s - 1e-4f)) : 0;
   for (int a = 0; a < 3; ++a) {
-    const int n = std::max(1, static_cast<int>(std::floor((d.max[a] - d.min[a]) / s + 1e-3f)));
+    const int n = air_lattice_count(d.max[a] - d.min[a], s);
     const bool open_lo = !d.is_wall(2 * a), open_hi = !d.is_wall(2 * a + 1);
     lo[a] = open_lo ? -buffer : 0;
     hi[a] = n + (open_hi ? buffer : 0);
   }
-  // The colliders keep particles half a spacing out of their solids; a point
-  // that far out, as the first layer off a face aligned with the lattice
-  // is, belongs to the air (the factor absorbs the distance's rounding).
-  const float margin = 0.499f * s;
   std::vector<Vec3> points;
   for (int k = lo[2]; k < hi[2]; ++k) {
     for (int j = lo[1]; j < hi[1]; ++j) {
       for (int i = lo[0]; i < hi[0]; ++i) {
-        const Vec3 x{d.min.x + (static_cast<float>(i) + 0.5f) * s, d.min.y + (static_cast<float>(j) + 0.5f) * s,
-                     d.min.z + (static_cast<float>(k) + 0.5f) * s};
+        const Vec3 x = air_lattice_point(d, s, i, j, k);
         // The corner beyond two open faces belongs to no buffer: left empty.
         int beyond = 0;
         for (int a = 0; a < 3; ++a) beyond += (x[a] < d.min[a] || x[a] > d.max[a]) ? 1 : 0;
         if (beyond > 1) continue;
-        const bool in_solid = std::any_of(w.colliders.begin(), w.colliders.end(),
-                                          [&](const Collider& c) { return c.distance(x) < margin; });
-        if (!in_solid) points.push_back(x);
+        if (!air_point_taken(w.colliders, x, s)) points.push_back(x);
       }
     }
   }

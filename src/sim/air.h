@@ -18,6 +18,18 @@
 namespace wisp {
 
 struct WorldState;
+struct Collider;
+
+// The air fill's lattice: along each axis, the domain's extent in whole
+// spacings, point i at (i + 1/2) spacings from the min face.
+int air_lattice_count(float extent, float spacing);
+inline Vec3 air_lattice_point(const DomainDef& d, float spacing, int i, int j, int k) {
+  return {d.min.x + (static_cast<float>(i) + 0.5f) * spacing, d.min.y + (static_cast<float>(j) + 0.5f) * spacing,
+          d.min.z + (static_cast<float>(k) + 0.5f) * spacing};
+}
+// Whether a collider takes lattice point x from the air: the colliders keep
+// particles half a spacing out of their solids.
+bool air_point_taken(std::span<const Collider> colliders, Vec3 x, float spacing);
 
 // Fills the domain (and the buffer layers beyond its open faces) with air
 // particles at rest, leaving out the colliders' solids. Spread over
