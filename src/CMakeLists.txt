@@ -14,6 +14,7 @@ add_library(wisp_engine
   colliders/outline.cpp
   colliders/quat.cpp
   colliders/solid.cpp
+  physics/lattice_walls.cpp
   physics/turbulence.cpp
   sim/air.cpp
   sim/boundary.cpp

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -245,17 +246,17 @@ TEST(Air, FillsTheFreeVolumeAtTheSolversSpacing) {
   EXPECT_EQ(n, static_cast<double>(w.particles().size()));
 }
 
-// Still air in a closed box, 1 s. The validation target (docs/validation.md:
-// below 1 mm/s after 10 s in a 1 m box) is not met yet: the air in the box's
-// corners drifts at a few mm/s, which the solver's push-only pressure cannot
-// pull back. This guards what holds now: no motion above 1 cm/s, and density
-// at rest throughout, walls, floor and ceiling included.
+// Still air in a closed box, 1 s: below the validation's 1 mm/s (which
+// docs/validation.md asks of a 1 m box over 10 s), and density at rest
+// throughout, walls, floor and ceiling included. The domain's walls stand in
+// for the air's lattice exactly (physics/lattice_walls.h); with the walls'
+// plane integrals the box's corners stirred it at 4 mm/s within the second.
 TEST(Air, StillAirInAClosedBoxStaysStill) {
   const SceneDef s = scene_from(closed_box().dump());
   World w(test::compiled(s));
   ASSERT_FALSE(w.advance_to(1.0));
   const Particles& P = w.particles();
-  EXPECT_LT(max_speed(P), 1e-2) << "m/s";
+  EXPECT_LT(max_speed(P), 1e-3) << "m/s";
   // Rest: the lattice's own number density (the solver's), times the mass.
   const double delta0 = lattice_number_density(CubicSpline(s.solver.h()), s.solver.particle_spacing);
   const auto rho = P.f32(P.core().density);
@@ -281,8 +282,8 @@ TEST(Air, StillAirInAClosedBoxStaysStill) {
 // but its own pressure. Conjugate gradients at the particles' scale made a
 // box like it reach 1.2 m/s in 0.5 s; the push-only solve alone let it drift
 // out of the top at 4.6 mm/s (1.5 % of it in 1 s). With the coarse
-// correction all of it stays, and it stirs at a few cm/s (3.4 cm/s at most
-// after 1 s, its corners; the closed box's stay below 1 cm/s).
+// correction all of it stays, and with the walls standing in for the lattice
+// exactly it stays below 1 mm/s (3.4 cm/s with their plane integrals).
 TEST(Air, StillAirInABoxOpenAtItsTopStaysStillAndStays) {
   Json j = closed_box();
   j["domain"]["faces"] = {{"y_max", "outflow"}};
@@ -299,8 +300,44 @@ TEST(Air, StillAirInABoxOpenAtItsTopStaysStillAndStays) {
   ASSERT_FALSE(w.advance_to(1.0));
   std::printf("open at the top, after 1 s: max speed %.2e m/s, %zu particles inside of %zu\n", max_speed(w.particles()),
               inside(), before);
-  EXPECT_LT(max_speed(w.particles()), 0.05) << "m/s";
+  EXPECT_LT(max_speed(w.particles()), 1e-3) << "m/s";
   EXPECT_NEAR(static_cast<double>(inside()), static_cast<double>(before), 0.005 * static_cast<double>(before));
+}
+
+// Open on several sides: the buffers of neighbouring open faces meet along
+// the box's edges, and the edges and corners beyond two or three open faces
+// are filled too. Left empty, the air next to them missed part of its
+// neighbours: open on four sides, the box stirred at 5 cm/s within 0.2 s,
+// open on two adjacent ones at 3 cm/s. (Open on five or six it still stirs
+// itself: docs/validation.md, "Known defect".)
+TEST(Air, StillAirOpenOnSeveralSidesStaysStillAndStays) {
+  const std::vector<std::vector<const char*>> cases = {
+      {"x_max", "y_max"}, {"x_max", "y_max", "z_max"}, {"x_min", "x_max", "z_min", "z_max"}};
+  for (const auto& faces : cases) {
+    Json j = closed_box();
+    std::string named;
+    for (const char* f : faces) {
+      j["domain"]["faces"][f] = "outflow";
+      named += std::string(named.empty() ? "" : ", ") + f;
+    }
+    const SceneDef s = scene_from(j.dump());
+    World w(test::compiled(s));
+    const auto inside = [&] {
+      const Particles& P = w.particles();
+      const auto x = P.f32(P.core().x), y = P.f32(P.core().y), z = P.f32(P.core().z);
+      std::size_t n = 0;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        n += x[i] >= 0 && x[i] <= 0.3f && y[i] >= 0 && y[i] <= 0.3f && z[i] >= 0 && z[i] <= 0.3f ? 1 : 0;
+      }
+      return n;
+    };
+    const std::size_t before = inside();
+    ASSERT_FALSE(w.advance_to(1.0)) << named;
+    std::printf("open at %s, after 1 s: max speed %.2e m/s, %zu particles inside of %zu\n", named.c_str(),
+                max_speed(w.particles()), inside(), before);
+    EXPECT_LT(max_speed(w.particles()), 1e-3) << named << ": m/s";
+    EXPECT_EQ(inside(), before) << named;
+  }
 }
 
 // Air crossing a domain through two outflow faces: the upstream face lets it

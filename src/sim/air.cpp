@@ -62,11 +62,11 @@ void fill_air(WorldState& w) {
   for (int k = lo[2]; k < hi[2]; ++k) {
     for (int j = lo[1]; j < hi[1]; ++j) {
       for (int i = lo[0]; i < hi[0]; ++i) {
+        // The edges and corners beyond two or three open faces are filled
+        // too (they are the first face's buffer, sim/open_faces.h): left
+        // empty, the air next to them missed part of its neighbours and a
+        // box open on four sides stirred at 5 cm/s.
         const Vec3 x = air_lattice_point(d, s, i, j, k);
-        // The corner beyond two open faces belongs to no buffer: left empty.
-        int beyond = 0;
-        for (int a = 0; a < 3; ++a) beyond += (x[a] < d.min[a] || x[a] > d.max[a]) ? 1 : 0;
-        if (beyond > 1) continue;
         if (!air_point_taken(w.colliders, x, s)) points.push_back(x);
       }
     }

@@ -3,6 +3,8 @@
 // density the walls stand in for and its gradient; after the pair forces, the
 // walls' pressure push, -(p_i / delta_i^2) grad(wall density) (Akinci et al.
 // 2012, with the walls' density from the map instead of sampled particles).
+// In air mode the domain's walls are the air lattice's continuation instead
+// (physics/lattice_walls.h).
 #include <algorithm>
 
 #include "sim/collider_cells.h"
@@ -72,6 +74,7 @@ void boundary_density(WorldState& w) {
   if (w.collider_cells.marked.empty()) return;
   ParticleView P(w);
   const BoundaryKernel& bk = w.boundary;
+  const LatticeWalls& lattice = w.lattice_walls;
   const float reach = bk.reach();
   const float n0 = w.rest_number_density;
   const float eps = 1e-3f * w.scene.solver.particle_spacing;
@@ -82,7 +85,19 @@ void boundary_density(WorldState& w) {
     for (std::size_t c = 0; c < w.colliders.size(); ++c) {
       if (collider_marked(mask, c) && w.colliders[c].distance(x) < reach) add_collider(w.colliders[c], bk, x, eps, share);
     }
-    if ((mask >> kWallBit) & 1u) {
+    if (((mask >> kWallBit) & 1u) && lattice.built()) {
+      LatticeWalls::Wall near[6];
+      int count = 0;
+      for (int a = 0; a < 3; ++a) {
+        const float lo = x[a] - dom.wall_lo(a), hi = dom.wall_hi(a) - x[a];
+        if (lo < lattice.reach()) near[count++] = {a, lo, 1.0f};
+        if (hi < lattice.reach()) near[count++] = {a, hi, -1.0f};
+      }
+      const LatticeWalls::Share walls = lattice.share(near, count);
+      const float to_share = 1.0f / n0;
+      share.add(walls.density * to_share,
+                Vec3{walls.gradient[0], walls.gradient[1], walls.gradient[2]} * -to_share);
+    } else if ((mask >> kWallBit) & 1u) {
       for (int a = 0; a < 3; ++a) {
         const Vec3 e{a == 0 ? 1.0f : 0.0f, a == 1 ? 1.0f : 0.0f, a == 2 ? 1.0f : 0.0f};
         const float lo = x[a] - dom.wall_lo(a), hi = dom.wall_hi(a) - x[a];

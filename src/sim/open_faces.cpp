@@ -140,15 +140,25 @@ void feed_inflow(WorldState& w, double dt) {
     const double t0 = w.time, t1 = w.time + dt;
     const auto before = static_cast<int64_t>(std::floor(t0 * inward / s));
     const auto after = static_cast<int64_t>(std::floor(t1 * inward / s));
-    const int nb = std::max(1, static_cast<int>(std::floor((d.max[b] - d.min[b]) / s + 1e-3f)));
-    const int nc = std::max(1, static_cast<int>(std::floor((d.max[c] - d.min[c]) / s + 1e-3f)));
+    // A layer spans the domain's section and the edges of this buffer that
+    // are beyond open faces beside it as well, as the fill does
+    // (sim/air.cpp): those of the axes after this one, since buffer_face
+    // gives a point beyond two faces to the first axis's.
+    auto span = [&](int axis, int& from, int& to) {
+      const int beside = axis > a ? buffer : 0;
+      from = d.is_wall(2 * axis) ? 0 : -beside;
+      to = air_lattice_count(d.max[axis] - d.min[axis], s) + (d.is_wall(2 * axis + 1) ? 0 : beside);
+    };
+    int jb, je, kb, ke;
+    span(b, jb, je);
+    span(c, kb, ke);
     for (int64_t layer = before + 1; layer <= after; ++layer) {
       // Where the layer that entered at t = layer s / inward is at t1.
       const double moved = t1 * inward - static_cast<double>(layer) * s;
       const double depth = (static_cast<double>(buffer) - 0.5) * s - moved;
       const float along = face_is_max(f) ? d.max[a] + static_cast<float>(depth) : d.min[a] - static_cast<float>(depth);
-      for (int k = 0; k < nc; ++k) {
-        for (int j = 0; j < nb; ++j) {
+      for (int k = kb; k < ke; ++k) {
+        for (int j = jb; j < je; ++j) {
           Vec3 x;
           x[a] = along;
           x[b] = d.min[b] + (static_cast<float>(j) + 0.5f) * s;

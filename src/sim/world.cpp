@@ -55,6 +55,7 @@ World::World(std::shared_ptr<const CompiledScene> compiled, std::unique_ptr<Part
     w.emitters.push_back({Pcg32(e.seed, k), 0.0, false, scene.solver.particle_mass() * ratio});
   }
   w.boundary = BoundaryKernel(w.kernel, scene.solver.particle_spacing);
+  if (w.air >= 0) w.lattice_walls = LatticeWalls(w.kernel, scene.solver.particle_spacing);
   w.passage = w.particles.add("passage", AttrType::u8, false);
   w.carry_x = w.particles.add("carry_x", AttrType::f32, false);
   w.carry_y = w.particles.add("carry_y", AttrType::f32, false);
