@@ -308,11 +308,15 @@ TEST(Air, StillAirInABoxOpenAtItsTopStaysStillAndStays) {
 // the box's edges, and the edges and corners beyond two or three open faces
 // are filled too. Left empty, the air next to them missed part of its
 // neighbours: open on four sides, the box stirred at 5 cm/s within 0.2 s,
-// open on two adjacent ones at 3 cm/s. (Open on five or six it still stirs
-// itself: docs/validation.md, "Known defect".)
+// open on two adjacent ones at 3 cm/s. Open on five or six, it grew from the
+// float's rounding to 0.1-0.4 m/s within 0.4 s with the coarse correction
+// applied whole (sim/pressure_solve.cpp).
 TEST(Air, StillAirOpenOnSeveralSidesStaysStillAndStays) {
-  const std::vector<std::vector<const char*>> cases = {
-      {"x_max", "y_max"}, {"x_max", "y_max", "z_max"}, {"x_min", "x_max", "z_min", "z_max"}};
+  const std::vector<std::vector<const char*>> cases = {{"x_max", "y_max"},
+                                                       {"x_max", "y_max", "z_max"},
+                                                       {"x_min", "x_max", "z_min", "z_max"},
+                                                       {"x_min", "x_max", "y_max", "z_min", "z_max"},
+                                                       {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"}};
   for (const auto& faces : cases) {
     Json j = closed_box();
     std::string named;

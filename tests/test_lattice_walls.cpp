@@ -66,10 +66,9 @@ TEST_P(LatticeWallsTest, ALatticeInABoxHasTheUnboundedLatticesDensityEverywhere)
 
 // Anywhere in the box, a particle off the lattice included: the gradient the
 // walls report is the central difference of the density they add, to the
-// tables' interpolation. Both are interpolated from samples a sixteenth of a
-// spacing apart, the gradient from the sums' own derivative (smooth, where
-// the slope of the interpolated density jumps at every sample): they differ
-// by up to 4% of the largest gradient between samples.
+// difference's own error. (With the sums' derivative interpolated apart from
+// the density, the two differed by 4-8 % of the largest gradient between
+// samples, enough to stir still air.)
 TEST_P(LatticeWallsTest, TheGradientIsTheDerivativeOfTheDensity) {
   const float s = 0.02f, ratio = GetParam();
   const CubicSpline k(ratio * s);
@@ -94,7 +93,7 @@ TEST_P(LatticeWallsTest, TheGradientIsTheDerivativeOfTheDensity) {
       worst = std::max(worst, std::abs(fd - at.gradient[static_cast<std::size_t>(a)]));
     }
   }
-  EXPECT_LT(worst, 0.05 * largest);
+  EXPECT_LT(worst, 1e-3 * largest);
 }
 
 INSTANTIATE_TEST_SUITE_P(SmoothingRatios, LatticeWallsTest, ::testing::Values(1.0f, 1.3f, 1.5f, 2.0f));

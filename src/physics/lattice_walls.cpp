@@ -7,7 +7,7 @@ namespace wisp {
 namespace {
 
 // Samples per spacing: the lattice's distances, (m + 1/2) spacings, are samples.
-constexpr int kPerSpacing = 16;
+constexpr int kPerSpacing = 8;
 
 }  // namespace
 
@@ -15,112 +15,126 @@ LatticeWalls::LatticeWalls(const CubicSpline& k, float spacing) {
   const double s = spacing, step = s / kPerSpacing, support = k.support;
   // A particle is kept inside the walls; half a spacing past one is as far
   // as the table goes (held there beyond). At hi_ the nearest point behind
-  // the wall, half a spacing past it, is at the kernel's support.
-  const int below = kPerSpacing;  // samples from -s/2 up to +s/2
-  lo_ = static_cast<float>(0.5 * s - below * step);
-  n_ = below + static_cast<int>(std::ceil((support - s) / step)) + 1;
-  hi_ = static_cast<float>(lo_ + (n_ - 1) * step);
+  // the wall, half a spacing past it, is at the kernel's support. One sample
+  // below and two above that range complete the splines' stencils.
+  const double lo = -0.5 * s;
+  const int inside = kPerSpacing + static_cast<int>(std::ceil((support - s) / step));  // steps from lo to hi_
+  base_ = static_cast<float>(lo - step);
+  hi_ = static_cast<float>(lo + inside * step);
+  n_ = inside + 4;
   inv_step_ = static_cast<float>(1.0 / step);
   const int layers = static_cast<int>(std::ceil(support / s)) + 1;
-  // Points behind a wall at distance d: d + (k + 1/2) s, k >= 0; along an
-  // axis with no wall: m s, any m.
-  auto behind = [&](int i, int layer) { return lo_ + i * step + (layer + 0.5) * s; };
-  const auto n = static_cast<std::size_t>(n_);
-  v1_.assign(n, 0); d1_.assign(n, 0);
-  v2_.assign(n * n, 0); d2_.assign(n * n, 0);
-  v3_.assign(n * n * n, 0); d3_.assign(n * n * n, 0);
-  // W and dW/d(first distance) at offset (a, b, c); d(a)/d(distance) = 1.
-  auto add = [&](double a, double b, double c, double& v, double& da) {
+  // Points behind a wall at the distance of sample i: d + (k + 1/2) s,
+  // k >= 0; along an axis with no wall: m s, any m.
+  auto behind = [&](int i, int layer) { return base_ + i * step + (layer + 0.5) * s; };
+  auto w = [&](double a, double b, double c) {
     const double r = std::sqrt(a * a + b * b + c * c);
-    if (r >= support) return;
-    v += k.w(static_cast<float>(r));
-    da += k.grad_factor(static_cast<float>(r)) * a;
+    return r < support ? static_cast<double>(k.w(static_cast<float>(r))) : 0.0;
   };
+  const auto n = static_cast<std::size_t>(n_);
+  v1_.assign(n, 0);
+  v2_.assign(n * n, 0);
+  v3_.assign(n * n * n, 0);
   for (int i = 0; i < n_; ++i) {
-    double v = 0, da = 0;
+    double v = 0;
     for (int p = 0; p < layers; ++p)
       for (int q = -layers; q <= layers; ++q)
-        for (int r = -layers; r <= layers; ++r) add(behind(i, p), q * s, r * s, v, da);
+        for (int r = -layers; r <= layers; ++r) v += w(behind(i, p), q * s, r * s);
     v1_[static_cast<std::size_t>(i)] = static_cast<float>(v);
-    d1_[static_cast<std::size_t>(i)] = static_cast<float>(da);
   }
   for (int i = 0; i < n_; ++i) {
     for (int j = 0; j < n_; ++j) {
-      double v = 0, da = 0;
+      double v = 0;
       for (int p = 0; p < layers; ++p)
         for (int q = 0; q < layers; ++q)
-          for (int r = -layers; r <= layers; ++r) add(behind(i, p), behind(j, q), r * s, v, da);
-      const auto at = static_cast<std::size_t>(i * n_ + j);
-      v2_[at] = static_cast<float>(v);
-      d2_[at] = static_cast<float>(da);
+          for (int r = -layers; r <= layers; ++r) v += w(behind(i, p), behind(j, q), r * s);
+      v2_[static_cast<std::size_t>(i * n_ + j)] = static_cast<float>(v);
     }
   }
   for (int i = 0; i < n_; ++i) {
     for (int j = 0; j < n_; ++j) {
       for (int l = 0; l < n_; ++l) {
-        double v = 0, da = 0;
+        double v = 0;
         for (int p = 0; p < layers; ++p)
           for (int q = 0; q < layers; ++q)
-            for (int r = 0; r < layers; ++r) add(behind(i, p), behind(j, q), behind(l, r), v, da);
-        const auto at = static_cast<std::size_t>((i * n_ + j) * n_ + l);
-        v3_[at] = static_cast<float>(v);
-        d3_[at] = static_cast<float>(da);
+            for (int r = 0; r < layers; ++r) v += w(behind(i, p), behind(j, q), behind(l, r));
+        v3_[static_cast<std::size_t>((i * n_ + j) * n_ + l)] = static_cast<float>(v);
       }
     }
   }
 }
 
-void LatticeWalls::locate(float d, int& i, float& f) const {
-  const float u = std::max(d - lo_, 0.0f) * inv_step_;
-  i = std::min(static_cast<int>(u), n_ - 2);
-  f = std::min(u - static_cast<float>(i), 1.0f);
+LatticeWalls::Stencil LatticeWalls::stencil(float d) const {
+  // Samples i-1 .. i+2 round u = i + t, u in [1, n - 3].
+  const float u = std::clamp((d - base_) * inv_step_, 1.0f, static_cast<float>(n_ - 3));
+  const int i = std::min(static_cast<int>(u), n_ - 4);
+  const float t = u - static_cast<float>(i), t2 = t * t, t3 = t2 * t;
+  Stencil st{i - 1, {}, {}};
+  st.w[0] = 0.5f * (-t3 + 2.0f * t2 - t);
+  st.w[1] = 0.5f * (3.0f * t3 - 5.0f * t2 + 2.0f);
+  st.w[2] = 0.5f * (-3.0f * t3 + 4.0f * t2 + t);
+  st.w[3] = 0.5f * (t3 - t2);
+  const float g = 0.5f * inv_step_;
+  st.dw[0] = g * (-3.0f * t2 + 4.0f * t - 1.0f);
+  st.dw[1] = g * (9.0f * t2 - 10.0f * t);
+  st.dw[2] = g * (-9.0f * t2 + 8.0f * t + 1.0f);
+  st.dw[3] = g * (3.0f * t2 - 2.0f * t);
+  return st;
 }
 
-float LatticeWalls::t1(float d, float& dd) const {
-  int i;
-  float f;
-  locate(d, i, f);
-  const auto a = static_cast<std::size_t>(i);
-  dd = d1_[a] + (d1_[a + 1] - d1_[a]) * f;
-  return v1_[a] + (v1_[a + 1] - v1_[a]) * f;
+float LatticeWalls::t1(float a, float& da) const {
+  const Stencil sa = stencil(a);
+  float v = 0;
+  da = 0;
+  for (int p = 0; p < 4; ++p) {
+    const float x = v1_[static_cast<std::size_t>(sa.first + p)];
+    v += sa.w[p] * x;
+    da += sa.dw[p] * x;
+  }
+  return v;
 }
 
 float LatticeWalls::t2(float a, float b, float& da, float& db) const {
-  int i, j;
-  float fa, fb;
-  locate(a, i, fa);
-  locate(b, j, fb);
-  const auto n = static_cast<std::size_t>(n_);
-  // Bilinear in (a, b); d/db is d/da of the table with its arguments
-  // swapped (the sum is symmetric in them).
-  auto lerp2 = [&](const std::vector<float>& t, int x, int y, float fx, float fy) {
-    const std::size_t p = static_cast<std::size_t>(x) * n + static_cast<std::size_t>(y);
-    const float lo = t[p] + (t[p + 1] - t[p]) * fy, hi = t[p + n] + (t[p + n + 1] - t[p + n]) * fy;
-    return lo + (hi - lo) * fx;
-  };
-  da = lerp2(d2_, i, j, fa, fb);
-  db = lerp2(d2_, j, i, fb, fa);
-  return lerp2(v2_, i, j, fa, fb);
+  const Stencil sa = stencil(a), sb = stencil(b);
+  float v = 0;
+  da = db = 0;
+  for (int p = 0; p < 4; ++p) {
+    const float* row = &v2_[static_cast<std::size_t>((sa.first + p) * n_ + sb.first)];
+    float r = 0, dr = 0;
+    for (int q = 0; q < 4; ++q) {
+      r += sb.w[q] * row[q];
+      dr += sb.dw[q] * row[q];
+    }
+    v += sa.w[p] * r;
+    da += sa.dw[p] * r;
+    db += sa.w[p] * dr;
+  }
+  return v;
 }
 
 float LatticeWalls::t3(float a, float b, float c, float& da, float& db, float& dc) const {
-  int i, j, l;
-  float fa, fb, fc;
-  locate(a, i, fa);
-  locate(b, j, fb);
-  locate(c, l, fc);
-  const auto n = static_cast<std::size_t>(n_);
-  auto lerp3 = [&](const std::vector<float>& t, int x, int y, int z, float fx, float fy, float fz) {
-    const std::size_t p = (static_cast<std::size_t>(x) * n + static_cast<std::size_t>(y)) * n + static_cast<std::size_t>(z);
-    auto row = [&](std::size_t q) { return t[q] + (t[q + 1] - t[q]) * fz; };
-    const float y0 = row(p) + (row(p + n) - row(p)) * fy;
-    const float y1 = row(p + n * n) + (row(p + n * n + n) - row(p + n * n)) * fy;
-    return y0 + (y1 - y0) * fx;
-  };
-  da = lerp3(d3_, i, j, l, fa, fb, fc);
-  db = lerp3(d3_, j, i, l, fb, fa, fc);
-  dc = lerp3(d3_, l, j, i, fc, fb, fa);
-  return lerp3(v3_, i, j, l, fa, fb, fc);
+  const Stencil sa = stencil(a), sb = stencil(b), sc = stencil(c);
+  float v = 0;
+  da = db = dc = 0;
+  for (int p = 0; p < 4; ++p) {
+    float plane = 0, dplane_b = 0, dplane_c = 0;
+    for (int q = 0; q < 4; ++q) {
+      const float* row = &v3_[static_cast<std::size_t>(((sa.first + p) * n_ + sb.first + q) * n_ + sc.first)];
+      float r = 0, dr = 0;
+      for (int l = 0; l < 4; ++l) {
+        r += sc.w[l] * row[l];
+        dr += sc.dw[l] * row[l];
+      }
+      plane += sb.w[q] * r;
+      dplane_b += sb.dw[q] * r;
+      dplane_c += sb.w[q] * dr;
+    }
+    v += sa.w[p] * plane;
+    da += sa.dw[p] * plane;
+    db += sa.w[p] * dplane_b;
+    dc += sa.w[p] * dplane_c;
+  }
+  return v;
 }
 
 LatticeWalls::Share LatticeWalls::share(const Wall* walls, int count) const {

@@ -15,7 +15,11 @@
 // sum over the points beyond those walls, as a function of the particle's
 // distances to them. Regions beyond opposite walls of one axis never
 // overlap. The tables' samples fall on the lattice's distances (half a
-// spacing plus whole spacings), where interpolation is exact.
+// spacing plus whole spacings), where interpolation is exact; between them a
+// Catmull-Rom spline, whose derivative is the gradient, so that the push the
+// solver applies is the exact slope of the density it measures (with the
+// sums' own derivative interpolated instead, the two differed by 4-8 % between
+// samples, and still air stirred itself from the difference).
 
 #include <array>
 #include <vector>
@@ -49,18 +53,24 @@ class LatticeWalls {
   Share share(const Wall* walls, int count) const;
 
  private:
-  // value and d/d(first distance) of the sum beyond one, two, three walls.
-  float t1(float d, float& dd) const;
+  // The sums beyond one, two, three walls, interpolated (Catmull-Rom in each
+  // distance), with their derivatives in each distance.
+  float t1(float a, float& da) const;
   float t2(float a, float b, float& da, float& db) const;
   float t3(float a, float b, float c, float& da, float& db, float& dc) const;
-  // Sample index and weight of distance d (clamped below, d < hi_).
-  void locate(float d, int& i, float& f) const;
+  // The four samples round distance d: the first's index, and their weights
+  // and those weights' derivatives in d.
+  struct Stencil {
+    int first;
+    float w[4], dw[4];
+  };
+  Stencil stencil(float d) const;
 
-  float lo_ = 0, hi_ = 0, inv_step_ = 0;
-  int n_ = 0;                        // samples per axis
-  std::vector<float> v1_, d1_;       // n
-  std::vector<float> v2_, d2_;       // n^2, [a][b], d2 = d/da
-  std::vector<float> v3_, d3_;       // n^3, [a][b][c], d3 = d/da
+  float base_ = 0, hi_ = 0, inv_step_ = 0;
+  int n_ = 0;                // samples per axis, from base_ one step apart
+  std::vector<float> v1_;    // n
+  std::vector<float> v2_;    // n^2, [a][b]
+  std::vector<float> v3_;    // n^3, [a][b][c]
 };
 
 }  // namespace wisp

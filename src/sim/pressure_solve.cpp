@@ -19,6 +19,9 @@
 namespace wisp {
 namespace {
 
+// The share of the coarse correction applied (coarse_correction below).
+constexpr float kCoarseShare = 0.5f;
+
 // measure: only D delta / Dt into DfsphScratch::rate (0 in the buffers), for
 // the coarse correction below.
 enum class Solve { divergence, density, measure };
@@ -348,9 +351,16 @@ void coarse_correction(WorldState& w, Solve which, float dt, bool add_pressure) 
   source_pass(w, Solve::measure, dt, false);
   d.predicted.resize(n);
   const bool density = which == Solve::density;
+  // At half strength (the correction is linear in the error it takes away):
+  // the outflow buffers take the fluid's velocity next to them at the next
+  // step (sim/open_faces.h), which the coarse operator, holding them, cannot
+  // see, and whole the correction overshot through them: a box of still air
+  // open on five or six faces grew from the float's rounding to 0.1-0.4 m/s
+  // within 0.4 s. At half (and at 0.7) it holds still; what is left carries
+  // into the next step's solves.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    d.predicted[i] = density ? 1.0f / P.inv_delta[i] + dt * d.rate[i] - delta0 : dt * d.rate[i];
+    d.predicted[i] = kCoarseShare * (density ? 1.0f / P.inv_delta[i] + dt * d.rate[i] - delta0 : dt * d.rate[i]);
   }
   std::fill(d.beta.begin(), d.beta.end(), 0.0f);
   add_coarse_correction(w, d.predicted, d.beta);
