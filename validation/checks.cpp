@@ -56,6 +56,14 @@ std::vector<Check> declared_checks() {
        "", 0.25, 0.2, 0.3, "Scorer (1957); Turner (1973): r about 0.25 z", "0.2-0.3, the spread of the experiments"},
       {"thermal_rise", K::validation, "Thermal, as above: n in z - z0 ~ t^n", "", 0.5, 0.4, 0.6,
        "a thermal of fixed buoyancy, z ~ (B t^2)^(1/4) (Turner 1973)", "0.1"},
+      {"still_air_speed", K::validation,
+       "Air mode: still air in a closed 1 m box at 4 cm for 10 s, from rest: largest speed at the end", "m/s", 0.0,
+       0.0, 1e-3, "a fluid at rest in hydrostatic balance stays at rest", "1 mm/s, fixed by the ambient-air issue"},
+      {"still_air_density", K::validation, "Air mode: the still box, as above: mean |density error| at the end", "",
+       0.0, 0.0, 1e-3, "incompressibility", "0.1 %, fixed by the ambient-air issue"},
+      {"still_air_walls", K::validation,
+       "Air mode: the still box, as above: largest mean density error of the layers at the floor, ceiling and "
+       "walls", "", 0.0, 0.0, 0.01, "no layering at rest", "1 %, fixed by the ambient-air issue"},
       {"gravity_current_air", K::validation,
        "Air mode: a full-depth lock of air 20 K colder, 0.15 m deep, drag and turbulence 0: front speed over "
        "sqrt(g' H)", "", 0.47, 0.42, 0.52,

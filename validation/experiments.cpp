@@ -400,6 +400,43 @@ Thermal thermal(const SceneDef& scene, double seconds) {
   return th;
 }
 
+StillAir still_air(const SceneDef& scene, double seconds) {
+  World w(compiled(scene));
+  StillAir sa;
+  const float s = scene.solver.particle_spacing;
+  const double rest = w.rest_number_density();
+  sa.history.columns = {"time_s", "largest_speed_m_s", "median_speed_m_s"};
+  std::vector<double> speed;
+  for (double t : sample_times(0, seconds, 0.5)) {
+    advance(w, t);
+    const Particles& P = w.particles();
+    const auto vx = P.f32(P.core().vx), vy = P.f32(P.core().vy), vz = P.f32(P.core().vz);
+    speed.resize(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) speed[i] = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+    std::sort(speed.begin(), speed.end());
+    sa.largest_speed = speed.empty() ? 0 : speed.back();
+    sa.history.rows.push_back({t, sa.largest_speed, speed.empty() ? 0 : speed[speed.size() / 2]});
+  }
+  const Particles& P = w.particles();
+  const auto rho = P.f32(P.core().density), m = P.f32(P.find("mass"));
+  const float* pos[3] = {P.f32(P.core().x).data(), P.f32(P.core().y).data(), P.f32(P.core().z).data()};
+  double err = 0, layer[6] = {}, count[6] = {};
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double r = rho[i] / (m[i] * rest) - 1.0;
+    err += std::abs(r);
+    for (int a = 0; a < 3; ++a) {
+      // The first lattice layer off each wall, half a spacing out.
+      if (pos[a][i] - scene.domain.min[a] < s) layer[2 * a] += r, ++count[2 * a];
+      if (scene.domain.max[a] - pos[a][i] < s) layer[2 * a + 1] += r, ++count[2 * a + 1];
+    }
+  }
+  sa.mean_density_error = err / static_cast<double>(std::max<std::size_t>(1, P.size()));
+  for (int f = 0; f < 6; ++f) {
+    if (count[f] > 0) sa.worst_wall_layer = std::max(sa.worst_wall_layer, std::abs(layer[f] / count[f]));
+  }
+  return sa;
+}
+
 TwoLayer two_layer(const SceneDef& scene, double seconds) {
   World w(compiled(scene));
   TwoLayer tl;

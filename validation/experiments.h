@@ -99,6 +99,17 @@ struct TwoLayer {
 };
 TwoLayer two_layer(const SceneDef& scene, double seconds);
 
+// Air mode: still air in a closed box, from the fill at rest: how fast any
+// particle moves, how far the density is from the lattice's rest, and how far
+// the layers next to the walls (floor, ceiling, sides) are from it on average.
+struct StillAir {
+  double largest_speed = 0;        // m/s, at the end
+  double mean_density_error = 0;   // mean |rho / rho_rest - 1| at the end
+  double worst_wall_layer = 0;     // largest |mean rho / rho_rest - 1| of the six wall layers at the end
+  Series history;                  // time, largest speed, median speed
+};
+StillAir still_air(const SceneDef& scene, double seconds);
+
 // A 0.4 m cube of particles set turning rigidly at omega (rad/s) about z,
 // v = omega x x, whose curl is 2 omega: how far the SPH vorticity of its
 // interior particles (a support and more from the surface) is from that.

@@ -184,6 +184,15 @@ int run(const fs::path& scenes, const fs::path& out, bool quick) {
   check("thermal_spreading").set(th.radius_over_height);
   check("thermal_rise").set(th.height_exponent);
 
+  std::printf("still air...\n");
+  const auto sa = wisp::validation::still_air(load(scenes, "still_air_1m.json"), 10.0 * scale);
+  write(out / "still_air.csv", sa.history.csv());
+  check("still_air_speed").set(sa.largest_speed);
+  check("still_air_density").set(sa.mean_density_error);
+  check("still_air_walls").set(sa.worst_wall_layer);
+  summary["still_air"] = {{"largest_speed", sa.largest_speed}, {"mean_density_error", sa.mean_density_error},
+                          {"worst_wall_layer", sa.worst_wall_layer}};
+
   std::printf("gravity current in air...\n");
   const auto gca = wisp::validation::gravity_current(load(scenes, "gravity_current_air.json"), 6.0 * scale);
   write(out / "gravity_current_air.csv", gca.front.csv());

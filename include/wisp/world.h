@@ -101,6 +101,10 @@ class World {
   double last_dt() const;
   const Profile& profile() const;
   void reset_profile();
+  // The number density (1/m^3) at which the solver holds a particle at rest:
+  // its rest density is its mass times this. In air mode the air lattice's
+  // own (above 1 / spacing^3 by the kernel's lattice-sum error).
+  double rest_number_density() const;
   // Mean and largest neighbour count (i included) of the last density pass
   // (in cell_average mode, the cell means within the support).
   double mean_neighbours() const;

@@ -234,6 +234,7 @@ Vec3 World::vorticity(std::size_t i) const {
   const StepScratch& s = s_->scratch;
   return {s.wx.at(i), s.wy.at(i), s.wz.at(i)};
 }
+double World::rest_number_density() const { return s_->rest_number_density; }
 double World::time() const { return s_->time; }
 uint64_t World::step_count() const { return s_->steps; }
 double World::last_dt() const { return s_->last_dt; }
