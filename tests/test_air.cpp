@@ -209,6 +209,12 @@ TEST(AirLoad, InflowFacesNeedAirAnInwardVelocityAndAnOutflow) {
   EXPECT_EQ(pointer_of(e), "/domain/faces/x_min");
   EXPECT_NE(e.message.find("outflow"), std::string::npos) << e.message;
 
+  Json two_axes = j;
+  two_axes["domain"]["faces"]["y_min"] = Json::parse(R"({"type": "inflow", "velocity": [0, 0.5, 0]})");
+  const Error both = error_of(two_axes);
+  EXPECT_EQ(pointer_of(both), "/domain/faces/y_min");
+  EXPECT_NE(both.message.find("edge"), std::string::npos) << both.message;
+
   Json bad_type = j;
   bad_type["domain"]["faces"]["x_max"] = "door";
   EXPECT_EQ(pointer_of(error_of(bad_type)), "/domain/faces/x_max");
@@ -341,6 +347,35 @@ TEST(Air, StillAirOpenOnSeveralSidesStaysStillAndStays) {
                 max_speed(w.particles()), inside(), before);
     EXPECT_LT(max_speed(w.particles()), 1e-3) << named << ": m/s";
     EXPECT_EQ(inside(), before) << named;
+  }
+}
+
+// Wind from an inflow face beside an outflow face of an earlier axis: the
+// edge of the buffers beyond both is the inflow's, and its layers span it,
+// so the edge holds as many as the same width of the inflow's buffer beside
+// it as the wind blows through (two or three layers, as they enter). Given to
+// the outflow, the first axis's, it was filled at the start and then drained
+// at the wind's speed, a buffer's depth in 0.2 s.
+TEST(Air, AnInflowFeedsTheEdgeItSharesWithAnOutflow) {
+  Json j = closed_box();
+  j["domain"]["faces"] =
+      Json::parse(R"({"x_min": "outflow", "z_min": {"type": "inflow", "velocity": [0, 0, 0.3]}, "z_max": "outflow"})");
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  const float depth = 3 * s.solver.particle_spacing;  // the buffer: one support, 1.5 h
+  const auto count = [&](float x_lo, float x_hi) {
+    const Particles& P = w.particles();
+    const auto x = P.f32(P.core().x), z = P.f32(P.core().z);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) n += x[i] >= x_lo && x[i] < x_hi && z[i] < 0 ? 1 : 0;
+    return n;
+  };
+  for (const double t : {0.25, 0.5, 0.75, 1.0}) {
+    ASSERT_FALSE(w.advance_to(t));
+    const std::size_t edge = count(-depth, 0.0f), beside = count(0.0f, depth);
+    std::printf("at %.2f s: %zu particles in the edge beyond x_min and z_min, %zu beside it\n", t, edge, beside);
+    EXPECT_GT(beside, 0u);
+    EXPECT_EQ(edge, beside) << "at " << t << " s";
   }
 }
 

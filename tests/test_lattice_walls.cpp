@@ -27,41 +27,42 @@ int walls_near(const LatticeWalls& lw, const float x[3], float L, LatticeWalls::
 class LatticeWallsTest : public ::testing::TestWithParam<float> {};
 
 // Every point of a box of n^3 lattice points (the first half a spacing in
-// from each wall, as the air fill puts them), n small enough that both walls
-// of an axis reach into the middle: the neighbours inside the box plus what
-// the walls add are the unbounded lattice's number density. The walls' plane
-// integrals with their product where walls meet (boundary_density.h) are off
-// by up to 0.2% at the corners.
+// from each wall, as the air fill puts them), from one point across, where
+// both walls of each axis reach every point, to seven: the neighbours inside
+// the box plus what the walls add are the unbounded lattice's number
+// density. The walls' plane integrals with their product where walls meet
+// (boundary_density.h) are off by up to 0.2% at the corners.
 TEST_P(LatticeWallsTest, ALatticeInABoxHasTheUnboundedLatticesDensityEverywhere) {
   const float s = 0.02f, ratio = GetParam();
   const CubicSpline k(ratio * s);
   const LatticeWalls lw(k, s);
   const double n0 = lattice_number_density(k, s);
-  const int n = 7;
-  const float L = static_cast<float>(n) * s;
   const auto at = [s](int m) { return (static_cast<float>(m) + 0.5f) * s; };
-  double worst = 0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      for (int l = 0; l < n; ++l) {
-        const float x[3] = {at(i), at(j), at(l)};
-        double inside = 0;
-        for (int p = 0; p < n; ++p)
-          for (int q = 0; q < n; ++q)
-            for (int r = 0; r < n; ++r) {
-              const double dx = (p - i) * static_cast<double>(s), dy = (q - j) * static_cast<double>(s),
-                           dz = (r - l) * static_cast<double>(s);
-              inside += k.w(static_cast<float>(std::sqrt(dx * dx + dy * dy + dz * dz)));
-            }
-        LatticeWalls::Wall near[6];
-        const int count = walls_near(lw, x, L, near);
-        const double total = inside + lw.share(near, count).density;
-        worst = std::max(worst, std::abs(total / n0 - 1.0));
+  for (const int n : {1, 2, 3, 7}) {
+    const float L = static_cast<float>(n) * s;
+    double worst = 0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        for (int l = 0; l < n; ++l) {
+          const float x[3] = {at(i), at(j), at(l)};
+          double inside = 0;
+          for (int p = 0; p < n; ++p)
+            for (int q = 0; q < n; ++q)
+              for (int r = 0; r < n; ++r) {
+                const double dx = (p - i) * static_cast<double>(s), dy = (q - j) * static_cast<double>(s),
+                             dz = (r - l) * static_cast<double>(s);
+                inside += k.w(static_cast<float>(std::sqrt(dx * dx + dy * dy + dz * dz)));
+              }
+          LatticeWalls::Wall near[6];
+          const int count = walls_near(lw, x, L, near);
+          const double total = inside + lw.share(near, count).density;
+          worst = std::max(worst, std::abs(total / n0 - 1.0));
+        }
       }
     }
+    std::printf("ratio %.1f, %d^3 points: largest relative error %.2e\n", ratio, n, worst);
+    EXPECT_LT(worst, 1e-5) << n << "^3 points";
   }
-  std::printf("ratio %.1f: largest relative error %.2e\n", ratio, worst);
-  EXPECT_LT(worst, 1e-5);
 }
 
 // Anywhere in the box, a particle off the lattice included: the gradient the
@@ -73,10 +74,12 @@ TEST_P(LatticeWallsTest, TheGradientIsTheDerivativeOfTheDensity) {
   const float s = 0.02f, ratio = GetParam();
   const CubicSpline k(ratio * s);
   const LatticeWalls lw(k, s);
-  const float L = 7 * s;
   Pcg32 rng(7, 1);
   double largest = 0, worst = 0;
   for (int t = 0; t < 2000; ++t) {
+    // Boxes 3 and 7 spacings across: in the first, both walls of an axis
+    // reach most points.
+    const float L = (t % 2 ? 3.0f : 7.0f) * s;
     float x[3];
     for (float& c : x) c = 0.1f * s + rng.uniform() * (L - 0.2f * s);
     LatticeWalls::Wall near[6];

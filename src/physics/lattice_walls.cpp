@@ -16,12 +16,12 @@ LatticeWalls::LatticeWalls(const CubicSpline& k, float spacing) {
   // A particle is kept inside the walls; half a spacing past one is as far
   // as the table goes (held there beyond). At hi_ the nearest point behind
   // the wall, half a spacing past it, is at the kernel's support. One sample
-  // below and two above that range complete the splines' stencils.
+  // below and one above that range complete the splines' stencils.
   const double lo = -0.5 * s;
   const int inside = kPerSpacing + static_cast<int>(std::ceil((support - s) / step));  // steps from lo to hi_
   base_ = static_cast<float>(lo - step);
   hi_ = static_cast<float>(lo + inside * step);
-  n_ = inside + 4;
+  n_ = inside + 3;
   inv_step_ = static_cast<float>(1.0 / step);
   const int layers = static_cast<int>(std::ceil(support / s)) + 1;
   // Points behind a wall at the distance of sample i: d + (k + 1/2) s,
@@ -64,104 +64,101 @@ LatticeWalls::LatticeWalls(const CubicSpline& k, float spacing) {
   }
 }
 
-LatticeWalls::Stencil LatticeWalls::stencil(float d) const {
-  // Samples i-1 .. i+2 round u = i + t, u in [1, n - 3].
-  const float u = std::clamp((d - base_) * inv_step_, 1.0f, static_cast<float>(n_ - 3));
-  const int i = std::min(static_cast<int>(u), n_ - 4);
-  const float t = u - static_cast<float>(i), t2 = t * t, t3 = t2 * t;
-  Stencil st{i - 1, {}, {}};
-  st.w[0] = 0.5f * (-t3 + 2.0f * t2 - t);
-  st.w[1] = 0.5f * (3.0f * t3 - 5.0f * t2 + 2.0f);
-  st.w[2] = 0.5f * (-3.0f * t3 + 4.0f * t2 + t);
-  st.w[3] = 0.5f * (t3 - t2);
-  const float g = 0.5f * inv_step_;
-  st.dw[0] = g * (-3.0f * t2 + 4.0f * t - 1.0f);
-  st.dw[1] = g * (9.0f * t2 - 10.0f * t);
-  st.dw[2] = g * (-9.0f * t2 + 8.0f * t + 1.0f);
-  st.dw[3] = g * (3.0f * t2 - 2.0f * t);
+namespace {
+
+// The four samples round one distance: the first's index, their weights and
+// those weights' derivatives in the distance (Catmull-Rom).
+struct Stencil {
+  std::size_t first = 0;
+  float w[4] = {}, dw[4] = {};
+};
+
+// Samples i-1 .. i+2 round u = i + t, u held in [1, n - 2].
+Stencil stencil(float d, float base, float inv_step, int n) {
+  const float u = std::clamp((d - base) * inv_step, 1.0f, static_cast<float>(n - 2));
+  const int i = std::min(static_cast<int>(u), n - 3);
+  const float t = u - static_cast<float>(i), tt = t * t, ttt = tt * t;
+  Stencil st;
+  st.first = static_cast<std::size_t>(i - 1);
+  st.w[0] = 0.5f * (-ttt + 2.0f * tt - t);
+  st.w[1] = 0.5f * (3.0f * ttt - 5.0f * tt + 2.0f);
+  st.w[2] = 0.5f * (-3.0f * ttt + 4.0f * tt + t);
+  st.w[3] = 0.5f * (ttt - tt);
+  const float g = 0.5f * inv_step;
+  st.dw[0] = g * (-3.0f * tt + 4.0f * t - 1.0f);
+  st.dw[1] = g * (9.0f * tt - 10.0f * t);
+  st.dw[2] = g * (-9.0f * tt + 8.0f * t + 1.0f);
+  st.dw[3] = g * (3.0f * tt - 2.0f * t);
   return st;
 }
 
-float LatticeWalls::t1(float a, float& da) const {
-  const Stencil sa = stencil(a);
-  float v = 0;
-  da = 0;
+// Along one distance: the spline's value and slope through four samples.
+struct Along {
+  float v = 0, d = 0;
+};
+Along along(const Stencil& s, const float* x) {
+  Along r;
   for (int p = 0; p < 4; ++p) {
-    const float x = v1_[static_cast<std::size_t>(sa.first + p)];
-    v += sa.w[p] * x;
-    da += sa.dw[p] * x;
+    r.v += s.w[p] * x[p];
+    r.d += s.dw[p] * x[p];
   }
-  return v;
+  return r;
 }
 
-float LatticeWalls::t2(float a, float b, float& da, float& db) const {
-  const Stencil sa = stencil(a), sb = stencil(b);
-  float v = 0;
-  da = db = 0;
-  for (int p = 0; p < 4; ++p) {
-    const float* row = &v2_[static_cast<std::size_t>((sa.first + p) * n_ + sb.first)];
-    float r = 0, dr = 0;
-    for (int q = 0; q < 4; ++q) {
-      r += sb.w[q] * row[q];
-      dr += sb.dw[q] * row[q];
-    }
-    v += sa.w[p] * r;
-    da += sa.dw[p] * r;
-    db += sa.w[p] * dr;
+// Over two distances, rows `stride` apart along the first: the value and its
+// slopes along each.
+struct Across {
+  float v = 0, da = 0, db = 0;
+};
+Across across(const Stencil& sa, const Stencil& sb, const float* x, std::size_t stride) {
+  Across r;
+  for (std::size_t p = 0; p < 4; ++p) {
+    const Along row = along(sb, x + p * stride);
+    r.v += sa.w[p] * row.v;
+    r.da += sa.dw[p] * row.v;
+    r.db += sa.w[p] * row.d;
   }
-  return v;
+  return r;
 }
 
-float LatticeWalls::t3(float a, float b, float c, float& da, float& db, float& dc) const {
-  const Stencil sa = stencil(a), sb = stencil(b), sc = stencil(c);
-  float v = 0;
-  da = db = dc = 0;
-  for (int p = 0; p < 4; ++p) {
-    float plane = 0, dplane_b = 0, dplane_c = 0;
-    for (int q = 0; q < 4; ++q) {
-      const float* row = &v3_[static_cast<std::size_t>(((sa.first + p) * n_ + sb.first + q) * n_ + sc.first)];
-      float r = 0, dr = 0;
-      for (int l = 0; l < 4; ++l) {
-        r += sc.w[l] * row[l];
-        dr += sc.dw[l] * row[l];
-      }
-      plane += sb.w[q] * r;
-      dplane_b += sb.dw[q] * r;
-      dplane_c += sb.w[q] * dr;
-    }
-    v += sa.w[p] * plane;
-    da += sa.dw[p] * plane;
-    db += sa.w[p] * dplane_b;
-    dc += sa.w[p] * dplane_c;
-  }
-  return v;
-}
+}  // namespace
 
 LatticeWalls::Share LatticeWalls::share(const Wall* walls, int count) const {
   Share out;
-  float v = 0;
-  auto grad = [&](const Wall& w, float dd) { out.gradient[static_cast<std::size_t>(w.axis)] += w.sign * dd; };
+  const auto n = static_cast<std::size_t>(n_);
+  Stencil st[6];
+  for (int p = 0; p < count; ++p) st[p] = stencil(walls[p].distance, base_, inv_step_, n_);
+  auto grad = [&](int p, float dd) {
+    out.gradient[static_cast<std::size_t>(walls[p].axis)] += walls[p].sign * dd;
+  };
   for (int p = 0; p < count; ++p) {
-    float dd;
-    v += t1(walls[p].distance, dd);
-    grad(walls[p], dd);
+    const Along one = along(st[p], &v1_[st[p].first]);
+    out.density += one.v;
+    grad(p, one.d);
     for (int q = p + 1; q < count; ++q) {
       if (walls[q].axis == walls[p].axis) continue;  // beyond opposite walls: no overlap
-      float dp, dq;
-      v -= t2(walls[p].distance, walls[q].distance, dp, dq);
-      grad(walls[p], -dp);
-      grad(walls[q], -dq);
+      const Across two = across(st[p], st[q], &v2_[st[p].first * n + st[q].first], n);
+      out.density -= two.v;
+      grad(p, -two.da);
+      grad(q, -two.db);
       for (int r = q + 1; r < count; ++r) {
         if (walls[r].axis == walls[p].axis || walls[r].axis == walls[q].axis) continue;
-        float ep, eq, er;
-        v += t3(walls[p].distance, walls[q].distance, walls[r].distance, ep, eq, er);
-        grad(walls[p], ep);
-        grad(walls[q], eq);
-        grad(walls[r], er);
+        // Plane by plane along the first distance, each over the other two.
+        float v = 0, da = 0, db = 0, dc = 0;
+        for (std::size_t a = 0; a < 4; ++a) {
+          const Across plane = across(st[q], st[r], &v3_[((st[p].first + a) * n + st[q].first) * n + st[r].first], n);
+          v += st[p].w[a] * plane.v;
+          da += st[p].dw[a] * plane.v;
+          db += st[p].w[a] * plane.da;
+          dc += st[p].w[a] * plane.db;
+        }
+        out.density += v;
+        grad(p, da);
+        grad(q, db);
+        grad(r, dc);
       }
     }
   }
-  out.density = v;
   return out;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The domain's walls in air mode. There the air fills a cubic lattice whose
-// first points lie half a spacing inside each wall (sim/air.cpp), so what a
-// wall stands in for is that lattice continued behind it, and the
+// first points lie half a spacing inside each wall (sim/air.cpp; a max wall,
+// where the extent is not whole spacings, is taken half a spacing past the
+// lattice's last point: sim/boundary.cpp), so what a wall stands in for is
+// that lattice continued behind it, and the
 // neighbours it adds can be summed point by point instead of integrated over
 // planes (physics/boundary_density.h, which colliders at any angle keep).
 // For a particle of the lattice at rest the walls then add exactly what the
@@ -53,24 +55,11 @@ class LatticeWalls {
   Share share(const Wall* walls, int count) const;
 
  private:
-  // The sums beyond one, two, three walls, interpolated (Catmull-Rom in each
-  // distance), with their derivatives in each distance.
-  float t1(float a, float& da) const;
-  float t2(float a, float b, float& da, float& db) const;
-  float t3(float a, float b, float c, float& da, float& db, float& dc) const;
-  // The four samples round distance d: the first's index, and their weights
-  // and those weights' derivatives in d.
-  struct Stencil {
-    int first;
-    float w[4], dw[4];
-  };
-  Stencil stencil(float d) const;
-
   float base_ = 0, hi_ = 0, inv_step_ = 0;
   int n_ = 0;                // samples per axis, from base_ one step apart
-  std::vector<float> v1_;    // n
-  std::vector<float> v2_;    // n^2, [a][b]
-  std::vector<float> v3_;    // n^3, [a][b][c]
+  std::vector<float> v1_;    // the sums beyond one wall: n
+  std::vector<float> v2_;    // beyond two: n^2, [a][b]
+  std::vector<float> v3_;    // beyond three: n^3, [a][b][c]
 };
 
 }  // namespace wisp

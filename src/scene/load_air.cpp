@@ -44,9 +44,18 @@ void resolve_air_mode(const Json& scene, SceneDef& s) {
   DomainDef& d = s.domain;
   bool open = false;
   for (int f = 0; f < kFaceCount; ++f) open = open || d.face_type(f) == FaceType::outflow;
+  int inflow_axis = -1;
   for (int f = 0; f < kFaceCount; ++f) {
     if (d.face_type(f) != FaceType::inflow) continue;
     const std::string ptr = fmt::format("/domain/faces/{}", kFaceNames[f]);
+    if (inflow_axis >= 0 && inflow_axis != face_axis(f)) {
+      // Their buffers meet beyond the edge between them, where air would
+      // enter from both at two velocities (sim/open_faces.h).
+      throw SceneError{ptr, fmt::format("inflow faces on two axes ({} and {}) would both feed the edge between "
+                                        "them; blow the wind in through the faces of one axis",
+                                        "xyz"[inflow_axis], "xyz"[face_axis(f)])};
+    }
+    inflow_axis = face_axis(f);
     if (!s.ambient.air) {
       throw SceneError{ptr, "an inflow face blows in air, which only air mode simulates; set ambient.air to true, or "
                             "make the face \"wall\" or \"outflow\""};

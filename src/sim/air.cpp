@@ -63,9 +63,9 @@ void fill_air(WorldState& w) {
     for (int j = lo[1]; j < hi[1]; ++j) {
       for (int i = lo[0]; i < hi[0]; ++i) {
         // The edges and corners beyond two or three open faces are filled
-        // too (they are the first face's buffer, sim/open_faces.h): left
-        // empty, the air next to them missed part of its neighbours and a
-        // box open on four sides stirred at 5 cm/s.
+        // too (one face's buffer: buffer_face): left empty, the air next to
+        // them missed part of its neighbours and a box open on four sides
+        // stirred at 6 cm/s.
         const Vec3 x = air_lattice_point(d, s, i, j, k);
         if (!air_point_taken(w.colliders, x, s)) points.push_back(x);
       }

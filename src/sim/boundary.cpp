@@ -7,6 +7,7 @@
 // (physics/lattice_walls.h).
 #include <algorithm>
 
+#include "sim/air.h"
 #include "sim/collider_cells.h"
 #include "sim/stages.h"
 #include "sim/view.h"
@@ -79,6 +80,16 @@ void boundary_density(WorldState& w) {
   const float n0 = w.rest_number_density;
   const float eps = 1e-3f * w.scene.solver.particle_spacing;
   const DomainDef& dom = w.scene.domain;
+  // In air mode a max wall stands where the air lattice stops, half a
+  // spacing past its last point (sim/air.cpp): short of the domain's max by
+  // what is left of its extent after whole spacings.
+  float lattice_hi[3];
+  const float spacing = w.scene.solver.particle_spacing;
+  for (int a = 0; a < 3; ++a) {
+    lattice_hi[a] = dom.is_wall(2 * a + 1)
+                        ? dom.min[a] + static_cast<float>(air_lattice_count(dom.max[a] - dom.min[a], spacing)) * spacing
+                        : dom.wall_hi(a);
+  }
   for_marked_particles(w, [&](uint32_t i, uint64_t mask) {
     const Vec3 x{P.x[i], P.y[i], P.z[i]};
     WallShare share;
@@ -89,14 +100,16 @@ void boundary_density(WorldState& w) {
       LatticeWalls::Wall near[6];
       int count = 0;
       for (int a = 0; a < 3; ++a) {
-        const float lo = x[a] - dom.wall_lo(a), hi = dom.wall_hi(a) - x[a];
+        const float lo = x[a] - dom.wall_lo(a), hi = lattice_hi[a] - x[a];
         if (lo < lattice.reach()) near[count++] = {a, lo, 1.0f};
         if (hi < lattice.reach()) near[count++] = {a, hi, -1.0f};
       }
-      const LatticeWalls::Share walls = lattice.share(near, count);
-      const float to_share = 1.0f / n0;
-      share.add(walls.density * to_share,
-                Vec3{walls.gradient[0], walls.gradient[1], walls.gradient[2]} * -to_share);
+      if (count > 0) {
+        const LatticeWalls::Share walls = lattice.share(near, count);
+        const float to_share = 1.0f / n0;
+        share.add(walls.density * to_share,
+                  Vec3{walls.gradient[0], walls.gradient[1], walls.gradient[2]} * -to_share);
+      }
     } else if ((mask >> kWallBit) & 1u) {
       for (int a = 0; a < 3; ++a) {
         const Vec3 e{a == 0 ? 1.0f : 0.0f, a == 1 ? 1.0f : 0.0f, a == 2 ? 1.0f : 0.0f};

@@ -5,9 +5,9 @@
 // spread apart, and air that fills the domain must be both pushed and pulled
 // (blown round an obstacle, it opens a void in the wake; in a box open at the
 // top, it drifts out). Here the particles are grouped into aggregates, the
-// cells of a grid two kernel supports wide, and before each push-only solve
-// the error summed over each aggregate is taken away by one beta per
-// aggregate, of either sign: the Galerkin operator A_c = P^T A P (P: an
+// cells of a grid two kernel supports wide, and after each push-only solve
+// the error summed over each aggregate is taken away (half of it:
+// sim/pressure_solve.cpp) by one beta per aggregate, of either sign: the Galerkin operator A_c = P^T A P (P: an
 // aggregate's beta to each of its particles; A = dt^2 D M^-1 G, the solves'
 // operator) is assembled once per step and solved to round-off.
 //

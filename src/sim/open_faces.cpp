@@ -13,11 +13,15 @@
 namespace wisp {
 
 int buffer_face(const DomainDef& d, Vec3 x) {
+  int outflow = -1;
   for (int a = 0; a < 3; ++a) {
-    if (x[a] < d.min[a]) return d.is_wall(2 * a) ? -1 : 2 * a;
-    if (x[a] > d.max[a]) return d.is_wall(2 * a + 1) ? -1 : 2 * a + 1;
+    const int f = x[a] < d.min[a] ? 2 * a : x[a] > d.max[a] ? 2 * a + 1 : -1;
+    if (f < 0) continue;
+    if (d.is_wall(f)) return -1;
+    if (d.face_type(f) == FaceType::inflow) return f;
+    if (outflow < 0) outflow = f;
   }
-  return -1;
+  return outflow;
 }
 
 bool past_buffers(const DomainDef& d, float depth, Vec3 x) {
@@ -140,14 +144,12 @@ void feed_inflow(WorldState& w, double dt) {
     const double t0 = w.time, t1 = w.time + dt;
     const auto before = static_cast<int64_t>(std::floor(t0 * inward / s));
     const auto after = static_cast<int64_t>(std::floor(t1 * inward / s));
-    // A layer spans the domain's section and the edges of this buffer that
-    // are beyond open faces beside it as well, as the fill does
-    // (sim/air.cpp): those of the axes after this one, since buffer_face
-    // gives a point beyond two faces to the first axis's.
+    // A layer spans the domain's section and, as the fill does (sim/air.cpp),
+    // the edges of this buffer beyond the open faces beside it, which are
+    // this face's (buffer_face; they are outflows: inflows are on one axis).
     auto span = [&](int axis, int& from, int& to) {
-      const int beside = axis > a ? buffer : 0;
-      from = d.is_wall(2 * axis) ? 0 : -beside;
-      to = air_lattice_count(d.max[axis] - d.min[axis], s) + (d.is_wall(2 * axis + 1) ? 0 : beside);
+      from = d.is_wall(2 * axis) ? 0 : -buffer;
+      to = air_lattice_count(d.max[axis] - d.min[axis], s) + (d.is_wall(2 * axis + 1) ? 0 : buffer);
     };
     int jb, je, kb, ke;
     span(b, jb, je);

@@ -32,7 +32,8 @@ struct OpenFaces {
 };
 
 // The open face (0..5, as DomainDef::faces) whose buffer x lies in, or -1
-// inside the domain or beyond a wall.
+// inside the domain or beyond a wall. A point beyond several open faces (an
+// edge or corner of the buffers) is an inflow's, or else the first axis's.
 int buffer_face(const DomainDef& d, Vec3 x);
 // Whether x is beyond every buffer, or beyond the domain where a face is a wall.
 bool past_buffers(const DomainDef& d, float depth, Vec3 x);

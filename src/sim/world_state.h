@@ -150,7 +150,8 @@ struct StepScratch {
   // Read by every pair (number-density SPH, Solenthaler & Pajarola 2008):
   // 1/delta (the particle's volume), p/delta^2, the conduction diffusivity.
   std::vector<float> inv_delta, p_d2, alpha;
-  // What walls add: number density, and n0 A(d) n (physics/boundary_density.h).
+  // What walls add: number density, and n0 A(d) n (physics/boundary_density.h;
+  // the domain's walls in air mode: physics/lattice_walls.h).
   std::vector<float> bdelta, bgx, bgy, bgz;
   // Aerosol each particle left on colliders this step, kTakeSlots per particle.
   std::vector<Take> takes;
