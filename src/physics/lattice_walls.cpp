@@ -42,15 +42,18 @@ LatticeWalls::LatticeWalls(const CubicSpline& k, float spacing) {
         for (int r = -layers; r <= layers; ++r) v += w(behind(i, p), q * s, r * s);
     v1_[static_cast<std::size_t>(i)] = static_cast<float>(v);
   }
+  // The tables in their storage order, [a][b] and [a][b][c].
+  auto* two = v2_.data();
   for (int i = 0; i < n_; ++i) {
     for (int j = 0; j < n_; ++j) {
       double v = 0;
       for (int p = 0; p < layers; ++p)
         for (int q = 0; q < layers; ++q)
           for (int r = -layers; r <= layers; ++r) v += w(behind(i, p), behind(j, q), r * s);
-      v2_[static_cast<std::size_t>(i * n_ + j)] = static_cast<float>(v);
+      *two++ = static_cast<float>(v);
     }
   }
+  auto* three = v3_.data();
   for (int i = 0; i < n_; ++i) {
     for (int j = 0; j < n_; ++j) {
       for (int l = 0; l < n_; ++l) {
@@ -58,7 +61,7 @@ LatticeWalls::LatticeWalls(const CubicSpline& k, float spacing) {
         for (int p = 0; p < layers; ++p)
           for (int q = 0; q < layers; ++q)
             for (int r = 0; r < layers; ++r) v += w(behind(i, p), behind(j, q), behind(l, r));
-        v3_[static_cast<std::size_t>((i * n_ + j) * n_ + l)] = static_cast<float>(v);
+        *three++ = static_cast<float>(v);
       }
     }
   }
