@@ -23,6 +23,11 @@ struct Collider;
 // The air fill's lattice: along each axis, the domain's extent in whole
 // spacings, point i at (i + 1/2) spacings from the min face.
 int air_lattice_count(float extent, float spacing);
+// Half a spacing past the lattice's last point along `axis`: the domain's
+// max there, less what is left of its extent after whole spacings.
+inline float air_lattice_end(const DomainDef& d, float spacing, int axis) {
+  return d.min[axis] + static_cast<float>(air_lattice_count(d.max[axis] - d.min[axis], spacing)) * spacing;
+}
 inline Vec3 air_lattice_point(const DomainDef& d, float spacing, int i, int j, int k) {
   return {d.min.x + (static_cast<float>(i) + 0.5f) * spacing, d.min.y + (static_cast<float>(j) + 0.5f) * spacing,
           d.min.z + (static_cast<float>(k) + 0.5f) * spacing};

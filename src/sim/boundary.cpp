@@ -60,6 +60,34 @@ void add_collider(const Collider& col, const BoundaryKernel& bk, Vec3 x, float e
   share.add(solid_part * phi, away * solid_part);
 }
 
+// The domain's walls in air mode: the air lattice continued behind them
+// (physics/lattice_walls.h), with the max walls at wall_hi.
+void add_lattice_walls(const LatticeWalls& lattice, const DomainDef& dom, const float wall_hi[3], Vec3 x, float n0,
+                       WallShare& share) {
+  LatticeWalls::Wall near[6];
+  int count = 0;
+  for (int a = 0; a < 3; ++a) {
+    const float lo = x[a] - dom.wall_lo(a), hi = wall_hi[a] - x[a];
+    if (lo < lattice.reach()) near[count++] = {a, lo, 1.0f};
+    if (hi < lattice.reach()) near[count++] = {a, hi, -1.0f};
+  }
+  if (count == 0) return;
+  const LatticeWalls::Share walls = lattice.share(near, count);
+  const float to_share = 1.0f / n0;
+  share.add(walls.density * to_share, Vec3{walls.gradient[0], walls.gradient[1], walls.gradient[2]} * -to_share);
+}
+
+// The domain's walls otherwise: each a flat wall of the density map.
+void add_plane_walls(const BoundaryKernel& bk, const DomainDef& dom, Vec3 x, WallShare& share) {
+  const float reach = bk.reach();
+  for (int a = 0; a < 3; ++a) {
+    const Vec3 e{a == 0 ? 1.0f : 0.0f, a == 1 ? 1.0f : 0.0f, a == 2 ? 1.0f : 0.0f};
+    const float lo = x[a] - dom.wall_lo(a), hi = dom.wall_hi(a) - x[a];
+    if (lo < reach) share.add(bk.phi(lo), e * bk.slope(lo));
+    if (hi < reach) share.add(bk.phi(hi), e * -bk.slope(hi));
+  }
+}
+
 }  // namespace
 
 void boundary_density(WorldState& w) {
@@ -80,15 +108,11 @@ void boundary_density(WorldState& w) {
   const float n0 = w.rest_number_density;
   const float eps = 1e-3f * w.scene.solver.particle_spacing;
   const DomainDef& dom = w.scene.domain;
-  // In air mode a max wall stands where the air lattice stops, half a
-  // spacing past its last point (sim/air.cpp): short of the domain's max by
-  // what is left of its extent after whole spacings.
-  float lattice_hi[3];
-  const float spacing = w.scene.solver.particle_spacing;
+  // In air mode a max wall stands where the air lattice stops (sim/air.h).
+  float wall_hi[3];
   for (int a = 0; a < 3; ++a) {
-    lattice_hi[a] = dom.is_wall(2 * a + 1)
-                        ? dom.min[a] + static_cast<float>(air_lattice_count(dom.max[a] - dom.min[a], spacing)) * spacing
-                        : dom.wall_hi(a);
+    wall_hi[a] = lattice.built() && dom.is_wall(2 * a + 1) ? air_lattice_end(dom, w.scene.solver.particle_spacing, a)
+                                                           : dom.wall_hi(a);
   }
   for_marked_particles(w, [&](uint32_t i, uint64_t mask) {
     const Vec3 x{P.x[i], P.y[i], P.z[i]};
@@ -96,26 +120,11 @@ void boundary_density(WorldState& w) {
     for (std::size_t c = 0; c < w.colliders.size(); ++c) {
       if (collider_marked(mask, c) && w.colliders[c].distance(x) < reach) add_collider(w.colliders[c], bk, x, eps, share);
     }
-    if (((mask >> kWallBit) & 1u) && lattice.built()) {
-      LatticeWalls::Wall near[6];
-      int count = 0;
-      for (int a = 0; a < 3; ++a) {
-        const float lo = x[a] - dom.wall_lo(a), hi = lattice_hi[a] - x[a];
-        if (lo < lattice.reach()) near[count++] = {a, lo, 1.0f};
-        if (hi < lattice.reach()) near[count++] = {a, hi, -1.0f};
-      }
-      if (count > 0) {
-        const LatticeWalls::Share walls = lattice.share(near, count);
-        const float to_share = 1.0f / n0;
-        share.add(walls.density * to_share,
-                  Vec3{walls.gradient[0], walls.gradient[1], walls.gradient[2]} * -to_share);
-      }
-    } else if ((mask >> kWallBit) & 1u) {
-      for (int a = 0; a < 3; ++a) {
-        const Vec3 e{a == 0 ? 1.0f : 0.0f, a == 1 ? 1.0f : 0.0f, a == 2 ? 1.0f : 0.0f};
-        const float lo = x[a] - dom.wall_lo(a), hi = dom.wall_hi(a) - x[a];
-        if (lo < reach) share.add(bk.phi(lo), e * bk.slope(lo));
-        if (hi < reach) share.add(bk.phi(hi), e * -bk.slope(hi));
+    if ((mask >> kWallBit) & 1u) {
+      if (lattice.built()) {
+        add_lattice_walls(lattice, dom, wall_hi, x, n0, share);
+      } else {
+        add_plane_walls(bk, dom, x, share);
       }
     }
     s.bdelta[i] = n0 * (1.0f - share.fluid);

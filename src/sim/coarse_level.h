@@ -7,9 +7,10 @@
 // top, it drifts out). Here the particles are grouped into aggregates, the
 // cells of a grid two kernel supports wide, and after each push-only solve
 // the error summed over each aggregate is taken away (half of it:
-// sim/pressure_solve.cpp) by one beta per aggregate, of either sign: the Galerkin operator A_c = P^T A P (P: an
-// aggregate's beta to each of its particles; A = dt^2 D M^-1 G, the solves'
-// operator) is assembled once per step and solved to round-off.
+// sim/pressure_solve.cpp) by one beta per aggregate, of either sign: the
+// Galerkin operator A_c = P^T A P (P: an aggregate's beta to each of its
+// particles; A = dt^2 D M^-1 G, the solves' operator) is assembled once per
+// step and solved to round-off.
 //
 // A_c follows from the pair sums (derivation in sim/coarse_level.cpp): with
 // c_{j,a} the coefficient of aggregate a's beta in particle j's pressure

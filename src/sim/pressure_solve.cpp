@@ -330,8 +330,7 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
 // solve: the error the solve leaves predicted (divergence: dt D delta / Dt;
 // density: delta + dt D delta / Dt - delta_0), summed over each aggregate, is
 // half taken away (kCoarseShare) by one beta per aggregate, of either sign,
-// applied once. The
-// push-only solve alone cannot pull air together where it spreads apart: air
+// applied once. The push-only solve alone cannot pull air together where it spreads apart: air
 // blown through the domain opened voids in wakes that were never closed (a
 // third of it lost), and a box of still air open at its top drifted out of it
 // at 4.6 mm/s. A two-signed solve at the particles' scale (conjugate
