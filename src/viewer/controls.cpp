@@ -11,18 +11,63 @@ namespace wisp::viewer {
 
 namespace {
 
-// One window a process: the presses of the keys below since read_keys().
+// One window a process: what arrived since the last frame read it. Keys and
+// drags are queued as their events arrive, not read from the state at the
+// next frame, so that a key tapped or a drag made between two slow frames
+// (500k particles draw at a few frames a second in software) still counts.
 std::vector<int> g_pressed;
-GLFWkeyfun g_next = nullptr;
+
+struct Drag {
+  bool left = false;    // the left button went down over the 3D view
+  bool other = false;   // the right or middle one did
+  bool seen = false;    // x, y hold a cursor position
+  double x = 0, y = 0;  // window pixels
+  double orbit_x = 0, orbit_y = 0, pan_x = 0, pan_y = 0;
+};
+Drag g_drag;
+
+GLFWkeyfun g_next_key = nullptr;
+GLFWmousebuttonfun g_next_button = nullptr;
+GLFWcursorposfun g_next_cursor = nullptr;
 
 void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
   if (action == GLFW_PRESS || (action == GLFW_REPEAT && key == GLFW_KEY_S)) g_pressed.push_back(key);
-  if (g_next != nullptr) g_next(window, key, scancode, action, mods);
+  if (g_next_key != nullptr) g_next_key(window, key, scancode, action, mods);
+}
+
+void on_button(GLFWwindow* window, int button, int action, int mods) {
+  // ImGui's wish from the last frame: the cursor was over the panel then.
+  const bool over_view = !ImGui::GetIO().WantCaptureMouse;
+  const bool down = action == GLFW_PRESS;
+  if (button == GLFW_MOUSE_BUTTON_LEFT) g_drag.left = down && over_view;
+  if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) g_drag.other = down && over_view;
+  if (g_next_button != nullptr) g_next_button(window, button, action, mods);
+}
+
+void on_cursor(GLFWwindow* window, double x, double y) {
+  if (g_drag.seen) {
+    const double dx = x - g_drag.x, dy = y - g_drag.y;
+    if (g_drag.left) {
+      g_drag.orbit_x += dx;
+      g_drag.orbit_y += dy;
+    } else if (g_drag.other) {
+      g_drag.pan_x += dx;
+      g_drag.pan_y += dy;
+    }
+  }
+  g_drag.seen = true;
+  g_drag.x = x;
+  g_drag.y = y;
+  if (g_next_cursor != nullptr) g_next_cursor(window, x, y);
 }
 
 }  // namespace
 
-void queue_key_presses(GLFWwindow* window) { g_next = glfwSetKeyCallback(window, on_key); }
+void queue_input(GLFWwindow* window) {
+  g_next_key = glfwSetKeyCallback(window, on_key);
+  g_next_button = glfwSetMouseButtonCallback(window, on_button);
+  g_next_cursor = glfwSetCursorPosCallback(window, on_cursor);
+}
 
 KeyActions read_keys() {
   KeyActions k;
@@ -39,20 +84,21 @@ KeyActions read_keys() {
 }
 
 bool drive_camera(OrbitCamera& camera, const Viewport& viewport, float scale) {
-  const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantCaptureMouse) return false;
+  // A drag's motion counts only when it began over the view (on_button).
+  const Drag drag = g_drag;
+  g_drag.orbit_x = g_drag.orbit_y = g_drag.pan_x = g_drag.pan_y = 0;
   bool moved = false;
-  const ImVec2 d = io.MouseDelta;
-  // MouseDelta is huge (or NaN) on the first frame the cursor is seen.
-  const bool has_delta = (d.x != 0 || d.y != 0) && d.x > -1e4f && d.x < 1e4f && d.y > -1e4f && d.y < 1e4f;
-  if (has_delta && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    camera.orbit(d.x, d.y);
-    moved = true;
-  } else if (has_delta && (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))) {
-    camera.pan(d.x, d.y, static_cast<int>(static_cast<float>(viewport.height) / scale));
+  if (drag.orbit_x != 0 || drag.orbit_y != 0) {
+    camera.orbit(static_cast<float>(drag.orbit_x), static_cast<float>(drag.orbit_y));
     moved = true;
   }
-  if (io.MouseWheel != 0) {
+  if (drag.pan_x != 0 || drag.pan_y != 0) {
+    camera.pan(static_cast<float>(drag.pan_x), static_cast<float>(drag.pan_y),
+               static_cast<int>(static_cast<float>(viewport.height) / scale));
+    moved = true;
+  }
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse && io.MouseWheel != 0) {
     camera.zoom(io.MouseWheel);
     moved = true;
   }

@@ -17,16 +17,17 @@ struct KeyActions {
   bool screenshot = false;   // P
 };
 
-// Queues the window's key presses as they arrive, so that a key tapped
-// between two slow frames (500k particles draw at a few frames a second in
-// software) still counts; the events then go on to ImGui. Call after the
-// GUI is set up on the window.
-void queue_key_presses(GLFWwindow* window);
+// Queues the window's key presses and mouse drags as they arrive, so that a
+// key tapped or a drag made between two slow frames (500k particles draw at
+// a few frames a second in software) still counts; the events then go on to
+// ImGui. Call after the GUI is set up on the window.
+void queue_input(GLFWwindow* window);
 // The shortcuts pressed since the last call.
 KeyActions read_keys();
-// Left drag orbits, right or middle drag pans, the wheel zooms. `scale`:
-// framebuffer pixels per window pixel (the mouse moves in window pixels).
-// True when the camera moved.
+// Left drag orbits, right or middle drag pans (a drag that began over the
+// 3D view, made since the last call), the wheel zooms. `scale`: framebuffer
+// pixels per window pixel (the mouse moves in window pixels). True when the
+// camera moved.
 bool drive_camera(OrbitCamera& camera, const Viewport& viewport, float scale);
 
 }  // namespace wisp::viewer

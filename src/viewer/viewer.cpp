@@ -45,7 +45,7 @@ Expected<Graphics> open_graphics(const ViewOptions& o, const std::string& title,
   auto gui = Gui::create(g.window->handle());
   if (!gui) return gui.error();
   g.gui = std::move(*gui);
-  queue_key_presses(g.window->handle());
+  queue_input(g.window->handle());
   auto particles = ParticleRenderer::create();
   if (!particles) return particles.error();
   g.particles = std::move(*particles);
