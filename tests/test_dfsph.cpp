@@ -189,6 +189,42 @@ TEST(Dfsph, KeptNeighbourListsGiveTheSearchingPassesResultsBitForBit) {
   EXPECT_TRUE(kept.save_state() == searched.save_state()) << "the states differ";
 }
 
+TEST(Dfsph, InAirTheForcesAndTheExchangeWalkTheKeptListsBitForBit) {
+  // Between the step's two solves the particles do not move, so the forces
+  // and the exchange of species and aerosol between the warm smoke and the
+  // air walk the lists the divergence solve kept. A neighbour missed, added
+  // or taken twice would change the viscous, conductive or mixing sums.
+  const SceneDef scene = scene_from(R"({
+    "domain": {"min": [0, 0, 0], "max": [0.2, 0.3, 0.2], "boundary": "closed"},
+    "ambient": {"air": true, "temperature": 293.15},
+    "solver": {"particle_spacing": 0.02, "viscosity": 0.01, "thermal_diffusivity": 0.001,
+               "mixing_diffusivity": 0.001, "vorticity_confinement": 0.2, "turbulence": {"amplitude": 0}},
+    "compositions": {"warm": {"aerosol": {"loading": 0.005}}},
+    "emitters": [{"mode": "burst", "composition": "warm", "temperature": 400, "lifetime": 100,
+                  "shape": {"type": "sphere", "center": [0.1, 0.1, 0.1], "radius": 0.05}}]
+  })");
+  World kept(test::compiled(scene));
+  World searched = world_with(scene, "WISP_DFSPH_LISTS", "search");
+  auto carrying_aerosol = [&kept] {
+    const Particles& P = kept.particles();
+    std::size_t n = 0;
+    for (float a : P.f32(P.find("aerosol_warm"))) n += a > 0 ? 1 : 0;
+    return n;
+  };
+  ASSERT_FALSE(kept.step(0.004));
+  ASSERT_FALSE(searched.step(0.004));
+  const std::size_t smoke = carrying_aerosol();
+  ASSERT_GT(smoke, 0u);
+  for (int k = 1; k < 15; ++k) {
+    ASSERT_FALSE(kept.step(0.004));
+    ASSERT_FALSE(searched.step(0.004));
+  }
+  // The exchange ran: the air beside the smoke took some of its aerosol.
+  EXPECT_GT(carrying_aerosol(), smoke) << "no air particle took aerosol: the exchange did not run";
+  EXPECT_EQ(kept.pressure_iterations(), searched.pressure_iterations());
+  EXPECT_TRUE(kept.save_state() == searched.save_state()) << "the states differ";
+}
+
 TEST(Dfsph, TimeStepFollowsTheFlowNotASoundSpeed) {
   SolverDef sv;
   sv.particle_spacing = 0.02f;

@@ -91,7 +91,7 @@ void coefficients_range(WorldState& w, uint32_t lo, uint32_t hi, std::vector<uin
   CoarseScratch& c = w.scratch.dfsph.coarse;
   const CubicSpline K = w.kernel;
   const bool walls = w.scratch.dfsph.wall_terms;
-  SolveLists& kept = w.scratch.dfsph.lists[static_cast<std::size_t>(omp_get_thread_num())];
+  SolveLists& kept = thread_lists(w);
   for_solve_neighbours(w, kept, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) {
     int32_t* slot = &c.slot_of[static_cast<std::size_t>(i) * kSlots];
     float* coef = &c.slot_c[static_cast<std::size_t>(i) * kSlots * 3];

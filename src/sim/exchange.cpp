@@ -18,6 +18,7 @@
 #include "physics/heat_conduction.h"
 #include "physics/viscosity.h"
 #include "sim/pair_loop.h"
+#include "sim/solve_lists.h"
 #include "sim/stages.h"
 #include "sim/view.h"
 
@@ -45,13 +46,12 @@ NeighbourCount exchange_range(WorldState& w, const Fractions& f, uint32_t lo, ui
   const float D = w.scene.solver.mixing_diffusivity, eps_h2 = 0.01f * K.h * K.h;
   const std::size_t nf = f.x.size();
   std::vector<float> acc(nf);
-  return for_range_and_neighbours(w, P.x, P.y, P.z, lo, hi, nbr,
-                                  [&](uint32_t i, const uint32_t* list, uint32_t count, uint32_t) {
+  for_step_neighbours(w, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) {
                                     std::fill(acc.begin(), acc.end(), 0.0f);
                                     const float mi = P.m[i], vi = P.inv_delta[i];
-                                    for (uint32_t n = 0; n < count; ++n) {
+                                    for (uint32_t n = 0; n < padded; ++n) {
                                       const uint32_t j = list[n];
-                                      if (j == i) continue;
+                                      if (j == i) continue;  // i itself, and the padding
                                       const float dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j], dz = P.z[i] - P.z[j];
                                       const float r2 = dx * dx + dy * dy + dz * dz;
                                       const float F = morris_f(r2, K.grad_factor(std::sqrt(r2)), eps_h2);
@@ -60,6 +60,7 @@ NeighbourCount exchange_range(WorldState& w, const Fractions& f, uint32_t lo, ui
                                     }
                                     for (std::size_t k = 0; k < nf; ++k) f.rate[k][i] = acc[k] / mi;
                                   });
+  return {};
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "sim/cell_average.h"
 #include "sim/pair_terms.h"
 #include "sim/pair_loop.h"
+#include "sim/solve_lists.h"
 #include "sim/stages.h"
 #include "sim/view.h"
 
@@ -29,9 +30,8 @@ WISP_VECTOR_CLONES NeighbourCount forces_range(WorldState& w, uint32_t lo, uint3
   auto side = [&P](uint32_t j) __attribute__((always_inline)) {
     return PairSide{P.inv_delta[j], P.p_d2[j], P.m[j], P.vx[j], P.vy[j], P.vz[j], P.T[j], P.wmag[j], P.alpha[j]};
   };
-  return for_range_and_neighbours(
-      w, P.x, P.y, P.z, lo, hi, nbr,
-      [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
+  for_step_neighbours(
+      w, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
         const PairSide pi = side(i);
         // Particle i itself is in the list (and pads it): its terms are zero.
@@ -51,6 +51,7 @@ WISP_VECTOR_CLONES NeighbourCount forces_range(WorldState& w, uint32_t lo, uint3
                             sum_lanes(ex), sum_lanes(ey), sum_lanes(ez)};
         finish_forces(P, i, sum, sv.vorticity_confinement, K.h);
       });
+  return {};
 }
 
 void pair_forces_exact(WorldState& w) {

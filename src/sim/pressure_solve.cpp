@@ -71,11 +71,6 @@ void refresh_ghost_velocities(WorldState& w) {
   refresh_ghosts(w, {P.vx, P.vy, P.vz});
 }
 
-// The thread's kept neighbour lists (sim/solve_lists.h).
-SolveLists& thread_lists(WorldState& w) {
-  return w.scratch.dfsph.lists[static_cast<std::size_t>(omp_get_thread_num())];
-}
-
 // D delta / Dt of particles lo..hi-1, and from it beta and the error; the
 // first pass of a step also finds the diagonal D (physics/dfsph.h).
 // A template inlined into the two vector-cloned entries below, one per value

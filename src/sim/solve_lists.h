@@ -6,6 +6,9 @@
 // later pass walks them. The lists are the search's own, index for index, so
 // the sums, and the results, are bit for bit those of searching again.
 
+#include <omp.h>
+
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -13,6 +16,22 @@
 #include "sim/world_state.h"
 
 namespace wisp {
+
+// Leaves `list` an eighth more room than it holds, so that the next step's
+// lists fit in it as the flow changes, but no more than half as much again:
+// grown by doubling as it filled, it held up to twice what it needed (the
+// lists are most of what air mode holds per particle).
+inline void keep_room(std::vector<uint32_t>& list) {
+  const std::size_t room = list.size() + list.size() / 8;
+  if (list.capacity() > room + room / 2) {
+    std::vector<uint32_t> fitted;
+    fitted.reserve(room);
+    fitted.assign(list.begin(), list.end());
+    list.swap(fitted);
+  } else if (list.capacity() < room) {
+    list.reserve(room);
+  }
+}
 
 // Calls body(i, list, padded) for particles lo..hi-1 that `part` takes, with
 // i's neighbours (i included), padded to whole lanes with i. Walks the
@@ -45,7 +64,8 @@ template <class Body>
         part);
     return;
   }
-  // Capacity is kept from step to step, so once warm this allocates nothing.
+  // Capacity is kept from step to step (keep_room), so once warm this
+  // allocates nothing unless the lists grow by more than an eighth.
   kept.list.clear();
   kept.padded.resize(hi - lo);
   for_range_and_neighbours(w, x, y, z, lo, hi, nbr,
@@ -55,9 +75,37 @@ template <class Body>
                              kept.list.insert(kept.list.end(), list, list + padded);
                              kept.padded[i - lo] = padded;
                            });
+  keep_room(kept.list);
   kept.lo = lo;
   kept.hi = hi;
   kept.epoch = d.epoch;
+}
+
+// The calling thread's kept lists.
+inline SolveLists& thread_lists(WorldState& w) {
+  return w.scratch.dfsph.lists[static_cast<std::size_t>(omp_get_thread_num())];
+}
+
+// Calls body(i, list, padded) for particles lo..hi-1, for a stage between the
+// step's two dfsph solves (the forces, the exchange of species): the
+// particles have not moved since the divergence solve kept its lists, so it
+// walks them rather than searching again, with the same sums bit for bit.
+// Without dfsph, or before any solve kept lists, it searches.
+template <class Body>
+[[gnu::always_inline]] inline void for_step_neighbours(WorldState& w, uint32_t lo, uint32_t hi,
+                                                       std::vector<uint32_t>& nbr, Body&& body) {
+  const DfsphScratch& d = w.scratch.dfsph;
+  if (w.scene.solver.pressure_solver == PressureSolver::dfsph && d.reuse_lists && d.epoch > 0 &&
+      static_cast<std::size_t>(omp_get_thread_num()) < d.lists.size()) {
+    for_solve_neighbours(w, thread_lists(w), lo, hi, nbr, body);
+    return;
+  }
+  const float* x = w.particles.f32(w.particles.core().x).data();
+  const float* y = w.particles.f32(w.particles.core().y).data();
+  const float* z = w.particles.f32(w.particles.core().z).data();
+  for_range_and_neighbours(w, x, y, z, lo, hi, nbr,
+                           [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded)
+                               __attribute__((always_inline)) { body(i, list, padded); });
 }
 
 }  // namespace wisp
