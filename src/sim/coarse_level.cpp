@@ -85,14 +85,18 @@ void assign_aggregates(WorldState& w) {
   }
 }
 
-// c_{j,a} of particles lo..hi-1 into their slots.
-void coefficients_range(WorldState& w, uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+// c_{j,a} of particles lo..hi-1 into their slots. The gradients are found a
+// lane's worth at once, so that they run as vectors (one neighbour at a time,
+// this was an eighth of an air-mode step), and summed into the slots in the
+// lists' order.
+WISP_VECTOR_CLONES void coefficients_range(WorldState& w, uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   CoarseScratch& c = w.scratch.dfsph.coarse;
   const CubicSpline K = w.kernel;
   const bool walls = w.scratch.dfsph.wall_terms;
   SolveLists& kept = thread_lists(w);
-  for_solve_neighbours(w, kept, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) {
+  for_solve_neighbours(w, kept, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded)
+                                                 __attribute__((always_inline)) {
     int32_t* slot = &c.slot_of[static_cast<std::size_t>(i) * kSlots];
     float* coef = &c.slot_c[static_cast<std::size_t>(i) * kSlots * 3];
     std::fill(slot, slot + kSlots, -1);
@@ -101,20 +105,28 @@ void coefficients_range(WorldState& w, uint32_t lo, uint32_t hi, std::vector<uin
     slot[0] = c.of[i];
     float sx = 0, sy = 0, sz = 0;
     const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
-    for (uint32_t n = 0; n < padded; ++n) {
-      const uint32_t j = list[n];
-      if (j == i) continue;
-      const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-      const float g = K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
-      const float gx = g * dx, gy = g * dy, gz = g * dz;
-      sx += gx; sy += gy; sz += gz;
-      const int32_t a = c.of[j];
-      if (a < 0) continue;
-      int s = 0;
-      while (s < kSlots && slot[s] != a && slot[s] >= 0) ++s;
-      if (s == kSlots) continue;  // cannot happen with aggregates two supports wide
-      slot[s] = a;
-      coef[3 * s] += gx; coef[3 * s + 1] += gy; coef[3 * s + 2] += gz;
+    for (uint32_t b = 0; b < padded; b += kLanes) {
+      // grad W_ij; zero for i itself and the padding.
+      float gx[kLanes], gy[kLanes], gz[kLanes];
+#pragma omp simd
+      for (uint32_t l = 0; l < kLanes; ++l) {
+        const uint32_t j = list[b + l];
+        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+        const float g = K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+        gx[l] = g * dx; gy[l] = g * dy; gz[l] = g * dz;
+      }
+      for (uint32_t l = 0; l < kLanes; ++l) {
+        const uint32_t j = list[b + l];
+        if (j == i) continue;
+        sx += gx[l]; sy += gy[l]; sz += gz[l];
+        const int32_t a = c.of[j];
+        if (a < 0) continue;
+        int s = 0;
+        while (s < kSlots && slot[s] != a && slot[s] >= 0) ++s;
+        if (s == kSlots) continue;  // cannot happen with aggregates two supports wide
+        slot[s] = a;
+        coef[3 * s] += gx[l]; coef[3 * s + 1] += gy[l]; coef[3 * s + 2] += gz[l];
+      }
     }
     const float bx = walls ? w.scratch.bgx[i] : 0.0f, by = walls ? w.scratch.bgy[i] : 0.0f,
                 bz = walls ? w.scratch.bgz[i] : 0.0f;

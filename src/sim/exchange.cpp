@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "wisp/gas.h"
+#include "core/simd.h"
 #include "physics/heat_conduction.h"
 #include "physics/viscosity.h"
 #include "sim/pair_loop.h"
@@ -39,27 +40,46 @@ Fractions fractions(WorldState& w) {
   return f;
 }
 
-NeighbourCount exchange_range(WorldState& w, const Fractions& f, uint32_t lo, uint32_t hi,
-                              std::vector<uint32_t>& nbr) {
+// The coefficient of each neighbour is found for a lane's worth at once and
+// each fraction's differences summed in lanes (fixed order, as the forces),
+// so that the loop runs as vectors: walked one neighbour at a time it was a
+// tenth of an air-mode step.
+WISP_VECTOR_CLONES NeighbourCount exchange_range(WorldState& w, const Fractions& f, uint32_t lo, uint32_t hi,
+                                                 std::vector<uint32_t>& nbr) {
   ParticleView P(w);
   const CubicSpline K = w.kernel;
   const float D = w.scene.solver.mixing_diffusivity, eps_h2 = 0.01f * K.h * K.h;
   const std::size_t nf = f.x.size();
-  std::vector<float> acc(nf);
-  for_step_neighbours(w, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) {
-                                    std::fill(acc.begin(), acc.end(), 0.0f);
-                                    const float mi = P.m[i], vi = P.inv_delta[i];
-                                    for (uint32_t n = 0; n < padded; ++n) {
-                                      const uint32_t j = list[n];
-                                      if (j == i) continue;  // i itself, and the padding
-                                      const float dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j], dz = P.z[i] - P.z[j];
-                                      const float r2 = dx * dx + dy * dy + dz * dz;
-                                      const float F = morris_f(r2, K.grad_factor(std::sqrt(r2)), eps_h2);
-                                      const float c = conduction_coefficient(D, mi, vi, P.m[j], P.inv_delta[j]) * F;
-                                      for (std::size_t k = 0; k < nf; ++k) acc[k] += c * (f.x[k][i] - f.x[k][j]);
-                                    }
-                                    for (std::size_t k = 0; k < nf; ++k) f.rate[k][i] = acc[k] / mi;
-                                  });
+  std::vector<float> acc(nf * kLanes);
+  for_step_neighbours(w, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
+    std::fill(acc.begin(), acc.end(), 0.0f);
+    const float xi = P.x[i], yi = P.y[i], zi = P.z[i], mi = P.m[i], vi = P.inv_delta[i];
+    for (uint32_t b = 0; b < padded; b += kLanes) {
+      // Zero for i itself and the padding (r = 0).
+      float c[kLanes];
+#pragma omp simd
+      for (uint32_t l = 0; l < kLanes; ++l) {
+        const uint32_t j = list[b + l];
+        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        c[l] = conduction_coefficient(D, mi, vi, P.m[j], P.inv_delta[j]) *
+               morris_f(r2, K.grad_factor(std::sqrt(r2)), eps_h2);
+      }
+      for (std::size_t k = 0; k < nf; ++k) {
+        const float* x = f.x[k];
+        const float own = x[i];
+        float* lane = &acc[k * kLanes];
+#pragma omp simd
+        for (uint32_t l = 0; l < kLanes; ++l) lane[l] += c[l] * (own - x[list[b + l]]);
+      }
+    }
+    for (std::size_t k = 0; k < nf; ++k) {
+      const float* lane = &acc[k * kLanes];
+      float sum = lane[0];
+      for (uint32_t l = 1; l < kLanes; ++l) sum += lane[l];
+      f.rate[k][i] = sum / mi;
+    }
+  });
   return {};
 }
 
