@@ -17,19 +17,19 @@
 
 namespace wisp {
 
-// Leaves `list` an eighth more room than it holds, so that the next step's
-// lists fit in it as the flow changes, but no more than half as much again:
-// grown by doubling as it filled, it held up to twice what it needed (the
-// lists are most of what air mode holds per particle).
+// Grown by doubling as it filled, `list` held up to twice what it needed
+// (the lists are most of what air mode holds per particle). Where it holds
+// more than half as much again as it needs, it is copied into one with an
+// eighth more room than it holds, so that the next steps' lists fit in it
+// as the flow changes; otherwise it is left as it is (reserving that room
+// whenever the lists grew a little copied them every step).
 inline void keep_room(std::vector<uint32_t>& list) {
   const std::size_t room = list.size() + list.size() / 8;
-  if (list.capacity() > room + room / 2) {
+  if (list.capacity() > list.size() + list.size() / 2) {
     std::vector<uint32_t> fitted;
     fitted.reserve(room);
     fitted.assign(list.begin(), list.end());
     list.swap(fitted);
-  } else if (list.capacity() < room) {
-    list.reserve(room);
   }
 }
 
