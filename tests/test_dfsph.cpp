@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/solve_lists.h"
 #include "sim/timestep.h"
 #include "support.h"
 #include "wisp/world.h"
@@ -223,6 +224,26 @@ TEST(Dfsph, InAirTheForcesAndTheExchangeWalkTheKeptListsBitForBit) {
   EXPECT_GT(carrying_aerosol(), smoke) << "no air particle took aerosol: the exchange did not run";
   EXPECT_EQ(kept.pressure_iterations(), searched.pressure_iterations());
   EXPECT_TRUE(kept.save_state() == searched.save_state()) << "the states differ";
+}
+
+TEST(Dfsph, KeptListsKeepAnEighthMoreRoomThanTheyHoldNotTwice) {
+  // Filled by appending, a list grows by doubling: 70 000 entries end in room
+  // for 131 072. Kept whole, that is most of what air mode holds a particle.
+  std::vector<uint32_t> list;
+  for (uint32_t k = 0; k < 70000; ++k) list.push_back(k);
+  ASSERT_GT(list.capacity(), list.size() + list.size() / 2);
+  keep_room(list);
+  ASSERT_EQ(list.size(), 70000u);
+  EXPECT_EQ(list.capacity(), 70000u + 70000u / 8);
+  for (uint32_t k = 0; k < 70000; ++k) ASSERT_EQ(list[k], k);
+  // The next step's lists, a little longer, fit in that room: neither filling
+  // them nor keeping their room copies them.
+  const uint32_t* before = list.data();
+  list.clear();
+  for (uint32_t k = 0; k < 72000; ++k) list.push_back(k);
+  keep_room(list);
+  EXPECT_EQ(list.data(), before);
+  EXPECT_EQ(list.capacity(), 70000u + 70000u / 8);
 }
 
 TEST(Dfsph, TimeStepFollowsTheFlowNotASoundSpeed) {
