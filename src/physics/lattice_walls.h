@@ -3,9 +3,9 @@
 // first points lie half a spacing inside each wall (sim/air.cpp; a max wall,
 // where the extent is not whole spacings, is taken half a spacing past the
 // lattice's last point: sim/boundary.cpp), so what a wall stands in for is
-// that lattice continued behind it, and the
-// neighbours it adds can be summed point by point instead of integrated over
-// planes (physics/boundary_density.h, which colliders at any angle keep).
+// that lattice continued behind it, and the neighbours it adds can be summed
+// point by point instead of integrated over planes
+// (physics/boundary_density.h, which colliders at any angle keep).
 // For a particle of the lattice at rest the walls then add exactly what the
 // missing points would: its number density is the lattice's own, the solver
 // sees no error and moves nothing (the plane integrals are off by +0.07% at a

@@ -325,18 +325,18 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
 // solve: the error the solve leaves predicted (divergence: dt D delta / Dt;
 // density: delta + dt D delta / Dt - delta_0), summed over each aggregate, is
 // half taken away (kCoarseShare) by one beta per aggregate, of either sign,
-// applied once. The push-only solve alone cannot pull air together where it spreads apart: air
-// blown through the domain opened voids in wakes that were never closed (a
-// third of it lost), and a box of still air open at its top drifted out of it
-// at 4.6 mm/s. A two-signed solve at the particles' scale (conjugate
-// gradients on the same operator) closed them but took 20 to 60 iterations a
-// solve, and grew: the particle-scale part of the error is in the operator's
-// near-null space (a pressure alternating from particle to particle moves
-// none), and what it asks for is a large, alternating beta that stirs the
+// applied once. The push-only solve alone cannot pull air together where it
+// spreads apart: air blown through the domain opened voids in wakes that were
+// never closed (a third of it lost), and a box of still air open at its top
+// drifted out of it at 4.6 mm/s. A two-signed solve at the particles' scale
+// (conjugate gradients on the same operator) closed them but took 20 to 60
+// iterations a solve, and grew: the particle-scale part of the error is in the
+// operator's near-null space (a pressure alternating from particle to particle
+// moves none), and what it asks for is a large, alternating beta that stirs the
 // particles and makes more of it. At the aggregates' scale there is no such
-// part. Last rather than first, so that what the push-only solve's pushing
-// adds at the aggregates' scale is taken away too: the open box drifted at
-// 2.4 mm/s with the correction first, 1.5 mm/s with it last.
+// part. Last rather than first, so that what the push-only solve's pushing adds
+// at the aggregates' scale is taken away too: the open box drifted at 2.4 mm/s
+// with the correction first, 1.5 mm/s with it last.
 void coarse_correction(WorldState& w, Solve which, float dt, bool add_pressure) {
   DfsphScratch& d = w.scratch.dfsph;
   ParticleView P(w);

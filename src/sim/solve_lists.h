@@ -34,8 +34,23 @@ inline void keep_room(std::vector<uint32_t>& list) {
 }
 
 // Calls body(i, list, padded) for particles lo..hi-1 that `part` takes, with
-// i's neighbours (i included), padded to whole lanes with i. Walks the
-// thread's kept lists when they are of this step's solves and of this range;
+// i's neighbours (i included), padded to whole lanes with i, from the grid.
+template <class Body>
+[[gnu::always_inline]] inline void search_neighbours(const WorldState& w, uint32_t lo, uint32_t hi,
+                                                     std::vector<uint32_t>& nbr, Body&& body, PassPart part = {}) {
+  const float* x = w.particles.f32(w.particles.core().x).data();
+  const float* y = w.particles.f32(w.particles.core().y).data();
+  const float* z = w.particles.f32(w.particles.core().z).data();
+  for_range_and_neighbours(
+      w, x, y, z, lo, hi, nbr,
+      [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
+        body(i, list, padded);
+      },
+      part);
+}
+
+// As search_neighbours, for the dfsph solves' passes. Walks the thread's
+// kept lists when they are of this step's solves and of this range;
 // otherwise searches, and keeps what it found (with reuse_lists) for every
 // particle of the range, taken or not, so a later pass can walk them.
 template <class Body>
@@ -52,18 +67,13 @@ template <class Body>
     }
     return;
   }
+  if (!d.reuse_lists) {
+    search_neighbours(w, lo, hi, nbr, body, part);
+    return;
+  }
   const float* x = w.particles.f32(w.particles.core().x).data();
   const float* y = w.particles.f32(w.particles.core().y).data();
   const float* z = w.particles.f32(w.particles.core().z).data();
-  if (!d.reuse_lists) {
-    for_range_and_neighbours(
-        w, x, y, z, lo, hi, nbr,
-        [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
-          body(i, list, padded);
-        },
-        part);
-    return;
-  }
   // Capacity is kept from step to step (keep_room), so once warm this
   // allocates nothing unless the lists grow by more than an eighth.
   kept.list.clear();
@@ -95,17 +105,12 @@ template <class Body>
 [[gnu::always_inline]] inline void for_step_neighbours(WorldState& w, uint32_t lo, uint32_t hi,
                                                        std::vector<uint32_t>& nbr, Body&& body) {
   const DfsphScratch& d = w.scratch.dfsph;
-  if (w.scene.solver.pressure_solver == PressureSolver::dfsph && d.reuse_lists && d.epoch > 0 &&
+  if (w.scene.solver.pressure_solver == PressureSolver::dfsph && d.epoch > 0 &&
       static_cast<std::size_t>(omp_get_thread_num()) < d.lists.size()) {
     for_solve_neighbours(w, thread_lists(w), lo, hi, nbr, body);
-    return;
+  } else {
+    search_neighbours(w, lo, hi, nbr, body);
   }
-  const float* x = w.particles.f32(w.particles.core().x).data();
-  const float* y = w.particles.f32(w.particles.core().y).data();
-  const float* z = w.particles.f32(w.particles.core().z).data();
-  for_range_and_neighbours(w, x, y, z, lo, hi, nbr,
-                           [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded)
-                               __attribute__((always_inline)) { body(i, list, padded); });
 }
 
 }  // namespace wisp
