@@ -17,6 +17,7 @@ add_library(wisp_engine
   physics/lattice_walls.cpp
   physics/turbulence.cpp
   sim/air.cpp
+  sim/air_band.cpp
   sim/boundary.cpp
   sim/cell_average.cpp
   sim/collide.cpp

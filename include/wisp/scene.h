@@ -85,6 +85,9 @@ struct AmbientDef {
   // buoyancy, added mass and the air's resistance come from the pressure
   // field instead of the buoyancy, drag and entrainment models.
   bool air = false;
+  // m: air mode simulates only the air within this distance of the smoke
+  // (sim/air_band.h); 0 fills the whole domain.
+  float air_band = 0.0f;
 };
 
 // The composition air mode fills the domain with (a scene may define its own

@@ -171,6 +171,12 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
   compiled = with_frames(std::move(compiled), opt.frames);
   const SceneDef& scene = compiled->def();
   set_threads(opt.threads);
+  if (opt.peers && scene.ambient.air_band > 0) {
+    // Each process would find the band round its own smoke alone.
+    return Error{Error::Kind::invalid_input, "/ambient/air_band",
+                 "a band of air round the smoke is not followed over several processes yet; run on one process, "
+                 "or remove the key to fill the domain"};
+  }
 
   const fs::path dir(opt.out_dir);
   // Nothing is written before the folder is known to hold only wisp's files

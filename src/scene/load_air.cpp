@@ -27,6 +27,28 @@ void refuse(const std::string& pointer, std::string_view why) {
   throw SceneError{pointer, fmt::format("not used in air mode (ambient.air): {}; remove the key", why)};
 }
 
+// A band of air round the smoke takes the air beyond it to be still: refused
+// where something else moves the air.
+void refuse_band_where_air_moves(const SceneDef& s, bool inflow) {
+  const float support = s.solver.support();
+  if (s.ambient.air_band < support) {
+    throw SceneError{"/ambient/air_band",
+                     fmt::format("{} m is less than the kernel's support ({:.4g} m): the band's air would not give "
+                                 "the smoke a whole neighbourhood; give at least that, or 0 to fill the domain",
+                                 s.ambient.air_band, support)};
+  }
+  if (inflow) {
+    throw SceneError{"/ambient/air_band", "wind from an inflow face moves all the domain's air, not only the band "
+                                          "round the smoke; remove the key to fill the domain"};
+  }
+  for (std::size_t c = 0; c < s.colliders.size(); ++c) {
+    if (!s.colliders[c].motion.moves()) continue;
+    throw SceneError{"/ambient/air_band", fmt::format("collider /colliders/{} moves, and stirs air where there is "
+                                                      "no smoke, which a band round the smoke leaves out; remove "
+                                                      "the key to fill the domain", c)};
+  }
+}
+
 }  // namespace
 
 CompositionDef ambient_air_composition(const AmbientDef& ambient, const SolverDef& solver) {
@@ -71,7 +93,12 @@ void resolve_air_mode(const Json& scene, SceneDef& s) {
                             "incompressible); make another face \"outflow\""};
     }
   }
+  if (s.ambient.air_band > 0 && !s.ambient.air) {
+    throw SceneError{"/ambient/air_band", "a band of air round the smoke is simulated only in air mode; set "
+                                          "ambient.air to true, or remove the key"};
+  }
   if (!s.ambient.air) return;
+  if (s.ambient.air_band > 0) refuse_band_where_air_moves(s, inflow_axis >= 0);
 
   // Each refused where it is given with a value that would do something; its
   // neutral value (what scene.resolved.json writes) is accepted.
@@ -102,8 +129,8 @@ void resolve_air_mode(const Json& scene, SceneDef& s) {
   // warm air): in a closed domain a light parcel's start, which the added
   // mass sets, came out 30 % slow at the 0.1 % smoke-only bound and within 2 %
   // of theory at 0.01 %. With open faces the two-signed solve
-  // (sim/pressure_solve.cpp) gave it within 1 % at 0.1 %.
-  bool any_open = false;
+  // (sim/pressure_solve.cpp) gave it within 1 % at 0.1 %; the band's edge is open too.
+  bool any_open = s.ambient.air_band > 0;
   for (int f = 0; f < kFaceCount; ++f) any_open = any_open || !d.is_wall(f);
   const Json* solver = member(scene, "solver");
   const Json* dfsph = solver ? member(*solver, "dfsph") : nullptr;

@@ -51,6 +51,10 @@ constexpr Param kAmbient[] = {
                    "air mode: the domain's free volume is filled with particles of the composition `air` as well, "
                    "and the smoke moves through them, see [Air mode](#air-mode)")
         .with(kOnReset),
+    param<&A::air_band>("air_band", "m",
+                        "air mode: only the air within this distance of the smoke is simulated, the still air "
+                        "beyond it left out (0: the whole domain), see [A band of air](#a-band-of-air)")
+        .range(at_least(0)).with(kOnReset),
 };
 
 using T = TurbulenceDef;

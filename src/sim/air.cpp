@@ -44,20 +44,23 @@ bool air_point_taken(std::span<const Collider> colliders, Vec3 x, float spacing)
   return std::any_of(colliders.begin(), colliders.end(), [&](const Collider& c) { return c.distance(x) < margin; });
 }
 
+void air_lattice_range(const WorldState& w, int lo[3], int hi[3]) {
+  const DomainDef& d = w.scene.domain;
+  const float s = w.scene.solver.particle_spacing;
+  const int buffer = w.open.active ? static_cast<int>(std::ceil(w.open.depth / s - 1e-4f)) : 0;
+  for (int a = 0; a < 3; ++a) {
+    const int n = air_lattice_count(d.max[a] - d.min[a], s);
+    lo[a] = d.is_wall(2 * a) ? 0 : -buffer;
+    hi[a] = n + (d.is_wall(2 * a + 1) ? 0 : buffer);
+  }
+}
+
 void fill_air(WorldState& w) {
   if (w.air < 0) return;
   const DomainDef& d = w.scene.domain;
   const float s = w.scene.solver.particle_spacing;
-  // Lattice indices on each axis, from the first point half a spacing inside
-  // the min face; open faces add the buffer's layers beyond them.
   int lo[3], hi[3];
-  const int buffer = w.open.active ? static_cast<int>(std::ceil(w.open.depth / s - 1e-4f)) : 0;
-  for (int a = 0; a < 3; ++a) {
-    const int n = air_lattice_count(d.max[a] - d.min[a], s);
-    const bool open_lo = !d.is_wall(2 * a), open_hi = !d.is_wall(2 * a + 1);
-    lo[a] = open_lo ? -buffer : 0;
-    hi[a] = n + (open_hi ? buffer : 0);
-  }
+  air_lattice_range(w, lo, hi);
   std::vector<Vec3> points;
   for (int k = lo[2]; k < hi[2]; ++k) {
     for (int j = lo[1]; j < hi[1]; ++j) {

@@ -32,6 +32,10 @@ inline Vec3 air_lattice_point(const DomainDef& d, float spacing, int i, int j, i
   return {d.min.x + (static_cast<float>(i) + 0.5f) * spacing, d.min.y + (static_cast<float>(j) + 0.5f) * spacing,
           d.min.z + (static_cast<float>(k) + 0.5f) * spacing};
 }
+// The fill lattice's indices along each axis, [lo, hi), from the first
+// point half a spacing inside the min face; open faces add their buffers'
+// layers beyond them.
+void air_lattice_range(const WorldState& w, int lo[3], int hi[3]);
 // Whether a collider takes lattice point x from the air: the colliders keep
 // particles half a spacing out of their solids.
 bool air_point_taken(std::span<const Collider> colliders, Vec3 x, float spacing);

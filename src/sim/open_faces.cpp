@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "sim/air.h"
+#include "sim/air_band.h"
 #include "sim/neighbour_gather.h"
 #include "sim/stages.h"
 #include "sim/view.h"
@@ -42,13 +43,17 @@ void update_buffers(WorldState& w, bool with_ghosts) {
   std::vector<int8_t>& face = w.scratch.buffer_face;
   face.assign(P.n, -1);
   for (uint32_t i = 0; i < P.n; ++i) {
-    face[i] = static_cast<int8_t>(buffer_face(d, {P.x[i], P.y[i], P.z[i]}));
+    const Vec3 x{P.x[i], P.y[i], P.z[i]};
+    face[i] = static_cast<int8_t>(buffer_face(d, x));
+    // The band's still air only: smoke that entered this step belongs to the band.
+    if (face[i] < 0 && P.comp[i] == w.air && in_band_buffer(w, x)) face[i] = kBandBuffer;
     if (face[i] >= 0) open.index.push_back(i);
   }
   open.velocity.resize(open.index.size());
   const CubicSpline K = w.kernel;
   // An outflow's particle takes the kernel-weighted mean velocity of the
-  // fluid next to it (none: it keeps its own); an inflow's, the face's. A
+  // fluid next to it (none: it keeps its own), and so does the band's; an
+  // inflow's, the face's. A
   // ghost's its owner finds, whose neighbours it sees whole.
   const uint32_t own_lo = w.own_begin, own_hi = w.own_end;
 #pragma omp parallel
@@ -58,8 +63,8 @@ void update_buffers(WorldState& w, bool with_ghosts) {
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < open.index.size(); ++b) {
       const uint32_t i = open.index[b];
-      const int f = static_cast<uint8_t>(face[i]);  // 0..5: i is in a buffer
-      if (d.face_type(f) == FaceType::inflow) {
+      const int f = static_cast<uint8_t>(face[i]);  // i is in a buffer: a face's (0..5) or the band's
+      if (f < kFaceCount && d.face_type(f) == FaceType::inflow) {
         open.velocity[b] = d.faces[static_cast<std::size_t>(f)].velocity;
         continue;
       }
@@ -69,6 +74,7 @@ void update_buffers(WorldState& w, bool with_ghosts) {
       for (uint32_t k = 0; k < count; ++k) {
         const uint32_t j = nbr[k];
         if (face[j] >= 0) continue;
+        if (f == kBandBuffer && !band_sees(w, {P.x[i], P.y[i], P.z[i]}, {P.x[j], P.y[j], P.z[j]})) continue;
         const float dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j], dz = P.z[i] - P.z[j];
         const double wij = K.w(std::sqrt(dx * dx + dy * dy + dz * dz));
         sw += wij; vx += wij * P.vx[j]; vy += wij * P.vy[j]; vz += wij * P.vz[j];
@@ -197,8 +203,10 @@ void note_buffer_crossings(WorldState& w) {
     const int f = buffer_face(d, {P.x[i], P.y[i], P.z[i]});
     if (f >= 0) ++left[f];
   }
+  // Air drawn in from the band's buffer is replaced as the band is found
+  // anew (sim/air_band.h), not here.
   auto crossed = [&](uint32_t i, int f) {
-    if (d.face_type(f) != FaceType::outflow) return false;
+    if (f >= kFaceCount || d.face_type(f) != FaceType::outflow) return false;
     const Vec3 x{P.x[i], P.y[i], P.z[i]};
     return buffer_face(d, x) < 0 && !past_buffers(d, 0.0f, x);  // neither still in a buffer, nor out
   };

@@ -9,6 +9,7 @@
 #include "colliders/outline.h"
 #include "wisp/gas.h"
 #include "sim/air.h"
+#include "sim/air_band.h"
 #include "sim/deposits.h"
 #include "sim/stages.h"
 #include "sim/world_state.h"
@@ -76,6 +77,9 @@ World::World(std::shared_ptr<const CompiledScene> compiled, std::unique_ptr<Part
   w.ledgers.resize(w.colliders.size());
   w.open.active = false;
   for (int f = 0; f < kFaceCount; ++f) w.open.active = w.open.active || (w.air >= 0 && !scene.domain.is_wall(f));
+  // The band's edge is open to the still air beyond it.
+  w.band.active = w.air >= 0 && scene.ambient.air_band > 0;
+  w.open.active = w.open.active || w.band.active;
   // The buffers: whole lattice layers, at least one kernel support deep.
   w.open.depth = std::ceil(scene.solver.support() / s - 1e-4f) * s;
   // Air that can leave and enter needs pulling together as well as pushing
@@ -87,6 +91,7 @@ World::World(std::shared_ptr<const CompiledScene> compiled, std::unique_ptr<Part
                                  !env_is("WISP_DFSPH_COARSE", "off");
   fill_air(w);
   emit_initial(w);
+  start_air_band(w);
   w.building_share = false;
   if (!w.part) {
     update();
@@ -121,6 +126,7 @@ Status World::step(double dt) {
   Profile& prof = w.profile;
   {
     StageTimer t(prof, Stage::emit);
+    follow_smoke(w);
     if (w.part && !w.replicated_all) {
       const uint64_t mine = w.particles.size();
       w.alive_elsewhere = w.part->sum(mine) - mine;

@@ -13,6 +13,7 @@
 #include "core/rng.h"
 #include "physics/boundary_density.h"
 #include "physics/lattice_walls.h"
+#include "sim/air_band.h"
 #include "sim/fixed_sums.h"
 #include "sim/grid.h"
 #include "sim/mixture.h"
@@ -191,7 +192,8 @@ struct WorldState {
   AerosolLedger aerosol;
   ColliderCells collider_cells;
   BoundaryKernel boundary;
-  LatticeWalls lattice_walls;  // air mode: the domain's walls (physics/lattice_walls.h)
+  LatticeWalls lattice_walls;
+  AirBand band;  // air mode with ambient.air_band (sim/air_band.h)  // air mode: the domain's walls (physics/lattice_walls.h)
   AttrId passage = 0;    // u8: index + 1 of the porous collider a particle is passing through, or 0
   // f32: what each step's displacement lost to the rounding of the float
   // position, carried into the next step, so that a particle's position is
