@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/air.h"
 #include "sim/deposits.h"
@@ -181,6 +182,23 @@ void remove_far_air(WorldState& w) {
   if (any) w.particles.compact(b.keep);
 }
 
+// What the domain's walls add to the number density at x in air mode
+// (physics/lattice_walls.h; the boundary stage's own sum, sim/boundary.cpp).
+float wall_density(const WorldState& w, Vec3 x) {
+  const LatticeWalls& lattice = w.lattice_walls;
+  const DomainDef& d = w.scene.domain;
+  LatticeWalls::Wall near[6];
+  int count = 0;
+  for (int a = 0; a < 3; ++a) {
+    const float lo = x[a] - d.wall_lo(a);
+    const float hi = d.is_wall(2 * a + 1) ? air_lattice_end(d, w.scene.solver.particle_spacing, a) - x[a]
+                                          : std::numeric_limits<float>::infinity();
+    if (lo < lattice.reach()) near[count++] = {a, lo, 1.0f};
+    if (hi < lattice.reach()) near[count++] = {a, hi, -1.0f};
+  }
+  return count == 0 ? 0.0f : lattice.share(near, count).density;
+}
+
 // Fills the band's empty lattice points with still ambient air: in the
 // buffer, each point where one more particle would leave the air there no
 // denser than at rest; inside the band, only voids (kVoidRadius).
@@ -217,7 +235,10 @@ void fill_band(WorldState& w) {
         const Vec3 x = point_at(w, i, j, k);
         const bool buffer = b.dist2[c] > band2;
         const int r = buffer ? reach : 1;
-        float sum = 0;  // the buffer's number density at x, or inside the band whether any particle is near
+        // The buffer's number density at x (the domain's walls standing in
+        // for the lattice beyond them, as they do for the particles), or
+        // inside the band whether any particle is near.
+        float sum = buffer ? wall_density(w, x) : 0.0f;
         for (int dk = std::max(0, k - r); dk <= std::min(b.dims[2] - 1, k + r); ++dk) {
           for (int dj = std::max(0, j - r); dj <= std::min(b.dims[1] - 1, j + r); ++dj) {
             const std::size_t row = (static_cast<std::size_t>(dk) * b.dims[1] + dj) * b.dims[0];
