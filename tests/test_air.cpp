@@ -405,6 +405,29 @@ TEST(Air, AnOutflowFaceLetsAirInWhereTheFlowEnters) {
   EXPECT_NEAR(static_cast<double>(inside()), static_cast<double>(before), 0.02 * static_cast<double>(before));
 }
 
+// A checkpoint holds the particles in an open face's buffer, outside the
+// domain by design: a world restored from it goes on as the one that wrote
+// it, bit for bit. (Restoring once refused them as lying outside the domain,
+// so no air-mode run with an open face could resume.)
+TEST(Air, AWorldWithAnOpenFaceResumesFromItsStateBitForBit) {
+  Json j = closed_box();
+  j["domain"]["faces"] = {{"y_max", "outflow"}};
+  j["emitters"] = Json::parse(R"([{"composition": "smoke", "mode": "burst", "temperature": 400, "lifetime": 100,
+      "shape": {"type": "sphere", "center": [0.15, 0.1, 0.15], "radius": 0.05}}])");
+  const auto scene = test::compiled(scene_from(j.dump()));
+  World a(scene);
+  ASSERT_FALSE(a.advance_to(0.05));
+  const Particles& P = a.particles();
+  const auto y = P.f32(P.core().y);
+  ASSERT_GT(*std::max_element(y.begin(), y.end()), 0.3f + 0.02f) << "the buffer reaches past a spacing's slack";
+  World b(scene);
+  const Status restored = b.load_state(a.save_state());
+  ASSERT_FALSE(restored) << restored->message;
+  ASSERT_FALSE(a.advance_to(0.1));
+  ASSERT_FALSE(b.advance_to(0.1));
+  EXPECT_TRUE(a.save_state() == b.save_state());
+}
+
 TEST(Air, ABurstReplacesTheAirInsideItsShape) {
   Json j = closed_box();
   const std::size_t before = World(test::compiled(scene_from(j.dump()))).particles().size();

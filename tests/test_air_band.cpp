@@ -1,6 +1,7 @@
 // A band of air round the smoke (ambient.air_band, sim/air_band.h): the
 // loader's refusals, the band trimmed from the fill and as full as the fill
-// within it, the band going round a plate instead of through it, and a
+// within it, a warm bubble rising as in a full fill, the band going round a
+// plate instead of through it, and a
 // resumed run going on bit for bit.
 #include <gtest/gtest.h>
 
@@ -135,6 +136,41 @@ TEST(AirBand, KeepsTheFillsAirWithinTheBandAndNoneFarBeyond) {
   EXPECT_EQ(trimmed_near, full_near);
   EXPECT_LT(farthest, band + support + spacing * (1.0 + std::sqrt(3.0)));
   EXPECT_LT(t.air.size(), f.air.size() / 3);
+}
+
+Vec3 smoke_centroid(const World& w) {
+  const Split s = split(w);
+  Vec3 sum{0, 0, 0};
+  for (const Vec3& p : s.smoke) sum = sum + p;
+  return sum * (1.0f / static_cast<float>(s.smoke.size()));
+}
+
+// A warm bubble rises through a band of air as through the full fill of a
+// domain open on every side: what the band leaves out is still air far off.
+// Tolerance 5 % of the rise. The reference is open because a closed box's
+// walls hold back the air the bubble pushes aside (0.2 m from it here, the
+// closed fill's bubble rose 0.0866 m in 0.3 s, the open fill's 0.0947 m),
+// which the band's open edge does not.
+TEST(AirBand, AWarmBubbleRisesAsInTheFullFillOfAnOpenDomain) {
+  auto rise = [](double band) {
+    Json j = bubble_box(400, band);
+    j["domain"]["max"] = {0.5, 0.6, 0.5};
+    j["domain"]["boundary"] = band > 0 ? "closed" : "open";
+    j["emitters"][0]["shape"]["center"] = {0.25, 0.15, 0.25};
+    World w(test::compiled(scene_from(j.dump())));
+    const Vec3 start = smoke_centroid(w);
+    EXPECT_FALSE(w.advance_to(0.3));
+    return std::pair<double, std::size_t>(smoke_centroid(w).y - start.y, w.particles().size());
+  };
+  const auto [full, full_n] = rise(0);
+  const auto [narrow, narrow_n] = rise(0.07);
+  const auto [wide, wide_n] = rise(0.14);
+  std::printf("warm bubble's rise in 0.3 s: %.4f m in the open fill (%zu particles), %.4f m in a band of 0.07 m (%zu), "
+              "%.4f m in 0.14 m (%zu)\n", full, full_n, narrow, narrow_n, wide, wide_n);
+  ASSERT_GT(full, 0.02);
+  EXPECT_NEAR(narrow, full, 0.05 * full);
+  EXPECT_NEAR(wide, full, 0.05 * full);
+  EXPECT_LT(narrow_n, full_n / 3);
 }
 
 // Air beyond a plate is not near the smoke under it: the band reaches it

@@ -613,6 +613,9 @@ TEST(Schema, RangesAreTheLoadersRanges) {
       // (SceneValidation tests that check). (A torus's radius can: the full
       // scene's tube_radius is 0.001 m, the smallest radius tried.)
       if (v.iptr.find("/species/") != std::string::npos) return;
+      // Nor a band of air: it needs air mode and a kernel support's width
+      // (AirBandLoad tests the loader's refusals, the negative one too).
+      if (v.iptr == "/ambient/air_band") return;
       const json& s = schema().at(schema().deref(v.sptr));
       const json types = s.contains("type") ? (s["type"].is_array() ? s["type"] : json::array({s["type"]})) : json();
       const bool integer = std::find(types.begin(), types.end(), "integer") != types.end();

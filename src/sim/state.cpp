@@ -68,14 +68,24 @@ void* column_data(Particles& P, AttrId a) {
 
 // What no step can have produced: the checksum guards against damage, this
 // against a checkpoint made by hand, which the next step would trust.
-std::optional<std::string> implausible(const Particles& P, const SceneDef& scene) {
+// buffer_depth: air mode's buffers beyond its open faces (sim/open_faces.h),
+// where particles lie outside the domain by design.
+std::optional<std::string> implausible(const Particles& P, const SceneDef& scene, float buffer_depth) {
   const Particles::Core& c = P.core();
   const auto x = P.f32(c.x), y = P.f32(c.y), z = P.f32(c.z);
-  const Vec3 lo = scene.domain.min, hi = scene.domain.max;
-  const float slack = scene.solver.particle_spacing;
+  const DomainDef& d = scene.domain;
+  Vec3 lo = d.min, hi = d.max;
+  for (int f = 0; f < kFaceCount; ++f) {
+    const float slack = scene.solver.particle_spacing + (d.is_wall(f) ? 0.0f : buffer_depth);
+    const int a = face_axis(f);
+    if (face_is_max(f)) {
+      hi[a] += slack;
+    } else {
+      lo[a] -= slack;
+    }
+  }
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!(x[i] >= lo.x - slack && x[i] <= hi.x + slack && y[i] >= lo.y - slack && y[i] <= hi.y + slack &&
-          z[i] >= lo.z - slack && z[i] <= hi.z + slack)) {
+    if (!(x[i] >= lo.x && x[i] <= hi.x && y[i] >= lo.y && y[i] <= hi.y && z[i] >= lo.z && z[i] <= hi.z)) {
       return fmt::format("particle {} lies outside the domain", i);
     }
   }
@@ -229,7 +239,7 @@ Status World::load_state(std::string_view bytes) {
       }
     }
     if (!in.done()) return refuse("it has bytes beyond its particles and deposits");
-    if (auto why = implausible(loaded, w.scene)) return refuse(*why);
+    if (auto why = implausible(loaded, w.scene, w.open.active ? w.open.depth : 0.0f)) return refuse(*why);
     w.time = next.time; w.steps = next.steps; w.last_dt = next.last_dt; w.next_id = next.next_id;
     w.max_accel = next.max_accel; w.neighbour_sum = next.neighbour_sum; w.neighbour_max = next.neighbour_max;
     w.neighbour_particles = next.neighbour_particles;
