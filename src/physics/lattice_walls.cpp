@@ -126,6 +126,16 @@ Across across(const Stencil& sa, const Stencil& sb, const float* x, std::size_t 
 
 }  // namespace
 
+LatticeWalls::Share LatticeWalls::share_at(const float lo[3], const float hi[3], const float x[3]) const {
+  Wall near[6];
+  int count = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (x[a] - lo[a] < hi_) near[count++] = {a, x[a] - lo[a], 1.0f};
+    if (hi[a] - x[a] < hi_) near[count++] = {a, hi[a] - x[a], -1.0f};
+  }
+  return count == 0 ? Share{} : share(near, count);
+}
+
 LatticeWalls::Share LatticeWalls::share(const Wall* walls, int count) const {
   Share out;
   const auto n = static_cast<std::size_t>(n_);

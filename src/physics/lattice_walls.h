@@ -53,6 +53,9 @@ class LatticeWalls {
   float reach() const { return hi_; }
   // At most two walls per axis, in any order.
   Share share(const Wall* walls, int count) const;
+  // What the walls at lo[a] and hi[a] along each axis add at x (a wall
+  // that is not there at -infinity or +infinity).
+  Share share_at(const float lo[3], const float hi[3], const float x[3]) const;
 
  private:
   float base_ = 0, hi_ = 0, inv_step_ = 0;

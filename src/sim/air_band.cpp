@@ -59,8 +59,9 @@ std::size_t point_of(const WorldState& w, float x, float y, float z) {
   const float at[3] = {x, y, z};
   int c[3];
   for (int a = 0; a < 3; ++a) {
-    const int i = static_cast<int>(std::floor((at[a] - d.min[a]) * inv)) - b.lo[a];
-    c[a] = std::clamp(i, 0, b.dims[a] - 1);
+    // Clamped as a float first: a position far off must not overflow the int.
+    const float f = std::floor((at[a] - d.min[a]) * inv) - static_cast<float>(b.lo[a]);
+    c[a] = static_cast<int>(std::clamp(f, 0.0f, static_cast<float>(b.dims[a] - 1)));
   }
   return (static_cast<std::size_t>(c[2]) * b.dims[1] + c[1]) * b.dims[0] + c[0];
 }
@@ -185,18 +186,15 @@ void remove_far_air(WorldState& w) {
 // What the domain's walls add to the number density at x in air mode
 // (physics/lattice_walls.h; the boundary stage's own sum, sim/boundary.cpp).
 float wall_density(const WorldState& w, Vec3 x) {
-  const LatticeWalls& lattice = w.lattice_walls;
   const DomainDef& d = w.scene.domain;
-  LatticeWalls::Wall near[6];
-  int count = 0;
+  float lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
-    const float lo = x[a] - d.wall_lo(a);
-    const float hi = d.is_wall(2 * a + 1) ? air_lattice_end(d, w.scene.solver.particle_spacing, a) - x[a]
-                                          : std::numeric_limits<float>::infinity();
-    if (lo < lattice.reach()) near[count++] = {a, lo, 1.0f};
-    if (hi < lattice.reach()) near[count++] = {a, hi, -1.0f};
+    lo[a] = d.wall_lo(a);
+    hi[a] = d.is_wall(2 * a + 1) ? air_lattice_end(d, w.scene.solver.particle_spacing, a)
+                                 : std::numeric_limits<float>::infinity();
   }
-  return count == 0 ? 0.0f : lattice.share(near, count).density;
+  const float at[3] = {x.x, x.y, x.z};
+  return w.lattice_walls.share_at(lo, hi, at).density;
 }
 
 // Fills the band's empty lattice points with still ambient air: in the
@@ -211,16 +209,14 @@ void fill_band(WorldState& w) {
   // The particles by lattice cell (a counting sort).
   b.cell_start.assign(points + 1, 0);
   b.cell_order.resize(P.n);
-  std::vector<uint32_t> cell(P.n);
+  b.cell.resize(P.n);
   for (uint32_t i = 0; i < P.n; ++i) {
-    cell[i] = static_cast<uint32_t>(point_of(w, P.x[i], P.y[i], P.z[i]));
-    ++b.cell_start[cell[i] + 1];
+    b.cell[i] = static_cast<uint32_t>(point_of(w, P.x[i], P.y[i], P.z[i]));
+    ++b.cell_start[b.cell[i] + 1];
   }
   for (std::size_t c = 0; c < points; ++c) b.cell_start[c + 1] += b.cell_start[c];
-  {
-    std::vector<uint32_t> next(b.cell_start.begin(), b.cell_start.end() - 1);
-    for (uint32_t i = 0; i < P.n; ++i) b.cell_order[next[cell[i]]++] = i;
-  }
+  b.next.assign(b.cell_start.begin(), b.cell_start.end() - 1);
+  for (uint32_t i = 0; i < P.n; ++i) b.cell_order[b.next[b.cell[i]]++] = i;
   b.filled.assign(points, 0);
   const float void2 = kVoidRadius * kVoidRadius * s * s;
   const float inside2 = fill2(b, s), band2 = width2(b, s);

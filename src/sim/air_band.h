@@ -45,7 +45,7 @@ struct AirBand {
   // particles stay, which points were filled.
   std::vector<uint16_t> steps;
   std::vector<std::vector<uint32_t>> buckets;
-  std::vector<uint32_t> cell_start, cell_order;
+  std::vector<uint32_t> cell_start, cell_order, cell, next;
   std::vector<uint8_t> keep, filled;
   float ambient_molar_mass = 0;  // kg/mol, the air composition's
   float disturbed_loading = 0;   // aerosol loading past which air counts as smoke

@@ -64,15 +64,9 @@ void add_collider(const Collider& col, const BoundaryKernel& bk, Vec3 x, float e
 // (physics/lattice_walls.h), with the max walls at wall_hi.
 void add_lattice_walls(const LatticeWalls& lattice, const DomainDef& dom, const float wall_hi[3], Vec3 x, float n0,
                        WallShare& share) {
-  LatticeWalls::Wall near[6];
-  int count = 0;
-  for (int a = 0; a < 3; ++a) {
-    const float lo = x[a] - dom.wall_lo(a), hi = wall_hi[a] - x[a];
-    if (lo < lattice.reach()) near[count++] = {a, lo, 1.0f};
-    if (hi < lattice.reach()) near[count++] = {a, hi, -1.0f};
-  }
-  if (count == 0) return;
-  const LatticeWalls::Share walls = lattice.share(near, count);
+  const float lo[3] = {dom.wall_lo(0), dom.wall_lo(1), dom.wall_lo(2)}, at[3] = {x.x, x.y, x.z};
+  const LatticeWalls::Share walls = lattice.share_at(lo, wall_hi, at);
+  if (walls.density == 0) return;
   const float to_share = 1.0f / n0;
   share.add(walls.density * to_share, Vec3{walls.gradient[0], walls.gradient[1], walls.gradient[2]} * -to_share);
 }
