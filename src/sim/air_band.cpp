@@ -265,6 +265,32 @@ void fill_band(WorldState& w) {
   if (!fill.empty()) add_air(w, fill, {0, 0, 0});
 }
 
+// The points within a kernel support of a taken one, along each axis in
+// turn (a box about each, which holds the support's ball).
+void mark_near_taken(WorldState& w) {
+  AirBand& b = w.band;
+  const int reach = static_cast<int>(std::ceil(w.kernel.support / w.scene.solver.particle_spacing)) + 1;
+  b.near_taken = b.taken;
+  std::vector<uint8_t> line;
+  const std::size_t stride[3] = {1, static_cast<std::size_t>(b.dims[0]),
+                                 static_cast<std::size_t>(b.dims[0]) * b.dims[1]};
+  for (int a = 0; a < 3; ++a) {
+    const int u = (a + 1) % 3, v = (a + 2) % 3, n = b.dims[a];
+    line.resize(static_cast<std::size_t>(n));
+    for (int iv = 0; iv < b.dims[v]; ++iv) {
+      for (int iu = 0; iu < b.dims[u]; ++iu) {
+        const std::size_t base = static_cast<std::size_t>(iu) * stride[u] + static_cast<std::size_t>(iv) * stride[v];
+        for (int q = 0; q < n; ++q) line[static_cast<std::size_t>(q)] = b.near_taken[base + static_cast<std::size_t>(q) * stride[a]];
+        for (int q = 0; q < n; ++q) {
+          uint8_t any = 0;
+          for (int r = std::max(0, q - reach); r <= std::min(n - 1, q + reach) && !any; ++r) any = line[static_cast<std::size_t>(r)];
+          b.near_taken[base + static_cast<std::size_t>(q) * stride[a]] = any;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void start_air_band(WorldState& w) {
@@ -290,6 +316,7 @@ void start_air_band(WorldState& w) {
               k = static_cast<int>(u / (static_cast<std::size_t>(b.dims[0]) * b.dims[1]));
     b.taken[u] = air_point_taken(w.colliders, point_at(w, i, j, k), sc.solver.particle_spacing) ? 1 : 0;
   }
+  mark_near_taken(w);
   b.ambient_molar_mass = w.mixture.start[static_cast<std::size_t>(w.air)].molar_mass;
   float most = 0;
   for (const CompositionDef& c : sc.compositions) most = std::max(most, c.aerosol.loading);
@@ -305,6 +332,7 @@ void follow_smoke(WorldState& w) {
 }
 
 bool band_sees(const WorldState& w, Vec3 a, Vec3 b) {
+  if (!w.band.near_taken[point_of(w, a.x, a.y, a.z)]) return true;  // no solid within a support of a
   // The solid round a taken point reaches half a spacing past it on each
   // side, so points a quarter of a pair's distance (at most 3/4 of a
   // spacing) apart cannot step over it.

@@ -40,6 +40,7 @@ struct AirBand {
   // Per lattice point: 1 where a collider takes it from the air, else 0
   // (the colliders do not move: load_air.cpp refuses moving ones).
   std::vector<uint8_t> taken;
+  std::vector<uint8_t> near_taken;  // 1 within a kernel support of a taken point (band_sees looks no further)
   // Scratch: the distances in tenths of a spacing and the points to visit
   // by distance (air_band.cpp's measure), particles by lattice cell, which
   // particles stay, which points were filled.
