@@ -113,6 +113,22 @@ inline SceneDef scene_from(const std::string& json) {
   return *s;
 }
 
+// The error a scene's text is refused with; the test fails if it loads.
+inline Error rejection_of(const std::string& json) {
+  auto s = parse_scene(json);
+  if (s) {
+    ADD_FAILURE() << "expected the scene to be rejected:\n" << json;
+    return Error{};
+  }
+  return s.error();
+}
+
+// The pointer an error names (its `where` is "<string>: /pointer" for scene text).
+inline std::string pointer_of(const Error& e) {
+  const auto at = e.where.find(": ");
+  return at == std::string::npos ? e.where : e.where.substr(at + 2);
+}
+
 // The scene with its colliders built, for a World or pictures; the test fails
 // (and gets a scene without colliders) if they cannot be.
 inline std::shared_ptr<const CompiledScene> compiled(SceneDef scene) {

@@ -37,20 +37,9 @@ Json closed_box() {
   })");
 }
 
-// The pointer an error names (its `where` is "<string>: /pointer" for scene text).
-std::string pointer_of(const Error& e) {
-  const auto at = e.where.find(": ");
-  return at == std::string::npos ? e.where : e.where.substr(at + 2);
-}
+using test::pointer_of;
 
-Error error_of(const Json& scene) {
-  auto s = parse_scene(scene.dump());
-  if (s) {
-    ADD_FAILURE() << "expected the scene to be rejected:\n" << scene.dump();
-    return Error{};
-  }
-  return s.error();
-}
+Error error_of(const Json& scene) { return test::rejection_of(scene.dump()); }
 
 int composition_index(const SceneDef& s, const std::string& name) {
   for (std::size_t c = 0; c < s.compositions.size(); ++c) {

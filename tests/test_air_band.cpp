@@ -40,19 +40,9 @@ Json bubble_box(double kelvin, double band) {
   return j;
 }
 
-std::string pointer_of(const Error& e) {
-  const auto at = e.where.find(": ");
-  return at == std::string::npos ? e.where : e.where.substr(at + 2);
-}
+using test::pointer_of;
 
-Error error_of(const Json& scene) {
-  auto s = parse_scene(scene.dump());
-  if (s) {
-    ADD_FAILURE() << "expected the scene to be rejected:\n" << scene.dump();
-    return Error{};
-  }
-  return s.error();
-}
+Error error_of(const Json& scene) { return test::rejection_of(scene.dump()); }
 
 struct Split {
   std::vector<Vec3> smoke, air;

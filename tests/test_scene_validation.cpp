@@ -32,14 +32,7 @@ std::string every_key_with(const std::string& pointer, const Json& value) {
   return j.dump();
 }
 
-Error error_of(const std::string& text) {
-  auto s = parse_scene(text);
-  if (s) {
-    ADD_FAILURE() << "expected the scene to be rejected:\n" << text;
-    return Error{};
-  }
-  return s.error();
-}
+Error error_of(const std::string& text) { return test::rejection_of(text); }
 
 // ---------------------------------------------------------------------------
 // One rejected value per case: the scene is kEveryKey with one value changed,
