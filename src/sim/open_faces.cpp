@@ -53,8 +53,8 @@ void update_buffers(WorldState& w, bool with_ghosts) {
   const CubicSpline K = w.kernel;
   // An outflow's particle takes the kernel-weighted mean velocity of the
   // fluid next to it (none: it keeps its own), and so does the band's; an
-  // inflow's, the face's. A
-  // ghost's its owner finds, whose neighbours it sees whole.
+  // inflow's, the face's. A ghost's its owner finds, whose neighbours it
+  // sees whole.
   const uint32_t own_lo = w.own_begin, own_hi = w.own_end;
 #pragma omp parallel
   {

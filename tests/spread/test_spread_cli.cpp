@@ -207,6 +207,29 @@ TEST(Spread, AFrameThatCannotBeWrittenStopsEveryProcessWithExitCodeFour) {
   EXPECT_EQ(lines_of(read_text(out / "stats.jsonl")).size(), 80u);
 }
 
+// A band of air round the smoke is found by one process alone: spread over
+// processes it is refused before anything is written, with the input error's
+// exit code, said once.
+TEST(Spread, ABandOfAirIsRefusedOverProcessesWithExitCodeTwo) {
+  const fs::path dir = temp_dir("spread-band"), out = dir / "run";
+  write_text(dir / "band.json", R"({
+    "domain": {"min": [0, 0, 0], "max": [0.3, 0.3, 0.3], "boundary": "closed"},
+    "ambient": {"air": true, "air_band": 0.1},
+    "solver": {"particle_spacing": 0.02},
+    "compositions": {"smoke": {}},
+    "emitters": [{"composition": "smoke", "mode": "burst", "temperature": 350,
+                  "shape": {"type": "sphere", "center": [0.15, 0.1, 0.15], "radius": 0.04}}],
+    "output": {"frames": 2}
+  })");
+  const CliResult r = run_shell(mpirun(2) + " run " + shell_word(dir / "band.json") + " --out " + shell_word(out) +
+                                " --quiet --threads 1");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("/ambient/air_band"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("one process"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("wisp: error:"), r.err.rfind("wisp: error:")) << "said once: " << r.err;
+  EXPECT_FALSE(fs::exists(out / "frames")) << "nothing written";
+}
+
 // SIGTERM to mpirun reaches every process: they stop after the same step,
 // the first writes a checkpoint, and the run resumes to what it would have
 // been.
