@@ -222,7 +222,8 @@ void fill_band(WorldState& w) {
   const float inside2 = fill2(b, s), band2 = width2(b, s);
   const int reach = static_cast<int>(std::ceil(K.support / s));
   const float room = w.rest_number_density - K.w(0);  // what the others may add to a new particle's sum
-  std::vector<Vec3> fill;
+  std::vector<Vec3>& fill = b.fill;
+  fill.clear();
   for (int k = 0; k < b.dims[2]; ++k) {
     for (int j = 0; j < b.dims[1]; ++j) {
       for (int i = 0; i < b.dims[0]; ++i) {

@@ -48,6 +48,7 @@ struct AirBand {
   std::vector<std::vector<uint32_t>> buckets;
   std::vector<uint32_t> cell_start, cell_order, cell, next;
   std::vector<uint8_t> keep, filled;
+  std::vector<Vec3> fill;
   float ambient_molar_mass = 0;  // kg/mol, the air composition's
   float disturbed_loading = 0;   // aerosol loading past which air counts as smoke
 };

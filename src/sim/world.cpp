@@ -332,7 +332,7 @@ std::size_t World::memory_bytes() const {
     add(l.list); add(l.padded);
   }
   add(w.scratch.keep);
-  add(w.band.dist2); add(w.band.taken); add(w.band.near_taken); add(w.band.steps); add(w.band.keep); add(w.band.filled);
+  add(w.band.dist2); add(w.band.taken); add(w.band.near_taken); add(w.band.steps); add(w.band.keep); add(w.band.filled); add(w.band.fill);
   for (const auto* v : {&w.band.cell_start, &w.band.cell_order, &w.band.cell, &w.band.next}) add(*v);
   for (const auto& q : w.band.buckets) add(q);
   for (const auto* v : {&w.cells.count, &w.cells.x, &w.cells.y, &w.cells.z, &w.cells.vx, &w.cells.vy,
