@@ -22,9 +22,7 @@ namespace {
 // The share of the coarse correction applied (coarse_correction below).
 constexpr float kCoarseShare = 0.5f;
 
-// measure: only D delta / Dt into DfsphScratch::rate (0 in the buffers), for
-// the coarse correction below.
-enum class Solve { divergence, density, measure };
+enum class Solve { divergence, density };
 
 // The mean error of the simulation's particles (of all processes of a spread
 // one) from an exact sum: the same bits for any thread or process count, and
@@ -72,7 +70,9 @@ void refresh_ghost_velocities(WorldState& w) {
 }
 
 // D delta / Dt of particles lo..hi-1, and from it beta and the error; the
-// first pass of a step also finds the diagonal D (physics/dfsph.h).
+// first pass of a step also finds the diagonal D (physics/dfsph.h). With the
+// coarse level, D delta / Dt is also kept (0 in the buffers): the last pass
+// of a solve measures the state the coarse correction starts from.
 // A template inlined into the two vector-cloned entries below, one per value
 // of with_diagonal (function templates cannot be cloned themselves).
 template <bool with_diagonal>
@@ -85,6 +85,7 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
   const float omega = d.relaxation;
   const bool walls = d.wall_terms;
   const int8_t* buffer = w.open.active ? w.scratch.buffer_face.data() : nullptr;
+  float* kept_rate = d.coarse_level ? d.rate.data() : nullptr;
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
@@ -115,16 +116,14 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
                                               sum_lanes(gz) - bz, sum_lanes(g2));
         }
         const float rate = sum_lanes(div) - (vxi * bx + vyi * by + vzi * bz);
-        if (solve == Solve::measure) {
-          d.rate[i] = buffer && buffer[i] >= 0 ? 0.0f : rate;
-          return;
-        }
         if (buffer && buffer[i] >= 0) {
           // A buffer particle stands at the ambient pressure: it pushes on nothing.
           d.beta[i] = 0;
           d.error[i] = 0;
+          if (kept_rate) kept_rate[i] = 0;
           return;
         }
+        if (kept_rate) kept_rate[i] = rate;
         if (solve == Solve::divergence) {
           d.beta[i] = omega * divergence_beta(rate, d.inv_d[i], dt);
           d.error[i] = std::max(rate, 0.0f) * dt / delta0;
@@ -322,7 +321,8 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
 }
 
 // Air mode's coarse correction (sim/coarse_level.h), after each push-only
-// solve: the error the solve leaves predicted (divergence: dt D delta / Dt;
+// solve, whose last pass measured D delta / Dt of the state it left: the
+// error the solve leaves predicted (divergence: dt D delta / Dt;
 // density: delta + dt D delta / Dt - delta_0), summed over each aggregate, is
 // half taken away (kCoarseShare) by one beta per aggregate, of either sign,
 // applied once. The push-only solve alone cannot pull air together where it
@@ -342,8 +342,6 @@ void coarse_correction(WorldState& w, Solve which, float dt, bool add_pressure) 
   ParticleView P(w);
   const std::size_t n = P.n;
   const float delta0 = w.rest_number_density;
-  d.rate.resize(n);
-  source_pass(w, Solve::measure, dt, false);
   d.predicted.resize(n);
   const bool density = which == Solve::density;
   // At half strength (the correction is linear in the error it takes away):

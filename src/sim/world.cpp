@@ -328,6 +328,7 @@ std::size_t World::memory_bytes() const {
   for (const auto& v : w.scratch.dfraction) add(v);
   for (const auto& v : w.scratch.neighbours) add(v);
   add(w.scratch.dfsph.inv_d); add(w.scratch.dfsph.beta); add(w.scratch.dfsph.error);
+  add(w.scratch.dfsph.rate); add(w.scratch.dfsph.predicted);
   for (const SolveLists& l : w.scratch.dfsph.lists) {
     add(l.list); add(l.padded);
   }

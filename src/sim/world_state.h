@@ -123,6 +123,7 @@ struct DfsphScratch {
   bool wall_terms = false;
   void resize(std::size_t n, int threads) {
     for (auto* v : {&inv_d, &beta, &error}) v->resize(n);
+    if (coarse_level) rate.resize(n);
     if (lists.size() < static_cast<std::size_t>(threads)) lists.resize(static_cast<std::size_t>(threads));
   }
 };
