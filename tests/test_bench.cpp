@@ -56,6 +56,38 @@ TEST(Bench, PlumeSuiteRefusesAMissingSceneBeforeTiming) {
   EXPECT_NE(r.err.find("/nonexistent.json"), std::string::npos) << r.err;
 }
 
+// The smoke-only block under dfsph is no fluid at rest (its lattice is
+// denser than the smoke's rest density) and its cell_average cases diverge
+// within a few steps. Whether or not a case stops, no row of zeros is shown
+// or written as if it were a figure, and a stop is named with exit code 3.
+TEST(Bench, ACaseThatDivergesIsNamedAndExitsThreeWithoutARowOfZeros) {
+  const auto dir = test::temp_dir("bench-stopped");
+  const auto csv = dir / "r.csv";
+  const auto r = test::run_cli("bench --solver dfsph --particles 2000 --steps 10 --repeats 1 --threads 1 --csv " +
+                               csv.string());
+  const auto rows = data_lines(test::read_text(csv));
+  ASSERT_FALSE(rows.empty()) << r.err;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    std::vector<std::string> fields;
+    std::istringstream row(rows[k]);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+    ASSERT_GT(fields.size(), 9u) << rows[k];
+    EXPECT_GT(std::stod(fields[9]), 0.0) << "step_ms of zero: " << rows[k];
+    EXPECT_GT(std::stod(fields[7]), 0.0) << "no neighbours: " << rows[k];
+  }
+  std::size_t shown = 0;
+  std::istringstream out(r.out);
+  for (std::string line; std::getline(out, line);) shown += line.rfind("block ", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(shown + 1, rows.size()) << r.out;
+  if (rows.size() < 1u + 2 * 2) {
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_NE(r.err.find("block (dfsph), 1 thread: stopped: t = "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
+  } else {
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+}
+
 TEST(Bench, BlockCountsTheLatticeNeighboursAndMemory) {
   // At ratio 1.0 a lattice particle has 27 others strictly within 2 spacings,
   // itself included, and up to 6 more at exactly 2 spacings, which float

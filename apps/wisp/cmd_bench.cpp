@@ -52,7 +52,19 @@ class Suite {
     if (most > 1) threads_.push_back(most);
   }
 
+  // A case whose simulation stopped has no figures: it is named on stderr,
+  // the suite goes on, and the command ends with the first such stop
+  // (failure()).
   void add(BenchResult r) {
+    if (!r.failed.empty()) {
+      const std::string what = fmt::format("{}, {} thread{}", r.name, r.threads, r.threads > 1 ? "s" : "");
+      std::fprintf(stderr, "wisp: %s: stopped: %s\n", what.c_str(), r.failed.c_str());
+      ++stopped_;
+      failure_ = Error{Error::Kind::diverged, "bench",
+                       fmt::format("{} case{} stopped, named above; {} shown", stopped_, stopped_ > 1 ? "s" : "",
+                                   rows_.empty() ? "no figures" : "the others' figures")};
+      return;
+    }
     std::fputs(terminal_row(r).c_str(), stdout);
     std::fflush(stdout);
     rows_.push_back(std::move(r));
@@ -89,6 +101,11 @@ class Suite {
       c.air = true;
       BenchResult air = run_block_bench(c);
       smoke.suite = air.suite = "air";
+      if (!smoke.failed.empty() || !air.failed.empty()) {
+        add(std::move(smoke));
+        add(std::move(air));
+        continue;
+      }
       const double ratio = air.step_ms / static_cast<double>(air.particles) /
                            (smoke.step_ms / static_cast<double>(smoke.particles));
       add(std::move(smoke));
@@ -125,6 +142,7 @@ class Suite {
       BenchConfig c = mpi_config(n, 2);
       c.repeats = 1;
       threads.push_back(run_block_bench(c));
+      if (!threads.back().failed.empty()) return Error{Error::Kind::diverged, "--suite mpi", threads.back().failed};
       std::string out;
       if (FILE* p = ::popen(spawn.c_str(), "r")) {
         char buf[4096];
@@ -193,6 +211,7 @@ class Suite {
   }
 
   const std::vector<BenchResult>& rows() const { return rows_; }
+  const Status& failure() const { return failure_; }
 
  private:
   // The repeat with the median step.
@@ -258,6 +277,8 @@ class Suite {
   const BenchArgs& a_;
   std::vector<int> threads_;
   std::vector<BenchResult> rows_;
+  Status failure_;
+  int stopped_ = 0;
 };
 
 int bench(const BenchArgs& a) {
@@ -309,6 +330,7 @@ int bench(const BenchArgs& a) {
   if (!a.markdown_path.empty()) {
     if (Status e = write_file_atomic(a.markdown_path, markdown(suite.rows(), meta))) return report(*e);
   }
+  if (suite.failure()) return report(*suite.failure());
   return exit_ok;
 }
 

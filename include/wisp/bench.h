@@ -65,6 +65,10 @@ struct BenchResult {
   // particle exchange: migration and ghosts) and the ghosts it held.
   int ranks = 1;
   double sent_bytes_per_step = 0, sent_messages_per_step = 0, ghosts_per_rank = 0;
+  // Why a block case stopped (a step failed: the simulation diverged), as
+  // World::step said it; empty when every step ran. Its figures are then not
+  // to be read.
+  std::string failed;
 };
 
 BenchResult run_block_bench(const BenchConfig& config);

@@ -97,9 +97,6 @@ BenchResult run_block_bench(const BenchConfig& cfg) {
                            : block_scene(cfg.particles, cfg.smoothing_ratio, cfg.mode);
   if (!cfg.air) scene.solver.pressure_solver = cfg.solver;
   World world(*compile_scene(scene));  // no colliders: cannot fail
-  const double dt = 1e-4;
-  if (world.step(dt)) return {};  // warm-up: first-touch allocation of all scratch
-
   BenchResult r;
   r.suite = "block";
   r.name = cfg.air ? "block (air)" : cfg.solver == PressureSolver::dfsph ? "block (dfsph)" : "block";
@@ -108,11 +105,20 @@ BenchResult run_block_bench(const BenchConfig& cfg) {
   r.threads = cfg.threads;
   r.repeats = std::max(1, cfg.repeats);
   r.particles = world.particles().size();
+  const double dt = 1e-4;
+  // The warm-up step: first-touch allocation of all scratch.
+  if (Status e = world.step(dt)) {
+    r.failed = e->text();
+    return r;
+  }
   std::vector<Profile> runs;
   for (int k = 0; k < r.repeats; ++k) {
     world.reset_profile();
     for (int s = 0; s < cfg.steps; ++s) {
-      if (world.step(dt)) break;
+      if (Status e = world.step(dt)) {
+        r.failed = e->text();
+        return r;
+      }
     }
     runs.push_back(world.profile());
   }
