@@ -93,6 +93,13 @@ int run(const RunArgs& a) {
     *compiled = (*compiled)->with_output(output);
   }
   const SceneDef* scene = &(*compiled)->def();
+  if (process_count() > 1) {
+    // Every process refuses alike, before anything is written.
+    if (Status e = refuse_spread(*scene)) {
+      e->where = a.scene + ": " + e->where;
+      return report(*e);
+    }
+  }
   for (const auto& w : estimate(*scene).warnings) {
     if (first) std::fprintf(stderr, "wisp: warning: %s: %s\n", a.scene.c_str(), w.c_str());
   }

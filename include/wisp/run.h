@@ -124,6 +124,11 @@ struct RunSummary {
   std::vector<std::string> warnings;  // everything on_warning was given
 };
 
+// What a run spread over processes (RunOptions::peers) cannot do yet: a band
+// of air round the smoke (each process would find it round its own smoke
+// alone). Refused at its JSON pointer; run_scene refuses it too.
+Status refuse_spread(const SceneDef& scene);
+
 // Fails with Error::Kind::io when an output cannot be written and with
 // Error::Kind::diverged when the simulation blows up; frames written before
 // a failure stay whole and valid.

@@ -156,6 +156,15 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
 
 }  // namespace
 
+Status refuse_spread(const SceneDef& scene) {
+  if (scene.ambient.air_band > 0) {
+    return Error{Error::Kind::invalid_input, "/ambient/air_band",
+                 "a band of air round the smoke is not followed over several processes yet; run on one process, "
+                 "or remove the key to fill the domain"};
+  }
+  return std::nullopt;
+}
+
 Expected<RunSummary> run_scene(std::shared_ptr<const CompiledScene> compiled, const RunOptions& opt) {
   StartGate gate{opt.peers};
   auto result = run_here(std::move(compiled), opt, gate);
@@ -171,11 +180,8 @@ Expected<RunSummary> run_here(std::shared_ptr<const CompiledScene> compiled, con
   compiled = with_frames(std::move(compiled), opt.frames);
   const SceneDef& scene = compiled->def();
   set_threads(opt.threads);
-  if (opt.peers && scene.ambient.air_band > 0) {
-    // Each process would find the band round its own smoke alone.
-    return Error{Error::Kind::invalid_input, "/ambient/air_band",
-                 "a band of air round the smoke is not followed over several processes yet; run on one process, "
-                 "or remove the key to fill the domain"};
+  if (opt.peers) {
+    if (Status e = refuse_spread(scene)) return *e;
   }
 
   const fs::path dir(opt.out_dir);

@@ -224,7 +224,7 @@ TEST(Spread, ABandOfAirIsRefusedOverProcessesWithExitCodeTwo) {
   const CliResult r = run_shell(mpirun(2) + " run " + shell_word(dir / "band.json") + " --out " + shell_word(out) +
                                 " --quiet --threads 1");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("/ambient/air_band"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("band.json: /ambient/air_band: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("one process"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("wisp: error:"), r.err.rfind("wisp: error:")) << "said once: " << r.err;
   EXPECT_FALSE(fs::exists(out / "frames")) << "nothing written";
