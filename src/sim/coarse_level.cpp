@@ -85,55 +85,6 @@ void assign_aggregates(WorldState& w) {
   }
 }
 
-// c_{j,a} of particles lo..hi-1 into their slots. The gradients are found a
-// lane's worth at once, so that they run as vectors (one neighbour at a time,
-// this was an eighth of an air-mode step), and summed into the slots in the
-// lists' order.
-WISP_VECTOR_CLONES void coefficients_range(WorldState& w, uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-  ParticleView P(w);
-  CoarseScratch& c = w.scratch.dfsph.coarse;
-  const CubicSpline K = w.kernel;
-  const bool walls = w.scratch.dfsph.wall_terms;
-  SolveLists& kept = thread_lists(w);
-  for_solve_neighbours(w, kept, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded)
-                                                 __attribute__((always_inline)) {
-    int32_t* slot = &c.slot_of[static_cast<std::size_t>(i) * kSlots];
-    float* coef = &c.slot_c[static_cast<std::size_t>(i) * kSlots * 3];
-    std::fill(slot, slot + kSlots, -1);
-    std::fill(coef, coef + 3 * kSlots, 0.0f);
-    if (c.of[i] < 0) return;
-    slot[0] = c.of[i];
-    float sx = 0, sy = 0, sz = 0;
-    const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
-    for (uint32_t b = 0; b < padded; b += kLanes) {
-      // grad W_ij; zero for i itself and the padding.
-      float gx[kLanes], gy[kLanes], gz[kLanes];
-#pragma omp simd
-      for (uint32_t l = 0; l < kLanes; ++l) {
-        const uint32_t j = list[b + l];
-        const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-        const float g = K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
-        gx[l] = g * dx; gy[l] = g * dy; gz[l] = g * dz;
-      }
-      for (uint32_t l = 0; l < kLanes; ++l) {
-        const uint32_t j = list[b + l];
-        if (j == i) continue;
-        sx += gx[l]; sy += gy[l]; sz += gz[l];
-        const int32_t a = c.of[j];
-        if (a < 0) continue;
-        int s = 0;
-        while (s < kSlots && slot[s] != a && slot[s] >= 0) ++s;
-        if (s == kSlots) continue;  // cannot happen with aggregates two supports wide
-        slot[s] = a;
-        coef[3 * s] += gx[l]; coef[3 * s + 1] += gy[l]; coef[3 * s + 2] += gz[l];
-      }
-    }
-    const float bx = walls ? w.scratch.bgx[i] : 0.0f, by = walls ? w.scratch.bgy[i] : 0.0f,
-                bz = walls ? w.scratch.bgz[i] : 0.0f;
-    coef[0] += sx - bx; coef[1] += sy - by; coef[2] += sz - bz;
-  });
-}
-
 // y = A_c x over the 27 offsets.
 void coarse_multiply(const CoarseScratch& c, const std::vector<double>& x, std::vector<double>& y) {
   const auto n = static_cast<int32_t>(x.size());
@@ -200,46 +151,59 @@ void coarse_solve(CoarseScratch& c) {
 
 }  // namespace
 
-void build_coarse_level(WorldState& w, float dt) {
+void start_coarse_level(WorldState& w) {
   CoarseScratch& c = w.scratch.dfsph.coarse;
   assign_aggregates(w);
   const std::size_t n = w.particles.size();
   c.slot_of.resize(n * kSlots);
   c.slot_c.resize(n * kSlots * 3);
-  on_owned(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-    coefficients_range(w, lo, hi, nbr);
-    return NeighbourCount{};
-  });
+}
+
+void build_coarse_level(WorldState& w, float dt) {
+  CoarseScratch& c = w.scratch.dfsph.coarse;
   const std::size_t aggregates = static_cast<std::size_t>(c.dims[0]) * c.dims[1] * c.dims[2];
   ParticleView P(w);
   const double dt2 = static_cast<double>(dt) * dt;
-  // Each owned particle's terms, twice: for their largest, then to add them.
-  auto each_term = [&](auto&& take) {
-    for (std::size_t j = w.own_begin; j < w.own_end; ++j) {
-      const int32_t* slot = &c.slot_of[j * kSlots];
-      const float* coef = &c.slot_c[j * kSlots * 3];
-      const double weight = dt2 / P.m[j];
-      for (int s = 0; s < kSlots && slot[s] >= 0; ++s) {
-        int si, sj, sk;
-        aggregate_coords(c, slot[s], si, sj, sk);
-        for (int t = 0; t < kSlots && slot[t] >= 0; ++t) {
-          int ti, tj, tk;
-          aggregate_coords(c, slot[t], ti, tj, tk);
-          const int dx = ti - si, dy = tj - sj, dz = tk - sk;
-          if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1) continue;
-          const double cc = double{coef[3 * s]} * coef[3 * t] + double{coef[3 * s + 1]} * coef[3 * t + 1] +
-                            double{coef[3 * s + 2]} * coef[3 * t + 2];
-          take(static_cast<std::size_t>(slot[s]) * 27 + static_cast<std::size_t>(offset_index(dx, dy, dz)),
-               weight * cc);
-        }
+  // Owned particle j's terms, twice: for their largest, then to add them.
+  auto each_term = [&](std::size_t j, auto&& take) {
+    const int32_t* slot = &c.slot_of[j * kSlots];
+    const float* coef = &c.slot_c[j * kSlots * 3];
+    const double weight = dt2 / P.m[j];
+    int at[kSlots][3];
+    int used = 0;
+    for (; used < kSlots && slot[used] >= 0; ++used) aggregate_coords(c, slot[used], at[used][0], at[used][1], at[used][2]);
+    for (int s = 0; s < used; ++s) {
+      for (int t = 0; t < used; ++t) {
+        const int dx = at[t][0] - at[s][0], dy = at[t][1] - at[s][1], dz = at[t][2] - at[s][2];
+        if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1) continue;
+        const double cc = double{coef[3 * s]} * coef[3 * t] + double{coef[3 * s + 1]} * coef[3 * t + 1] +
+                          double{coef[3 * s + 2]} * coef[3 * t + 2];
+        take(static_cast<std::size_t>(slot[s]) * 27 + static_cast<std::size_t>(offset_index(dx, dy, dz)),
+             weight * cc);
       }
     }
   };
+  const auto lo = static_cast<int64_t>(w.own_begin), hi = static_cast<int64_t>(w.own_end);
   double most = 0;
-  each_term([&most](std::size_t, double v) { most = std::max(most, std::fabs(v)); });
+#pragma omp parallel for schedule(static) reduction(max : most)
+  for (int64_t j = lo; j < hi; ++j) {
+    each_term(static_cast<std::size_t>(j), [&most](std::size_t, double v) { most = std::max(most, std::fabs(v)); });
+  }
+  most = largest(w, most);
+  // Each thread sums its particles' terms; integer sums add alike in any grouping.
+  c.thread_sums.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  for (FixedSums& part : c.thread_sums) part.reset(aggregates * 27, most);
+#pragma omp parallel
+  {
+    FixedSums& mine = c.thread_sums[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+    for (int64_t j = lo; j < hi; ++j) {
+      each_term(static_cast<std::size_t>(j), [&mine](std::size_t k, double v) { mine.add(k, v); });
+    }
+  }
   FixedSums& sums = c.sums;
-  sums.reset(aggregates * 27, largest(w, most));
-  each_term([&sums](std::size_t k, double v) { sums.add(k, v); });
+  sums.reset(aggregates * 27, most);
+  for (const FixedSums& part : c.thread_sums) sums.add(part);
   sums.join(w.part.get());
   c.a.resize(aggregates * 27);
   for (std::size_t k = 0; k < c.a.size(); ++k) c.a[k] = sums.value(k);

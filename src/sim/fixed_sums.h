@@ -34,6 +34,10 @@ class FixedSums {
     if (!(q == q)) return;  // NaN: nothing (the integrate stage reports a blown-up state)
     acc_[k] += static_cast<Int128>(std::llround(std::fmax(-0x1p62, std::fmin(q, 0x1p62))));
   }
+  // Adds another's sums of the same count and `most` (a thread's part).
+  void add(const FixedSums& other) {
+    for (std::size_t k = 0; k < acc_.size(); ++k) acc_[k] += other.acc_[k];
+  }
   // Every process's sums added together, the same on all.
   void join(Partition* part) {
     if (part == nullptr) return;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "core/exact_sum.h"
@@ -70,7 +71,9 @@ void refresh_ghost_velocities(WorldState& w) {
 }
 
 // D delta / Dt of particles lo..hi-1, and from it beta and the error; the
-// first pass of a step also finds the diagonal D (physics/dfsph.h). With the
+// first pass of a step also finds the diagonal D (physics/dfsph.h) and, with
+// the coarse level, sums each particle's c_{j,a} from the same gradients
+// (sim/coarse_level.h). With the
 // coarse level, D delta / Dt is also kept (0 in the buffers): the last pass
 // of a solve measures the state the coarse correction starts from.
 // A template inlined into the two vector-cloned entries below, one per value
@@ -86,12 +89,19 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
   const bool walls = d.wall_terms;
   const int8_t* buffer = w.open.active ? w.scratch.buffer_face.data() : nullptr;
   float* kept_rate = d.coarse_level ? d.rate.data() : nullptr;
+  CoarseScratch* coarse = with_diagonal && d.coarse_level ? &d.coarse : nullptr;
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
         const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
         float div[kLanes] = {}, gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {}, g2[kLanes] = {};
+        std::optional<CoarseTerms> terms;
+        if constexpr (with_diagonal) {
+          if (coarse) terms.emplace(*coarse, i);
+          if (terms && !terms->wanted()) terms.reset();
+        }
         for (uint32_t b = 0; b < padded; b += kLanes) {
+          float lx[kLanes], ly[kLanes], lz[kLanes];  // each neighbour's gradient, for the coarse terms
 #pragma omp simd
           for (uint32_t l = 0; l < kLanes; ++l) {
             const uint32_t j = list[b + l];
@@ -103,7 +113,11 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
             if constexpr (with_diagonal) {
               gx[l] += ax; gy[l] += ay; gz[l] += az;
               g2[l] += (ax * ax + ay * ay + az * az) / P.m[j];
+              lx[l] = ax; ly[l] = ay; lz[l] = az;
             }
+          }
+          if constexpr (with_diagonal) {
+            if (terms) terms->take(list + b, kLanes, lx, ly, lz);
           }
         }
         const float delta = 1.0f / P.inv_delta[i];
@@ -114,6 +128,7 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
         if constexpr (with_diagonal) {
           d.inv_d[i] = dfsph_inverse_diagonal(delta, P.m[i], sum_lanes(gx) - bx, sum_lanes(gy) - by,
                                               sum_lanes(gz) - bz, sum_lanes(g2));
+          if (terms) terms->finish(bx, by, bz);
         }
         const float rate = sum_lanes(div) - (vxi * bx + vyi * by + vzi * bz);
         if (buffer && buffer[i] >= 0) {
@@ -367,6 +382,8 @@ void coarse_correction(WorldState& w, Solve which, float dt, bool add_pressure) 
 void solve_divergence(WorldState& w, double dt) {
   w.scratch.dfsph.resize(w.particles.size(), omp_get_max_threads());
   ++w.scratch.dfsph.epoch;  // the particles moved: the lists of the last step are stale
+  // Its terms are summed by the solve's first pass.
+  if (w.scratch.dfsph.coarse_level) start_coarse_level(w);
   double left = 0;
   const int iterations =
       solve(w, Solve::divergence, dt, true, w.scene.solver.dfsph.max_divergence_error, w.kappa_divergence, left);

@@ -92,6 +92,7 @@ struct CoarseScratch {
   std::vector<double> a;                  // 27 per aggregate: A_c(I, I + offset), offsets (dx, dy, dz) in -1..1
   std::vector<double> b, x, r, p, q, z;   // the coarse solve's vectors
   FixedSums sums;                         // A_c's, then b's
+  std::vector<FixedSums> thread_sums;     // each thread's part of A_c's
 };
 
 // Per-particle state of the dfsph solves, sized only when the scene uses them.
