@@ -236,6 +236,7 @@ void fill_band(WorldState& w) {
         // for the lattice beyond them, as they do for the particles), or
         // inside the band whether any particle is near.
         float sum = buffer ? wall_density(w, x) : 0.0f;
+        const bool near_solid = band_near_solid(w, x);
         for (int dk = std::max(0, k - r); dk <= std::min(b.dims[2] - 1, k + r); ++dk) {
           for (int dj = std::max(0, j - r); dj <= std::min(b.dims[1] - 1, j + r); ++dj) {
             const std::size_t row = (static_cast<std::size_t>(dk) * b.dims[1] + dj) * b.dims[0];
@@ -246,7 +247,9 @@ void fill_band(WorldState& w) {
               const float dx = P.x[p] - x.x, dy = P.y[p] - x.y, dz = P.z[p] - x.z;
               const float r2 = dx * dx + dy * dy + dz * dz;
               // Air beyond a thin plate does not fill this side of it.
-              if (r2 >= (buffer ? K.support2 : void2) || !band_sees(w, x, {P.x[p], P.y[p], P.z[p]})) continue;
+              if (r2 >= (buffer ? K.support2 : void2) || (near_solid && !band_sees(w, x, {P.x[p], P.y[p], P.z[p]}))) {
+                continue;
+              }
               sum += buffer ? K.w(std::sqrt(r2)) : room + 1;
             }
             // The points this pass has filled already count as particles.
@@ -332,8 +335,10 @@ void follow_smoke(WorldState& w) {
   fill_band(w);
 }
 
+bool band_near_solid(const WorldState& w, Vec3 a) { return w.band.near_taken[point_of(w, a.x, a.y, a.z)] != 0; }
+
 bool band_sees(const WorldState& w, Vec3 a, Vec3 b) {
-  if (!w.band.near_taken[point_of(w, a.x, a.y, a.z)]) return true;  // no solid within a support of a
+  if (!band_near_solid(w, a)) return true;
   // The solid round a taken point reaches half a spacing past it on each
   // side, so points a quarter of a pair's distance (at most 3/4 of a
   // spacing) apart cannot step over it.

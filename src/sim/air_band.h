@@ -68,6 +68,10 @@ void follow_smoke(WorldState& w);
 // buffer's air takes the velocity of the air it sees, not of the air beyond
 // a thin plate.
 bool band_sees(const WorldState& w, Vec3 a, Vec3 b);
+// Whether a collider lies within a kernel support of a. Where none does,
+// band_sees(w, a, b) holds for every neighbour b: a loop over a's neighbours
+// asks this once rather than band_sees for each.
+bool band_near_solid(const WorldState& w, Vec3 a);
 // Whether x lies in the band's buffer (from the distances follow_smoke found).
 bool in_band_buffer(const WorldState& w, Vec3 x);
 

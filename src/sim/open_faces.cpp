@@ -70,11 +70,12 @@ void update_buffers(WorldState& w, bool with_ghosts) {
       }
       if (i < own_lo || i >= own_hi) continue;
       const uint32_t count = query.gather(i, nbr);
+      const bool near_solid = f == kBandBuffer && band_near_solid(w, {P.x[i], P.y[i], P.z[i]});
       double sw = 0, vx = 0, vy = 0, vz = 0;
       for (uint32_t k = 0; k < count; ++k) {
         const uint32_t j = nbr[k];
         if (face[j] >= 0) continue;
-        if (f == kBandBuffer && !band_sees(w, {P.x[i], P.y[i], P.z[i]}, {P.x[j], P.y[j], P.z[j]})) continue;
+        if (near_solid && !band_sees(w, {P.x[i], P.y[i], P.z[i]}, {P.x[j], P.y[j], P.z[j]})) continue;
         const float dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j], dz = P.z[i] - P.z[j];
         const double wij = K.w(std::sqrt(dx * dx + dy * dy + dz * dz));
         sw += wij; vx += wij * P.vx[j]; vy += wij * P.vy[j]; vz += wij * P.vz[j];
