@@ -71,11 +71,11 @@ void refresh_ghost_velocities(WorldState& w) {
 }
 
 // D delta / Dt of particles lo..hi-1, and from it beta and the error; the
-// first pass of a step also finds the diagonal D (physics/dfsph.h) and, with
-// the coarse level, sums each particle's c_{j,a} from the same gradients
-// (sim/coarse_level.h). With the
-// coarse level, D delta / Dt is also kept (0 in the buffers): the last pass
-// of a solve measures the state the coarse correction starts from.
+// first pass of a step also finds the diagonal D (physics/dfsph.h). With the
+// coarse level, that first pass also sums each particle's c_{j,a} from the
+// same gradients (sim/coarse_level.h), and every pass keeps D delta / Dt (0
+// in the buffers): a solve's last pass measures the state the coarse
+// correction starts from.
 // A template inlined into the two vector-cloned entries below, one per value
 // of with_diagonal (function templates cannot be cloned themselves).
 template <bool with_diagonal>
@@ -95,10 +95,12 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
         const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
         float div[kLanes] = {}, gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {}, g2[kLanes] = {};
-        std::optional<CoarseTerms> terms;
+        std::optional<CoarseTerms> terms;  // constructed for every particle: it clears i's slots
         if constexpr (with_diagonal) {
-          if (coarse) terms.emplace(*coarse, i);
-          if (terms && !terms->wanted()) terms.reset();
+          if (coarse) {
+            terms.emplace(*coarse, i);
+            if (!terms->wanted()) terms.reset();
+          }
         }
         for (uint32_t b = 0; b < padded; b += kLanes) {
           float lx[kLanes], ly[kLanes], lz[kLanes];  // each neighbour's gradient, for the coarse terms
