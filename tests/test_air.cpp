@@ -432,6 +432,85 @@ TEST(Air, ABurstReplacesTheAirInsideItsShape) {
   EXPECT_NEAR(static_cast<double>(P.size()), static_cast<double>(before), 0.25 * static_cast<double>(smoke));
 }
 
+// The smallest distance between two particles, over spacing (brute force:
+// the test boxes hold a few thousand).
+double closest_pair(const Particles& P, double spacing) {
+  const auto& c = P.core();
+  const auto x = P.f32(c.x), y = P.f32(c.y), z = P.f32(c.z);
+  double d2 = 1e30;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    for (std::size_t j = i + 1; j < P.size(); ++j) {
+      const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+      d2 = std::min(d2, dx * dx + dy * dy + dz * dz);
+    }
+  }
+  return std::sqrt(d2) / spacing;
+}
+
+// Wherever its shape lies, a burst stands where the air it replaces stood:
+// its own lattice, centred on the shape, lay half a spacing off the air's
+// for a box centred between the air's points (or a sphere's centre there),
+// and its particles stood half a spacing from the air's at the shape's faces,
+// a quarter over the rest density (a fan scene's burst blew the air to 1 m/s
+// at its start), or left holes (a thermal's sphere 23 particles short of the
+// 280 air particles it took out).
+TEST(Air, ABurstTakesTheAirsPlacesWhereverItsShapeLies) {
+  const Json j = closed_box();
+  const std::size_t before = World(test::compiled(scene_from(j.dump()))).particles().size();
+  for (const char* shape : {R"({"type": "box", "center": [0.16, 0.15, 0.14], "size": [0.1, 0.1, 0.1]})",
+                            R"({"type": "box", "center": [0.15, 0.15, 0.15], "size": [0.1, 0.1, 0.1]})",
+                            R"({"type": "sphere", "center": [0.15, 0.15, 0.15], "radius": 0.06})",
+                            R"({"type": "sphere", "center": [0.16, 0.13, 0.15], "radius": 0.05})",
+                            R"({"type": "disc", "center": [0.16, 0.1, 0.15], "radius": 0.05, "normal": [0, 1, 0]})"}) {
+    SCOPED_TRACE(shape);
+    Json k = j;
+    k["emitters"] = Json::array({Json{{"composition", "smoke"}, {"mode", "burst"}, {"temperature", 293.15},
+                                      {"lifetime", 100}, {"shape", Json::parse(shape)}}});
+    const SceneDef s = scene_from(k.dump());
+    World w(test::compiled(s));
+    const Particles& P = w.particles();
+    EXPECT_GT(count_of(P, composition_index(s, "smoke")), 10u);
+    EXPECT_EQ(P.size(), before);  // one for each air particle it took out
+    EXPECT_GT(closest_pair(P, s.solver.particle_spacing), 0.999);
+  }
+}
+
+// A collider moving through the air pushes it aside through the pressure
+// solves, which see the wall's velocity: taken as resting, the wall came up
+// on the air ahead of it before they saw it, and the air there stood 1.3 to
+// 1.6 % over its rest density.
+TEST(Air, AMovingColliderPushesTheAirAsideWithoutCompressingIt) {
+  Json j = closed_box();
+  j["domain"]["max"] = Json::array({0.5, 0.3, 0.3});
+  j["colliders"] = Json::parse(R"([{"shape": {"type": "box", "center": [0.12, 0.15, 0.15], "size": [0.08, 0.08, 0.08]},
+                                     "motion": {"velocity": [0.2, 0, 0]}}])");
+  const SceneDef s = scene_from(j.dump());
+  World w(test::compiled(s));
+  const double delta0 = lattice_number_density(CubicSpline(s.solver.h()), s.solver.particle_spacing);
+  for (const double t : {0.1, 0.2}) {
+    ASSERT_FALSE(w.advance_to(t));
+    const Particles& P = w.particles();
+    const auto rho = P.f32(P.core().density), m = P.f32(P.find("mass"));
+    const auto x = P.f32(P.core().x), y = P.f32(P.core().y), z = P.f32(P.core().z);
+    const auto vx = P.f32(P.core().vx);
+    double most = 0, ahead = 0;
+    int n = 0;
+    const double front = 0.16 + 0.2 * t;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      most = std::max(most, rho[i] / (m[i] * delta0) - 1.0);
+      if (x[i] > front && x[i] < front + 0.03 && std::abs(y[i] - 0.15) < 0.03 && std::abs(z[i] - 0.15) < 0.03) {
+        ahead += vx[i];
+        ++n;
+      }
+    }
+    std::printf("moving box at %.1f s: largest density error %.2e, the air ahead at %.3f m/s\n", t, most,
+                ahead / std::max(n, 1));
+    EXPECT_LT(most, 5e-3) << "at " << t << " s";
+    ASSERT_GT(n, 0);
+    EXPECT_GT(ahead / n, 0.1) << "the air ahead of a face moving at 0.2 m/s, at " << t << " s";
+  }
+}
+
 TEST(Air, SmokeAtTheEndOfItsLifetimeBecomesAir) {
   Json j = closed_box();
   j["emitters"] = Json::parse(R"([{"composition": "smoke", "mode": "burst", "temperature": 293.15, "lifetime": 0.05,

@@ -50,6 +50,13 @@ void fill_air(WorldState& w);
 std::size_t add_air(WorldState& w, std::span<const Vec3> points, Vec3 v);
 // Removes the air particles inside an emitter's shape, before a burst fills it.
 void clear_air_in(WorldState& w, const ShapeDef& shape);
+// The points a burst of `shape` fills in air mode: the air fill's lattice
+// points in the volume clear_air_in empties, less those a collider takes
+// (air_point_taken), so that the burst stands where the air stood. Its own
+// lattice (emitter_shapes.h) is centred on the shape: off the air's by half a
+// spacing, its particles stood half a spacing from the air's at its faces,
+// compressed by a quarter. Returns how many points lie inside a collider.
+std::size_t air_burst_points(const WorldState& w, const ShapeDef& shape, std::vector<Vec3>& out, int& collider);
 // Each particle's mass from its gas at its temperature (part of the integrate stage).
 void update_air_mass(WorldState& w);
 // A smoke particle at the end of its lifetime becomes air: it drops its

@@ -3,6 +3,9 @@
 // density the walls stand in for and its gradient; after the pair forces, the
 // walls' pressure push, -(p_i / delta_i^2) grad(wall density) (Akinci et al.
 // 2012, with the walls' density from the map instead of sampled particles).
+// With a moving collider the pressure solves also need the rate at which its
+// motion raises each particle's wall density (bgv), as the wall's sampled
+// particles would carry its velocity into the sums.
 // In air mode the domain's walls are the air lattice's continuation instead
 // (physics/lattice_walls.h).
 #include <algorithm>
@@ -22,10 +25,12 @@ namespace {
 struct WallShare {
   float fluid = 1;           // prod (1 - phi_c)
   Vec3 push{0, 0, 0};        // grad of the product, pointing into the fluid
-  // A wall of share phi whose -grad phi is `away`.
-  void add(float phi, Vec3 away) {
+  float coming = 0;          // each wall's part of push, dotted with its velocity
+  // A wall of share phi whose -grad phi is `away`, moving at v.
+  void add(float phi, Vec3 away, Vec3 v = {0, 0, 0}) {
     // grad(P f) = grad P f + P grad f, with f = 1 - phi.
     push = push * (1.0f - phi) + away * fluid;
+    coming = coming * (1.0f - phi) + dot(away, v) * fluid;
     fluid *= 1.0f - phi;
   }
 };
@@ -39,11 +44,15 @@ void add_collider(const Collider& col, const BoundaryKernel& bk, Vec3 x, float e
   const int count = col.solid.faces(col.to_rest(x), eps, faces);
   const float solid_part = 1.0f - col.material.porosity;  // a porous wall stands in for that part of the fluid
   const auto to_world = [&](Vec3 n) { return col.moves ? rotate(col.now.rotation, n) : n; };
+  // The body's rigid velocity at x rather than at the nearest point of its
+  // surface: the same for a translation, and for a turn within a kernel
+  // support's lever arm of it.
+  const Vec3 v = col.moves ? col.surface_velocity(x) : Vec3{0, 0, 0};
   if (col.sign < 0 || count == 1) {
     for (int f = 0; f < count; ++f) {
       const float d = col.sign * faces[f].distance;
       if (d >= bk.reach()) continue;
-      share.add(solid_part * bk.phi(d), to_world(faces[f].normal) * (col.sign * solid_part * bk.slope(d)));
+      share.add(solid_part * bk.phi(d), to_world(faces[f].normal) * (col.sign * solid_part * bk.slope(d)), v);
     }
     return;
   }
@@ -57,7 +66,7 @@ void add_collider(const Collider& col, const BoundaryKernel& bk, Vec3 x, float e
     away = away * pf + to_world(faces[f].normal) * (bk.slope(d) * phi);
     phi *= pf;
   }
-  share.add(solid_part * phi, away * solid_part);
+  share.add(solid_part * phi, away * solid_part, v);
 }
 
 // The domain's walls in air mode: the air lattice continued behind them
@@ -94,6 +103,14 @@ void boundary_density(WorldState& w) {
   std::fill_n(s.bgx.begin(), n, 0.0f);
   std::fill_n(s.bgy.begin(), n, 0.0f);
   std::fill_n(s.bgz.begin(), n, 0.0f);
+  // Only the solves read it, and only a moving wall makes it other than 0.
+  const bool moving = w.scratch.dfsph.wall_terms &&
+                      std::any_of(w.colliders.begin(), w.colliders.end(), [](const Collider& c) { return c.moves; });
+  if (moving) {
+    s.bgv.assign(n, 0.0f);
+  } else {
+    s.bgv.clear();
+  }
   if (w.collider_cells.marked.empty()) return;
   ParticleView P(w);
   const BoundaryKernel& bk = w.boundary;
@@ -125,6 +142,7 @@ void boundary_density(WorldState& w) {
     s.bgx[i] = n0 * share.push.x;
     s.bgy[i] = n0 * share.push.y;
     s.bgz[i] = n0 * share.push.z;
+    if (moving) s.bgv[i] = n0 * share.coming;
   });
 }
 

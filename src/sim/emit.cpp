@@ -94,7 +94,14 @@ void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vecto
     const std::size_t own = w.building_share ? w.particles.size() : std::min(w.particles.size(), w.replicated_from);
     w.alive_elsewhere = static_cast<std::size_t>(w.part->sum(static_cast<uint64_t>(own))) - own;
   }
-  lattice_points(w.scene.emitters[emitter].shape, w.scene.solver.particle_spacing, where);
+  std::size_t in_solids = 0;
+  int solid = -1;
+  if (w.air >= 0) {
+    in_solids = air_burst_points(w, w.scene.emitters[emitter].shape, where, solid);
+  } else {
+    lattice_points(w.scene.emitters[emitter].shape, w.scene.solver.particle_spacing, where);
+  }
+  const std::size_t drawn = where.size() + in_solids;
   // More than solver.max_particles allows: every (n / room)-th lattice point,
   // spread evenly through the shape, not its first rows (a slab at one end).
   const std::size_t limit = w.scene.solver.max_particles, alive = w.particles.size() + w.alive_elsewhere;
@@ -114,6 +121,7 @@ void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vecto
   }
   const std::size_t before = w.particles.size();
   append(w, emitter, st, where);
+  warn_inside(w, emitter, st, in_solids, drawn, solid);
   st.fired = true;
   if (w.building_share && w.part->rank() != w.part->size() - 1) {
     // The last process keeps the burst, after its air, where one process has

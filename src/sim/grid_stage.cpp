@@ -59,7 +59,7 @@ void drop_ghosts(WorldState& w) {
   };
   StepScratch& s = w.scratch;
   for (auto* v : {&s.ax, &s.ay, &s.az, &s.dtemp, &s.wx, &s.wy, &s.wz, &s.wmag, &s.inv_delta, &s.p_d2, &s.alpha,
-                  &s.bdelta, &s.bgx, &s.bgy, &s.bgz}) {
+                  &s.bdelta, &s.bgx, &s.bgy, &s.bgz, &s.bgv}) {
     shift(*v, 1);
   }
   for (auto& v : s.dfraction) shift(v, 1);

@@ -87,6 +87,7 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
   const float delta0 = w.rest_number_density;
   const float omega = d.relaxation;
   const bool walls = d.wall_terms;
+  const float* coming = w.scratch.bgv.empty() ? nullptr : w.scratch.bgv.data();
   const int8_t* buffer = w.open.active ? w.scratch.buffer_face.data() : nullptr;
   float* kept_rate = d.coarse_level ? d.rate.data() : nullptr;
   CoarseScratch* coarse = with_diagonal && d.coarse_level ? &d.coarse : nullptr;
@@ -124,7 +125,7 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
         }
         const float delta = 1.0f / P.inv_delta[i];
         // The walls' share of the number density (sim/boundary.cpp) has
-        // gradient -bg: it grows as a particle nears a (resting) wall.
+        // gradient -bg: it grows as a particle nears a wall.
         const float bx = walls ? w.scratch.bgx[i] : 0.0f, by = walls ? w.scratch.bgy[i] : 0.0f,
                     bz = walls ? w.scratch.bgz[i] : 0.0f;
         if constexpr (with_diagonal) {
@@ -132,7 +133,10 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
                                               sum_lanes(gz) - bz, sum_lanes(g2));
           if (terms) terms->finish(bx, by, bz);
         }
-        const float rate = sum_lanes(div) - (vxi * bx + vyi * by + vzi * bz);
+        // A moving wall compresses what it comes toward: the rate is of the
+        // velocity relative to the wall's, (v_i - v_wall) . bg.
+        float rate = sum_lanes(div) - (vxi * bx + vyi * by + vzi * bz);
+        if (coming) rate += coming[i];
         if (buffer && buffer[i] >= 0) {
           // A buffer particle stands at the ambient pressure: it pushes on nothing.
           d.beta[i] = 0;

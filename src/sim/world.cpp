@@ -322,7 +322,8 @@ std::size_t World::memory_bytes() const {
   add(w.grid_scratch.order); add(w.grid_scratch.order_tmp); add(w.grid_scratch.permute);
   for (const auto* v : {&w.scratch.ax, &w.scratch.ay, &w.scratch.az, &w.scratch.dtemp, &w.scratch.wx,
                         &w.scratch.wy, &w.scratch.wz, &w.scratch.wmag, &w.scratch.inv_delta, &w.scratch.p_d2,
-                        &w.scratch.alpha, &w.scratch.bdelta, &w.scratch.bgx, &w.scratch.bgy, &w.scratch.bgz}) add(*v);
+                        &w.scratch.alpha, &w.scratch.bdelta, &w.scratch.bgx, &w.scratch.bgy, &w.scratch.bgz,
+                        &w.scratch.bgv}) add(*v);
   add(w.scratch.takes);
   add(w.collider_cells.mask); add(w.collider_cells.marked);
   for (const auto& v : w.scratch.dfraction) add(v);

@@ -156,6 +156,10 @@ struct StepScratch {
   // What walls add: number density, and n0 A(d) n (physics/boundary_density.h;
   // the domain's walls in air mode: physics/lattice_walls.h).
   std::vector<float> bdelta, bgx, bgy, bgz;
+  // With a moving collider only (else empty): the rate at which its motion
+  // raises each particle's wall density, v_wall . bg summed over the walls
+  // (the solves' source must see a wall coming as much as a particle).
+  std::vector<float> bgv;
   // Aerosol each particle left on colliders this step, kTakeSlots per particle.
   std::vector<Take> takes;
   std::vector<std::vector<float>> dfraction;  // d(mass fraction)/dt, per fraction, when they change
