@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "support.h"
 #include "wisp/estimate.h"
 #include "wisp/world.h"
@@ -130,6 +132,27 @@ TEST(Estimate, WarnsOfAnEmitterThatPacksItsParticlesTooTightly) {
   // A point at rest at 100 particles/s: the flow carries off too little, but
   // under half a particle arrives a step, so the pressure spreads them in time.
   EXPECT_TRUE(other_warnings(with(R"({"shape": {"type": "point", "center": [0.5, 0.5, 0.5]}, "rate": 100})")).empty());
+}
+
+// In air mode the air round a source must carry off at once what it adds,
+// so the estimate speaks of a source that packs its particles twice as
+// tightly as its flow carries them off, which smoke alone absorbs.
+TEST(Estimate, WarnsOfAnEmitterThatPacksItsParticlesTwiceOverInAir) {
+  using Json = nlohmann::json;
+  auto with = [](bool air, int rate) {
+    Json j = Json::parse(R"({"domain": {"min": [0, 0, 0], "max": [1, 1, 1], "boundary": "closed",
+                                        "faces": {"y_max": "outflow"}},
+      "solver": {"particle_spacing": 0.05, "time_step": {"max": 0.02}}, "output": {"fps": 10, "frames": 10},
+      "emitters": [{"shape": {"type": "disc", "center": [0.5, 0.5, 0.5], "radius": 0.1}, "velocity": [0, 1, 0]}]})");
+    j["ambient"]["air"] = air;
+    j["emitters"][0]["rate"] = rate;
+    return estimate(scene_from(j.dump()));
+  };
+  // The disc carries off 251 particles of (0.05 m)^3 a second at 1 m/s;
+  // 540 are 2.15 times that, and 0.86 a spacing squared arrive in a 20 ms step.
+  EXPECT_TRUE(other_warnings(with(true, 480)).empty());
+  EXPECT_TRUE(has_warning(with(true, 540), "packs them 2 times tighter"));
+  EXPECT_TRUE(other_warnings(with(false, 540)).empty());
 }
 
 // Two streams emitted into the same space against each other: the random

@@ -111,7 +111,13 @@ std::vector<std::string> scene_warnings(const SceneDef& s, double duration) {
       // the next arrive, however slowly it drifts.
       const TimeStepDef& ts = s.solver.time_step;
       const double per_step = e.rate * (ts.adaptive ? ts.max : ts.fixed) * sp * sp / area;
-      if (packing > 16.0 && per_step > 0.5) {
+      // In air mode the gas cannot be compressed: what a source adds beyond
+      // what its flow carries off pushes the air round it aside at once, and
+      // its particles with it (scenes/closed_bottle_air.json's source, 6.8
+      // times over, threw them out sideways at 1.5-2 m/s from 0.3 m/s, and
+      // the time step fell to 1.6 ms).
+      const double most = s.ambient.air ? 2.0 : 16.0;
+      if (packing > most && per_step > 0.5) {
         out.push_back(fmt::format(
             "{}/rate: {:g} particles/s leaving at {:.3g} m/s through about {:.3g} m^2 packs them {:.0f} times "
             "tighter than the particle spacing allows, and the pressure will throw them apart; lower the rate to "
