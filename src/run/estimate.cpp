@@ -114,8 +114,7 @@ std::vector<std::string> scene_warnings(const SceneDef& s, double duration) {
       // In air mode the gas cannot be compressed: what a source adds beyond
       // what its flow carries off pushes the air round it aside at once, and
       // its particles with it (scenes/closed_bottle_air.json's source, 6.8
-      // times over, threw them out sideways at 1.5-2 m/s from 0.3 m/s, and
-      // the time step fell to 1.6 ms).
+      // times over, threw them out sideways at 1.5-2 m/s from 0.3 m/s).
       const double most = s.ambient.air ? 2.0 : 16.0;
       if (packing > most && per_step > 0.5) {
         out.push_back(fmt::format(
