@@ -58,6 +58,7 @@ class FixedSums {
     }
   }
   double value(std::size_t k) const { return static_cast<double>(acc_[k]) * unit_; }
+  std::size_t memory_bytes() const { return acc_.capacity() * sizeof(Int128) + words_.capacity() * sizeof(uint64_t); }
 
  private:
   std::vector<Int128> acc_;
