@@ -39,9 +39,7 @@ struct Bounds {
   Vec3 lo, hi;
 };
 Bounds emitter_bounds(const ShapeDef& sh) {
-  const Vec3 half = sh.type == ShapeType::box    ? sh.size * 0.5f
-                    : sh.type == ShapeType::point ? Vec3{0, 0, 0}
-                                                  : Vec3{sh.radius, sh.radius, sh.radius};
+  const Vec3 half = shape_half_extent(sh);
   return {sh.center - half, sh.center + half};
 }
 

@@ -5,6 +5,7 @@
 
 #include "colliders/collider.h"
 #include "sim/deposits.h"
+#include "sim/emitter_shapes.h"
 #include "sim/open_faces.h"
 #include "sim/stages.h"
 #include "sim/view.h"
@@ -140,49 +141,32 @@ void clear_air_in(WorldState& w, const ShapeDef& shape) {
   if (any) w.particles.compact(keep);
 }
 
-std::size_t air_burst_points(const WorldState& w, const ShapeDef& shape, std::vector<Vec3>& out, int& collider) {
+void air_burst_points(const WorldState& w, const ShapeDef& shape, std::vector<Vec3>& out, std::vector<Vec3>& taken) {
   out.clear();
-  collider = -1;
+  taken.clear();
   const DomainDef& d = w.scene.domain;
   const float s = w.scene.solver.particle_spacing;
   // Only the lattice points within the shape's bounds, with a spacing and
   // more to spare (a disc reaches half a spacing past its radius).
-  const bool round = shape.type == ShapeType::sphere || shape.type == ShapeType::disc;
-  const Vec3 half = shape.type == ShapeType::box ? shape.size * 0.5f
-                    : round                      ? Vec3{shape.radius, shape.radius, shape.radius}
-                                                 : Vec3{0, 0, 0};
+  const Vec3 half = shape_half_extent(shape);
   int lo[3], hi[3];
   air_lattice_range(w, lo, hi);
   for (int a = 0; a < 3; ++a) {
     // Clamped as floats first: a shape far off must not overflow the int.
-    const auto index = [&](float at) {
-      return std::clamp((at - d.min[a]) / s, static_cast<float>(lo[a]), static_cast<float>(hi[a]));
-    };
-    const int from = static_cast<int>(std::floor(index(shape.center[a] - half[a] - 1.5f * s)));
-    const int to = static_cast<int>(std::ceil(index(shape.center[a] + half[a] + 1.5f * s)));
-    lo[a] = from;
-    hi[a] = to;
+    const float first = static_cast<float>(lo[a]), last = static_cast<float>(hi[a]);
+    const auto index = [&](float at) { return std::clamp((at - d.min[a]) / s, first, last); };
+    lo[a] = static_cast<int>(std::floor(index(shape.center[a] - half[a] - 1.5f * s)));
+    hi[a] = static_cast<int>(std::ceil(index(shape.center[a] + half[a] + 1.5f * s)));
   }
-  std::size_t inside = 0;
   for (int k = lo[2]; k < hi[2]; ++k) {
     for (int j = lo[1]; j < hi[1]; ++j) {
       for (int i = lo[0]; i < hi[0]; ++i) {
         const Vec3 x = air_lattice_point(d, s, i, j, k);
         if (!in_burst_volume(shape, x, s)) continue;
-        if (!air_point_taken(w.colliders, x, s)) {
-          out.push_back(x);
-          continue;
-        }
-        for (std::size_t c = 0; c < w.colliders.size(); ++c) {
-          if (w.colliders[c].distance(x) >= 0.0f) continue;
-          ++inside;
-          if (collider < 0) collider = static_cast<int>(c);
-          break;
-        }
+        (air_point_taken(w.colliders, x, s) ? taken : out).push_back(x);
       }
     }
   }
-  return inside;
 }
 
 void update_air_mass(WorldState& w) {

@@ -55,8 +55,8 @@ void clear_air_in(WorldState& w, const ShapeDef& shape);
 // (air_point_taken), so that the burst stands where the air stood. Its own
 // lattice (emitter_shapes.h) is centred on the shape: off the air's by half a
 // spacing, its particles stood half a spacing from the air's at its faces,
-// compressed by a quarter. Returns how many points lie inside a collider.
-std::size_t air_burst_points(const WorldState& w, const ShapeDef& shape, std::vector<Vec3>& out, int& collider);
+// compressed by a quarter. The points a collider takes go to `taken`.
+void air_burst_points(const WorldState& w, const ShapeDef& shape, std::vector<Vec3>& out, std::vector<Vec3>& taken);
 // Each particle's mass from its gas at its temperature (part of the integrate stage).
 void update_air_mass(WorldState& w);
 // A smoke particle at the end of its lifetime becomes air: it drops its

@@ -94,10 +94,19 @@ void fire_burst(WorldState& w, std::size_t emitter, EmitterState& st, std::vecto
     const std::size_t own = w.building_share ? w.particles.size() : std::min(w.particles.size(), w.replicated_from);
     w.alive_elsewhere = static_cast<std::size_t>(w.part->sum(static_cast<uint64_t>(own))) - own;
   }
+  // In air mode the points a collider takes from the air are left out, and
+  // those inside it are told of as append() tells of its own.
   std::size_t in_solids = 0;
   int solid = -1;
   if (w.air >= 0) {
-    in_solids = air_burst_points(w, w.scene.emitters[emitter].shape, where, solid);
+    std::vector<Vec3> taken;
+    air_burst_points(w, w.scene.emitters[emitter].shape, where, taken);
+    for (const Vec3& x : taken) {
+      if (const int c = inside_collider(w, x); c >= 0) {
+        ++in_solids;
+        if (solid < 0) solid = c;
+      }
+    }
   } else {
     lattice_points(w.scene.emitters[emitter].shape, w.scene.solver.particle_spacing, where);
   }

@@ -60,6 +60,15 @@ double steps_within(float radius, float spacing) { return std::floor(static_cast
 
 }  // namespace
 
+Vec3 shape_half_extent(const ShapeDef& s) {
+  switch (s.type) {
+    case ShapeType::box: return s.size * 0.5f;
+    case ShapeType::sphere:
+    case ShapeType::disc: return {s.radius, s.radius, s.radius};
+    default: return {0, 0, 0};  // a point
+  }
+}
+
 double lattice_count(const ShapeDef& s, float spacing) {
   constexpr double too_many = 9.0e15;
   switch (s.type) {

@@ -22,6 +22,9 @@ void lattice_points(const ShapeDef& s, float spacing, std::vector<Vec3>& out);
 // How many points lattice_points() gives, counted without building them (so a
 // scene can be checked before anything is allocated); +inf beyond 2^53.
 double lattice_count(const ShapeDef& s, float spacing);
+// Half the size of the axis-aligned box round an emitter shape (a disc or a
+// sphere: its radius along every axis, as a disc's plane may lie any way).
+Vec3 shape_half_extent(const ShapeDef& s);
 // Two unit vectors that with n form an orthonormal basis.
 void orthonormal_basis(Vec3 n, Vec3& t1, Vec3& t2);
 
