@@ -51,7 +51,7 @@ WISP_VECTOR_CLONES NeighbourCount exchange_range(WorldState& w, const Fractions&
   const float D = w.scene.solver.mixing_diffusivity, eps_h2 = 0.01f * K.h * K.h;
   const std::size_t nf = f.x.size();
   std::vector<float> acc(nf * kLanes);
-  for_step_neighbours(w, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
+  for_step_neighbours(w, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
     std::fill(acc.begin(), acc.end(), 0.0f);
     const float xi = P.x[i], yi = P.y[i], zi = P.z[i], mi = P.m[i], vi = P.inv_delta[i];
     for (uint32_t b = 0; b < padded; b += kLanes) {

@@ -31,7 +31,7 @@ WISP_VECTOR_CLONES NeighbourCount forces_range(WorldState& w, uint32_t lo, uint3
     return PairSide{P.inv_delta[j], P.p_d2[j], P.m[j], P.vx[j], P.vy[j], P.vz[j], P.T[j], P.wmag[j], P.alpha[j]};
   };
   for_step_neighbours(
-      w, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
+      w, lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
         const PairSide pi = side(i);
         // Particle i itself is in the list (and pads it): its terms are zero.

@@ -92,7 +92,7 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
   float* kept_rate = d.coarse_level ? d.rate.data() : nullptr;
   CoarseScratch* coarse = with_diagonal && d.coarse_level ? &d.coarse : nullptr;
   for_solve_neighbours(
-      w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
+      w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
         const float vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
         float div[kLanes] = {}, gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {}, g2[kLanes] = {};
@@ -196,7 +196,7 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
   const float *bgx = w.scratch.bgx.data(), *bgy = w.scratch.bgy.data(), *bgz = w.scratch.bgz.data();
   const float wall_share = d.wall_terms ? 1.0f : 0.0f;
   for_solve_neighbours(
-      w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t padded) __attribute__((always_inline)) {
+      w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i], bi = d.beta[i];
         float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
         for (uint32_t b = 0; b < padded; b += kLanes) {
@@ -386,8 +386,8 @@ void coarse_correction(WorldState& w, Solve which, float dt, bool add_pressure) 
 }  // namespace
 
 void solve_divergence(WorldState& w, double dt) {
-  w.scratch.dfsph.resize(w.particles.size(), omp_get_max_threads());
-  ++w.scratch.dfsph.epoch;  // the particles moved: the lists of the last step are stale
+  // The lists the density stage kept (with cell averages, the first pass's).
+  w.scratch.dfsph.resize(w.particles.size());
   // Its terms are summed by the solve's first pass.
   if (w.scratch.dfsph.coarse_level) start_coarse_level(w);
   double left = 0;

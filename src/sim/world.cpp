@@ -336,7 +336,7 @@ std::size_t World::memory_bytes() const {
   b += coarse.sums.memory_bytes();
   for (const FixedSums& t : coarse.thread_sums) b += t.memory_bytes();
   for (const SolveLists& l : w.scratch.dfsph.lists) {
-    add(l.list); add(l.padded);
+    add(l.list); add(l.count);
   }
   add(w.scratch.keep);
   add(w.band.dist2); add(w.band.taken); add(w.band.near_taken); add(w.band.steps); add(w.band.keep); add(w.band.filled); add(w.band.fill);

@@ -75,7 +75,8 @@ struct CellAverages {
 // Positions do not change between the step's two solves, so the lists the
 // first pass gathers serve every later pass of both (sim/solve_lists.h).
 struct SolveLists {
-  std::vector<uint32_t> list, padded;
+  std::vector<uint32_t> list;   // each particle's neighbours, padded to whole lanes (pair_terms.h)
+  std::vector<uint32_t> count;  // each particle's neighbours before the padding
   uint32_t lo = 0, hi = 0;
   uint64_t epoch = 0;  // DfsphScratch::epoch they were gathered in; 0: never
 };
@@ -101,7 +102,7 @@ struct DfsphScratch {
   std::vector<float> kept_v;              // the velocities (vx, then vy, then vz) before a warm start
   uint64_t warm_starts_undone = 0;        // warm starts that raised the error, and were taken back
   std::vector<SolveLists> lists;          // one per thread
-  uint64_t epoch = 0;                     // counts the steps' divergence solves: lists of an older one are stale
+  uint64_t epoch = 0;                     // counts the passes that gathered lists anew: lists of an older one are stale
   // Both on unless the environment says otherwise (WISP_DFSPH_WARM_START=off,
   // WISP_DFSPH_LISTS=search), for comparisons: the results are the same
   // either way for the lists, and close for the warm start.
@@ -122,10 +123,9 @@ struct DfsphScratch {
   // in air mode, where the fluid fills the domain and must rest against its
   // walls. Smoke alone keeps off them by the collision stage, as it always has.
   bool wall_terms = false;
-  void resize(std::size_t n, int threads) {
+  void resize(std::size_t n) {
     for (auto* v : {&inv_d, &beta, &error}) v->resize(n);
     if (coarse_level) rate.resize(n);
-    if (lists.size() < static_cast<std::size_t>(threads)) lists.resize(static_cast<std::size_t>(threads));
   }
 };
 
