@@ -65,6 +65,32 @@ TEST(Estimate, PeakOfOverlappingEmittersMatchesASimulation) {
   EXPECT_GT(e.memory_bytes, most * bytes_per_particle(s));
 }
 
+TEST(Estimate, ChargesAnAirModeParticleWhatTheWorldHoldsForIt) {
+  // Air mode's dfsph solves keep each particle's neighbour list (about 100 at
+  // ratio 1.5) and, with an open face, the coarse level's slots: most of what
+  // it holds a particle. A memory guard that counted only the attributes and
+  // the step's scratch would wave through a run three times its size.
+  const SceneDef s = scene_from(R"({
+    "domain": {"min": [0, 0, 0], "max": [0.3, 0.3, 0.3], "boundary": "closed", "faces": {"y_max": "outflow"}},
+    "ambient": {"air": true},
+    "solver": {"particle_spacing": 0.02, "turbulence": {"amplitude": 0}},
+    "compositions": {"warm": {}},
+    "emitters": [{"mode": "burst", "composition": "warm", "temperature": 330,
+                  "shape": {"type": "sphere", "center": [0.15, 0.1, 0.15], "radius": 0.05}}],
+    "output": {"fps": 50, "frames": 5}
+  })");
+  World w(test::compiled(s));
+  ASSERT_FALSE(w.advance_to(0.1));
+  const double held = static_cast<double>(w.memory_bytes()) / static_cast<double>(w.particles().size());
+  // What estimate() charges a particle: its arrays, grown by doubling, and the lists with their room.
+  const double charged =
+      2.0 * static_cast<double>(bytes_per_particle(s)) + static_cast<double>(neighbour_list_bytes_per_particle(s));
+  std::printf("air mode: the world holds %.0f B a particle, the estimate charges %.0f\n", held, charged);
+  EXPECT_GE(charged, held);
+  EXPECT_LE(charged, 2.5 * held);  // a bound, not a refusal of runs that fit
+  EXPECT_EQ(neighbour_list_bytes_per_particle(scene_from(R"({"solver": {"particle_spacing": 0.02, "pressure_solver": "wcsph"}})")), 0u);
+}
+
 TEST(Estimate, AdaptiveStepFollowsTheSoundSpeedAndEmitterSpeed) {
   const SceneDef s = scene_from(R"({"solver": {"particle_spacing": 0.02, "stiffness": 100, "viscosity": 0,
       "thermal_diffusivity": 0, "time_step": {"max": 1, "cfl": 0.4}},

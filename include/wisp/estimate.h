@@ -55,8 +55,13 @@ std::string steps_text(double steps);
 std::string too_many_steps(const SceneDef& scene, const SceneEstimate& estimate);
 
 // Bytes of simulation arrays per particle of the scene (attributes, step scratch, sort
-// scratch), before growth slack; the benchmark reports the measured figure.
+// scratch, the dfsph solves' own), before growth slack; the benchmark reports the
+// measured figure.
 std::size_t bytes_per_particle(const SceneDef& scene);
+
+// Bytes per particle of the neighbour lists the dfsph solves keep (0 with
+// wcsph), with the room they may hold: most of what air mode holds a particle.
+std::size_t neighbour_list_bytes_per_particle(const SceneDef& scene);
 
 // Memory this machine has available now (MemAvailable in /proc/meminfo), in
 // bytes; 0 when it cannot be told.

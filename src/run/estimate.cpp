@@ -16,6 +16,7 @@
 
 #include "scene/json_reader.h"
 #include "sim/emitter_shapes.h"
+#include "sim/pair_terms.h"
 #include "sim/world_state.h"
 #include "sim/timestep.h"
 #include "wisp/particles.h"
@@ -182,13 +183,49 @@ std::size_t image_bytes(const SceneDef& s) {
 
 std::size_t bytes_per_particle(const SceneDef& scene) {
   // Attributes from the registry, with the scene's mixture, plus the step
-  // scratch (and the mixture's rates) and the sort buffers.
+  // scratch (and the mixture's rates), the sort buffers and the solves' own.
   Particles probe;
   const Mixture m = make_mixture(scene, probe);
   std::size_t attrs = 0;
   for (const auto& a : probe.attributes()) attrs += a.bytes();
   const std::size_t rates = m.fractions_change ? 4 * m.fraction_count() : 0;
-  return attrs + rates + StepScratch::bytes_per_particle + GridScratch::bytes_per_particle;
+  std::size_t solves = 0;
+  if (scene.solver.pressure_solver == PressureSolver::dfsph) {
+    // inv_d, beta and the error, and the warm start's copy of the velocities
+    // (sim/world_state.h: DfsphScratch).
+    solves = 6 * sizeof(float);
+    bool open = scene.ambient.air && scene.ambient.air_band > 0;
+    for (int f = 0; f < kFaceCount; ++f) open = open || (scene.ambient.air && !scene.domain.is_wall(f));
+    // The coarse level (sim/coarse_level.h): the rate and the error it
+    // predicts, the aggregate and the slots with their coefficients.
+    if (open) solves += 3 * sizeof(float) + CoarseScratch::kSlots * (sizeof(int32_t) + 3 * sizeof(float));
+    // Each wall's part of the rate with a moving collider (StepScratch::bgv).
+    for (const ColliderDef& c : scene.colliders) {
+      if (c.motion.moves()) {
+        solves += sizeof(float);
+        break;
+      }
+    }
+  }
+  // A band of air sorts the particles by lattice point each step, and marks
+  // those it keeps (sim/world_state.h: AirBand).
+  const std::size_t band = scene.ambient.air && scene.ambient.air_band > 0 ? 2 * sizeof(uint32_t) + 1 : 0;
+  return attrs + rates + StepScratch::bytes_per_particle + GridScratch::bytes_per_particle + solves + band;
+}
+
+std::size_t neighbour_list_bytes_per_particle(const SceneDef& scene) {
+  if (scene.solver.pressure_solver != PressureSolver::dfsph) return 0;
+  // The particles within a support of one, at the rest density: a sphere's
+  // volume in spacings (i itself among them; 113 at smoothing_ratio 1.5,
+  // where the air block of the benchmark has 100 on average, its walls' layers
+  // fewer).
+  const double reach = scene.solver.support() / scene.solver.particle_spacing;
+  const double neighbours = 4.0 / 3.0 * std::numbers::pi * reach * reach * reach;
+  // Padded to whole lanes (half a lane on average), with the room the kept
+  // lists may hold before they are copied into less (half as much again,
+  // sim/solve_lists.h: keep_room), and the count.
+  const double padded = neighbours + 0.5 * kLanes;
+  return static_cast<std::size_t>(std::ceil(1.5 * padded * sizeof(uint32_t))) + sizeof(uint32_t);
 }
 
 SpreadEstimate spread_estimate(const SceneDef& s, const SceneEstimate& e, int ranks) {
@@ -206,10 +243,11 @@ SpreadEstimate spread_estimate(const SceneDef& s, const SceneEstimate& e, int ra
     r.ghosts_per_rank = static_cast<std::size_t>(std::min(ghosts, n - own));
   }
   const double per = static_cast<double>(bytes_per_particle(s));
+  const double lists = static_cast<double>(neighbour_list_bytes_per_particle(s));
   const double cell_bytes = s.solver.neighbours == NeighbourMode::cell_average ? 8 + 11 * 4 : 8;
   const double local = static_cast<double>(r.particles_per_rank + r.ghosts_per_rank);
-  // As estimate(): growth by doubling, and up to 8 cells a particle.
-  r.memory_per_rank = static_cast<std::size_t>(2 * local * per + cell_bytes * 8 * local);
+  // As estimate(): growth by doubling, the lists, and up to 8 cells a particle.
+  r.memory_per_rank = static_cast<std::size_t>(2 * local * per + local * lists + cell_bytes * 8 * local);
   // The first process holds the joined pictures; no process gathers particles.
   r.memory_first_rank = r.memory_per_rank + image_bytes(s);
   return r;
@@ -271,13 +309,13 @@ SceneEstimate estimate(const SceneDef& s) {
   // A double: a step of 1e-30 s asks for more steps than a size_t holds.
   est.steps = est.dt > 0 ? std::ceil(est.duration / est.dt) : std::numeric_limits<double>::infinity();
 
-  // Vectors grow by doubling, so allow up to twice the peak; the grid holds
-  // two uint32 per cell (eleven floats more in cell_average mode) and has at
-  // most max(2^20, 8 n) cells.
+  // Vectors grow by doubling, so allow up to twice the peak (the solves'
+  // lists count their own room); the grid holds two uint32 per cell (eleven
+  // floats more in cell_average mode) and has at most max(2^20, 8 n) cells.
   const std::size_t n = est.peak_particles;
   const std::size_t cell_bytes = s.solver.neighbours == NeighbourMode::cell_average ? 8 + 11 * 4 : 8;
-  est.memory_bytes = 2 * n * bytes_per_particle(s) + cell_bytes * std::max<std::size_t>(1u << 20, 8 * n) +
-                     image_bytes(s);
+  est.memory_bytes = 2 * n * bytes_per_particle(s) + n * neighbour_list_bytes_per_particle(s) +
+                     cell_bytes * std::max<std::size_t>(1u << 20, 8 * n) + image_bytes(s);
   Particles probe;
   make_mixture(s, probe);
   const std::size_t row = probe.exported_bytes();
