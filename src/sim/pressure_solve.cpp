@@ -12,6 +12,7 @@
 #include "physics/dfsph.h"
 #include "sim/coarse_level.h"
 #include "sim/open_faces.h"
+#include "sim/packed_lanes.h"
 #include "sim/pair_loop.h"
 #include "sim/solve_lists.h"
 #include "sim/stages.h"
@@ -91,6 +92,7 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
   const int8_t* buffer = w.open.active ? w.scratch.buffer_face.data() : nullptr;
   float* kept_rate = d.coarse_level ? d.rate.data() : nullptr;
   CoarseScratch* coarse = with_diagonal && d.coarse_level ? &d.coarse : nullptr;
+  const float *pos4 = d.pos4.data(), *vel4 = d.vel4.data();
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
@@ -105,17 +107,19 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
         }
         for (uint32_t b = 0; b < padded; b += kLanes) {
           float lx[kLanes], ly[kLanes], lz[kLanes];  // each neighbour's gradient, for the coarse terms
+          float nx[kLanes], ny[kLanes], nz[kLanes], unused[kLanes], nvx[kLanes], nvy[kLanes], nvz[kLanes];
+          load_lanes(pos4, list + b, nx, ny, nz, unused);
+          load_lanes(vel4, list + b, nvx, nvy, nvz, unused);
 #pragma omp simd
           for (uint32_t l = 0; l < kLanes; ++l) {
-            const uint32_t j = list[b + l];
-            const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+            const float dx = xi - nx[l], dy = yi - ny[l], dz = zi - nz[l];
             // grad W_ij; zero for i itself and the padding.
             const float s = K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
             const float ax = s * dx, ay = s * dy, az = s * dz;
-            div[l] += (vxi - P.vx[j]) * ax + (vyi - P.vy[j]) * ay + (vzi - P.vz[j]) * az;
+            div[l] += (vxi - nvx[l]) * ax + (vyi - nvy[l]) * ay + (vzi - nvz[l]) * az;
             if constexpr (with_diagonal) {
               gx[l] += ax; gy[l] += ay; gz[l] += az;
-              g2[l] += (ax * ax + ay * ay + az * az) / P.m[j];
+              g2[l] += (ax * ax + ay * ay + az * az) / P.m[list[b + l]];
               lx[l] = ax; ly[l] = ay; lz[l] = az;
             }
           }
@@ -167,9 +171,46 @@ WISP_VECTOR_CLONES void source_range_without_diagonal(WorldState& w, Solve solve
   source_range<false>(w, solve, dt, part, lo, hi, nbr);
 }
 
+// What the passes load of each neighbour, packed four floats a particle
+// (sim/packed_lanes.h), ghosts included: the positions with beta as the
+// fourth, which the apply pass reads, and the velocities, which the source
+// pass reads. Each pass packs what the passes before it changed.
+void pack_positions(WorldState& w) {
+  ParticleView P(w);
+  std::vector<float>& pos4 = w.scratch.dfsph.pos4;
+  pos4.resize(4 * std::size_t{P.n});
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    pos4[4 * std::size_t{i}] = P.x[i];
+    pos4[4 * std::size_t{i} + 1] = P.y[i];
+    pos4[4 * std::size_t{i} + 2] = P.z[i];
+  }
+}
+
+void pack_beta(WorldState& w) {
+  DfsphScratch& d = w.scratch.dfsph;
+  const auto n = static_cast<uint32_t>(w.particles.size());
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < n; ++i) d.pos4[4 * std::size_t{i} + 3] = d.beta[i];
+}
+
+void pack_velocities(WorldState& w) {
+  ParticleView P(w);
+  std::vector<float>& vel4 = w.scratch.dfsph.vel4;
+  vel4.resize(4 * std::size_t{P.n});
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    vel4[4 * std::size_t{i}] = P.vx[i];
+    vel4[4 * std::size_t{i} + 1] = P.vy[i];
+    vel4[4 * std::size_t{i} + 2] = P.vz[i];
+    vel4[4 * std::size_t{i} + 3] = 0.0f;
+  }
+}
+
 // Returns the mean error. The ghosts then hold their owners' beta, which the
 // apply pass reads.
 double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
+  pack_velocities(w);
   pass_with_ghost_values(w, {w.scratch.dfsph.beta.data()}, [&](PassPart part) {
     on_owned(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
       if (with_diagonal) {
@@ -195,16 +236,18 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
   const CubicSpline K = w.kernel;
   const float *bgx = w.scratch.bgx.data(), *bgy = w.scratch.bgy.data(), *bgz = w.scratch.bgz.data();
   const float wall_share = d.wall_terms ? 1.0f : 0.0f;
+  const float* pos4 = d.pos4.data();
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i], bi = d.beta[i];
         float ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
         for (uint32_t b = 0; b < padded; b += kLanes) {
+          float nx[kLanes], ny[kLanes], nz[kLanes], nb[kLanes];
+          load_lanes(pos4, list + b, nx, ny, nz, nb);
 #pragma omp simd
           for (uint32_t l = 0; l < kLanes; ++l) {
-            const uint32_t j = list[b + l];
-            const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-            const float s = (bi + d.beta[j]) * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+            const float dx = xi - nx[l], dy = yi - ny[l], dz = zi - nz[l];
+            const float s = (bi + nb[l]) * K.grad_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
             ax[l] += s * dx; ay[l] += s * dy; az[l] += s * dz;
           }
         }
@@ -223,6 +266,7 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
 
 // The ghosts then hold their owners' velocities, which the next source pass reads.
 void apply_pass(WorldState& w, float dt, float* kappa, float kappa_scale, bool add_pressure) {
+  pack_beta(w);
   ParticleView P(w);
   pass_with_ghost_values(w, {P.vx, P.vy, P.vz}, [&](PassPart part) {
     on_owned(w, [&](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
@@ -288,6 +332,7 @@ int solve(WorldState& w, Solve which, double dt_d, bool with_diagonal, float max
   DfsphScratch& d = w.scratch.dfsph;
   bool diagonal_due = with_diagonal;
   const auto n = static_cast<int64_t>(w.particles.size());
+  pack_positions(w);
   double err = -1;  // the mean error of the state as it is, once a source pass has measured it
   if (d.warm_start && any_particle(w, [kappa](int64_t i) { return kappa[i] > 0; })) {
     // Only where the particle is compressing now: elsewhere the last step's
