@@ -9,8 +9,11 @@
 
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "sim/pair_terms.h"
+#include "sim/view.h"
+#include "sim/world_state.h"
 
 namespace wisp {
 
@@ -41,6 +44,43 @@ static_assert(kLanes == 8, "the transpose below is written for eight lanes");
   std::memcpy(y, &vy, sizeof(V8));
   std::memcpy(z, &vz, sizeof(V8));
   std::memcpy(w, &vw, sizeof(V8));
+}
+
+// What the dfsph passes load of each neighbour, ghosts included
+// (DfsphScratch::pos4, vel4): the positions with beta as the fourth, which the
+// apply pass reads, and the velocities, which the density and source passes
+// read. Each pass packs what the passes before it changed (the positions:
+// the density pass, and each solve, before its first).
+inline void pack_positions(WorldState& w) {
+  ParticleView P(w);
+  std::vector<float>& pos4 = w.scratch.dfsph.pos4;
+  pos4.resize(4 * std::size_t{P.n});
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    pos4[4 * std::size_t{i}] = P.x[i];
+    pos4[4 * std::size_t{i} + 1] = P.y[i];
+    pos4[4 * std::size_t{i} + 2] = P.z[i];
+  }
+}
+
+inline void pack_beta(WorldState& w) {
+  DfsphScratch& d = w.scratch.dfsph;
+  const auto n = static_cast<uint32_t>(w.particles.size());
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < n; ++i) d.pos4[4 * std::size_t{i} + 3] = d.beta[i];
+}
+
+inline void pack_velocities(WorldState& w) {
+  ParticleView P(w);
+  std::vector<float>& vel4 = w.scratch.dfsph.vel4;
+  vel4.resize(4 * std::size_t{P.n});
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    vel4[4 * std::size_t{i}] = P.vx[i];
+    vel4[4 * std::size_t{i} + 1] = P.vy[i];
+    vel4[4 * std::size_t{i} + 2] = P.vz[i];
+    vel4[4 * std::size_t{i} + 3] = 0.0f;
+  }
 }
 
 }  // namespace wisp

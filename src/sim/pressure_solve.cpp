@@ -171,42 +171,6 @@ WISP_VECTOR_CLONES void source_range_without_diagonal(WorldState& w, Solve solve
   source_range<false>(w, solve, dt, part, lo, hi, nbr);
 }
 
-// What the passes load of each neighbour, packed four floats a particle
-// (sim/packed_lanes.h), ghosts included: the positions with beta as the
-// fourth, which the apply pass reads, and the velocities, which the source
-// pass reads. Each pass packs what the passes before it changed.
-void pack_positions(WorldState& w) {
-  ParticleView P(w);
-  std::vector<float>& pos4 = w.scratch.dfsph.pos4;
-  pos4.resize(4 * std::size_t{P.n});
-#pragma omp parallel for schedule(static)
-  for (uint32_t i = 0; i < P.n; ++i) {
-    pos4[4 * std::size_t{i}] = P.x[i];
-    pos4[4 * std::size_t{i} + 1] = P.y[i];
-    pos4[4 * std::size_t{i} + 2] = P.z[i];
-  }
-}
-
-void pack_beta(WorldState& w) {
-  DfsphScratch& d = w.scratch.dfsph;
-  const auto n = static_cast<uint32_t>(w.particles.size());
-#pragma omp parallel for schedule(static)
-  for (uint32_t i = 0; i < n; ++i) d.pos4[4 * std::size_t{i} + 3] = d.beta[i];
-}
-
-void pack_velocities(WorldState& w) {
-  ParticleView P(w);
-  std::vector<float>& vel4 = w.scratch.dfsph.vel4;
-  vel4.resize(4 * std::size_t{P.n});
-#pragma omp parallel for schedule(static)
-  for (uint32_t i = 0; i < P.n; ++i) {
-    vel4[4 * std::size_t{i}] = P.vx[i];
-    vel4[4 * std::size_t{i} + 1] = P.vy[i];
-    vel4[4 * std::size_t{i} + 2] = P.vz[i];
-    vel4[4 * std::size_t{i} + 3] = 0.0f;
-  }
-}
-
 // Returns the mean error. The ghosts then hold their owners' beta, which the
 // apply pass reads.
 double source_pass(WorldState& w, Solve solve, float dt, bool with_diagonal) {
