@@ -54,12 +54,8 @@ class CoarseTerms {
       sx_ += gx[l]; sy_ += gy[l]; sz_ += gz[l];
       const int32_t a = c_.of[j];
       if (a < 0) continue;
-      // The first slot that holds a or is free, found without a branch a
-      // slot: searched slot by slot, the neighbours of other aggregates
-      // (about a third) sent the search down an unforeseen path each.
-      unsigned found = 1u << kSlots;
-      for (int k = 0; k < kSlots; ++k) found |= static_cast<unsigned>(slot_[k] == a || slot_[k] < 0) << k;
-      const int s = __builtin_ctz(found);
+      int s = 0;
+      while (s < kSlots && slot_[s] != a && slot_[s] >= 0) ++s;
       if (s == kSlots) continue;  // cannot happen with aggregates two supports wide
       slot_[s] = a;
       coef_[3 * s] += gx[l]; coef_[3 * s + 1] += gy[l]; coef_[3 * s + 2] += gz[l];
