@@ -191,9 +191,10 @@ std::size_t bytes_per_particle(const SceneDef& scene) {
   const std::size_t rates = m.fractions_change ? 4 * m.fraction_count() : 0;
   std::size_t solves = 0;
   if (scene.solver.pressure_solver == PressureSolver::dfsph) {
-    // inv_d, beta and the error, and the warm start's copy of the velocities
-    // (sim/world_state.h: DfsphScratch).
-    solves = 6 * sizeof(float);
+    // inv_d, beta and the error, the warm start's copy of the velocities and
+    // the passes' packed positions and velocities (sim/world_state.h:
+    // DfsphScratch).
+    solves = 14 * sizeof(float);
     bool open = scene.ambient.air && scene.ambient.air_band > 0;
     for (int f = 0; f < kFaceCount; ++f) open = open || (scene.ambient.air && !scene.domain.is_wall(f));
     // The coarse level (sim/coarse_level.h): the rate and the error it
