@@ -35,9 +35,8 @@ inline __attribute__((always_inline)) NeighbourCount density_range(WorldState& w
     float rho[kLanes] = {}, ox[kLanes] = {}, oy[kLanes] = {}, oz[kLanes] = {};
     for (uint32_t b = 0; b < padded; b += kLanes) {
       if constexpr (kept_lists) {
-        float nx[kLanes], ny[kLanes], nz[kLanes], unused[kLanes], nvx[kLanes], nvy[kLanes], nvz[kLanes];
-        load_lanes(pos4, list + b, nx, ny, nz, unused);
-        load_lanes(vel4, list + b, nvx, nvy, nvz, unused);
+        float nx[kLanes], ny[kLanes], nz[kLanes], nvx[kLanes], nvy[kLanes], nvz[kLanes];
+        load_motion(pos4, vel4, list + b, nx, ny, nz, nvx, nvy, nvz);
 #pragma omp simd
         for (uint32_t l = 0; l < kLanes; ++l) {
           const float dx = xi - nx[l], dy = yi - ny[l], dz = zi - nz[l];
