@@ -7,9 +7,9 @@
 // on every thread. Each pass searches the grid again: keeping the density
 // pass's lists (2 bytes a neighbour) for the later passes measured slower and
 // took the world from 111 to 199 bytes per particle (docs/performance.md).
-// The dfsph solves, which make many passes over unmoved particles, do keep
-// theirs (sim/solve_lists.h), and the forces and the exchange, which come
-// between the two solves, walk them too.
+// In dfsph mode, whose solves make many passes over unmoved particles, the
+// density pass keeps its lists for them (sim/solve_lists.h), and the forces
+// and the exchange, which come between the two solves, walk them too.
 
 #include <omp.h>
 
