@@ -98,10 +98,10 @@ void compute_density(WorldState& w) {
   ParticleView P(w);
   NeighbourCount counted;
   pass_with_ghost_values(w, {P.inv_delta, P.p_d2, P.alpha, P.wmag, P.p}, [&](PassPart part) {
-    const NeighbourCount c =
-        cells ? cell_average_density(w, part) : on_owned(w, [&w, part, dfsph](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-          return dfsph ? density_range_keeping(w, part, lo, hi, nbr) : density_range_searching(w, part, lo, hi, nbr);
-        });
+    auto exact = [&w, part, dfsph](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+      return dfsph ? density_range_keeping(w, part, lo, hi, nbr) : density_range_searching(w, part, lo, hi, nbr);
+    };
+    const NeighbourCount c = cells ? cell_average_density(w, part) : on_owned(w, exact);
     counted.sum += c.sum;
     counted.max = std::max(counted.max, c.max);
   });
