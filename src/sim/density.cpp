@@ -35,8 +35,9 @@ inline __attribute__((always_inline)) NeighbourCount density_range(WorldState& w
     float rho[kLanes] = {}, ox[kLanes] = {}, oy[kLanes] = {}, oz[kLanes] = {};
     for (uint32_t b = 0; b < padded; b += kLanes) {
       if constexpr (kept_lists) {
-        float nx[kLanes], ny[kLanes], nz[kLanes], nvx[kLanes], nvy[kLanes], nvz[kLanes];
-        load_motion(pos4, vel4, list + b, nx, ny, nz, nvx, nvy, nvz);
+        float nx[kLanes], ny[kLanes], nz[kLanes], unused[kLanes], nvx[kLanes], nvy[kLanes], nvz[kLanes];
+        load_lanes(pos4, list + b, nx, ny, nz, unused);
+        load_lanes(vel4, list + b, nvx, nvy, nvz, unused);
 #pragma omp simd
         for (uint32_t l = 0; l < kLanes; ++l) {
           const float dx = xi - nx[l], dy = yi - ny[l], dz = zi - nz[l];
@@ -98,10 +99,10 @@ void compute_density(WorldState& w) {
   ParticleView P(w);
   NeighbourCount counted;
   pass_with_ghost_values(w, {P.inv_delta, P.p_d2, P.alpha, P.wmag, P.p}, [&](PassPart part) {
-    auto exact = [&w, part, dfsph](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
-      return dfsph ? density_range_keeping(w, part, lo, hi, nbr) : density_range_searching(w, part, lo, hi, nbr);
-    };
-    const NeighbourCount c = cells ? cell_average_density(w, part) : on_owned(w, exact);
+    const NeighbourCount c =
+        cells ? cell_average_density(w, part) : on_owned(w, [&w, part, dfsph](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) {
+          return dfsph ? density_range_keeping(w, part, lo, hi, nbr) : density_range_searching(w, part, lo, hi, nbr);
+        });
     counted.sum += c.sum;
     counted.max = std::max(counted.max, c.max);
   });

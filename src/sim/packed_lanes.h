@@ -46,30 +46,21 @@ static_assert(kLanes == 8, "the transpose below is written for eight lanes");
   std::memcpy(w, &vw, sizeof(V8));
 }
 
-// out[4 i + 0..2] = a[i], b[i], c[i] for the n particles; the fourth is left as it is.
-inline void pack_three(uint32_t n, const float* a, const float* b, const float* c, std::vector<float>& out) {
-  out.resize(4 * std::size_t{n});
-#pragma omp parallel for schedule(static)
-  for (uint32_t i = 0; i < n; ++i) {
-    out[4 * std::size_t{i}] = a[i];
-    out[4 * std::size_t{i} + 1] = b[i];
-    out[4 * std::size_t{i} + 2] = c[i];
-  }
-}
-
 // What the dfsph passes load of each neighbour, ghosts included
 // (DfsphScratch::pos4, vel4): the positions with beta as the fourth, which the
-// apply pass reads, and the velocities (the fourth unused), which the density
-// and source passes read. Each pass packs what the passes before it changed
-// (the positions: the density pass, and each solve before its first).
+// apply pass reads, and the velocities, which the density and source passes
+// read. Each pass packs what the passes before it changed (the positions:
+// the density pass, and each solve, before its first).
 inline void pack_positions(WorldState& w) {
-  const ParticleView P(w);
-  pack_three(P.n, P.x, P.y, P.z, w.scratch.dfsph.pos4);
-}
-
-inline void pack_velocities(WorldState& w) {
-  const ParticleView P(w);
-  pack_three(P.n, P.vx, P.vy, P.vz, w.scratch.dfsph.vel4);
+  ParticleView P(w);
+  std::vector<float>& pos4 = w.scratch.dfsph.pos4;
+  pos4.resize(4 * std::size_t{P.n});
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    pos4[4 * std::size_t{i}] = P.x[i];
+    pos4[4 * std::size_t{i} + 1] = P.y[i];
+    pos4[4 * std::size_t{i} + 2] = P.z[i];
+  }
 }
 
 inline void pack_beta(WorldState& w) {
@@ -79,13 +70,17 @@ inline void pack_beta(WorldState& w) {
   for (uint32_t i = 0; i < n; ++i) d.pos4[4 * std::size_t{i} + 3] = d.beta[i];
 }
 
-// A lane's worth of neighbours' positions and velocities, from pos4 and vel4.
-[[gnu::always_inline]] inline void load_motion(const float* pos4, const float* vel4, const uint32_t* j,
-                                               float (&x)[kLanes], float (&y)[kLanes], float (&z)[kLanes],
-                                               float (&vx)[kLanes], float (&vy)[kLanes], float (&vz)[kLanes]) {
-  float unused[kLanes];
-  load_lanes(pos4, j, x, y, z, unused);
-  load_lanes(vel4, j, vx, vy, vz, unused);
+inline void pack_velocities(WorldState& w) {
+  ParticleView P(w);
+  std::vector<float>& vel4 = w.scratch.dfsph.vel4;
+  vel4.resize(4 * std::size_t{P.n});
+#pragma omp parallel for schedule(static)
+  for (uint32_t i = 0; i < P.n; ++i) {
+    vel4[4 * std::size_t{i}] = P.vx[i];
+    vel4[4 * std::size_t{i} + 1] = P.vy[i];
+    vel4[4 * std::size_t{i} + 2] = P.vz[i];
+    vel4[4 * std::size_t{i} + 3] = 0.0f;
+  }
 }
 
 }  // namespace wisp

@@ -107,8 +107,9 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
         }
         for (uint32_t b = 0; b < padded; b += kLanes) {
           float lx[kLanes], ly[kLanes], lz[kLanes];  // each neighbour's gradient, for the coarse terms
-          float nx[kLanes], ny[kLanes], nz[kLanes], nvx[kLanes], nvy[kLanes], nvz[kLanes];
-          load_motion(pos4, vel4, list + b, nx, ny, nz, nvx, nvy, nvz);
+          float nx[kLanes], ny[kLanes], nz[kLanes], unused[kLanes], nvx[kLanes], nvy[kLanes], nvz[kLanes];
+          load_lanes(pos4, list + b, nx, ny, nz, unused);
+          load_lanes(vel4, list + b, nvx, nvy, nvz, unused);
 #pragma omp simd
           for (uint32_t l = 0; l < kLanes; ++l) {
             const float dx = xi - nx[l], dy = yi - ny[l], dz = zi - nz[l];
