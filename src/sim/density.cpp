@@ -86,16 +86,17 @@ WISP_VECTOR_CLONES NeighbourCount density_range_keeping(WorldState& w, PassPart 
 void compute_density(WorldState& w) {
   const bool cells = w.scene.solver.neighbours == NeighbourMode::cell_average;
   if (cells) cell_means(w);
-  // What the later passes read on a neighbour (pair_terms.h: PairSide; the
-  // cell means of cell_average_forces read the pressure): a ghost lacks the
-  // cells beyond it to sum its own, so its owner's comes.
-  // The particles moved: lists kept in the last step are stale.
+  // The particles moved: lists kept in the last step are stale. The exact
+  // pass loads what it packs; with cell averages it loads nothing packed.
   const bool dfsph = w.scene.solver.pressure_solver == PressureSolver::dfsph;
-  if (dfsph) {
-    start_solve_lists(w, omp_get_max_threads());
+  if (dfsph) start_solve_lists(w, omp_get_max_threads());
+  if (dfsph && !cells) {
     pack_positions(w);
     pack_velocities(w);
   }
+  // What the later passes read on a neighbour (pair_terms.h: PairSide; the
+  // cell means of cell_average_forces read the pressure): a ghost lacks the
+  // cells beyond it to sum its own, so its owner's comes.
   ParticleView P(w);
   NeighbourCount counted;
   pass_with_ghost_values(w, {P.inv_delta, P.p_d2, P.alpha, P.wmag, P.p}, [&](PassPart part) {
