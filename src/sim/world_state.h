@@ -109,12 +109,6 @@ struct DfsphScratch {
   // either way for the lists, and close for the warm start.
   bool warm_start = true;
   bool reuse_lists = true;
-  // Each correction applies this share of the beta its particle asks for. A
-  // smoke with a free surface converges unrelaxed; air fills the domain, and
-  // a fluid confined on every side makes the unrelaxed (Jacobi) iteration
-  // overshoot and grow (a still air box blew up in its second step). Half,
-  // as IISPH relaxes its Jacobi iteration (Ihmsen et al. 2014).
-  float relaxation = 1.0f;
   // Air mode's coarse level (sim/coarse_level.h, sim/pressure_solve.cpp): on
   // with an open face unless WISP_DFSPH_COARSE=off, with what it needs.
   bool coarse_level = false;
