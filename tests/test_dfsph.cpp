@@ -92,27 +92,34 @@ TEST(Dfsph, ConservesLinearMomentum) {
 }
 
 // A closed box filled with smoke at rest, nothing acting on it: the solves
-// must leave it at rest. At smoothing ratio 1.5 the walls' share of the
-// density is a little off in the corners; unrelaxed, the confined fluid's
-// corrections overshot and grew from there (0.0019 J after 0.1 s, and the
-// benchmark's 100 000-particle block diverged in its first step).
+// must leave it at rest, in both neighbour modes. At smoothing ratio 1.5 the
+// walls' share of the density is a little off in the corners; unrelaxed, the
+// confined fluid's corrections overshot and grew from there (0.0019 J after
+// 0.1 s, and the benchmark's 100 000-particle block diverged in its first
+// step). With cell averages the solves corrected the cells' density, up to
+// 31 % over the rest density next to the walls, and the box blew up within
+// a millisecond.
 TEST(Dfsph, AClosedBoxFullOfSmokeStaysAtRest) {
-  const SceneDef s = scene_from(R"({
-    "domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "closed"},
-    "ambient": {"gravity": [0, 0, 0]},
-    "solver": {"particle_spacing": 0.01, "smoothing_ratio": 1.5, "pressure_solver": "dfsph", "drag": 0,
-               "turbulence": {"amplitude": 0}},
-    "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0.1, 0.1, 0.1], "size": [0.2, 0.2, 0.2]},
-                  "temperature": 293.15, "lifetime": 100}]
-  })");
-  World w(test::compiled(s));
-  ASSERT_FALSE(w.advance_to(0.1));
-  ASSERT_EQ(w.particles().size(), 8000u);
-  const double energy = test::kinetic_energy(w.particles());
-  std::printf("kinetic energy after 0.1 s: %.3g J\n", energy);
-  // 8000 particles of 1.2e-6 kg: 1e-6 J is an rms speed of 1.4 cm/s (the
-  // unrelaxed solves left 0.63 m/s).
-  EXPECT_LT(energy, 1e-6);
+  for (const char* mode : {"exact", "cell_average"}) {
+    SCOPED_TRACE(mode);
+    nlohmann::json j = nlohmann::json::parse(R"({
+      "domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "closed"},
+      "ambient": {"gravity": [0, 0, 0]},
+      "solver": {"particle_spacing": 0.01, "smoothing_ratio": 1.5, "pressure_solver": "dfsph", "drag": 0,
+                 "turbulence": {"amplitude": 0}},
+      "emitters": [{"mode": "burst", "shape": {"type": "box", "center": [0.1, 0.1, 0.1], "size": [0.2, 0.2, 0.2]},
+                    "temperature": 293.15, "lifetime": 100}]
+    })");
+    j["solver"]["neighbours"] = mode;
+    World w(test::compiled(scene_from(j.dump())));
+    ASSERT_FALSE(w.advance_to(0.1));
+    ASSERT_EQ(w.particles().size(), 8000u);
+    const double energy = test::kinetic_energy(w.particles());
+    std::printf("%s: kinetic energy after 0.1 s: %.3g J\n", mode, energy);
+    // 8000 particles of 1.2e-6 kg: 1e-6 J is an rms speed of 1.4 cm/s (the
+    // unrelaxed solves left 0.63 m/s).
+    EXPECT_LT(energy, 1e-6);
+  }
 }
 
 TEST(Dfsph, StatsReportTheSolvesIterationsOnlyForDfsphScenes) {

@@ -81,6 +81,51 @@ void refresh_ghost_velocities(WorldState& w) {
 // default scene with dfsph, 2 s: 4 corrections a step, as unrelaxed).
 constexpr float kRelaxation = 0.5f;
 
+// With cell averages the density stage's number density is of the cells'
+// means, while the solves sum over particles: next to a wall a particle's own
+// cell, cut by the wall, has its mean closer to it than its particles are,
+// and the wall's share is added on top, so a lattice at rest stood up to 31 %
+// over its rest density there. The solves took that for compression to undo
+// within the step, and a closed box full of smoke blew up in its first steps.
+// So they correct their own sum over the particles, as exact mode's density
+// stage sums it, found once a step (the particles do not move between the
+// two solves). Null in exact mode, where the density stage's is that sum.
+WISP_VECTOR_CLONES NeighbourCount particle_density_range(WorldState& w, uint32_t lo, uint32_t hi,
+                                                        std::vector<uint32_t>& nbr) {
+  ParticleView P(w);
+  const CubicSpline K = w.kernel;
+  float* delta = w.scratch.dfsph.delta.data();
+  const float* walls = w.scratch.bdelta.data();
+  for_solve_neighbours(
+      w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t count, uint32_t padded) __attribute__((always_inline)) {
+        const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
+        float sum[kLanes] = {};
+        for (uint32_t b = 0; b < padded; b += kLanes) {
+#pragma omp simd
+          for (uint32_t l = 0; l < kLanes; ++l) {
+            const uint32_t j = list[b + l];
+            const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
+            const float n = b + l < count ? 1.0f : 0.0f;  // padding counts nothing
+            sum[l] += n * K.w(std::sqrt(dx * dx + dy * dy + dz * dz));
+          }
+        }
+        delta[i] = std::max(sum_lanes(sum) + walls[i], K.w(0.0f));
+      });
+  return {};
+}
+
+void find_solve_number_density(WorldState& w) {
+  if (w.scene.solver.neighbours != NeighbourMode::cell_average) return;
+  w.scratch.dfsph.delta.resize(w.particles.size());
+  on_owned(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return particle_density_range(w, lo, hi, nbr); });
+}
+
+// The number density of particle i the solves correct.
+[[gnu::always_inline]] inline float number_density(const WorldState& w, const ParticleView& P, std::size_t i) {
+  const std::vector<float>& own = w.scratch.dfsph.delta;
+  return own.empty() ? 1.0f / P.inv_delta[i] : own[i];
+}
+
 // D delta / Dt of particles lo..hi-1, and from it beta and the error; the
 // first pass of a step also finds the diagonal D (physics/dfsph.h). With the
 // coarse level, that first pass also sums each particle's c_{j,a} from the
@@ -137,7 +182,7 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
             if (terms) terms->take(list + b, kLanes, lx, ly, lz);
           }
         }
-        const float delta = 1.0f / P.inv_delta[i];
+        const float delta = number_density(w, P, i);
         // The walls' share of the number density (sim/boundary.cpp) has
         // gradient -bg: it grows as a particle nears a wall.
         const float bx = walls ? w.scratch.bgx[i] : 0.0f, by = walls ? w.scratch.bgy[i] : 0.0f,
@@ -211,6 +256,7 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
   const float *bgx = w.scratch.bgx.data(), *bgy = w.scratch.bgy.data(), *bgz = w.scratch.bgz.data();
   const float wall_share = d.wall_terms ? 1.0f : 0.0f;
   const float* pos4 = d.pos4.data();
+  const float* own = d.delta.empty() ? nullptr : d.delta.data();  // number_density()
   for_solve_neighbours(
       w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t, uint32_t padded) __attribute__((always_inline)) {
         const float xi = P.x[i], yi = P.y[i], zi = P.z[i], bi = d.beta[i];
@@ -233,7 +279,7 @@ WISP_VECTOR_CLONES void apply_range(WorldState& w, float dt, float* kappa, float
         P.vy[i] -= k * (sum_lanes(ay) - bw * bgy[i]);
         P.vz[i] -= k * (sum_lanes(az) - bw * bgz[i]);
         if (kappa != nullptr) kappa[i] += bi * kappa_scale;
-        if (add_pressure) P.p[i] += bi / (P.inv_delta[i] * P.inv_delta[i]);
+        if (add_pressure) P.p[i] += own != nullptr ? bi * own[i] * own[i] : bi / (P.inv_delta[i] * P.inv_delta[i]);
       },
       part);
 }
@@ -393,7 +439,7 @@ void coarse_correction(WorldState& w, Solve which, float dt, bool add_pressure) 
   // into the next step's solves.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    d.predicted[i] = kCoarseShare * (density ? 1.0f / P.inv_delta[i] + dt * d.rate[i] - delta0 : dt * d.rate[i]);
+    d.predicted[i] = kCoarseShare * (density ? number_density(w, P, i) + dt * d.rate[i] - delta0 : dt * d.rate[i]);
   }
   std::fill(d.beta.begin(), d.beta.end(), 0.0f);
   add_coarse_correction(w, d.predicted, d.beta);
@@ -405,8 +451,10 @@ void coarse_correction(WorldState& w, Solve which, float dt, bool add_pressure) 
 }  // namespace
 
 void solve_divergence(WorldState& w, double dt) {
-  // The lists the density stage kept (with cell averages, the first pass's).
+  // The lists the density stage kept (with cell averages, those of the
+  // solves' own density, which are the first to walk them).
   w.scratch.dfsph.resize(w.particles.size());
+  find_solve_number_density(w);
   // Its terms are summed by the solve's first pass.
   if (w.scratch.dfsph.coarse_level) start_coarse_level(w);
   double left = 0;
