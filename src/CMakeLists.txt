@@ -37,6 +37,7 @@ add_library(wisp_engine
   sim/open_faces.cpp
   sim/particles.cpp
   sim/pressure_solve.cpp
+  sim/solve_density.cpp
   sim/coarse_level.cpp
   sim/retire.cpp
   sim/state.cpp

@@ -14,6 +14,7 @@
 #include "sim/open_faces.h"
 #include "sim/packed_lanes.h"
 #include "sim/pair_loop.h"
+#include "sim/solve_density.h"
 #include "sim/solve_lists.h"
 #include "sim/stages.h"
 #include "sim/view.h"
@@ -81,46 +82,7 @@ void refresh_ghost_velocities(WorldState& w) {
 // default scene with dfsph, 2 s: 4 corrections a step, as unrelaxed).
 constexpr float kRelaxation = 0.5f;
 
-// With cell averages the density stage's number density is of the cells'
-// means, while the solves sum over particles: next to a wall a particle's own
-// cell, cut by the wall, has its mean closer to it than its particles are,
-// and the wall's share is added on top, so a lattice at rest stood up to 31 %
-// over its rest density there. The solves took that for compression to undo
-// within the step, and a closed box full of smoke blew up in its first steps.
-// So they correct their own sum over the particles, as exact mode's density
-// stage sums it, found once a step (the particles do not move between the
-// two solves). Null in exact mode, where the density stage's is that sum.
-WISP_VECTOR_CLONES NeighbourCount particle_density_range(WorldState& w, uint32_t lo, uint32_t hi,
-                                                        std::vector<uint32_t>& nbr) {
-  ParticleView P(w);
-  const CubicSpline K = w.kernel;
-  float* delta = w.scratch.dfsph.delta.data();
-  const float* walls = w.scratch.bdelta.data();
-  for_solve_neighbours(
-      w, thread_lists(w), lo, hi, nbr, [&](uint32_t i, const uint32_t* list, uint32_t count, uint32_t padded) __attribute__((always_inline)) {
-        const float xi = P.x[i], yi = P.y[i], zi = P.z[i];
-        float sum[kLanes] = {};
-        for (uint32_t b = 0; b < padded; b += kLanes) {
-#pragma omp simd
-          for (uint32_t l = 0; l < kLanes; ++l) {
-            const uint32_t j = list[b + l];
-            const float dx = xi - P.x[j], dy = yi - P.y[j], dz = zi - P.z[j];
-            const float n = b + l < count ? 1.0f : 0.0f;  // padding counts nothing
-            sum[l] += n * K.w(std::sqrt(dx * dx + dy * dy + dz * dz));
-          }
-        }
-        delta[i] = std::max(sum_lanes(sum) + walls[i], K.w(0.0f));
-      });
-  return {};
-}
-
-void find_solve_number_density(WorldState& w) {
-  if (w.scene.solver.neighbours != NeighbourMode::cell_average) return;
-  w.scratch.dfsph.delta.resize(w.particles.size());
-  on_owned(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return particle_density_range(w, lo, hi, nbr); });
-}
-
-// The number density of particle i the solves correct.
+// The number density of particle i the solves correct (sim/solve_density.h).
 [[gnu::always_inline]] inline float number_density(const WorldState& w, const ParticleView& P, std::size_t i) {
   const std::vector<float>& own = w.scratch.dfsph.delta;
   return own.empty() ? 1.0f / P.inv_delta[i] : own[i];

@@ -100,7 +100,6 @@ struct CoarseScratch {
 struct DfsphScratch {
   std::vector<float> inv_d, beta, error;  // 1 / (the solve's diagonal), the pressure factor, each particle's error
   std::vector<float> kept_v;              // the velocities (vx, then vy, then vz) before a warm start
-  std::vector<float> delta;               // with cell averages: the number density the solves correct (pressure_solve.cpp)
   std::vector<float> pos4, vel4;          // (x, y, z, beta) and (vx, vy, vz, 0) a particle (sim/packed_lanes.h)
   uint64_t warm_starts_undone = 0;        // warm starts that raised the error, and were taken back
   std::vector<SolveLists> lists;          // one per thread
@@ -119,6 +118,7 @@ struct DfsphScratch {
   // in air mode, where the fluid fills the domain and must rest against its
   // walls. Smoke alone keeps off them by the collision stage, as it always has.
   bool wall_terms = false;
+  std::vector<float> delta;  // with cell averages: the number density the solves correct (sim/solve_density.h)
   void resize(std::size_t n) {
     for (auto* v : {&inv_d, &beta, &error}) v->resize(n);
     if (coarse_level) rate.resize(n);
