@@ -195,6 +195,8 @@ std::size_t bytes_per_particle(const SceneDef& scene) {
     // the passes' packed positions and velocities (sim/world_state.h:
     // DfsphScratch).
     solves = 14 * sizeof(float);
+    // With cell averages, the number density the solves correct (sim/solve_density.h).
+    if (scene.solver.neighbours == NeighbourMode::cell_average) solves += sizeof(float);
     bool open = scene.ambient.air && scene.ambient.air_band > 0;
     for (int f = 0; f < kFaceCount; ++f) open = open || (scene.ambient.air && !scene.domain.is_wall(f));
     // The coarse level (sim/coarse_level.h): the rate and the error it

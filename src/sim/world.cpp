@@ -329,7 +329,7 @@ std::size_t World::memory_bytes() const {
   for (const auto& v : w.scratch.neighbours) add(v);
   add(w.scratch.dfsph.inv_d); add(w.scratch.dfsph.beta); add(w.scratch.dfsph.error);
   add(w.scratch.dfsph.rate); add(w.scratch.dfsph.predicted); add(w.scratch.dfsph.kept_v);
-  add(w.scratch.dfsph.pos4); add(w.scratch.dfsph.vel4);
+  add(w.scratch.dfsph.pos4); add(w.scratch.dfsph.vel4); add(w.scratch.dfsph.delta);
   const CoarseScratch& coarse = w.scratch.dfsph.coarse;
   add(coarse.of); add(coarse.slot_of); add(coarse.slot_c);
   for (const auto* v : {&coarse.a, &coarse.b, &coarse.x, &coarse.r, &coarse.p, &coarse.q, &coarse.z}) add(*v);
