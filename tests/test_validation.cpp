@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <vector>
 
 #include "support.h"
+#include "validation/checks.h"
 #include "validation/experiments.h"
 
 namespace wisp {
@@ -71,6 +73,36 @@ TEST(Validation, AWarmSphereInAirRisesAndSpreadsAsAThermal) {
   EXPECT_GT(r.path.rows.back()[1] - r.path.rows.front()[1], 6 * r0);
   EXPECT_GE(r.radius_over_height, 0.17);
   EXPECT_LE(r.radius_over_height, 0.33);
+}
+
+// Air mode: the plume of scenes/validation/plume_air.json at 2.5 cm
+// (tests/scenes/plume_air_small.json, its rate scaled to the same volume
+// flux), averaged over the same 3-6 s and fitted over the same window. Its
+// entrainment coefficient is held to validation/checks.cpp's band; its
+// centreline exponent fails at full size (docs/validation.md), so what is
+// held of the speed is that the hot fluid rises through every slab of the
+// window.
+TEST(Validation, AHotDiscInAirMakesAPlumeThatEntrainsAsExperimentsDo) {
+  auto s = load_scene_file(test::source_path("tests/scenes/plume_air_small.json"));
+  ASSERT_TRUE(s) << s.error().text();
+  const auto r = validation::plume(*s, 6.0, 3.0);
+  std::vector<validation::Check> checks = validation::declared_checks();
+  const validation::Check& band = validation::find_check(checks, "plume_air_entrainment");
+  std::printf("plume in air: db/dz %.3f, alpha %.3f (%.2f-%.2f), m %.3f, virtual origin %.2f m\n", r.spreading_rate,
+              r.alpha, band.low, band.high, r.velocity_exponent, r.origin);
+  EXPECT_GE(r.alpha, band.low);
+  EXPECT_LE(r.alpha, band.high);
+  // The window, as validation::plume fits it: five source diameters above
+  // the source to 80 % of the domain's height.
+  const double source = s->emitters.at(0).shape.center.y, diameter = 2 * s->emitters.at(0).shape.radius;
+  const double top = s->domain.min.y + 0.8 * (s->domain.max.y - s->domain.min.y) - source;
+  int slabs = 0;
+  for (const auto& row : r.profile.rows) {
+    if (row[0] < 5 * diameter || row[0] > top) continue;
+    ++slabs;
+    EXPECT_GT(row[3], 0.0) << "centreline speed at " << row[0] << " m above the source";
+  }
+  EXPECT_GE(slabs, 4);
 }
 
 TEST(Validation, AHotSourceMakesAPlumeThatWidensWithHeight) {
