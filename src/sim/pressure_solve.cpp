@@ -72,16 +72,6 @@ void refresh_ghost_velocities(WorldState& w) {
   refresh_ghosts(w, {P.vx, P.vy, P.vz});
 }
 
-// Each correction applies this share of the beta its particle asks for. A
-// fluid confined on every side makes the unrelaxed (Jacobi) iteration
-// overshoot and grow: a still box of air blew up in its second step, and so
-// did a closed box full of smoke (the benchmark's block with dfsph, at
-// smoothing ratio 1.5, in its first). Half, as IISPH relaxes its Jacobi
-// iteration (Ihmsen et al. 2014), in every mode: a smoke with a free surface
-// converges within the two corrections every solve makes either way (the
-// default scene with dfsph, 2 s: 4 corrections a step, as unrelaxed).
-constexpr float kRelaxation = 0.5f;
-
 // The number density of particle i the solves correct (sim/solve_density.h).
 [[gnu::always_inline]] inline float number_density(const WorldState& w, const ParticleView& P, std::size_t i) {
   const std::vector<float>& own = w.scratch.dfsph.delta;
@@ -103,7 +93,7 @@ inline __attribute__((always_inline)) void source_range(WorldState& w, Solve sol
   DfsphScratch& d = w.scratch.dfsph;
   const CubicSpline K = w.kernel;
   const float delta0 = w.rest_number_density;
-  const float omega = kRelaxation;
+  const float omega = d.relaxation;
   const bool walls = d.wall_terms;
   const float* coming = w.scratch.bgv.empty() ? nullptr : w.scratch.bgv.data();
   const int8_t* buffer = w.open.active ? w.scratch.buffer_face.data() : nullptr;
@@ -276,7 +266,7 @@ void apply_pass(WorldState& w, float dt, float* kappa, float kappa_scale, bool a
 // start overshot where the flow changed from one step to the next: 1 in 25 of
 // the random scenes of tests/test_random_scenes.cpp blew up with it (none
 // without a warm start), and with half and the undo below none did; on the
-// settled layer of tests/test_dfsph.cpp (unrelaxed) half cost 2.2 density corrections a
+// settled layer of tests/test_dfsph.cpp half cost 2.2 density corrections a
 // step against 2.0 whole. Half is also what the authors' implementation
 // applies in its divergence solve.
 constexpr float kWarmShare = 0.5f;

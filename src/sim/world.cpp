@@ -67,6 +67,7 @@ World::World(std::shared_ptr<const CompiledScene> compiled, std::unique_ptr<Part
     w.kappa_density = w.particles.add("kappa_density", AttrType::f32, false);
     w.scratch.dfsph.warm_start = !env_is("WISP_DFSPH_WARM_START", "off");
     w.scratch.dfsph.reuse_lists = !env_is("WISP_DFSPH_LISTS", "search");
+    w.scratch.dfsph.relaxation = scene.ambient.air ? 0.5f : 1.0f;
     w.scratch.dfsph.wall_terms = scene.ambient.air;
   }
   // A copy of each compiled solid: its nodes are small, its mesh fields shared.

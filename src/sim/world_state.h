@@ -109,6 +109,17 @@ struct DfsphScratch {
   // either way for the lists, and close for the warm start.
   bool warm_start = true;
   bool reuse_lists = true;
+  // Each correction applies this share of the beta its particle asks for. A
+  // smoke with a free surface converges unrelaxed; air fills the domain, and
+  // a fluid confined on every side makes the unrelaxed (Jacobi) iteration
+  // overshoot and grow (a still air box blew up in its second step). Half,
+  // as IISPH relaxes its Jacobi iteration (Ihmsen et al. 2014). Smoke stays
+  // unrelaxed: relaxed, its solves blew up where it meets a wall or a plate
+  // (tests/scenes/spread_mixed.json with dfsph, 0.26 s in), walls whose share
+  // of the density the smoke-only solves see but cannot push against
+  // (wall_terms); unrelaxed, a closed box filled with smoke stirs itself up
+  // at smoothing ratio 1.5 (docs/performance.md).
+  float relaxation = 1.0f;
   // Air mode's coarse level (sim/coarse_level.h, sim/pressure_solve.cpp): on
   // with an open face unless WISP_DFSPH_COARSE=off, with what it needs.
   bool coarse_level = false;
