@@ -1,8 +1,8 @@
 // sim/solve_density.h: the solves' own number density, with cell averages.
-// A file of its own: in the unit of the solves' passes, this code (never
-// called in exact mode) made the default air scene's solves run 4.7 times
-// slower (2.37 s against 0.50 s for its first 0.3 s); here it costs nothing
-// there.
+// In a file of its own on purpose: put in pressure_solve.cpp beside the
+// solves' passes, this code, which exact mode never calls, made the default
+// air scene's solves run 4.7 times slower (2.37 s against 0.50 s over its
+// first 0.3 s). Here it leaves them as fast as before.
 #include "sim/solve_density.h"
 
 #include <algorithm>
@@ -49,6 +49,5 @@ void find_solve_number_density(WorldState& w) {
   w.scratch.dfsph.delta.resize(w.particles.size());
   on_owned(w, [&w](uint32_t lo, uint32_t hi, std::vector<uint32_t>& nbr) { return particle_density_range(w, lo, hi, nbr); });
 }
-
 
 }  // namespace wisp
