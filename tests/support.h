@@ -156,18 +156,6 @@ inline double total_momentum(const Particles& P, double& abs_sum) {
   return std::sqrt(px * px + py * py + pz * pz);
 }
 
-// sum of m |v|^2 / 2 over the particles (J).
-inline double kinetic_energy(const Particles& P) {
-  const auto& c = P.core();
-  const auto mass = P.f32(P.find("mass"));
-  const auto vx = P.f32(c.vx), vy = P.f32(c.vy), vz = P.f32(c.vz);
-  double e = 0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    e += 0.5 * mass[i] * (double{vx[i]} * vx[i] + double{vy[i]} * vy[i] + double{vz[i]} * vz[i]);
-  }
-  return e;
-}
-
 // sum of m X over the particles for the f32 attribute `name` (kg of a species or aerosol).
 inline double total_of(const Particles& P, const std::string& name) {
   const auto mass = P.f32(P.find("mass"));

@@ -14,6 +14,7 @@
 #include "sim/solve_lists.h"
 #include "sim/timestep.h"
 #include "support.h"
+#include "wisp/io.h"
 #include "wisp/world.h"
 
 namespace wisp {
@@ -88,10 +89,11 @@ TEST(Dfsph, ConservesLinearMomentum) {
 // averages: the solves must leave it at rest. They corrected the cells'
 // number density, up to 31 % over the rest density next to the walls on a
 // lattice at rest, and the box blew up within a millisecond; they now correct
-// their own sum over the particles (sim/solve_density.h). (In exact mode the
-// same box at ratio 1.5 stirs itself up, 0.0019 J after 0.1 s: the
-// smoke-only solves see the walls' share of the density but do not push
-// against the walls; docs/performance.md.)
+// their own sum over the particles (sim/solve_density.h). At ratio 1.0: at
+// 1.5 this box kept 5.9e-7 J, near the limit, and the benchmark's larger
+// block still diverges in both neighbour modes (in exact mode this box stirs
+// itself up, 0.0019 J), since the smoke-only solves see the walls' share of
+// the density but do not push against the walls (docs/performance.md).
 TEST(Dfsph, WithCellAveragesAClosedBoxFullOfSmokeStaysAtRest) {
   const SceneDef s = scene_from(R"({
     "domain": {"min": [0, 0, 0], "max": [0.2, 0.2, 0.2], "boundary": "closed"},
@@ -104,7 +106,7 @@ TEST(Dfsph, WithCellAveragesAClosedBoxFullOfSmokeStaysAtRest) {
   World w(test::compiled(s));
   ASSERT_FALSE(w.advance_to(0.1));
   ASSERT_EQ(w.particles().size(), 8000u);
-  const double energy = test::kinetic_energy(w.particles());
+  const double energy = measure(w.particles(), s).kinetic_energy;  // the stats' figure
   std::printf("kinetic energy after 0.1 s: %.3g J\n", energy);
   // 8000 particles of 1.2e-6 kg: 1e-6 J is an rms speed of 1.4 cm/s.
   EXPECT_LT(energy, 1e-6);
